@@ -1,0 +1,16 @@
+"""cafaxc: the CaFaXC muscle model and the Hill-type, DM and Huxley models it is compared against."""
+from .inputs import (Constant, FixedAngle, FunctionOfTime, LengthTrajectory, Pulse, PulseTrain, Ramp, Sampled,
+                     Segment, Step)
+from .models import MODELS, get_model
+from .parameters import MuscleParameters, ParameterError, load_parameters, preset
+from .presets import PRESETS
+from .result import Result
+from .simulation import IntegrationError, ModelOptions, simulate
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "simulate", "ModelOptions", "Result", "IntegrationError", "MuscleParameters", "ParameterError", "preset",
+    "load_parameters", "PRESETS", "MODELS", "get_model", "Step", "Pulse", "PulseTrain", "Constant", "Sampled",
+    "FunctionOfTime", "FixedAngle", "Ramp", "LengthTrajectory", "Segment",
+]

@@ -1,0 +1,140 @@
+"""Compiled entry points: one per model and MTU kind, built from the model's stage composition and cached on disk.
+
+The system callbacks evaluate the piecewise inputs (excitation, MTU path) and call the model's right-hand
+side; ``simulate_*`` and ``batch_*`` wrap :func:`~cafaxc.engines.dopri.dopri5`.
+"""
+import hashlib
+from pathlib import Path
+
+import numba
+import numpy as np
+from numba.extending import register_jitable
+
+from ..models.layout import L_MT0, MOMENT_ARM
+from ..models.stages import se_force_newton
+from .dopri import dopri5
+
+_SOURCES = sorted((Path(__file__).resolve().parent.parent).rglob("*.py"))
+# numba's cache only tracks the file of the entry point; key the entries on every source file instead.
+SOURCE_KEY = hashlib.sha1(b"".join(p.read_bytes() for p in _SOURCES)).hexdigest()[:12]
+
+
+@register_jitable
+def piece_at(breaks, t, t_lo):
+    """Index of the polynomial piece valid at t inside a segment starting at t_lo (right limit at t_lo, left after)."""
+    if t <= t_lo:
+        k = np.searchsorted(breaks, t, side="right") - 1
+    else:
+        k = np.searchsorted(breaks, t, side="left") - 1
+    return min(max(k, 0), breaks.size - 1)
+
+
+@register_jitable
+def eval_piece(breaks, coef, t, t_lo):
+    """Value and time derivative of a piecewise cubic at t."""
+    k = piece_at(breaks, t, t_lo)
+    s = t - breaks[k]
+    value = coef[k, 0] + s * (coef[k, 1] + s * (coef[k, 2] + s * coef[k, 3]))
+    slope = coef[k, 1] + s * (2.0 * coef[k, 2] + 3.0 * s * coef[k, 3])
+    return value, slope
+
+
+def _prescribed_system(rhs):
+    """System with the MTU length a known function of time."""
+
+    @register_jitable
+    def system(t, t_lo, x, p, inp, out):
+        u, _ = eval_piece(inp[0], inp[1], t, t_lo)
+        l_mt, v_mt = eval_piece(inp[2], inp[3], t, t_lo)
+        d = rhs(x, p, u, l_mt, v_mt)
+        for i in range(len(d)):
+            out[i] = d[i]
+
+    return system
+
+
+def _segment_system(rhs, n_muscle):
+    """System with the joint angle (rad) and angular velocity as the last two states, moved by R F_T."""
+
+    @register_jitable
+    def system(t, t_lo, x, p, inp, out):
+        u, _ = eval_piece(inp[0], inp[1], t, t_lo)
+        seg = inp[4]
+        angle = x[n_muscle]
+        omega = x[n_muscle + 1]
+        l_mt = p[L_MT0] + p[MOMENT_ARM] * angle
+        v_mt = p[MOMENT_ARM] * omega
+        d = rhs(x, p, u, l_mt, v_mt)
+        for i in range(len(d)):
+            out[i] = d[i]
+        f_se = se_force_newton(l_mt, x[n_muscle - 1], p)
+        out[n_muscle] = omega
+        out[n_muscle + 1] = (-p[MOMENT_ARM] * f_se + seg[1] * np.sin(seg[2] - angle)) / seg[0]
+
+    return system
+
+
+_ENTRIES = {}
+
+
+def entries(model, segment):
+    """(simulate, batch, evaluate_rhs) compiled for ``model``; ``segment`` selects the moving-joint system."""
+    key = (model.name, segment)
+    if key not in _ENTRIES:
+        _ENTRIES[key] = _build(model, segment)
+    return _ENTRIES[key]
+
+
+def _build(model, segment):
+    rhs = model.rhs
+    system = _segment_system(rhs, model.n_states) if segment else _prescribed_system(rhs)
+
+    def simulate(x0, t_out, segments, p, inp, rtol, atol, h_max, max_steps):
+        x_out = np.full((t_out.size, x0.size), np.nan)
+        stats = np.zeros(3, np.int64)
+        status, t, x = dopri5(system, x0, t_out, segments, p, inp, rtol, atol, h_max, max_steps, x_out, stats)
+        return x_out, status, t, x, stats
+
+    def batch(x0s, t_out, segments, ps, inp, rtol, atol, h_max, max_steps):
+        m = ps.shape[0]
+        x_out = np.full((m, t_out.size, x0s.shape[1]), np.nan)
+        status = np.zeros(m, np.int64)
+        t_fail = np.zeros(m)
+        stats = np.zeros((m, 3), np.int64)
+        for i in numba.prange(m):
+            st, t, x = dopri5(system, x0s[i], t_out, segments, ps[i], inp, rtol, atol, h_max, max_steps,
+                              x_out[i], stats[i])
+            status[i] = st
+            t_fail[i] = t
+        return x_out, status, t_fail, stats
+
+    def evaluate(t, x, p, inp):
+        out = np.empty(x.size)
+        system(t, t, x, p, inp, out)
+        return out
+
+    tag = f"{model.name}_{'segment' if segment else 'prescribed'}_{SOURCE_KEY}"
+    compiled = []
+    for fn, parallel in ((simulate, False), (batch, True), (evaluate, False)):
+        fn.__qualname__ = fn.__name__ = f"{fn.__name__}_{tag}"
+        compiled.append(numba.njit(cache=True, parallel=parallel, error_model="numpy")(fn))
+    return tuple(compiled)
+
+
+def forces_entry(model):
+    """Compiled (F_se, F_pe, F_ce) over an output table."""
+    key = (model.name, "forces")
+    if key not in _ENTRIES:
+        forces = model.forces
+
+        def forces_table(x_out, p, l_mt):
+            n = x_out.shape[0]
+            out = np.empty((n, 3))
+            for i in range(n):
+                f = forces(x_out[i], p, l_mt[i])
+                out[i, 0], out[i, 1], out[i, 2] = f[0], f[1], f[2]
+            return out
+
+        forces_table.__qualname__ = forces_table.__name__ = f"forces_{model.name}_{SOURCE_KEY}"
+        _ENTRIES[key] = numba.njit(cache=True, error_model="numpy")(forces_table)
+    return _ENTRIES[key]

@@ -1,0 +1,155 @@
+"""Adaptive Dormand–Prince 5(4) with dense output, restarted at input discontinuities (DESIGN.md §2).
+
+Written as ``register_jitable`` functions over a ``system(t, t_lo, x, p, inp, out)`` callback so that each
+model's compiled entry point inlines its own right-hand side (and numba can cache it).
+"""
+import numpy as np
+from numba.extending import register_jitable
+
+OK, STEP_TOO_SMALL, NOT_FINITE, TOO_MANY_STEPS = 0, 1, 2, 3
+
+_C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0])
+_A = np.array([
+    [0, 0, 0, 0, 0, 0],
+    [1 / 5, 0, 0, 0, 0, 0],
+    [3 / 40, 9 / 40, 0, 0, 0, 0],
+    [44 / 45, -56 / 15, 32 / 9, 0, 0, 0],
+    [19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729, 0, 0],
+    [9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656, 0],
+    [35 / 384, 0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84],
+])
+_B = np.array([35 / 384, 0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84, 0])
+_E = np.array([-71 / 57600, 0, 71 / 16695, -71 / 1920, 17253 / 339200, -22 / 525, 1 / 40])
+# Shampine's 4th-order dense output: y(t + θh) = y + h Σ_j K_j Σ_m P[j, m] θ^(m+1)
+_P = np.array([
+    [1, -8048581381 / 2820520608, 8663915743 / 2820520608, -12715105075 / 11282082432],
+    [0, 0, 0, 0],
+    [0, 131558114200 / 32700410799, -68118460800 / 10900136933, 87487479700 / 32700410799],
+    [0, -1754552775 / 470086768, 14199869525 / 1410260304, -10690763975 / 1880347072],
+    [0, 127303824393 / 49829197408, -318862633887 / 49829197408, 701980252875 / 199316789632],
+    [0, -282668133 / 205662961, 2019193451 / 616988883, -1453857185 / 822651844],
+    [0, 40617522 / 29380423, -110615467 / 29380423, 69997945 / 29380423],
+])
+
+
+@register_jitable
+def _error_norm(err, x, x_new, rtol, atol):
+    s = 0.0
+    for i in range(x.size):
+        sc = atol + rtol * max(abs(x[i]), abs(x_new[i]))
+        s += (err[i] / sc) ** 2
+    return np.sqrt(s / x.size)
+
+
+@register_jitable
+def _initial_step(system, t, t_lo, x, f0, p, inp, rtol, atol, h_max, span):
+    n = x.size
+    d0 = 0.0
+    d1 = 0.0
+    for i in range(n):
+        sc = atol + rtol * abs(x[i])
+        d0 += (x[i] / sc) ** 2
+        d1 += (f0[i] / sc) ** 2
+    d0 = np.sqrt(d0 / n)
+    d1 = np.sqrt(d1 / n)
+    h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
+    h0 = min(h0, span, h_max)
+    x1 = x + h0 * f0
+    f1 = np.empty(n)
+    system(t + h0, t_lo, x1, p, inp, f1)
+    d2 = 0.0
+    for i in range(n):
+        sc = atol + rtol * abs(x[i])
+        d2 += ((f1[i] - f0[i]) / sc) ** 2
+    d2 = np.sqrt(d2 / n) / h0
+    if d1 <= 1e-15 and d2 <= 1e-15:
+        h1 = max(1e-6, h0 * 1e-3)
+    else:
+        h1 = (0.01 / max(d1, d2)) ** 0.2
+    return min(100 * h0, h1, span, h_max)
+
+
+@register_jitable
+def dopri5(system, x0, t_out, segments, p, inp, rtol, atol, h_max, max_steps, x_out, stats):
+    """Integrate over consecutive ``segments`` (restart at each boundary), writing states at ``t_out`` into ``x_out``.
+
+    Returns (status, t, x) with status OK or the failure code, the time and state where it stopped.
+    ``stats`` receives [accepted steps, rejected steps, rhs evaluations].
+    """
+    n = x0.size
+    x = x0.copy()
+    k = np.empty((7, n))
+    x_new = np.empty(n)
+    xs = np.empty(n)
+    err = np.empty(n)
+    n_out = t_out.size
+    j = 0
+    while j < n_out and t_out[j] <= segments[0]:
+        x_out[j, :] = x
+        j += 1
+    steps = 0
+    for seg in range(segments.size - 1):
+        t = segments[seg]
+        t_lo = t
+        t_hi = segments[seg + 1]
+        system(t, t_lo, x, p, inp, k[0])
+        stats[2] += 1
+        h = _initial_step(system, t, t_lo, x, k[0], p, inp, rtol, atol, h_max, t_hi - t)
+        stats[2] += 1
+        while t < t_hi:
+            if steps >= max_steps:
+                return TOO_MANY_STEPS, t, x
+            last = False
+            if t + h >= t_hi or t + 1.01 * h >= t_hi:
+                h = t_hi - t
+                last = True
+            if h < 1e-14 * max(1.0, abs(t)):
+                return STEP_TOO_SMALL, t, x
+            for s in range(1, 7):
+                for i in range(n):
+                    acc = x[i]
+                    for m in range(s):
+                        acc += h * _A[s, m] * k[m, i]
+                    xs[i] = acc
+                ts = t_hi if (last and _C[s] == 1.0) else t + _C[s] * h
+                system(ts, t_lo, xs, p, inp, k[s])
+            stats[2] += 6
+            finite = True
+            for i in range(n):
+                acc = x[i]
+                e = 0.0
+                for m in range(7):
+                    acc += h * _B[m] * k[m, i]
+                    e += h * _E[m] * k[m, i]
+                x_new[i] = acc
+                err[i] = e
+                if not np.isfinite(acc):
+                    finite = False
+            en = _error_norm(err, x, x_new, rtol, atol) if finite else np.inf
+            if en <= 1.0:
+                t_new = t_hi if last else t + h
+                while j < n_out and t_out[j] <= t_new:
+                    theta = (t_out[j] - t) / h
+                    for i in range(n):
+                        acc = 0.0
+                        for m in range(7):
+                            q = theta * (_P[m, 0] + theta * (_P[m, 1] + theta * (_P[m, 2] + theta * _P[m, 3])))
+                            acc += k[m, i] * q
+                        x_out[j, i] = x[i] + h * acc
+                    j += 1
+                t = t_new
+                x[:] = x_new
+                k[0, :] = k[6, :]
+                steps += 1
+                stats[0] += 1
+                fac = 5.0 if en == 0.0 else min(5.0, max(0.2, 0.9 * en ** -0.2))
+                h = min(h * fac, h_max)
+            else:
+                stats[1] += 1
+                if not finite:
+                    if h < 1e-12:
+                        return NOT_FINITE, t, x
+                    h *= 0.1
+                else:
+                    h *= max(0.2, 0.9 * en ** -0.25)
+    return OK, t, x

@@ -1,0 +1,238 @@
+"""Full Huxley distribution with moving strain bins (MODEL.md §9.4): a fixed-step scheme along characteristics.
+
+Adaptive control collapses when bins cross the rate discontinuities at ξ = 0 and ξ = 1 (DESIGN.md §2), so
+each step (length h) updates every active bin exactly for frozen rates: the bin's path ξ(t) is linear over the
+step, split at its crossings of 0 and 1; on each piece ṅ = S − k n is solved in closed form with the rates at
+the piece's midpoint (the exponent ∫k dt is then exact, since k is linear in ξ on each piece). The fibre
+length then follows from the force equilibrium F_T − F_P − F_CE = r₀ (r₀ its initial value, which the
+reference's derivative form §8 conserves), solved by Newton with the compatibility denominator
+k_T + k_P + k_CE; a predictor–corrector pass makes the bin paths consistent with that length (2nd order).
+"""
+import math
+
+import numba
+import numpy as np
+
+from ..equations.crossbridge import attachment_rate, detachment_rate, rate_scale
+from ..equations.elements import pe_stiffness, se_stiffness
+from ..models.layout import (
+    F1, F_MAX, G1, G2, G3, GAMMA, L_OPT, MAXIMAL, MU, NO_TENDON, PE_MAX, PE_SLACK, Q1_MAX, SE_SHAPE, SE_SLACK,
+    SE_STIFFNESS, SE_TOE_FORCE, SE_TOE_STRAIN, TAU_ACT, TAU_DEACT, U_MIN,
+)
+from ..models.stages import overlap, pe_force_newton, se_force_newton
+from .compiled import SOURCE_KEY, eval_piece
+
+ACTIVE_LO, ACTIVE_HI, N_TINY = -1.0, 2.0, 1e-16  # §9.4 active bins
+
+
+def _update_bins(n, xi0, lo, hi, s_start, s_end, h, rho, fl, p):
+    s = rate_scale(rho, p[MU])
+    f1, g1, g2, g3 = s * p[F1], s * p[G1], s * p[G2], s * p[G3]
+    move = s_end - s_start
+    for i in range(lo, hi + 1):
+        xa = xi0[i] + s_start
+        c1 = 2.0
+        c2 = 2.0
+        if move != 0.0:
+            tz = -xa / move
+            to = (1.0 - xa) / move
+            if 0.0 < tz < 1.0:
+                c1 = tz
+            if 0.0 < to < 1.0:
+                if to < c1:
+                    c2 = c1
+                    c1 = to
+                else:
+                    c2 = to
+        ni = n[i]
+        th0 = 0.0
+        for piece in range(3):
+            th1 = c1 if piece == 0 else (c2 if piece == 1 else 1.0)
+            if th1 > 1.0:
+                th1 = 1.0
+            if th1 > th0:
+                xm = xa + move * 0.5 * (th0 + th1)
+                fa = attachment_rate(xm, f1)
+                k = fa + detachment_rate(xm, g1, g2, g3)
+                src = rho * fl * fa
+                dts = h * (th1 - th0)
+                if k > 0.0:
+                    nss = src / k
+                    ni = nss + (ni - nss) * math.exp(-k * dts)
+                else:
+                    ni += src * dts
+                th0 = th1
+        n[i] = ni
+
+
+def _moments(n, xi0, lo, hi, shift, dxi):
+    q0 = 0.0
+    q1 = 0.0
+    q2 = 0.0
+    for i in range(lo, hi + 1):
+        xi = xi0[i] + shift
+        q0 += n[i]
+        q1 += xi * n[i]
+        q2 += xi * xi * n[i]
+    return q0 * dxi, q1 * dxi, q2 * dxi
+
+
+def _equilibrium_length(l_guess, q0, q1_guess, l_mt, r0, p):
+    """ℓ_M with F_T − F_P − F_max Q1(ℓ)/Q1_max = r0, where Q1(ℓ) = Q1(ℓ_guess) + Q0 (ℓ − ℓ_guess)/(γ ℓ_opt)."""
+    l = l_guess
+    alpha = 1.0 / (p[GAMMA] * p[L_OPT])
+    for _ in range(50):
+        q1 = q1_guess + q0 * (l - l_guess) * alpha
+        g = se_force_newton(l_mt, l, p) - pe_force_newton(l, p) - p[F_MAX] * q1 / p[Q1_MAX] - r0
+        eps = (l_mt - l - p[SE_SLACK]) / p[SE_SLACK]
+        k_t = p[F_MAX] * se_stiffness(eps, p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE]) / p[SE_SLACK]
+        k_p = pe_stiffness(l, p[L_OPT], p[F_MAX], p[PE_SLACK], p[PE_MAX])
+        slope = k_t + k_p + p[F_MAX] * q0 * alpha / p[Q1_MAX]
+        dl = g / slope
+        l += dl
+        if abs(dl) < 1e-15 + 1e-13 * abs(l):
+            return l, True
+    return l, False
+
+
+def _active_range(xi0, dxi, shift_a, shift_b, lo, hi, nbin):
+    lo_w = int(math.floor((ACTIVE_LO - max(shift_a, shift_b) - xi0[0]) / dxi))
+    hi_w = int(math.ceil((ACTIVE_HI - min(shift_a, shift_b) - xi0[0]) / dxi))
+    lo_w = min(max(lo_w, 0), nbin - 1)
+    hi_w = min(max(hi_w, 0), nbin - 1)
+    if hi >= lo:
+        return min(lo, lo_w), max(hi, hi_w)
+    return lo_w, hi_w
+
+
+def _nonzero_range(n, lo, hi):
+    while lo <= hi and abs(n[lo]) <= N_TINY:
+        lo += 1
+    while hi >= lo and abs(n[hi]) <= N_TINY:
+        hi -= 1
+    return lo, hi
+
+
+def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_out):
+    """March the distribution; writes (a, Q0, Q1, Q2, ℓ_M) at t_out into x_out. Returns (status, t, steps)."""
+    nbin = n.size
+    alpha = 1.0 / (p[GAMMA] * p[L_OPT])
+    a = a0
+    l = l_m0
+    lo, hi = _nonzero_range(n, 0, nbin - 1)
+    l_mt0, _ = eval_piece(inp[2], inp[3], segments[0], segments[0])
+    q0, q1, q2 = _moments(n, xi0, max(lo, 0), hi, 0.0, dxi)
+    r0 = se_force_newton(l_mt0, l, p) - pe_force_newton(l, p) - p[F_MAX] * q1 / p[Q1_MAX]
+    # recorded step ends, interpolated to t_out
+    j = 0
+    n_out = t_out.size
+    t_prev = segments[0]
+    y_prev = np.array([a, q0, q1, q2, l])
+    y = np.empty(5)
+    while j < n_out and t_out[j] <= t_prev:
+        x_out[j, :] = y_prev
+        j += 1
+    v_prev = 0.0
+    steps = 0
+    n_work = n.copy()
+    for seg in range(segments.size - 1):
+        t_lo = segments[seg]
+        span = segments[seg + 1] - t_lo
+        m = max(1, int(math.ceil(span / h_max - 1e-9)))
+        h = span / m
+        for step in range(m):
+            t = t_lo + step * h
+            t_mid = t + 0.5 * h
+            t_end = t_lo + (step + 1) * h if step < m - 1 else segments[seg + 1]
+            u, _ = eval_piece(inp[0], inp[1], t_mid, t_lo)
+            ubar = max(u, p[U_MIN])
+            tau = p[TAU_ACT] if ubar > a else p[TAU_DEACT]
+            if p[MAXIMAL] > 0.5:
+                a_half = a
+                a_new = a
+            else:
+                a_half = ubar + (a - ubar) * math.exp(-0.5 * h / tau)
+                a_new = ubar + (a - ubar) * math.exp(-h / tau)
+            l_mt_end, v_mt_end = eval_piece(inp[2], inp[3], t_end, t_lo)
+            l_mt_start, _ = eval_piece(inp[2], inp[3], t, t_lo)
+            shift_a = (l - l_m0) * alpha
+            if p[NO_TENDON] > 0.5:
+                passes = 1
+                l_end = l + (l_mt_end - l_mt_start)
+            else:
+                passes = 2
+                l_end = l + h * v_prev
+            for it in range(passes):
+                shift_b = (l_end - l_m0) * alpha
+                lo_p, hi_p = _active_range(xi0, dxi, shift_a, shift_b, lo, hi, nbin)
+                for i in range(lo_p, hi_p + 1):
+                    n_work[i] = n[i]
+                fl = overlap(0.5 * (l + l_end), p)
+                _update_bins(n_work, xi0, lo_p, hi_p, shift_a, shift_b, h, a_half, fl, p)
+                q0, q1, q2 = _moments(n_work, xi0, lo_p, hi_p, shift_b, dxi)
+                if p[NO_TENDON] > 0.5:
+                    break
+                l_new, ok = _equilibrium_length(l_end, q0, q1, l_mt_end, r0, p)
+                if not ok or not math.isfinite(l_new):
+                    return 1, t, steps
+                # moments at the solved length: shift the distribution rigidly
+                dq = (l_new - l_end) * alpha
+                q2 = q2 + 2.0 * dq * q1 + dq * dq * q0
+                q1 = q1 + dq * q0
+                l_end = l_new
+            for i in range(lo_p, hi_p + 1):
+                n[i] = n_work[i]
+            lo, hi = _nonzero_range(n, lo_p, hi_p)
+            v_prev = (l_end - l) / h
+            l = l_end
+            a = a_new
+            steps += 1
+            y[0], y[1], y[2], y[3], y[4] = a, q0, q1, q2, l
+            if not (math.isfinite(q1) and math.isfinite(l)):
+                return 2, t_end, steps
+            while j < n_out and t_out[j] <= t_end:
+                w = (t_out[j] - t_prev) / (t_end - t_prev)
+                for c in range(5):
+                    x_out[j, c] = y_prev[c] + w * (y[c] - y_prev[c])
+                j += 1
+            t_prev = t_end
+            y_prev[:] = y
+    return 0, segments[-1], steps
+
+
+_jit = dict(cache=True, error_model="numpy")
+_update_bins = numba.njit(**_jit)(_update_bins)
+_moments = numba.njit(**_jit)(_moments)
+_equilibrium_length = numba.njit(**_jit)(_equilibrium_length)
+_active_range = numba.njit(**_jit)(_active_range)
+_nonzero_range = numba.njit(**_jit)(_nonzero_range)
+huxley_integrate.__qualname__ = huxley_integrate.__name__ = f"huxley_integrate_{SOURCE_KEY}"
+huxley_integrate = numba.njit(**_jit)(huxley_integrate)
+
+
+def strain_grid(params):
+    """Reference strain grid ξ⁰ (§9.4) and its spacing."""
+    xi0 = np.linspace(-params.huxley_range, params.huxley_range, params.huxley_bins)
+    return xi0, xi0[1] - xi0[0]
+
+
+def run_huxley(setup, h_max, distribution=None):
+    """Simulate the full Huxley model for a resolved :class:`~cafaxc.simulation._Setup`."""
+    from ..parameters import ParameterError
+
+    if setup.segment:
+        raise ParameterError("the full Huxley model runs with a prescribed MTU path (angle, ramp or trajectory), "
+                             "not a moving segment")
+    if not (isinstance(h_max, (int, float)) and 0 < h_max <= 1e-3):
+        raise ParameterError(f"'huxley_step' must be in (0, 0.001] s, got {h_max!r}")
+    xi0, dxi = strain_grid(setup.params)
+    n = np.zeros_like(xi0) if distribution is None else np.array(distribution, float)
+    if n.shape != xi0.shape:
+        raise ParameterError(f"initial distribution must have {xi0.size} bins, got {n.shape}")
+    x_out = np.full((setup.t_out.size, 5), np.nan)
+    status, t, steps = huxley_integrate(float(setup.x0[0]), n, float(setup.x0[-1]), xi0, dxi, setup.t_out,
+                                        setup.segments, setup.p, setup.inp, float(h_max), x_out)
+    if status != 0:
+        raise setup.failure(status, t, x_out[~np.isnan(x_out[:, 0])][-1] if np.any(~np.isnan(x_out[:, 0])) else setup.x0)
+    return setup.result(x_out, {"steps": int(steps), "engine": "huxley-characteristics", "step": h_max},
+                        extra={"distribution": n, "xi": xi0 + (x_out[-1, 4] - setup.x0[-1]) / (setup.params.gamma * setup.params.l_opt)})

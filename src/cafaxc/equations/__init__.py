@@ -1,0 +1,5 @@
+"""The equations of MODEL.md §2–§8, written once as backend-neutral scalar functions.
+
+Every function here is plain Python over :mod:`cafaxc.ops`, registered with numba
+(``register_jitable``) so that compiled right-hand sides inline it, and evaluable on CasADi symbols.
+"""

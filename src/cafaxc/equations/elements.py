@@ -1,0 +1,75 @@
+"""Passive and elastic elements and MTU geometry (MODEL.md §2)."""
+import math
+
+from numba.extending import register_jitable
+
+from ..ops import exp, fabs, log, where
+
+
+@register_jitable
+def force_length(l_m, l_opt, width):
+    """Active force–length factor f_L (§2.1), quadratic, zero outside [(1-W), (1+W)] ℓ_opt."""
+    lam = l_m / l_opt
+    return where(fabs(lam - 1.0) <= width, 1.0 - (lam - 1.0) ** 2 / width**2, 0.0)
+
+
+@register_jitable
+def pe_force(l_m, l_opt, f_max, slack, max_length):
+    """Parallel-elastic force F_P in N (§2.2); slack and max_length in units of ℓ_opt."""
+    k0 = f_max / ((max_length - slack) * l_opt) ** 2
+    d = l_m - slack * l_opt
+    return where(d > 0.0, k0 * d * d, 0.0)
+
+
+@register_jitable
+def pe_stiffness(l_m, l_opt, f_max, slack, max_length):
+    """dF_P/dℓ_M in N/m (§2.2)."""
+    k0 = f_max / ((max_length - slack) * l_opt) ** 2
+    d = l_m - slack * l_opt
+    return where(d > 0.0, 2.0 * k0 * d, 0.0)
+
+
+@register_jitable
+def se_force(strain, toe_strain, toe_force, stiffness, shape):
+    """Normalised series-elastic force F_T/F_max (§2.3): zero when slack, exponential toe, then linear."""
+    toe = toe_force / (exp(shape) - 1.0) * (exp(shape * strain / toe_strain) - 1.0)
+    linear = toe_force + stiffness * (strain - toe_strain)
+    return where(strain <= 0.0, 0.0, where(strain < toe_strain, toe, linear))
+
+
+@register_jitable
+def se_stiffness(strain, toe_strain, toe_force, stiffness, shape):
+    """d(F_T/F_max)/dε (§2.3), as implemented: the toe slope also for a slack tendon (§16 B3)."""
+    toe = shape / toe_strain * toe_force / (exp(shape) - 1.0) * exp(shape * strain / toe_strain)
+    return where(strain < toe_strain, toe, stiffness)
+
+
+@register_jitable
+def se_strain(force, toe_strain, toe_force, stiffness, shape):
+    """Inverse of :func:`se_force` for force >= 0: the strain carrying normalised force F_T/F_max (§2.3)."""
+    toe = toe_strain / shape * log(1.0 + force * (exp(shape) - 1.0) / toe_force)
+    return where(force < toe_force, toe, toe_strain + (force - toe_force) / stiffness)
+
+
+@register_jitable
+def mtu_length(angle_deg, l_mt0, moment_arm):
+    """MTU length at a joint angle in degrees (§2.4): ℓ_MT0 + R φ π/180."""
+    return l_mt0 + moment_arm * angle_deg * math.pi / 180.0
+
+
+def se_shape(toe_strain, toe_force, stiffness):
+    """SE shape σ (§2.3): the non-trivial root of (σφ_m − k ε_m)e^σ + k ε_m = 0, bracketed on [1, 50]."""
+    from scipy.optimize import brentq
+
+    def slope_mismatch(s):
+        return (s * toe_force - stiffness * toe_strain) * math.exp(s) + stiffness * toe_strain
+
+    if stiffness * toe_strain <= toe_force:
+        raise ValueError(
+            "se_stiffness * se_toe_strain must exceed se_toe_force for a continuous-slope tendon, "
+            f"got {stiffness} * {toe_strain} <= {toe_force}"
+        )
+    lo, hi = 1e-3, 50.0
+    if slope_mismatch(lo) * slope_mismatch(hi) > 0:
+        raise ValueError("no tendon shape parameter sigma in [0.001, 50] matches these SE parameters")
+    return brentq(slope_mismatch, lo, hi, xtol=1e-14, rtol=1e-15)

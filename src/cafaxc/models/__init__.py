@@ -1,0 +1,4 @@
+"""Models as compositions of stages (MODEL.md §9)."""
+from .catalog import CAFAC, CAFAXC, DM, HILL, HUXLEY, MODELS, Model, get_model
+
+__all__ = ["Model", "MODELS", "get_model", "HILL", "DM", "CAFAXC", "CAFAC", "HUXLEY"]

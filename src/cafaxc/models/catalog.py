@@ -1,0 +1,133 @@
+"""The models as compositions of stages (MODEL.md §9): state names, right-hand side, forces, initial state.
+
+Hill = activation + Hill contraction; DM = activation + DM contraction; CaFaXC = calcium + facilitation +
+DM contraction; CaFaC = calcium + facilitation + Hill contraction; Huxley = activation + full
+distribution (integrated by its own scheme, :mod:`cafaxc.engines.huxley`).
+Right-hand sides map (x, p, u, ℓ_MT, v_MT) to a tuple of derivatives; the fibre length is always the last
+muscle state.
+"""
+from dataclasses import dataclass
+from typing import Callable
+
+from numba.extending import register_jitable
+
+from .stages import (
+    activation_stage, dm_ce_force, dm_contraction, facilitation_stage, hill_ce_force, hill_contraction,
+    pe_force_newton, se_force_newton,
+)
+
+
+@register_jitable
+def hill_rhs(x, p, u, l_mt, v_mt):
+    a, l_m = x[0], x[1]
+    return (activation_stage(u, a, p), hill_contraction(a, l_m, l_mt, p))
+
+
+@register_jitable
+def hill_forces(x, p, l_mt):
+    l_m = x[1]
+    return se_force_newton(l_mt, l_m, p), pe_force_newton(l_m, p), hill_ce_force(l_mt, l_m, p)
+
+
+@register_jitable
+def cafac_rhs(x, p, u, l_mt, v_mt):
+    c, r, l_m = x[0], x[1], x[2]
+    return (activation_stage(u, c, p), facilitation_stage(c, r, p), hill_contraction(r, l_m, l_mt, p))
+
+
+@register_jitable
+def cafac_forces(x, p, l_mt):
+    l_m = x[2]
+    return se_force_newton(l_mt, l_m, p), pe_force_newton(l_m, p), hill_ce_force(l_mt, l_m, p)
+
+
+@register_jitable
+def dm_rhs(x, p, u, l_mt, v_mt):
+    a, q0, q1, q2, l_m = x[0], x[1], x[2], x[3], x[4]
+    dq0, dq1, dq2, dl = dm_contraction(a, q0, q1, q2, l_m, l_mt, v_mt, p)
+    return (activation_stage(u, a, p), dq0, dq1, dq2, dl)
+
+
+@register_jitable
+def dm_forces(x, p, l_mt):
+    l_m = x[4]
+    return se_force_newton(l_mt, l_m, p), pe_force_newton(l_m, p), dm_ce_force(x[2], p)
+
+
+@register_jitable
+def cafaxc_rhs(x, p, u, l_mt, v_mt):
+    c, r, q0, q1, q2, l_m = x[0], x[1], x[2], x[3], x[4], x[5]
+    dq0, dq1, dq2, dl = dm_contraction(r, q0, q1, q2, l_m, l_mt, v_mt, p)
+    return (activation_stage(u, c, p), facilitation_stage(c, r, p), dq0, dq1, dq2, dl)
+
+
+@register_jitable
+def cafaxc_forces(x, p, l_mt):
+    l_m = x[5]
+    return se_force_newton(l_mt, l_m, p), pe_force_newton(l_m, p), dm_ce_force(x[3], p)
+
+
+def _dm_q1_max(params):
+    return params.q_hat[1]
+
+
+def _huxley_q1_max(params):
+    return params.huxley_q1_max
+
+
+@dataclass(frozen=True)
+class Model:
+    """A muscle model: its states, compiled stage composition and initial state (§9, §10)."""
+
+    name: str
+    description: str
+    state_names: tuple
+    state_units: tuple
+    rhs: Callable  # (x, p, u, l_mt, v_mt) -> tuple of derivatives; None for the Huxley distribution
+    forces: Callable  # (x, p, l_mt) -> (F_se, F_pe, F_ce) in N; the Huxley moments share the DM layout
+    q1_max: Callable  # params -> first moment at isometric maximum (§5.5)
+    activation_states: tuple = ("a",)  # states driven by the excitation chain, set to u_min at rest
+    distribution: bool = False  # integrated bin by bin (§9.4)
+
+    @property
+    def n_states(self):
+        return len(self.state_names)
+
+    def initial_state(self, params, l_m0, f_l0, u_min):
+        """Rest state of §10.5: activation states at u_min, Q = u_min f_L0 Q̂ (exact, §16 B4), ℓ_M = ℓ_M0."""
+        q_ss = [u_min * f_l0 * q for q in params.q_hat]
+        values = {"Q0": q_ss[0], "Q1": q_ss[1], "Q2": q_ss[2], "l_ce": l_m0}
+        if self.distribution:
+            values.update(Q0=0.0, Q1=0.0, Q2=0.0)
+        for name in self.activation_states:
+            values[name] = u_min
+        return [values[n] for n in self.state_names]
+
+
+HILL = Model("hill", "Hill-type: activation + Hill force-velocity contraction (§9.1)",
+             ("a", "l_ce"), ("-", "m"), hill_rhs, hill_forces, _dm_q1_max)
+DM = Model("dm", "distribution-moment cross-bridge model: activation + DM contraction (§9.2)",
+           ("a", "Q0", "Q1", "Q2", "l_ce"), ("-", "-", "-", "-", "m"), dm_rhs, dm_forces, _dm_q1_max)
+CAFAXC = Model("cafaxc", "CaFaXC: calcium + facilitation + DM contraction (§9.3)",
+               ("c", "r", "Q0", "Q1", "Q2", "l_ce"), ("-", "-", "-", "-", "-", "m"), cafaxc_rhs, cafaxc_forces,
+               _dm_q1_max, activation_states=("c", "r"))
+CAFAC = Model("cafac", "CaFaC: calcium + facilitation + Hill contraction (stages compose)",
+              ("c", "r", "l_ce"), ("-", "-", "m"), cafac_rhs, cafac_forces, _dm_q1_max,
+              activation_states=("c", "r"))
+HUXLEY = Model("huxley", "full Huxley distribution with moving strain bins (§9.4); Q are its moments",
+               ("a", "Q0", "Q1", "Q2", "l_ce"), ("-", "-", "-", "-", "m"), None, dm_forces, _huxley_q1_max,
+               distribution=True)
+
+MODELS = {m.name: m for m in (HILL, DM, CAFAXC, CAFAC, HUXLEY)}
+
+
+def get_model(name):
+    """The model called ``name`` (one of :data:`MODELS`)."""
+    from ..parameters import ParameterError
+
+    if isinstance(name, Model):
+        return name
+    try:
+        return MODELS[name]
+    except (KeyError, TypeError):
+        raise ParameterError(f"unknown model {name!r}; choose one of: {', '.join(MODELS)}") from None

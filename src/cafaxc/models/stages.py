@@ -1,0 +1,91 @@
+"""Model stages over the flat parameter vector: activation, facilitation, Hill and DM contraction (MODEL.md §9).
+
+Each stage is a backend-neutral scalar function (numba and CasADi), composed into model right-hand
+sides in :mod:`cafaxc.models.catalog`.
+"""
+from numba.extending import register_jitable
+
+from ..equations.activation import excitation_floor, first_order_rate
+from ..equations.compatibility import compatible_velocity
+from ..equations.crossbridge import dm_kinetics, dm_moment_rates, rate_scale
+from ..equations.elements import force_length, pe_force, pe_stiffness, se_force, se_stiffness
+from ..equations.hill import hill_velocity
+from ..ops import fmax, where
+from .layout import (
+    F1, F_MAX, FL_WIDTH, G1, G2, G3, GAMMA, HILL_ASYMPTOTE, HILL_CURVATURE, HILL_GUARD, HILL_SLOPE, L_OPT,
+    MAXIMAL, MU, NO_TENDON, OPTIMUM, OPTIMUM_FL, PE_MAX, PE_SLACK, Q1_MAX, SE_SHAPE, SE_SLACK, SE_STIFFNESS,
+    SE_TOE_FORCE, SE_TOE_STRAIN, SWITCH_WIDTH, TAU_ACT, TAU_DEACT, TAU_DEF, TAU_FAC, U_MIN, V_MAX,
+)
+
+
+@register_jitable
+def activation_stage(u, a, p):
+    """ȧ (or ċ) from excitation u (§3.2); zero under maximal stimulation."""
+    rate = first_order_rate(excitation_floor(u, p[U_MIN]), a, p[TAU_ACT], p[TAU_DEACT], p[SWITCH_WIDTH])
+    return where(p[MAXIMAL] > 0.5, 0.0, rate)
+
+
+@register_jitable
+def facilitation_stage(c, r, p):
+    """ṙ from calcium c (§3.3)."""
+    return first_order_rate(c, r, p[TAU_FAC], p[TAU_DEF], p[SWITCH_WIDTH])
+
+
+@register_jitable
+def overlap(l_m, p):
+    """f_L(ℓ_M), or the supplied constant under the optimum flag (§2.1, §16 B21)."""
+    return where(p[OPTIMUM] > 0.5, p[OPTIMUM_FL], force_length(l_m, p[L_OPT], p[FL_WIDTH]))
+
+
+@register_jitable
+def tendon_strain(l_mt, l_m, p):
+    return (l_mt - l_m - p[SE_SLACK]) / p[SE_SLACK]
+
+
+@register_jitable
+def se_force_newton(l_mt, l_m, p):
+    """F_T in N (§2.3)."""
+    eps = tendon_strain(l_mt, l_m, p)
+    return p[F_MAX] * se_force(eps, p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE])
+
+
+@register_jitable
+def pe_force_newton(l_m, p):
+    """F_P in N (§2.2)."""
+    return pe_force(l_m, p[L_OPT], p[F_MAX], p[PE_SLACK], p[PE_MAX])
+
+
+@register_jitable
+def hill_ce_force(l_mt, l_m, p):
+    """CE force of the Hill model, max(F_T − F_P, 0) (§4.2)."""
+    return fmax(se_force_newton(l_mt, l_m, p) - pe_force_newton(l_m, p), 0.0)
+
+
+@register_jitable
+def hill_contraction(a, l_m, l_mt, p):
+    """dℓ_M/dt of the Hill-type model (§4.2)."""
+    force = hill_ce_force(l_mt, l_m, p) / p[F_MAX]
+    v = hill_velocity(a, force, overlap(l_m, p), p[V_MAX], p[HILL_CURVATURE], p[HILL_ASYMPTOTE],
+                      p[HILL_SLOPE], p[HILL_GUARD])
+    return v * p[L_OPT]
+
+
+@register_jitable
+def dm_contraction(rho, q0, q1, q2, l_m, l_mt, v_mt, p):
+    """(dQ0, dQ1, dQ2, dℓ_M) of the DM cross-bridge stage driven by ρ (§7.1, §8, §9.2)."""
+    s = rate_scale(rho, p[MU])
+    psi0, psi1, psi2 = dm_kinetics(q0, q1, q2, rho * overlap(l_m, p), s * p[F1], s * p[G1], s * p[G2], s * p[G3])
+    v_mt_n = v_mt / p[L_OPT]
+    k_se = se_stiffness(tendon_strain(l_mt, l_m, p), p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS],
+                        p[SE_SHAPE]) * p[L_OPT] / p[SE_SLACK]
+    k_pe = pe_stiffness(l_m, p[L_OPT], p[F_MAX], p[PE_SLACK], p[PE_MAX]) * p[L_OPT] / p[F_MAX]
+    v_n = compatible_velocity(k_se, k_pe, q0, psi1, p[Q1_MAX], p[GAMMA], v_mt_n)
+    v_n = where(p[NO_TENDON] > 0.5, v_mt_n, v_n)  # §8 no-tendon variant, with v_M = v_MT (§16 B6)
+    dq0, dq1, dq2 = dm_moment_rates(psi0, psi1, psi2, q0, q1, v_n / p[GAMMA])
+    return dq0, dq1, dq2, v_n * p[L_OPT]
+
+
+@register_jitable
+def dm_ce_force(q1, p):
+    """F_CE = Q1/δ = F_max Q1/Q1_max in N (§5.5)."""
+    return p[F_MAX] * q1 / p[Q1_MAX]

@@ -1,0 +1,238 @@
+"""Muscle parameters: a frozen, validated dataclass in SI units, presets with provenance, TOML I/O (MODEL.md §14)."""
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field, fields
+from functools import cached_property
+from pathlib import Path
+
+from .equations.crossbridge import dm_isometric_maximum, huxley_isometric_q1
+from .equations.elements import se_shape
+
+
+class ParameterError(ValueError):
+    """A parameter value, preset name or parameter file is invalid."""
+
+
+def _p(unit, doc, check):
+    return field(metadata={"unit": unit, "doc": doc, "check": check})
+
+
+_POS = "positive"
+_FRACTION = "in [0, 1]"
+_FINITE = "finite"
+
+
+@dataclass(frozen=True)
+class MuscleParameters:
+    """One muscle–tendon unit. Field names follow MODEL.md §14; derived quantities are properties."""
+
+    name: str = field(metadata={"unit": "", "doc": "label", "check": ""})
+    # contractile element (§2.1, §4.1)
+    f_max: float = _p("N", "maximal isometric CE force F_max", _POS)
+    l_opt: float = _p("m", "optimum fibre length ℓ_opt", _POS)
+    fl_width: float = _p("ℓ_opt", "force–length width W", "in (0, 1)")
+    v_max: float = _p("ℓ_opt/s", "maximal shortening velocity", _POS)
+    hill_curvature: float = _p("", "Hill curvature A (Arel)", _POS)
+    hill_asymptote: float = _p("F_i", "eccentric force asymptote F_asy", "greater than 1")
+    hill_slope_factor: float = _p("", "eccentric/concentric slope ratio S", _POS)
+    u_min: float = _p("", "excitation floor u_min (§3.1)", "in [0, 1)")
+    # parallel elastic element (§2.2)
+    pe_slack: float = _p("ℓ_opt", "PE slack length λ_P0", _POS)
+    pe_max_length: float = _p("ℓ_opt", "length where F_P = F_max, λ_P,max", "greater than pe_slack")
+    # series elastic element (§2.3)
+    se_slack: float = _p("m", "tendon slack length ℓ_T0", _POS)
+    se_toe_strain: float = _p("", "strain at the end of the toe ε_m", _POS)
+    se_toe_force: float = _p("F_max", "force at the end of the toe φ_m", _POS)
+    se_stiffness: float = _p("F_max/strain", "linear SE stiffness k_lin", _POS)
+    # geometry (§2.4)
+    moment_arm: float = _p("m", "moment arm R", _POS)
+    l_m0: float = _p("m", "nominal fibre length at φ = 0, ℓ_M0 (ℓ_MT0 = ℓ_T0 + ℓ_M0)", _POS)
+    angle: float = _p("deg", "default joint angle", _FINITE)
+    # cross-bridges (§5)
+    reach: float = _p("m", "myosin reach h", _POS)
+    sarcomere: float = _p("m", "sarcomere length at optimum s", _POS)
+    mu: float = _p("", "rate fraction kept at zero activation μ", _FRACTION)
+    f1: float = _p("1/s", "attachment rate constant f1", _POS)
+    g1: float = _p("1/s", "detachment rate constant g1", _POS)
+    g2: float = _p("1/s", "detachment rate constant g2 (ξ < 0)", _POS)
+    g3: float = _p("1/s", "detachment rate constant g3 (ξ > 1)", _POS)
+    # activation dynamics (§3)
+    tau_act: float = _p("s", "activation (calcium) time constant", _POS)
+    tau_deact: float = _p("s", "deactivation time constant", _POS)
+    tau_fac: float = _p("s", "facilitation time constant", _POS)
+    tau_def: float = _p("s", "de-facilitation time constant", _POS)
+    # full Huxley strain grid (§9.4)
+    huxley_bins: int = _p("", "number of strain bins", "an integer of at least 100")
+    huxley_range: float = _p("h", "bins span ξ in [−range, range]", "greater than 2")
+
+    def __post_init__(self):
+        for f in fields(self):
+            if f.name == "name":
+                if not isinstance(self.name, str):
+                    raise ParameterError(f"parameter 'name' must be a string, got {self.name!r}")
+                continue
+            value = getattr(self, f.name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ParameterError(f"parameter '{f.name}' must be a number, got {value!r}")
+            if f.name == "huxley_bins":
+                if int(value) != value or value < 100:
+                    raise ParameterError(f"parameter 'huxley_bins' must be an integer of at least 100, got {value!r}")
+                object.__setattr__(self, f.name, int(value))
+                continue
+            object.__setattr__(self, f.name, float(value))
+            if not _satisfies(self, f.name, float(value), f.metadata["check"]):
+                raise ParameterError(f"parameter '{f.name}' must be {f.metadata['check']}, got {value!r}")
+        if self.se_stiffness * self.se_toe_strain <= self.se_toe_force:
+            raise ParameterError(
+                "parameters 'se_stiffness' * 'se_toe_strain' must exceed 'se_toe_force' "
+                f"(linear tendon stiffer than its toe), got {self.se_stiffness} * {self.se_toe_strain} <= {self.se_toe_force}"
+            )
+
+    # ---- derived quantities, computed, never typed in -------------------------------------
+    @cached_property
+    def se_shape(self) -> float:
+        """SE shape σ (§2.3)."""
+        return se_shape(self.se_toe_strain, self.se_toe_force, self.se_stiffness)
+
+    @property
+    def gamma(self) -> float:
+        """Gear ratio γ = 2h/s (§5.4)."""
+        return 2.0 * self.reach / self.sarcomere
+
+    @cached_property
+    def q_hat(self) -> tuple:
+        """DM isometric maximum Q̂ (§7.5)."""
+        return dm_isometric_maximum(self.f1, self.g1, self.g2, self.g3)
+
+    @property
+    def delta(self) -> float:
+        """Force scaling δ = Q̂1/F_max in 1/N (§5.5), for the DM-based models."""
+        return self.q_hat[1] / self.f_max
+
+    @property
+    def huxley_q1_max(self) -> float:
+        """Isometric first moment of the full Huxley model, f1/(2(f1+g1)) (§5.5)."""
+        return huxley_isometric_q1(self.f1, self.g1)
+
+    @property
+    def l_mt0(self) -> float:
+        """MTU length at φ = 0 (§2.4)."""
+        return self.se_slack + self.l_m0
+
+    @property
+    def pe_coefficient(self) -> float:
+        """k_P0 = F_max/((λ_P,max − λ_P0) ℓ_opt)² in N/m² (§2.2)."""
+        return self.f_max / ((self.pe_max_length - self.pe_slack) * self.l_opt) ** 2
+
+    def replace(self, **changes) -> "MuscleParameters":
+        """A copy with some fields changed (validated again)."""
+        unknown = set(changes) - {f.name for f in fields(self)}
+        if unknown:
+            raise ParameterError(f"unknown parameter '{sorted(unknown)[0]}'; known: {', '.join(parameter_names())}")
+        return dataclasses.replace(self, **changes)
+
+    def to_dict(self) -> dict:
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+    def to_toml(self, path=None, extra: dict | None = None) -> str:
+        """TOML text of all fields in a ``[parameters]`` table (plus optional extra tables); written to ``path`` if given."""
+        text = _dump_toml({"parameters": self.to_dict(), **(extra or {})})
+        if path is not None:
+            Path(path).write_text(text, encoding="utf-8")
+        return text
+
+
+def _satisfies(params, name, v, check):
+    if not math.isfinite(v):
+        return False
+    return {
+        _POS: v > 0,
+        _FRACTION: 0 <= v <= 1,
+        _FINITE: True,
+        "in (0, 1)": 0 < v < 1,
+        "in [0, 1)": 0 <= v < 1,
+        "greater than 1": v > 1,
+        "greater than 2": v > 2,
+        "greater than pe_slack": v > getattr(params, "pe_slack"),
+    }[check]
+
+
+def parameter_names():
+    return [f.name for f in fields(MuscleParameters)]
+
+
+def parameter_units():
+    return {f.name: f.metadata["unit"] for f in fields(MuscleParameters)}
+
+
+# ---- TOML ---------------------------------------------------------------------------------------
+
+def _toml_value(v):
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, float)):
+        return repr(v) if not isinstance(v, float) or math.isfinite(v) else ("nan" if v != v else ("inf" if v > 0 else "-inf"))
+    if isinstance(v, str):
+        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    raise TypeError(f"cannot write {v!r} to TOML")
+
+
+def _dump_toml(tables: dict) -> str:
+    lines = []
+    for table, content in tables.items():
+        lines.append(f"[{table}]")
+        for k, v in content.items():
+            lines.append(f"{k} = {_toml_value(v)}")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def load_parameters(path) -> MuscleParameters:
+    """Read a parameter file: a ``[parameters]`` table with every field, or ``base = "PRESET"`` plus overrides."""
+    try:
+        import tomllib
+    except ImportError:  # Python 3.10
+        import tomli as tomllib
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ParameterError(f"parameter file '{path}' does not exist") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise ParameterError(f"parameter file '{path}' is not valid TOML: {exc}") from None
+    table = data.get("parameters")
+    if not isinstance(table, dict):
+        raise ParameterError(f"parameter file '{path}' needs a [parameters] table")
+    table = dict(table)
+    base = table.pop("base", None)
+    names = set(parameter_names())
+    unknown = sorted(set(table) - names)
+    if unknown:
+        raise ParameterError(f"parameter file '{path}': unknown parameter '{unknown[0]}'")
+    try:
+        if base is not None:
+            return preset(base).replace(**table)
+        missing = sorted(names - set(table))
+        if missing:
+            raise ParameterError(
+                f"parameter file '{path}' lacks '{missing[0]}' (give every parameter, or base = \"PRESET\")"
+            )
+        return MuscleParameters(**table)
+    except ParameterError as exc:
+        raise ParameterError(f"parameter file '{path}': {exc}") from None
+
+
+def preset(name: str) -> MuscleParameters:
+    """A named parameter set (see :data:`cafaxc.presets.PRESETS`)."""
+    from .presets import PRESETS
+
+    if isinstance(name, MuscleParameters):
+        return name
+    try:
+        return PRESETS[name]
+    except (KeyError, TypeError):
+        raise ParameterError(f"unknown preset {name!r}; choose one of: {', '.join(PRESETS)}") from None

@@ -1,0 +1,166 @@
+"""``simulate`` and ``simulate_batch``: parameters + inputs + model → engine → :class:`Result`."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .inputs import FixedAngle, Segment, Step, excitation_from, mtu_from
+from .models import get_model
+from .models import layout
+from .models.initial import fibre_equilibrium
+from .models.stages import overlap
+from .parameters import ParameterError, preset
+from .result import Result
+
+
+class IntegrationError(RuntimeError):
+    """The integrator could not continue; the message names the time and the state."""
+
+
+@dataclass(frozen=True)
+class ModelOptions:
+    """Switches of MODEL.md §2.1, §3.2, §8, §16 B1 and the smooth τ switch for optimal control.
+
+    optimum: constant replacing f_L (None: the force–length curve); no_tendon: cross-bridges see the MTU
+    velocity; maximal: activation/calcium frozen at its initial value; hill_guard: cap the Hill eccentric
+    branch (§16 B1); switch_width: > 0 selects the smooth tanh time-constant switch.
+    """
+
+    optimum: float | None = None
+    no_tendon: bool = False
+    maximal: bool = False
+    hill_guard: bool = True
+    switch_width: float = 0.0
+
+    def __post_init__(self):
+        if self.optimum is not None and not (math.isfinite(self.optimum) and 0 <= self.optimum <= 1):
+            raise ParameterError(f"option 'optimum' must be a number in [0, 1] or None, got {self.optimum!r}")
+        if not (math.isfinite(self.switch_width) and self.switch_width >= 0):
+            raise ParameterError(f"option 'switch_width' must be >= 0, got {self.switch_width!r}")
+
+
+_FAILURES = {1: "step size fell below 1e-14 s", 2: "the state became NaN or infinite", 3: "too many steps"}
+
+
+def _time_grid(duration, dt, t_out):
+    if t_out is not None:
+        t_out = np.asarray(t_out, float)
+        if t_out.ndim != 1 or t_out.size == 0 or not np.all(np.isfinite(t_out)) or np.any(np.diff(t_out) < 0):
+            raise ParameterError("'t_out' must be a non-empty, non-decreasing 1-D array of finite times")
+        if t_out[0] < 0:
+            raise ParameterError("'t_out' must start at or after 0")
+        return t_out
+    for name, v in (("duration", duration), ("dt", dt)):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
+            raise ParameterError(f"'{name}' must be a positive number of seconds, got {v!r}")
+    n = int(round(duration / dt))
+    return np.linspace(0.0, n * dt, n + 1) if abs(n * dt - duration) < 1e-9 * duration else np.append(
+        np.arange(0.0, duration, dt), duration)
+
+
+class _Setup:
+    """Everything an engine needs, resolved and validated once."""
+
+    def __init__(self, model, params, excitation, mtu, duration, dt, t_out, options, initial):
+        self.model = get_model(model)
+        self.params = preset(params)
+        self.options = options or ModelOptions()
+        self.excitation = excitation_from(excitation)
+        self.mtu = mtu_from(mtu)
+        self.t_out = _time_grid(duration, dt, t_out)
+        self.t_end = float(self.t_out[-1])
+        if self.t_end <= 0:
+            raise ParameterError("the simulated time span must be positive")
+        u_pp = self.excitation.piecewise(self.t_end)
+        if not np.all(np.isfinite(u_pp.coefficients)):
+            raise ParameterError("excitation contains NaN or infinite values; expected finite numbers")
+        self.u_pp = u_pp
+        self.segment = isinstance(self.mtu, Segment)
+        p = self.params
+        if self.segment:
+            from .models.initial import mtu_length_at
+
+            l_mt_start = mtu_length_at(p, self.mtu.start_angle(p))
+            m_pp = FixedAngle(0.0).piecewise(p, self.t_end)
+            seg_vec = self.mtu.vector()
+        else:
+            m_pp = self.mtu.piecewise(p, self.t_end)
+            l_mt_start = float(m_pp(0.0))
+            seg_vec = np.zeros(3)
+        self.m_pp = m_pp
+        self.l_mt_start = l_mt_start
+        self.inp = (u_pp.breaks, u_pp.coefficients, m_pp.breaks, m_pp.coefficients, seg_vec)
+        self.p = layout.pack(p, self.options, self.model.q1_max(p))
+        self.l_m0 = fibre_equilibrium(p, l_mt_start)
+        self.f_l0 = float(overlap(self.l_m0, self.p))
+        x0 = self.model.initial_state(p, self.l_m0, self.f_l0, p.u_min)
+        self.state_names = list(self.model.state_names)
+        self.state_units = list(self.model.state_units)
+        if self.segment:
+            x0 += [math.radians(self.mtu.start_angle(p)), math.radians(self.mtu.angular_velocity)]
+            self.state_names += ["phi", "omega"]
+            self.state_units += ["rad", "rad/s"]
+        for name, value in (initial or {}).items():
+            if name not in self.state_names:
+                raise ParameterError(f"initial state '{name}' is not a state of model '{self.model.name}'; "
+                                     f"states: {', '.join(self.state_names)}")
+            if not math.isfinite(value):
+                raise ParameterError(f"initial state '{name}' must be finite, got {value!r}")
+            x0[self.state_names.index(name)] = float(value)
+        self.x0 = np.array(x0, float)
+        jumps = [t for t in (*u_pp.discontinuities, *m_pp.discontinuities) if 0.0 < t < self.t_end]
+        self.segments = np.array(sorted({0.0, self.t_end, *jumps}))
+
+    def l_mt(self, x_out):
+        if self.segment:
+            return self.params.l_mt0 + self.params.moment_arm * x_out[:, self.model.n_states]
+        return self.m_pp(self.t_out)
+
+    def failure(self, status, t, x):
+        state = ", ".join(f"{n}={v:.6g}" for n, v in zip(self.state_names, x))
+        return IntegrationError(f"integration of model '{self.model.name}' failed at t = {t:.6g} s "
+                                f"({_FAILURES.get(status, status)}); state: {state}")
+
+    def result(self, x_out, stats, extra=None):
+        from .engines.compiled import forces_entry
+
+        l_mt = self.l_mt(x_out)
+        forces = forces_entry(self.model)(np.ascontiguousarray(x_out), self.p, l_mt)
+        states = {n: x_out[:, i].copy() for i, n in enumerate(self.state_names)}
+        return Result(self.model.name, self.t_out.copy(), self.u_pp(self.t_out), states,
+                      dict(zip(self.state_names, self.state_units)), forces[:, 0], forces[:, 1], forces[:, 2],
+                      l_mt, stats, self.params, self.options, extra or {})
+
+
+def simulate(model="cafaxc", params="human-quadriceps", excitation=None, mtu=None, *, duration=0.3, dt=0.001,
+             t_out=None, options=None, initial=None, rtol=1e-8, atol=1e-10, max_step=None, max_steps=2_000_000,
+             huxley_step=5e-5):
+    """Simulate one model run (MODEL.md §9–§11).
+
+    model: name or :class:`~cafaxc.models.Model`; params: preset name or MuscleParameters; excitation: an
+    excitation object (default: unit step = tetanus), a number or (times, values); mtu: angle in degrees or
+    a FixedAngle/Ramp/LengthTrajectory/Segment; outputs at t_out (default every ``dt`` on [0, duration]);
+    initial: state overrides by name. rtol/atol/max_step set the adaptive DP5(4) control; the Huxley model
+    uses its own fixed-step scheme with step ``huxley_step`` (s).
+    """
+    setup = _Setup(model, params, excitation if excitation is not None else Step(), mtu, duration, dt, t_out,
+                   options, initial)
+    if setup.model.distribution:
+        from .engines.huxley import run_huxley
+
+        return run_huxley(setup, huxley_step)
+    for name, v in (("rtol", rtol), ("atol", atol)):
+        if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+            raise ParameterError(f"'{name}' must be a positive number, got {v!r}")
+    from .engines.compiled import entries
+
+    run = entries(setup.model, setup.segment)[0]
+    h_max = math.inf if max_step is None else float(max_step)
+    x_out, status, t, x, stats = run(setup.x0, setup.t_out, setup.segments, setup.p, setup.inp, float(rtol),
+                                     float(atol), h_max, int(max_steps))
+    if status != 0:
+        raise setup.failure(status, t, x)
+    return setup.result(x_out, {"steps": int(stats[0]), "rejected": int(stats[1]), "rhs_evaluations": int(stats[2]),
+                                "engine": "numba-dopri5"})
