@@ -5,12 +5,12 @@ from .models import MODELS, get_model
 from .parameters import MuscleParameters, ParameterError, load_parameters, preset
 from .presets import PRESETS
 from .result import Result
-from .simulation import IntegrationError, ModelOptions, simulate
+from .simulation import BatchResult, IntegrationError, ModelOptions, simulate, simulate_batch
 
 __version__ = "0.1.0"
 
 __all__ = [
-    "simulate", "ModelOptions", "Result", "IntegrationError", "MuscleParameters", "ParameterError", "preset",
+    "simulate", "simulate_batch", "BatchResult", "ModelOptions", "Result", "IntegrationError", "MuscleParameters", "ParameterError", "preset",
     "load_parameters", "PRESETS", "MODELS", "get_model", "Step", "Pulse", "PulseTrain", "Constant", "Sampled",
     "FunctionOfTime", "FixedAngle", "Ramp", "LengthTrajectory", "Segment",
 ]

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .inputs import FixedAngle, Segment, Step, excitation_from, mtu_from
+from .inputs import Constant, FixedAngle, FunctionOfTime, Segment, Step, excitation_from, mtu_from
 from .models import get_model
 from .models import layout
 from .models.initial import fibre_equilibrium
@@ -58,6 +58,16 @@ def _time_grid(duration, dt, t_out):
     n = int(round(duration / dt))
     return np.linspace(0.0, n * dt, n + 1) if abs(n * dt - duration) < 1e-9 * duration else np.append(
         np.arange(0.0, duration, dt), duration)
+
+
+class _FunctionPiecewise:
+    """Stands in for the excitation polynomial of a callable excitation when tabulating ``Result.u``."""
+
+    def __init__(self, function):
+        self.function = function
+
+    def __call__(self, t):
+        return np.array([self.function(float(ti)) for ti in np.atleast_1d(t)])
 
 
 class _Setup:
@@ -127,7 +137,7 @@ class _Setup:
         from .engines.compiled import forces_entry
 
         l_mt = self.l_mt(x_out)
-        forces = forces_entry(self.model)(np.ascontiguousarray(x_out), self.p, l_mt)
+        forces = forces_entry(self.model)[0](np.ascontiguousarray(x_out), self.p, l_mt)
         states = {n: x_out[:, i].copy() for i, n in enumerate(self.state_names)}
         return Result(self.model.name, self.t_out.copy(), self.u_pp(self.t_out), states,
                       dict(zip(self.state_names, self.state_units)), forces[:, 0], forces[:, 1], forces[:, 2],
@@ -135,18 +145,33 @@ class _Setup:
 
 
 def simulate(model="cafaxc", params="human-quadriceps", excitation=None, mtu=None, *, duration=0.3, dt=0.001,
-             t_out=None, options=None, initial=None, rtol=1e-8, atol=1e-10, max_step=None, max_steps=2_000_000,
-             huxley_step=5e-5):
+             t_out=None, options=None, initial=None, rtol=1e-6, atol=1e-9, max_step=None, max_steps=2_000_000,
+             huxley_step=5e-5, engine="numba"):
     """Simulate one model run (MODEL.md §9–§11).
 
     model: name or :class:`~cafaxc.models.Model`; params: preset name or MuscleParameters; excitation: an
     excitation object (default: unit step = tetanus), a number or (times, values); mtu: angle in degrees or
     a FixedAngle/Ramp/LengthTrajectory/Segment; outputs at t_out (default every ``dt`` on [0, duration]);
     initial: state overrides by name. rtol/atol/max_step set the adaptive DP5(4) control; the Huxley model
-    uses its own fixed-step scheme with step ``huxley_step`` (s).
+    uses its own fixed-step scheme with step ``huxley_step`` (s). engine="scipy" integrates the same
+    equations with SciPy ``solve_ivp`` (DOP853), the only engine that runs a Python-callable excitation.
     """
-    setup = _Setup(model, params, excitation if excitation is not None else Step(), mtu, duration, dt, t_out,
-                   options, initial)
+    if engine not in ("numba", "scipy"):
+        raise ParameterError(f"'engine' must be 'numba' or 'scipy', got {engine!r}")
+    function = excitation if isinstance(excitation, FunctionOfTime) else None
+    if function is not None and engine != "scipy":
+        raise ParameterError("a FunctionOfTime excitation runs on the SciPy engine: pass engine='scipy'")
+    setup = _Setup(model, params, Constant(0.0) if function else (excitation if excitation is not None else Step()),
+                   mtu, duration, dt, t_out, options, initial)
+    if function is not None:
+        setup.u_pp = _FunctionPiecewise(function)
+    if engine == "scipy":
+        if setup.model.distribution:
+            raise ParameterError("the full Huxley model runs on its own engine, not engine='scipy'")
+        from .engines.scipy_engine import run_scipy
+
+        return run_scipy(setup, rtol=rtol, atol=atol, max_step=np.inf if max_step is None else max_step,
+                         function=function)
     if setup.model.distribution:
         from .engines.huxley import run_huxley
 
@@ -164,3 +189,95 @@ def simulate(model="cafaxc", params="human-quadriceps", excitation=None, mtu=Non
         raise setup.failure(status, t, x)
     return setup.result(x_out, {"steps": int(stats[0]), "rejected": int(stats[1]), "rhs_evaluations": int(stats[2]),
                                 "engine": "numba-dopri5"})
+
+
+# Fields that enter the compiled parameter vector directly: varying them changes neither derived quantities
+# (σ, Q̂, γ) nor the initial equilibrium, so a batch can vary them without re-solving §10 per member.
+_DIRECT_FIELDS = {
+    "tau_act": layout.TAU_ACT, "tau_deact": layout.TAU_DEACT, "tau_fac": layout.TAU_FAC, "tau_def": layout.TAU_DEF,
+    "v_max": layout.V_MAX, "hill_curvature": layout.HILL_CURVATURE, "hill_asymptote": layout.HILL_ASYMPTOTE,
+    "hill_slope_factor": layout.HILL_SLOPE, "mu": layout.MU,
+}
+
+
+@dataclass
+class BatchResult:
+    """Many runs of one model on one time grid: arrays indexed [member, time]."""
+
+    model: str
+    t: np.ndarray
+    states: dict  # name -> (m, n_t)
+    F_se: np.ndarray
+    F_pe: np.ndarray
+    F_ce: np.ndarray
+    stats: dict
+
+    def __len__(self):
+        return self.F_se.shape[0]
+
+
+def simulate_batch(model="cafaxc", params="human-quadriceps", excitation=None, mtu=None, *, vary=None,
+                   param_sets=None, duration=0.3, dt=0.001, t_out=None, options=None, rtol=1e-6, atol=1e-9,
+                   max_step=None, max_steps=2_000_000):
+    """Simulate many parameter sets in parallel threads (numba ``prange``) with shared inputs.
+
+    Either ``vary``: {field: array} over a base ``params`` (fields of the compiled vector such as the time
+    constants are set directly; any other field builds a validated parameter set per member), or
+    ``param_sets``: a list of parameter sets / preset names.
+    """
+    base = _Setup(model, params, excitation if excitation is not None else Step(), mtu, duration, dt, t_out,
+                  options, None)
+    if base.model.distribution:
+        raise ParameterError("simulate_batch runs the ODE models (hill, dm, cafaxc, cafac); loop simulate() for huxley")
+    if (vary is None) == (param_sets is None):
+        raise ParameterError("simulate_batch needs exactly one of 'vary' or 'param_sets'")
+    if vary is not None:
+        if not isinstance(vary, dict) or not vary:
+            raise ParameterError("'vary' must be a non-empty dict of parameter name -> array of values")
+        columns = {}
+        for name, values in vary.items():
+            arr = np.atleast_1d(np.asarray(values, float))
+            if arr.ndim != 1:
+                raise ParameterError(f"vary['{name}'] must be a 1-D array of values")
+            columns[name] = arr
+        sizes = {v.size for v in columns.values()}
+        if len(sizes) != 1:
+            raise ParameterError("all arrays in 'vary' must have the same length")
+        m = sizes.pop()
+        if set(columns) <= set(_DIRECT_FIELDS):
+            for name, arr in columns.items():  # validate with the dataclass rules on the extremes
+                for v in (arr.min(), arr.max()):
+                    base.params.replace(**{name: float(v)})
+                if not np.all(np.isfinite(arr)):
+                    raise ParameterError(f"vary['{name}'] contains NaN or infinite values")
+            ps = np.tile(base.p, (m, 1))
+            for name, arr in columns.items():
+                ps[:, _DIRECT_FIELDS[name]] = arr
+            x0s = np.tile(base.x0, (m, 1))
+        else:
+            param_sets = [base.params.replace(**{k: float(v[i]) for k, v in columns.items()}) for i in range(m)]
+    if param_sets is not None:
+        setups = [_Setup(model, ps_i, excitation if excitation is not None else Step(), mtu, duration, dt, t_out,
+                         options, None) for ps_i in param_sets]
+        if not setups:
+            raise ParameterError("'param_sets' is empty")
+        ps = np.array([s.p for s in setups])
+        x0s = np.array([s.x0 for s in setups])
+    from .engines.compiled import entries, forces_entry
+
+    run = entries(base.model, base.segment)[1]
+    h_max = math.inf if max_step is None else float(max_step)
+    x_out, status, t_fail, stats = run(x0s, base.t_out, base.segments, ps, base.inp, float(rtol), float(atol), h_max,
+                                       int(max_steps))
+    bad = np.flatnonzero(status)
+    if bad.size:
+        i = int(bad[0])
+        raise IntegrationError(f"batch member {i} of model '{base.model.name}' failed at t = {t_fail[i]:.6g} s "
+                               f"({_FAILURES.get(int(status[i]), status[i])})")
+    l_mt = np.tile(base.l_mt(x_out[0]), (x_out.shape[0], 1))
+    if base.segment:
+        l_mt = base.params.l_mt0 + base.params.moment_arm * x_out[:, :, base.model.n_states]
+    forces = forces_entry(base.model)[1](x_out, ps, np.ascontiguousarray(l_mt))
+    states = {n: x_out[:, :, i] for i, n in enumerate(base.state_names)}
+    return BatchResult(base.model.name, base.t_out.copy(), states, forces[..., 0], forces[..., 1], forces[..., 2],
+                       {"steps": stats[:, 0], "rejected": stats[:, 1], "rhs_evaluations": stats[:, 2]})

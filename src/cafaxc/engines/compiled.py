@@ -74,6 +74,11 @@ def _segment_system(rhs, n_muscle):
     return system
 
 
+def system_for(model, segment):
+    """The (uncompiled, plain-Python) system callback of ``model``; numba compiles the same function."""
+    return _segment_system(model.rhs, model.n_states) if segment else _prescribed_system(model.rhs)
+
+
 _ENTRIES = {}
 
 
@@ -86,8 +91,7 @@ def entries(model, segment):
 
 
 def _build(model, segment):
-    rhs = model.rhs
-    system = _segment_system(rhs, model.n_states) if segment else _prescribed_system(rhs)
+    system = system_for(model, segment)
 
     def simulate(x0, t_out, segments, p, inp, rtol, atol, h_max, max_steps):
         x_out = np.full((t_out.size, x0.size), np.nan)
@@ -122,19 +126,31 @@ def _build(model, segment):
 
 
 def forces_entry(model):
-    """Compiled (F_se, F_pe, F_ce) over an output table."""
+    """Compiled (F_se, F_pe, F_ce) over an output table, and over a batch of tables (parallel)."""
     key = (model.name, "forces")
     if key not in _ENTRIES:
         forces = model.forces
 
-        def forces_table(x_out, p, l_mt):
-            n = x_out.shape[0]
-            out = np.empty((n, 3))
-            for i in range(n):
+        @register_jitable
+        def fill(x_out, p, l_mt, out):
+            for i in range(x_out.shape[0]):
                 f = forces(x_out[i], p, l_mt[i])
                 out[i, 0], out[i, 1], out[i, 2] = f[0], f[1], f[2]
+
+        def forces_table(x_out, p, l_mt):
+            out = np.empty((x_out.shape[0], 3))
+            fill(x_out, p, l_mt, out)
             return out
 
-        forces_table.__qualname__ = forces_table.__name__ = f"forces_{model.name}_{SOURCE_KEY}"
-        _ENTRIES[key] = numba.njit(cache=True, error_model="numpy")(forces_table)
+        def forces_batch(x_out, ps, l_mt):
+            out = np.empty((x_out.shape[0], x_out.shape[1], 3))
+            for k in numba.prange(x_out.shape[0]):
+                fill(x_out[k], ps[k], l_mt[k], out[k])
+            return out
+
+        tag = f"{model.name}_{SOURCE_KEY}"
+        forces_table.__qualname__ = forces_table.__name__ = f"forces_table_{tag}"
+        forces_batch.__qualname__ = forces_batch.__name__ = f"forces_batch_{tag}"
+        _ENTRIES[key] = (numba.njit(cache=True, error_model="numpy")(forces_table),
+                         numba.njit(cache=True, parallel=True, error_model="numpy")(forces_batch))
     return _ENTRIES[key]

@@ -1,4 +1,6 @@
 """Initial conditions: fibre equilibrium at a joint angle and the exact cross-bridge state (MODEL.md §10)."""
+from functools import lru_cache
+
 from scipy.optimize import brentq
 
 from ..equations.elements import force_length, mtu_length, pe_force, se_force
@@ -10,6 +12,7 @@ def mtu_length_at(params, angle):
     return mtu_length(angle, params.l_mt0, params.moment_arm)
 
 
+@lru_cache(maxsize=4096)
 def fibre_equilibrium(params, l_mt, u_min=None):
     """Fibre length ℓ_M0 with F_P + u_min F_max f_L = F_T at MTU length ``l_mt`` (§10 steps 1–2)."""
     u_min = params.u_min if u_min is None else u_min

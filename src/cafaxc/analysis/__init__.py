@@ -1,0 +1,1 @@
+"""Metrics of MODEL.md §13."""

@@ -1,0 +1,43 @@
+"""SciPy ``solve_ivp`` on the same (plain-Python) right-hand sides: an independent cross-check and the benchmark baseline.
+
+Also the engine for excitations given as arbitrary Python callables (:class:`~cafaxc.inputs.FunctionOfTime`).
+"""
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from .compiled import system_for
+
+
+def run_scipy(setup, method="DOP853", rtol=1e-10, atol=1e-12, max_step=np.inf, function=None):
+    """Integrate piecewise between input discontinuities with ``solve_ivp``; returns a Result."""
+    from ..simulation import IntegrationError
+
+    system = system_for(setup.model, setup.segment)
+    p, inp = setup.p, setup.inp
+    n = setup.x0.size
+    x = setup.x0.copy()
+    t_out = setup.t_out
+    x_out = np.full((t_out.size, n), np.nan)
+    x_out[t_out <= setup.segments[0]] = x
+    evaluations = 0
+    for t_lo, t_hi in zip(setup.segments[:-1], setup.segments[1:]):
+        if function is None:
+            def f(t, y, t_lo=t_lo):
+                out = np.empty(n)
+                system(t, t_lo, y, p, inp, out)
+                return out
+        else:
+            def f(t, y, t_lo=t_lo):
+                out = np.empty(n)
+                local = (np.zeros(1), np.array([[function(t), 0.0, 0.0, 0.0]]), *inp[2:])
+                system(t, t_lo, y, p, local, out)
+                return out
+        mask = (t_out > t_lo) & (t_out <= t_hi)
+        t_eval = np.union1d(t_out[mask], [t_hi])
+        sol = solve_ivp(f, (t_lo, t_hi), x, method=method, rtol=rtol, atol=atol, max_step=max_step, t_eval=t_eval)
+        if sol.status < 0:
+            raise IntegrationError(f"SciPy {method} failed at t = {sol.t[-1]:.6g} s: {sol.message}")
+        evaluations += sol.nfev
+        x_out[mask] = sol.y[:, np.searchsorted(t_eval, t_out[mask])].T
+        x = sol.y[:, -1].copy()
+    return setup.result(x_out, {"rhs_evaluations": int(evaluations), "engine": f"scipy-{method}"})
