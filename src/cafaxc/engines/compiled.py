@@ -42,7 +42,6 @@ def eval_piece(breaks, coef, t, t_lo):
 def _prescribed_system(rhs):
     """System with the MTU length a known function of time."""
 
-    @register_jitable
     def system(t, t_lo, x, p, inp, out):
         u, _ = eval_piece(inp[0], inp[1], t, t_lo)
         l_mt, v_mt = eval_piece(inp[2], inp[3], t, t_lo)
@@ -50,14 +49,19 @@ def _prescribed_system(rhs):
         for i in range(len(d)):
             out[i] = d[i]
 
-    return system
+    return _unique(system, rhs)
+
+
+def _unique(fn, rhs):
+    """Register a generated callback under a name of its own: numba otherwise conflates closures of one qualname."""
+    fn.__name__ = fn.__qualname__ = f"{fn.__name__}_{rhs.__name__}"
+    return register_jitable(fn)
 
 
 def _segment_system(rhs, n_muscle):
     """System with the joint angle (rad) and angular velocity as the last two states, moved by R F_T."""
 
-    @register_jitable
-    def system(t, t_lo, x, p, inp, out):
+    def segment_system(t, t_lo, x, p, inp, out):
         u, _ = eval_piece(inp[0], inp[1], t, t_lo)
         seg = inp[4]
         angle = x[n_muscle]
@@ -71,7 +75,7 @@ def _segment_system(rhs, n_muscle):
         out[n_muscle] = omega
         out[n_muscle + 1] = (-p[MOMENT_ARM] * f_se + seg[1] * np.sin(seg[2] - angle)) / seg[0]
 
-    return system
+    return _unique(segment_system, rhs)
 
 
 def system_for(model, segment):
@@ -131,11 +135,12 @@ def forces_entry(model):
     if key not in _ENTRIES:
         forces = model.forces
 
-        @register_jitable
         def fill(x_out, p, l_mt, out):
             for i in range(x_out.shape[0]):
                 f = forces(x_out[i], p, l_mt[i])
                 out[i, 0], out[i, 1], out[i, 2] = f[0], f[1], f[2]
+
+        fill = _unique(fill, forces)
 
         def forces_table(x_out, p, l_mt):
             out = np.empty((x_out.shape[0], 3))
