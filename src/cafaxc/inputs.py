@@ -21,8 +21,16 @@ class Piecewise:
     discontinuities: tuple = ()
 
     def __call__(self, t):
+        """Value at t (right-continuous at breaks)."""
         t = np.asarray(t, dtype=float)
-        k = np.clip(np.searchsorted(self.breaks, t, side="right") - 1, 0, len(self.breaks) - 1)
+        if self.breaks.size == 1:
+            c = self.coefficients[0]
+            s = t - self.breaks[0]
+            if not (c[1] or c[2] or c[3]):
+                return np.full(t.shape, c[0]) if t.ndim else float(c[0])
+            return c[0] + s * (c[1] + s * (c[2] + s * c[3]))
+        k = np.searchsorted(self.breaks, t, side="right") - 1
+        k = np.maximum(k, 0)
         s = t - self.breaks[k]
         c = self.coefficients[k]
         return c[..., 0] + s * (c[..., 1] + s * (c[..., 2] + s * c[..., 3]))

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -41,7 +42,30 @@ class ModelOptions:
             raise ParameterError(f"option 'switch_width' must be >= 0, got {self.switch_width!r}")
 
 
+def _pack(params, options, model):
+    return layout.pack(params, options, model.q1_max(params))
+
+
 _FAILURES = {1: "step size fell below 1e-14 s", 2: "the state became NaN or infinite", 3: "too many steps"}
+
+
+@lru_cache(maxsize=256)
+def _cached(build, *key):
+    """Memoise pure set-up steps on hashable (frozen) inputs; the arrays returned are never mutated."""
+    return build(*key)
+
+
+def _memo(build, *key):
+    try:
+        return _cached(build, *key)
+    except TypeError:  # an input holding arrays (unhashable): build without the memo
+        return build(*key)
+
+
+def _uniform_grid(duration, dt):
+    n = int(round(duration / dt))
+    return np.linspace(0.0, n * dt, n + 1) if abs(n * dt - duration) < 1e-9 * duration else np.append(
+        np.arange(0.0, duration, dt), duration)
 
 
 def _time_grid(duration, dt, t_out):
@@ -55,9 +79,7 @@ def _time_grid(duration, dt, t_out):
     for name, v in (("duration", duration), ("dt", dt)):
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
             raise ParameterError(f"'{name}' must be a positive number of seconds, got {v!r}")
-    n = int(round(duration / dt))
-    return np.linspace(0.0, n * dt, n + 1) if abs(n * dt - duration) < 1e-9 * duration else np.append(
-        np.arange(0.0, duration, dt), duration)
+    return _memo(_uniform_grid, float(duration), float(dt))
 
 
 class _FunctionPiecewise:
@@ -83,7 +105,7 @@ class _Setup:
         self.t_end = float(self.t_out[-1])
         if self.t_end <= 0:
             raise ParameterError("the simulated time span must be positive")
-        u_pp = self.excitation.piecewise(self.t_end)
+        u_pp = _memo(type(self.excitation).piecewise, self.excitation, self.t_end)
         if not np.all(np.isfinite(u_pp.coefficients)):
             raise ParameterError("excitation contains NaN or infinite values; expected finite numbers")
         self.u_pp = u_pp
@@ -96,13 +118,13 @@ class _Setup:
             m_pp = FixedAngle(0.0).piecewise(p, self.t_end)
             seg_vec = self.mtu.vector()
         else:
-            m_pp = self.mtu.piecewise(p, self.t_end)
+            m_pp = _memo(type(self.mtu).piecewise, self.mtu, p, self.t_end)
             l_mt_start = float(m_pp(0.0))
             seg_vec = np.zeros(3)
         self.m_pp = m_pp
         self.l_mt_start = l_mt_start
         self.inp = (u_pp.breaks, u_pp.coefficients, m_pp.breaks, m_pp.coefficients, seg_vec)
-        self.p = layout.pack(p, self.options, self.model.q1_max(p))
+        self.p = _memo(_pack, p, self.options, self.model)
         self.l_m0 = fibre_equilibrium(p, l_mt_start)
         self.f_l0 = float(overlap(self.l_m0, self.p))
         x0 = self.model.initial_state(p, self.l_m0, self.f_l0, p.u_min)

@@ -22,11 +22,16 @@ SOURCE_KEY = hashlib.sha1(b"".join(p.read_bytes() for p in _SOURCES)).hexdigest(
 @register_jitable
 def piece_at(breaks, t, t_lo):
     """Index of the polynomial piece valid at t inside a segment starting at t_lo (right limit at t_lo, left after)."""
-    if t <= t_lo:
-        k = np.searchsorted(breaks, t, side="right") - 1
-    else:
-        k = np.searchsorted(breaks, t, side="left") - 1
-    return min(max(k, 0), breaks.size - 1)
+    lo = 0
+    hi = breaks.size  # invariant: breaks[lo] is at or before t (or lo = 0), breaks[hi] after it
+    right = t <= t_lo
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if breaks[mid] < t or (right and breaks[mid] == t):
+            lo = mid
+        else:
+            hi = mid
+    return lo
 
 
 @register_jitable

@@ -15,9 +15,10 @@ def first_order_rate(target, state, tau_rise, tau_fall, switch_width):
     """d(state)/dt = (target − state)/τ, τ = τ_rise if target > state else τ_fall (§3.2, §3.3).
 
     With ``switch_width > 0`` the switch is the smooth blend τ_fall + (τ_rise − τ_fall)(1 + tanh(Δ/width))/2,
-    Δ = target − state, for gradient-based optimal control.
+    Δ = target − state, for gradient-based optimal control. ``switch_width`` is a number (never a symbol), so
+    the choice is an ordinary branch in every backend.
     """
     diff = target - state
-    sharp = where(diff > 0.0, tau_rise, tau_fall)
-    smooth = tau_fall + (tau_rise - tau_fall) * 0.5 * (1.0 + tanh(diff / where(switch_width > 0.0, switch_width, 1.0)))
-    return diff / where(switch_width > 0.0, smooth, sharp)
+    if switch_width > 0.0:
+        return diff / (tau_fall + (tau_rise - tau_fall) * 0.5 * (1.0 + tanh(diff / switch_width)))
+    return diff / where(diff > 0.0, tau_rise, tau_fall)

@@ -1,0 +1,114 @@
+"""Speed of the core engines against a SciPy baseline run in the same process (issue: core, 'Speed').
+
+Run: ``python benchmarks/bench_core.py`` (prints a Markdown table; medians over repeated runs after warm-up).
+The baseline integrates the same equations in plain Python with SciPy ``solve_ivp`` (LSODA).
+"""
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+import cafaxc
+from cafaxc.engines.scipy_engine import run_scipy
+from cafaxc.equations.crossbridge import huxley_force_velocity
+from cafaxc.simulation import _Setup
+
+
+def median_time(fn, repeat=50, warmup=3):
+    for _ in range(warmup):
+        fn()
+    samples = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        samples.append(time.perf_counter() - t)
+    return statistics.median(samples)
+
+
+def fresh_process(code, env=None):
+    t = time.perf_counter()
+    subprocess.run([sys.executable, "-c", code], check=True, env={**os.environ, **(env or {})})
+    return time.perf_counter() - t
+
+
+def main():
+    rows = []
+    human = cafaxc.preset("human-quadriceps")
+    tetanus = cafaxc.Step()
+
+    scipy_setup = _Setup("cafaxc", human, tetanus, None, 0.3, 0.001, None, None, None)
+    t_scipy = median_time(lambda: run_scipy(scipy_setup, method="LSODA", rtol=1e-6, atol=1e-9), repeat=7, warmup=1)
+    t_cafaxc = median_time(lambda: cafaxc.simulate("cafaxc", human, tetanus))
+    t_hill = median_time(lambda: cafaxc.simulate("hill", human, tetanus))
+    t_dm = median_time(lambda: cafaxc.simulate("dm", human, tetanus))
+    rows.append(("CaFaXC human tetanus 0.3 s, simulate()", f"{t_cafaxc * 1e3:.3f} ms", "<= 0.2 ms"))
+    rows.append(("SciPy LSODA baseline, same equations", f"{t_scipy * 1e3:.2f} ms", ""))
+    rows.append(("speed-up over the baseline", f"{t_scipy / t_cafaxc:.0f}x", ">= 20x"))
+    rows.append(("Hill human tetanus, simulate()", f"{t_hill * 1e3:.3f} ms", "<= 0.1 ms"))
+    rows.append(("CaFaXC / Hill", f"{t_cafaxc / t_hill:.2f}", "<= 2"))
+    rows.append(("DM human tetanus, simulate()", f"{t_dm * 1e3:.3f} ms", ""))
+
+    # compiled core alone (no Python set-up): what a batch member or an inner loop pays
+    from cafaxc.engines.compiled import entries
+
+    s = scipy_setup
+    core = entries(s.model, False)[0]
+    t_core = median_time(lambda: core(s.x0, s.t_out, s.segments, s.p, s.inp, 1e-6, 1e-9, np.inf, 10**6), repeat=200)
+    hs = _Setup("hill", human, tetanus, None, 0.3, 0.001, None, None, None)
+    hcore = entries(hs.model, False)[0]
+    t_hcore = median_time(lambda: hcore(hs.x0, hs.t_out, hs.segments, hs.p, hs.inp, 1e-6, 1e-9, np.inf, 10**6), repeat=200)
+    rows.append(("CaFaXC tetanus, compiled core only", f"{t_core * 1e3:.3f} ms", ""))
+    rows.append(("Hill tetanus, compiled core only", f"{t_hcore * 1e3:.3f} ms", ""))
+
+    t_hux = median_time(lambda: cafaxc.simulate("huxley", human, tetanus), repeat=5, warmup=1)
+    rows.append(("full Huxley (20,000 bins) tetanus 0.3 s", f"{t_hux:.3f} s", "<= 0.5 s"))
+
+    v = -2.0
+    opts = cafaxc.ModelOptions(optimum=1.0, no_tendon=True, maximal=True)
+    ramp = cafaxc.Ramp(velocity=v * human.l_opt)
+    duration = 30.0 / (abs(v) / human.gamma)
+
+    def ramp_run(step=5e-5):
+        return cafaxc.simulate("huxley", human, cafaxc.Constant(1.0), ramp, duration=duration, options=opts,
+                               initial={"a": 1.0}, huxley_step=step)
+
+    t_ramp = median_time(ramp_run, repeat=5, warmup=1)
+    exact = huxley_force_velocity(v, human.gamma, human.f1, human.g1, human.g2, human.g3)
+    err = abs(ramp_run().F_ce[-1] / human.f_max - exact) / exact
+    rows.append((f"full Huxley 2 l_opt/s shortening ramp ({duration * 1e3:.0f} ms)", f"{t_ramp:.3f} s", "<= 2 s"))
+    rows.append(("  its steady force error vs analytic §6.1", f"{err * 100:.4f} %", "<= 0.5 %"))
+    t_hux_tendon_ramp = median_time(lambda: cafaxc.simulate("huxley", human, cafaxc.Step(),
+                                                            cafaxc.Ramp(velocity=-2 * human.l_opt, hold=0.3,
+                                                                        duration=0.1), duration=0.4),
+                                    repeat=3, warmup=1)
+    rows.append(("full Huxley tetanus + 2 l_opt/s MTU ramp with tendon (0.4 s)", f"{t_hux_tendon_ramp:.3f} s", ""))
+
+    rng = np.random.default_rng(0)
+    m = 10_000
+    vary = {k: val * (1 + 0.1 * rng.standard_normal(m)) for k, val in
+            (("tau_deact", human.tau_deact), ("tau_fac", human.tau_fac), ("tau_def", human.tau_def))}
+    t_batch = median_time(lambda: cafaxc.simulate_batch("cafaxc", human, cafaxc.Pulse(), vary=vary), repeat=5,
+                          warmup=1)
+    rows.append(("10,000 CaFaXC twitches, perturbed time constants", f"{t_batch:.3f} s", "<= 1 s"))
+
+    t_import = statistics.median(fresh_process("import cafaxc") for _ in range(5))
+    rows.append(("`import cafaxc` (fresh process)", f"{t_import:.2f} s", "<= 1 s"))
+    code = "import cafaxc; cafaxc.simulate('cafaxc', 'human-quadriceps', cafaxc.Step())"
+    with tempfile.TemporaryDirectory() as cache:
+        t_cold = fresh_process(code, {"NUMBA_CACHE_DIR": cache})
+        t_warm = statistics.median(fresh_process(code, {"NUMBA_CACHE_DIR": cache}) for _ in range(3))
+    rows.append(("first CaFaXC call, empty compile cache (fresh process)", f"{t_cold:.2f} s", "<= 5 s"))
+    rows.append(("first CaFaXC call, cached compilation (fresh process)", f"{t_warm:.2f} s", ""))
+
+    print("| measurement | this machine | goal |")
+    print("|---|---|---|")
+    for name, value, goal in rows:
+        print(f"| {name} | {value} | {goal} |")
+
+
+if __name__ == "__main__":
+    main()
