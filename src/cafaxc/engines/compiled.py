@@ -130,7 +130,7 @@ def _build(model, segment):
     compiled = []
     for fn, parallel in ((simulate, False), (batch, True), (evaluate, False)):
         fn.__qualname__ = fn.__name__ = f"{fn.__name__}_{tag}"
-        compiled.append(numba.njit(cache=True, parallel=parallel, error_model="numpy")(fn))
+        compiled.append(numba.njit(cache=True, parallel=parallel, nogil=True, error_model="numpy")(fn))
     return tuple(compiled)
 
 

@@ -200,7 +200,7 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
     return 0, segments[-1], steps
 
 
-_jit = dict(cache=True, error_model="numpy")
+_jit = dict(cache=True, nogil=True, error_model="numpy")
 _update_bins = numba.njit(**_jit)(_update_bins)
 _moments = numba.njit(**_jit)(_moments)
 _equilibrium_length = numba.njit(**_jit)(_equilibrium_length)
