@@ -1,4 +1,4 @@
-"""Command line: ``cafaxc simulate`` (one run to CSV). Errors in user input are one sentence and exit code 2."""
+"""Command line: ``cafaxc simulate`` (one run to CSV) and ``cafaxc reproduce`` (the paper). Errors in user input are one sentence and exit code 2."""
 from __future__ import annotations
 
 import argparse
@@ -59,7 +59,37 @@ def build_parser():
     sim.add_argument("--dt", type=_positive("--dt"), default=0.001, help="output spacing in s (default 0.001)")
     sim.add_argument("--out", metavar="FILE.csv", help="CSV file to write (default: standard output)")
     sim.add_argument("--force", action="store_true", help="overwrite --out if it exists")
+    rep = sub.add_parser("reproduce", help="run every experiment of the paper; write figures and a report")
+    rep.add_argument("--data", metavar="DIR", help="data directory (default: CAFAXC_DATA, then ../shared/data)")
+    rep.add_argument("--out", metavar="DIR", default="cafaxc-report", help="output directory (default ./cafaxc-report)")
+    rep.add_argument("--only", metavar="LIST", help="comma-separated experiments, e.g. fig4,fig7")
+    rep.add_argument("--jobs", type=_positive_int("--jobs"), default=1, help="parallel worker threads")
     return parser
+
+
+def _positive_int(name):
+    def parse(text):
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be a positive integer, got {text!r}") from None
+        if value < 1:
+            raise argparse.ArgumentTypeError(f"{name} must be a positive integer, got {text!r}")
+        return value
+
+    return parse
+
+
+def _reproduce(args):
+    from .experiments.reproduce import reproduce
+
+    only = [s.strip() for s in args.only.split(",") if s.strip()] if args.only else None
+    experiments, out = reproduce(args.out, args.data, only, args.jobs)
+    metrics = [m for e in experiments.values() for m in e.metrics]
+    passed = sum(m.passed is True for m in metrics)
+    failed = sum(m.passed is False for m in metrics)
+    print(f"{passed} within tolerance, {failed} outside; report: {out / 'report.html'}", file=sys.stderr)
+    return 0
 
 
 def _excitation(args):
@@ -106,14 +136,16 @@ def _simulate(args):
 def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(argv)
+    from .data import DataError
+    from .experiments.reproduce import OutputError
     from .simulation import IntegrationError
 
     try:
-        return {"simulate": _simulate}[args.command](args)
+        return {"simulate": _simulate, "reproduce": _reproduce}[args.command](args)
     except FileExistsError as exc:
         print(f"cafaxc: error: {exc} (pass --force to overwrite)", file=sys.stderr)
         return 2
-    except (ParameterError, IntegrationError, OSError) as exc:
+    except (ParameterError, IntegrationError, OSError, DataError, OutputError) as exc:
         print(f"cafaxc: error: {exc}", file=sys.stderr)
         return 2
 

@@ -1,0 +1,205 @@
+"""Figures of the paper's experiments (Figs 3, 4, 5, 7, 8, S1, S2, contributions) as PNG and PDF.
+
+Data are drawn as markers, models as lines; every axis is labelled with its unit.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+MODEL_COLOURS = {"hill": "#1f77b4", "huxley": "#d62728", "dm": "#2ca02c", "cafaxc": "#9467bd"}
+DATA_STYLE = dict(linestyle="none", marker="o", markersize=3, markerfacecolor="none", color="0.3", alpha=0.9)
+MAX_MARKERS = 70  # dense digitised traces are thinned to this many markers
+plt.rcParams.update({"font.size": 9, "axes.spines.top": False, "axes.spines.right": False, "figure.dpi": 110,
+                     "savefig.dpi": 200, "legend.frameon": False})
+
+
+def _save(fig, out_dir, name):
+    out_dir = Path(out_dir)
+    fig.tight_layout()
+    paths = [out_dir / f"{name}.png", out_dir / f"{name}.pdf"]
+    for p in paths:
+        fig.savefig(p)
+    plt.close(fig)
+    return paths[0]
+
+
+def _data(ax, curve, label=None, marker="o"):
+    """Data as markers (thinned for dense traces, NaN samples dropped)."""
+    if curve is None:
+        return
+    ok = np.isfinite(curve.y)
+    x, y = curve.x[ok], curve.y[ok]
+    step = max(1, len(x) // MAX_MARKERS)
+    ax.plot(x[::step], y[::step], label=label or curve.label, **{**DATA_STYLE, "marker": marker})
+
+
+def figure_fig3(exp, out_dir):
+    grid, curves = exp.traces["first_order"]
+    data = exp.traces.get("data", {})
+    fig, ax = plt.subplots(figsize=(4.2, 3.0))
+    for name, style in (("calcium", "-"), ("force", "--")):
+        if name in data:
+            ax.plot(data[name].x * 1e3, data[name].y, linestyle="none", marker="o" if name == "calcium" else "s",
+                    markersize=2.5, color="0.35" if name == "calcium" else "0.6", label=data[name].label)
+        tau = 2 if name == "calcium" else 50
+        ax.plot(grid * 1e3, curves[name], style, color="k", label=f"first order, τ = {tau} ms")
+    ax.set(xlabel="time (ms)", ylabel="normalised CaTrop or force (–)", xlim=(0, 200), ylim=(-0.05, 1.25))
+    ax.legend(fontsize=7)
+    ax.set_title("Fig 3: mouse EDL tetanus — calcium fast, force slow", fontsize=9)
+    return _save(fig, out_dir, "fig3")
+
+
+def figure_conventional(exp, out_dir):
+    """2 × 2: activation and force for fast (calcium-based) and slow (force-based) activation."""
+    models = [k for k in exp.traces if k != "data"]
+    data = exp.traces.get("data", {})
+    fig, axes = plt.subplots(2, 2, figsize=(7.2, 5.2), sharex=True)
+    for col, kind in enumerate(("fast", "slow")):
+        ax_a, ax_f = axes[0, col], axes[1, col]
+        for name in ("calcium_tetanus", "calcium_twitch"):
+            if name in data:
+                _data(ax_a, _ms(data[name]), "CaTrop data" if name == "calcium_tetanus" else None)
+        _data(ax_f, _ms(data.get("tetanus")), "tetanus data")
+        _data(ax_f, _ms(data.get("twitch")), "twitch data", marker="s")
+        for model in models:
+            tr = exp.traces[model][kind]
+            colour = MODEL_COLOURS.get(model)
+            ax_a.plot(tr["t"] * 1e3, tr["activation_tetanus"], color=colour, label=f"{model} tetanus")
+            ax_a.plot(tr["t"] * 1e3, tr["activation_twitch"], color=colour, linestyle="--", label=f"{model} twitch")
+            ax_f.plot(tr["t"] * 1e3, tr["tetanus"], color=colour, label=f"{model} tetanus")
+            ax_f.plot(tr["t"] * 1e3, tr["twitch"], color=colour, linestyle="--", label=f"{model} twitch")
+        label = "calcium-based (τ_act = 2 ms)" if kind == "fast" else "force-based (slow τ_act)"
+        ax_a.set_title(label, fontsize=9)
+        ax_a.set(ylabel="activation a (–)", ylim=(-0.05, 1.2))
+        ax_f.set(xlabel="time (ms)", ylabel="normalised force (–)", ylim=(-0.05, 1.2),
+                 xlim=(0, 150 if exp.name in ("fig4", "figS1") else 300))
+    axes[0, 1].legend(fontsize=6, loc="lower right")
+    axes[1, 1].legend(fontsize=6, loc="lower right")
+    fig.suptitle(exp.title, fontsize=10)
+    return _save(fig, out_dir, exp.name)
+
+
+def _scaled(curve, factor):
+    """The curve with its abscissa multiplied by ``factor`` (s → ms, m → cm)."""
+    if curve is None:
+        return None
+    return type(curve)(curve.x * factor, curve.y, curve.label)
+
+
+def _ms(curve):
+    return _scaled(curve, 1e3)
+
+
+def figure_fig7(exp, out_dir):
+    fig, axes = plt.subplots(2, 2, figsize=(7.2, 5.2), sharex="col")
+    for col, species in enumerate(("human", "mouse")):
+        tr = exp.traces[species]
+        data = exp.traces.get(f"data_{species}", {})
+        t = tr["t"] * 1e3
+        ax_c, ax_f = axes[0, col], axes[1, col]
+        for name in ("calcium_tetanus", "calcium_twitch"):
+            if name in data:
+                _data(ax_c, _ms(data[name]), "CaTrop data" if name == "calcium_tetanus" else None)
+        ax_c.plot(t, tr["c_tetanus"], color="#ff7f0e", label="calcium c, tetanus")
+        ax_c.plot(t, tr["c_twitch"], color="#ff7f0e", linestyle="--", label="calcium c, twitch")
+        ax_c.plot(t, tr["r_tetanus"], color="#8c564b", label="facilitation r, tetanus")
+        ax_c.plot(t, tr["r_twitch"], color="#8c564b", linestyle="--", label="facilitation r, twitch")
+        _data(ax_f, _ms(data.get("tetanus")), "tetanus data")
+        _data(ax_f, _ms(data.get("twitch")), "twitch data", marker="s")
+        ax_f.plot(t, tr["tetanus"], color=MODEL_COLOURS["cafaxc"], label="CaFaXC tetanus")
+        ax_f.plot(t, tr["twitch"], color=MODEL_COLOURS["cafaxc"], linestyle="--", label="CaFaXC twitch")
+        ax_c.set(ylabel="state (–)", ylim=(-0.05, 1.2), title=f"{species}")
+        ax_f.set(xlabel="time (ms)", ylabel="normalised force (–)", ylim=(-0.05, 1.2),
+                 xlim=(0, 300 if species == "human" else 150))
+        ax_c.legend(fontsize=6, loc="center right")
+        ax_f.legend(fontsize=6, loc="center right")
+    fig.suptitle(exp.title, fontsize=10)
+    return _save(fig, out_dir, "fig7")
+
+
+def figure_fig8(experiments, out_dir):
+    """Fig 8 panels: force–velocity, force–length, tetanus, twitch, force–frequency, low-pass gain and phase."""
+    fig, axes = plt.subplots(3, 3, figsize=(8.4, 7.4))
+    ax = axes.ravel()
+    fv = experiments.get("force_velocity")
+    if fv:
+        v, f = fv.traces["model"]
+        _data(ax[0], fv.traces.get("data"))
+        ax[0].plot(v, f, color=MODEL_COLOURS["cafaxc"], label="CaFaXC")
+        ax[0].set(xlabel="shortening velocity (m/s)", ylabel="force / F_max (–)", title="force–velocity")
+        ax[0].legend(fontsize=6)
+    fl = experiments.get("force_length")
+    if fl:
+        _data(ax[1], _scaled(fl.traces.get("data"), 100.0))
+        for key, style in (("human-quadriceps", "-"), ("human-quadriceps-7140063", ":")):
+            if key in fl.traces:
+                l, f = fl.traces[key]
+                ax[1].plot(l * 100, f, style, color=MODEL_COLOURS["cafaxc"], label=f"CaFaXC ({key})")
+        ax[1].set(xlabel="fascicle length (cm)", ylabel="force / max (–)", title="force–length")
+        ax[1].legend(fontsize=6)
+    f7 = experiments.get("fig7")
+    if f7:
+        tr = f7.traces.get("fig8_window", f7.traces["human"])
+        data = f7.traces.get("data_human", {})
+        for i, (kind, title) in enumerate((("tetanus", "tetanus"), ("twitch", "twitch"))):
+            _data(ax[3 + i], _ms(data.get(kind)))
+            ax[3 + i].plot(tr["t"] * 1e3, tr[kind], color=MODEL_COLOURS["cafaxc"], label="CaFaXC")
+            ax[3 + i].set(xlabel="time (ms)", ylabel="normalised force (–)", title=f"human {title}", xlim=(-50, 500))
+            ax[3 + i].legend(fontsize=6)
+    ff = experiments.get("force_frequency")
+    if ff:
+        rates, rel = ff.traces["model"]
+        _data(ax[5], ff.traces.get("data"))
+        ax[5].semilogx(rates, rel, color=MODEL_COLOURS["cafaxc"], label="CaFaXC")
+        ax[5].set(xlabel="stimulation rate (Hz)", ylabel="ΔF / max ΔF (–)", title="force–frequency")
+        ax[5].legend(fontsize=6)
+    lp = experiments.get("lowpass")
+    for i, (key, ylabel) in enumerate((("gain", "gain (scaled, –)"), ("phase", "phase (deg)"))):
+        a = ax[6 + i]
+        if lp and key in lp.traces:
+            f_model, model, f_data, data = lp.traces[key]
+            if data is not None:
+                a.plot(f_data, data, **DATA_STYLE, label="experiment (van der Zee & Kuo 2021)")
+            a.plot(f_model, model, "-o", markersize=3, color=MODEL_COLOURS["cafaxc"], label="CaFaXC")
+            a.legend(fontsize=6)
+        else:
+            a.text(0.5, 0.5, "cyclic optimal-control study\nnot run", ha="center", va="center",
+                   transform=a.transAxes, fontsize=8, color="0.4")
+        a.set(xlabel="frequency (Hz)", ylabel=ylabel, title=f"low-pass {key}")
+    contrib = experiments.get("contributions")
+    if contrib:
+        names = ("calcium", "facilitation", "cross-bridge", "contraction")
+        for j, species in enumerate(("human", "mouse")):
+            left = 0.0
+            for name, share, colour in zip(names, contrib.traces[species]["shares"],
+                                           ("#ff7f0e", "#8c564b", "#2ca02c", "#7f7f7f")):
+                ax[2].barh(j, share * 100, left=left, color=colour, label=name if j == 0 else None)
+                left += share * 100
+        ax[2].set(yticks=[0, 1], yticklabels=["human", "mouse"], xlabel="share of force τ90 (%)",
+                  title="rate-limiting contributions")
+        ax[2].legend(fontsize=6, loc="lower right")
+    ax[8].axis("off")
+    fig.suptitle("Fig 8 — CaFaXC against the classic experiments", fontsize=10)
+    return _save(fig, out_dir, "fig8")
+
+
+def make_figures(experiments, out_dir):
+    """All figures for the experiments present; returns {name: png path}."""
+    made = {}
+    if "fig3" in experiments:
+        made["fig3"] = figure_fig3(experiments["fig3"], out_dir)
+    for name in ("fig4", "fig5", "figS1", "figS2"):
+        if name in experiments:
+            made[name] = figure_conventional(experiments[name], out_dir)
+    if "fig7" in experiments:
+        made["fig7"] = figure_fig7(experiments["fig7"], out_dir)
+    if any(k in experiments for k in ("force_velocity", "force_length", "force_frequency", "fig7", "lowpass",
+                                      "contributions")):
+        made["fig8"] = figure_fig8(experiments, out_dir)
+    return made

@@ -1,0 +1,199 @@
+"""`cafaxc reproduce` on ../shared/data: the §15 targets, the report, its metrics, and its failure modes."""
+import html
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cafaxc.data import DataError, Dataset, default_data_dir, read_two_columns
+from cafaxc.experiments.reproduce import OutputError, reproduce
+
+DATA = default_data_dir()
+needs_data = pytest.mark.skipif(DATA is None, reason="../shared/data is not beside this checkout")
+
+REQUIRED_KEYS = (
+    [f"fig3.mouse.{q}_tau90_ms" for q in ("calcium", "force")]
+    + [f"{fig}.{kind}.{m}.{q}" for fig in ("fig4", "fig5") for kind in ("fast", "slow") for m in ("hill", "huxley")
+       for q in ("tetanus_tau90_ms", "twitch_peak")]
+    + [f"{fig}.{kind}.{m}.{q}" for fig in ("figS1", "figS2") for kind in ("fast", "slow") for m in ("dm", "huxley")
+       for q in ("tetanus_tau90_ms", "twitch_peak")]
+    + [f"fig7.{s}.{q}" for s in ("human", "mouse")
+       for q in ("tetanus_tau90_ms", "twitch_peak", "twitch_peak_time_ms", "calcium_tau90_ms")]
+    + [f"contributions.{s}.{q}_pct" for s in ("human", "mouse")
+       for q in ("calcium", "facilitation", "crossbridge", "contraction")]
+    + [f"fig8.r2.{q}" for q in ("force_velocity", "force_length", "twitch", "tetanus", "force_frequency")]
+    + ["cost.hill_tetanus_ms", "cost.dm_tetanus_ms", "cost.cafaxc_tetanus_ms", "cost.huxley_tetanus_s"]
+)
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    if DATA is None:
+        pytest.skip("../shared/data is not beside this checkout")
+    out = tmp_path_factory.mktemp("report")
+    experiments, out = reproduce(out, DATA, jobs=2, progress=False)
+    metrics = json.loads((out / "metrics.json").read_text())
+    return out, experiments, metrics
+
+
+@needs_data
+def test_metrics_json_has_every_required_key(report):
+    _, _, metrics = report
+    for key in REQUIRED_KEYS:
+        assert key in metrics, key
+        assert set(metrics[key]) >= {"model", "paper", "data", "unit"}
+        assert isinstance(metrics[key]["model"], float)
+
+
+@needs_data
+@pytest.mark.parametrize("species,tau90,twitch", [("human", 198.8, 0.2102), ("mouse", 101.0, 0.1985)])
+def test_fig7_targets(report, species, tau90, twitch):
+    metrics = report[2]
+    assert metrics[f"fig7.{species}.tetanus_tau90_ms"]["model"] == pytest.approx(tau90, abs=2.0)
+    assert metrics[f"fig7.{species}.twitch_peak"]["model"] == pytest.approx(twitch, rel=0.03)
+    assert metrics[f"fig7.{species}.calcium_tau90_ms"]["model"] == pytest.approx(5.0, abs=1.0)
+
+
+@needs_data
+@pytest.mark.parametrize("species,shares", [("human", (2.3, 66.9, 3.2, 27.6)), ("mouse", (4.6, 76.7, 2.9, 15.8))])
+def test_contributions(report, species, shares):
+    metrics = report[2]
+    for name, value in zip(("calcium", "facilitation", "crossbridge", "contraction"), shares):
+        assert metrics[f"contributions.{species}.{name}_pct"]["model"] == pytest.approx(value, abs=1.0)
+    total = sum(metrics[f"contributions.{species}.{n}_pct"]["model"]
+                for n in ("calcium", "facilitation", "crossbridge", "contraction"))
+    assert total == pytest.approx(100.0, abs=1e-9)
+
+
+@needs_data
+def test_fig8_r_squared(report):
+    metrics = report[2]
+    r2 = {k.split(".")[-1]: v["model"] for k, v in metrics.items() if k.startswith("fig8.r2.")}
+    assert r2["force_velocity"] >= 0.95
+    assert r2["twitch"] >= 0.94
+    assert r2["force_frequency"] >= 0.95
+    # the paper prints 0.98 (two decimals); this reading of the data window gives 0.9775 (see the report note)
+    assert round(r2["tetanus"], 2) >= 0.98
+    assert r2["force_length"] == pytest.approx(0.77, abs=0.02)
+    assert metrics["force_length.r2_initial_commit_set"]["model"] == pytest.approx(0.85, abs=0.02)
+
+
+@needs_data
+def test_fig4_fig5_differences_inside_paper_ranges_or_explained(report):
+    out, _, metrics = report
+    page = (out / "report.html").read_text()
+    ranged = {k: v for k, v in metrics.items() if v["paper_range"] is not None}
+    assert len(ranged) >= 14
+    for key, m in ranged.items():
+        lo, hi = m["paper_range"]
+        if not lo <= m["model"] <= hi:
+            assert m["note"] and len(m["note"]) > 40, key
+            assert html.escape(m["note"]) in page
+    inside = [k for k, m in ranged.items() if m["paper_range"][0] <= m["model"] <= m["paper_range"][1]]
+    assert "fig4.fast.hill.rise_shortening_ms" in inside and "fig5.fast.hill.rise_shortening_ms" in inside
+
+
+@needs_data
+def test_figures_written_as_png_and_pdf(report):
+    out = report[0]
+    for name in ("fig3", "fig4", "fig5", "fig7", "fig8", "figS1", "figS2"):
+        assert (out / f"{name}.png").stat().st_size > 10_000
+        assert (out / f"{name}.pdf").read_bytes()[:4] == b"%PDF"
+
+
+def _chromium():
+    for name in ("chromium", "chromium-browser", "google-chrome"):
+        path = shutil.which(name)
+        if path:
+            return path
+    return None
+
+
+@needs_data
+def test_report_renders_in_headless_chromium(report, tmp_path):
+    browser = _chromium()
+    if browser is None:
+        pytest.fail("headless Chromium is required for this test (.ci/run installs Debian's chromium)")
+    out = report[0]
+    probe = tmp_path / "probe.html"  # a copy with a script that records what the browser decoded
+    script = ("<script>window.addEventListener('load',()=>{const s=[...document.images].map(i=>[i.naturalWidth,"
+              "i.naturalHeight]);document.body.setAttribute('data-images',JSON.stringify(s));"
+              "document.body.setAttribute('data-tables',document.querySelectorAll('table.metrics').length);});</script>")
+    probe.write_text((out / "report.html").read_text().replace("</body>", script + "</body>"))
+    proc = subprocess.run([browser, "--headless", "--no-sandbox", "--disable-gpu", "--virtual-time-budget=10000",
+                           "--dump-dom", probe.as_uri()], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    dom = proc.stdout
+    images = json.loads(dom.split('data-images="')[1].split('"')[0].replace("&quot;", '"'))
+    assert len(images) >= 7
+    assert all(w > 0 and h > 0 for w, h in images)
+    assert int(dom.split('data-tables="')[1].split('"')[0]) >= 10
+
+
+def test_reproduce_without_data_still_runs_and_says_so(tmp_path, monkeypatch):
+    monkeypatch.delenv("CAFAXC_DATA", raising=False)
+    monkeypatch.setattr("cafaxc.data.default_data_dir", lambda: None)
+    experiments, out = reproduce(tmp_path / "nodata", None, only=["fig7", "contributions"], progress=False)
+    page = (out / "report.html").read_text()
+    assert page.count("Comparisons skipped") == 1
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["fig7.human.tetanus_tau90_ms"]["model"] == pytest.approx(198.8, abs=2.0)
+    assert "fig8.r2.tetanus" not in metrics
+    assert metrics["fig7.human.twitch_peak"]["data"] == pytest.approx(0.2094)  # published summary (§13.3)
+
+
+def test_output_directory_is_never_taken_over(tmp_path):
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "thesis.txt").write_text("precious")
+    with pytest.raises(OutputError, match="not empty"):
+        reproduce(mine, None, only=["fig3"], progress=False)
+    assert (mine / "thesis.txt").read_text() == "precious"
+    reproduce(tmp_path / "fresh", None, only=["fig3"], progress=False)
+    reproduce(tmp_path / "fresh", None, only=["fig3"], progress=False)  # its own output may be replaced
+
+
+def test_unknown_experiment_is_rejected(tmp_path):
+    with pytest.raises(OutputError, match="unknown experiment 'fig99'"):
+        reproduce(tmp_path / "x", None, only=["fig99"], progress=False)
+
+
+def test_malformed_data_file_names_file_and_line(tmp_path):
+    bad = tmp_path / "bad.csv"
+    bad.write_text("0.0, 1.0\n0.1, oops\n")
+    with pytest.raises(DataError, match=r"bad.csv, line 2"):
+        read_two_columns(bad)
+    (tmp_path / "three.csv").write_text("1,2,3\n")
+    with pytest.raises(DataError, match=r"three.csv, line 1: expected two"):
+        read_two_columns(tmp_path / "three.csv")
+    with pytest.raises(DataError, match="does not exist"):
+        Dataset(tmp_path).human_tetanus()
+
+
+@needs_data
+def test_data_normalisation_matches_section_12():
+    d = Dataset(DATA)
+    fv = d.force_velocity()
+    assert fv.x == pytest.approx([-0.266, -0.134, -0.046, -0.0025, 0.042, 0.131, 0.264], abs=6e-4)
+    assert fv.y == pytest.approx([1.321, 1.285, 1.256, 1, 0.629, 0.356, 0.198], abs=6e-4)
+    tw = d.human_twitch()
+    assert tw.y.max() == pytest.approx(0.2094, abs=1e-4) and tw.x[np.argmax(tw.y)] == pytest.approx(0.100)
+    assert d.mouse_twitch_calcium().y.max() == pytest.approx(1.016, abs=1e-3)
+    freq, gain, phase = d.lowpass()
+    assert gain == pytest.approx([1.7194, 1.5933, 1.3730, 1.1130, 0.9888], abs=1e-4)
+    assert phase == pytest.approx([-32.51, -64.71, -83.08, -99.59, -120.51], abs=0.01)
+
+
+def test_cli_reproduce(tmp_path):
+    out = tmp_path / "r"
+    proc = subprocess.run([sys.executable, "-m", "cafaxc", "reproduce", "--only", "fig3", "--out", str(out)],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert (out / "report.html").exists() and (out / "fig3.png").exists()
+    proc = subprocess.run([sys.executable, "-m", "cafaxc", "reproduce", "--only", "nope", "--out", str(out)],
+                          capture_output=True, text=True)
+    assert proc.returncode == 2 and "unknown experiment 'nope'" in proc.stderr and "Traceback" not in proc.stderr
