@@ -1,0 +1,250 @@
+"""Fitting any named parameters of any model to recorded traces (least squares, several starts, bounds).
+
+A :class:`Recording` pairs a protocol (what was done to the muscle) with what was measured. Model output is the
+SE force normalised like the data: by a reference recording's rise (max − first sample; the tetanus for
+twitch–tetanus data) or by F_max. Time zero is the stimulus onset; samples before it are the resting muscle.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from ..analysis.metrics import r_squared
+from ..experiments.protocols import Protocol
+from ..inputs import Pulse, Step
+from ..parameters import ParameterError, parameter_names, preset
+from ..simulation import IntegrationError
+
+
+@dataclass(frozen=True)
+class Recording:
+    """A measured trace: ``y`` at times ``t`` (s) under ``protocol``; ``normalise_by``: name of the recording whose
+    rise normalises this one (None: itself), or "f_max" for F/F_max."""
+
+    name: str
+    protocol: Protocol
+    t: np.ndarray
+    y: np.ndarray
+    normalise_by: str | None = None
+    weight: float = 1.0
+
+    def __post_init__(self):
+        t = np.asarray(self.t, float)
+        y = np.asarray(self.y, float)
+        if t.ndim != 1 or t.shape != y.shape or t.size < 3:
+            raise ParameterError(f"recording '{self.name}': t and y must be 1-D of equal length (at least 3)")
+        if not (np.all(np.isfinite(t)) and np.all(np.isfinite(y))):
+            raise ParameterError(f"recording '{self.name}' contains NaN or infinite values")
+        if np.any(np.diff(t) <= 0):
+            raise ParameterError(f"recording '{self.name}': times must be strictly increasing")
+        if t[-1] <= 0:
+            raise ParameterError(f"recording '{self.name}' has no samples after the stimulus onset (t > 0)")
+        object.__setattr__(self, "t", t)
+        object.__setattr__(self, "y", y)
+
+
+@dataclass
+class FitResult:
+    """Fitted parameter set, residuals, R² per recording and how well each free parameter is determined."""
+
+    params: object
+    values: dict
+    cost: float
+    r2: dict
+    residuals: dict
+    relative_standard_error: dict  # from the Gauss–Newton covariance in log-parameter space
+    correlation: np.ndarray
+    success: bool
+    message: str
+    evaluations: int
+    starts: list = field(default_factory=list)  # (start values, final cost) per start
+
+    def summary(self):
+        lines = [f"cost {self.cost:.6g}  ({'converged' if self.success else 'not converged'}: {self.message})"]
+        for k, v in self.values.items():
+            se = self.relative_standard_error.get(k, float("nan"))
+            lines.append(f"  {k} = {v:.6g}  (±{100 * se:.2g} %)")
+        lines += [f"  R² {name} = {value:.4f}" for name, value in self.r2.items()]
+        return "\n".join(lines)
+
+
+def _predict(model, params, recordings):
+    runs = {}
+    for rec in recordings:
+        t_pos = rec.t[rec.t >= 0]
+        duration = float(rec.t[-1])
+        proto = rec.protocol
+        result = Protocol(proto.name, params, proto.excitation, proto.mtu, duration, tuple(np.union1d([0.0], t_pos)),
+                          options=proto.options, initial=proto.initial).run(model)
+        runs[rec.name] = result
+    out = {}
+    for rec in recordings:
+        result = runs[rec.name]
+        f = np.interp(rec.t, result.t, result.F_se, left=result.F_se[0])
+        if rec.normalise_by == "f_max":
+            out[rec.name] = f / params.f_max
+            continue
+        ref = runs[rec.normalise_by or rec.name].F_se
+        span = ref.max() - ref[0]
+        out[rec.name] = (f - ref[0]) / span if span > 0 else np.full_like(f, np.nan)
+    return out
+
+
+def _check_free(base, free, bounds):
+    names = set(parameter_names())
+    if not free:
+        raise ParameterError("no free parameters given; name at least one parameter to fit")
+    for name in free:
+        if name not in names or name in ("name", "huxley_bins"):
+            raise ParameterError(f"cannot fit unknown or non-numeric parameter '{name}'")
+    out = {}
+    for name in free:
+        value = getattr(base, name)
+        lo, hi = bounds.get(name, (value / 10.0, value * 10.0))
+        if not (math.isfinite(lo) and math.isfinite(hi) and 0 < lo < hi):
+            raise ParameterError(f"bounds of '{name}' must satisfy 0 < lower < upper, got ({lo}, {hi})")
+        out[name] = (float(lo), float(hi))
+    return out
+
+
+def fit_parameters(model, params, recordings, free, bounds=None, starts=3, seed=0, max_evaluations=400):
+    """Least-squares fit of the ``free`` parameters (positive; fitted in log space within ``bounds``).
+
+    ``starts``: the base values plus ``starts − 1`` log-uniform random points in the bounds; the best is returned.
+    """
+    base = preset(params)
+    recordings = list(recordings)
+    if not recordings:
+        raise ParameterError("no recordings to fit")
+    known = {r.name for r in recordings}
+    for r in recordings:
+        if r.normalise_by not in (None, "f_max") and r.normalise_by not in known:
+            raise ParameterError(f"recording '{r.name}' is normalised by unknown recording '{r.normalise_by}'")
+    limits = _check_free(base, list(free), dict(bounds or {}))
+    names = list(limits)
+    lo = np.log([limits[n][0] for n in names])
+    hi = np.log([limits[n][1] for n in names])
+    data = np.concatenate([r.y * math.sqrt(r.weight) for r in recordings])
+    evaluations = [0]
+
+    def params_at(z):
+        return base.replace(**{n: float(math.exp(v)) for n, v in zip(names, z)})
+
+    def residual(z):
+        evaluations[0] += 1
+        try:
+            pred = _predict(model, params_at(z), recordings)
+        except (IntegrationError, ParameterError):
+            return np.full(data.size, 1e3)
+        model_y = np.concatenate([pred[r.name] * math.sqrt(r.weight) for r in recordings])
+        res = model_y - data
+        return np.where(np.isfinite(res), res, 1e3)
+
+    rng = np.random.default_rng(seed)
+    z0 = np.clip(np.log([getattr(base, n) for n in names]), lo + 1e-9, hi - 1e-9)
+    candidates = [z0] + [rng.uniform(lo, hi) for _ in range(max(0, starts - 1))]
+    best, tried = None, []
+    for z in candidates:
+        sol = least_squares(residual, z, bounds=(lo, hi), x_scale=1.0, diff_step=1e-4, max_nfev=max_evaluations)
+        tried.append(({n: float(math.exp(v)) for n, v in zip(names, z)}, float(sol.cost * 2)))
+        if best is None or sol.cost < best.cost:
+            best = sol
+    fitted = params_at(best.x)
+    pred = _predict(model, fitted, recordings)
+    residuals = {r.name: pred[r.name] - r.y for r in recordings}
+    r2 = {r.name: r_squared(r.t, r.y, r.t, pred[r.name]) for r in recordings}
+    se, corr = _uncertainty(best.jac, best.fun, names)
+    return FitResult(fitted, {n: getattr(fitted, n) for n in names}, float(2 * best.cost), r2, residuals, se, corr,
+                     bool(best.success), str(best.message), evaluations[0], tried)
+
+
+def _uncertainty(jac, fun, names):
+    """Relative standard errors (log space ⇒ relative) and correlations from J at the optimum."""
+    m, k = jac.shape
+    dof = max(1, m - k)
+    s2 = float(fun @ fun) / dof
+    try:
+        cov = np.linalg.inv(jac.T @ jac) * s2
+        sd = np.sqrt(np.clip(np.diag(cov), 0, None))
+        corr = cov / np.outer(sd, sd)
+    except np.linalg.LinAlgError:  # parameters not identifiable from these traces
+        sd = np.full(k, np.inf)
+        corr = np.full((k, k), np.nan)
+    return {n: float(v) for n, v in zip(names, sd)}, corr
+
+
+def twitch_tetanus_recordings(twitch, tetanus):
+    """Recordings of a 5 ms twitch and a step tetanus, both normalised by the tetanic rise (§11.3, §13.1)."""
+    tw_t, tw_y = twitch
+    tet_t, tet_y = tetanus
+    return [Recording("tetanus", Protocol("tetanus", None, Step()), tet_t, tet_y),
+            Recording("twitch", Protocol("twitch", None, Pulse()), tw_t, tw_y, normalise_by="tetanus")]
+
+
+TIME_CONSTANTS = ("tau_act", "tau_deact", "tau_fac", "tau_def")
+
+
+def fit_time_constants(twitch, tetanus, params="human-quadriceps", model="cafaxc",
+                       free=("tau_deact", "tau_fac", "tau_def"), bounds=None, starts=3, seed=0):
+    """Time constants from whole twitch and tetanus traces (least squares on both curves together).
+
+    ``twitch`` and ``tetanus`` are (t, F_rel) with F_rel normalised by the tetanic rise; default bounds 1–500 ms.
+    """
+    for name in free:
+        if name not in TIME_CONSTANTS:
+            raise ParameterError(f"'{name}' is not a time constant; choose from {', '.join(TIME_CONSTANTS)}")
+    limits = {n: (0.001, 0.5) for n in free}
+    limits.update(bounds or {})
+    return fit_parameters(model, params, twitch_tetanus_recordings(twitch, tetanus), free, limits, starts, seed)
+
+
+def twitch_features(model, params, duration=0.3, dt=5e-4):
+    """(tetanus τ90, twitch time to peak, twitch/tetanus ratio, twitch half-relaxation time) in s (§11.10)."""
+    from ..analysis.metrics import peak, rise_time
+
+    tet = Protocol("tetanus", params, Step(), duration=duration, dt=dt).run(model)
+    tw = Protocol("twitch", params, Pulse(), duration=duration, dt=dt).run(model)
+    lo, hi = tet.F_se.min(), tet.F_se.max()
+    f_tet = (tet.F_se - lo) / (hi - lo)
+    f_tw = (tw.F_se - lo) / (hi - lo)
+    y2, t2 = peak(tw.t, f_tw)
+    above = np.flatnonzero(f_tw > y2 / 2)
+    t3 = tw.t[above[-1]]
+    return rise_time(tet.t, f_tet), t2, y2, t3 - t2
+
+
+def fit_time_constants_to_features(targets, params="human-quadriceps", model="cafaxc",
+                                   free=("tau_deact", "tau_fac", "tau_def"), starts=3, seed=0):
+    """Time constants from summary features (§11.10): targets maps any of ``tetanus_rise``, ``twitch_peak_time``,
+    ``twitch_ratio``, ``half_relaxation`` to values (s, or ratio). Nelder–Mead in log space, several starts."""
+    from scipy.optimize import minimize
+
+    order = ("tetanus_rise", "twitch_peak_time", "twitch_ratio", "half_relaxation")
+    unknown = set(targets) - set(order)
+    if unknown or not targets:
+        raise ParameterError(f"feature targets must be among {', '.join(order)}, got {sorted(targets)}")
+    base = preset(params)
+    names = list(_check_free(base, list(free), {n: (1e-3, 0.5) for n in free}))
+    want = np.array([targets.get(k, np.nan) for k in order])
+
+    def cost(z):
+        p = base.replace(**{n: float(math.exp(v)) for n, v in zip(names, z)})
+        try:
+            got = np.array(twitch_features(model, p))
+        except (IntegrationError, ParameterError):
+            return 1e3
+        diff = np.where(np.isfinite(want), got - want, 0.0)
+        return float(np.nansum(diff**2)) if np.all(np.isfinite(got[np.isfinite(want)])) else 1e3
+
+    rng = np.random.default_rng(seed)
+    z0 = np.log([getattr(base, n) for n in names])
+    best = None
+    for z in [z0] + [z0 + rng.normal(0, 0.3, z0.size) for _ in range(max(0, starts - 1))]:
+        sol = minimize(cost, z, method="Nelder-Mead", options={"xatol": 1e-4, "fatol": 1e-10, "maxfev": 400})
+        if best is None or sol.fun < best.fun:
+            best = sol
+    fitted = base.replace(**{n: float(math.exp(v)) for n, v in zip(names, best.x)})
+    return fitted, float(best.fun), dict(zip(order, twitch_features(model, fitted)))
