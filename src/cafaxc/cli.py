@@ -1,4 +1,4 @@
-"""Command line: ``cafaxc simulate`` (one run to CSV) and ``cafaxc reproduce`` (the paper). Errors in user input are one sentence and exit code 2."""
+"""Command line: ``cafaxc simulate`` (one run to CSV), ``reproduce`` (the paper) and ``fit`` (rates, time constants). Errors in user input are one sentence and exit code 2."""
 from __future__ import annotations
 
 import argparse
@@ -64,6 +64,24 @@ def build_parser():
     rep.add_argument("--out", metavar="DIR", default="cafaxc-report", help="output directory (default ./cafaxc-report)")
     rep.add_argument("--only", metavar="LIST", help="comma-separated experiments, e.g. fig4,fig7")
     rep.add_argument("--jobs", type=_positive_int("--jobs"), default=1, help="parallel worker threads")
+    fit = sub.add_parser("fit", help="identify parameters from data")
+    fit_sub = fit.add_subparsers(dest="fit_command", required=True, parser_class=_Parser)
+    rates = fit_sub.add_parser("rates", help="cross-bridge rates f1 = g1, g2, g3 from a Hill force-velocity curve")
+    rates.add_argument("--vmax", type=_positive("--vmax"), required=True, help="maximal shortening velocity (l_opt/s)")
+    rates.add_argument("--curvature", type=_positive("--curvature"), required=True, help="Hill curvature A")
+    rates.add_argument("--asymptote", type=_positive("--asymptote"), default=1.5, help="eccentric asymptote (F_i)")
+    rates.add_argument("--procedure", choices=("P1", "P2"), default="P1", help="force grid (P1) or velocity grid (P2)")
+    rates.add_argument("--preset", default="human-quadriceps", help="parameter set giving the gear ratio gamma")
+    tc = fit_sub.add_parser("time-constants", help="activation and facilitation time constants from twitch + tetanus")
+    tc.add_argument("--twitch", required=True, metavar="FILE", help="CSV: time, force")
+    tc.add_argument("--tetanus", required=True, metavar="FILE", help="CSV: time, force (same force unit)")
+    tc.add_argument("--preset", default="human-quadriceps")
+    tc.add_argument("--params", metavar="FILE.toml", help="start from this parameter file instead of --preset")
+    tc.add_argument("--model", choices=("cafaxc", "hill", "dm", "cafac"), default="cafaxc")
+    tc.add_argument("--free", default="tau_deact,tau_fac,tau_def", help="comma-separated time constants to fit")
+    tc.add_argument("--time-unit", choices=("s", "ms"), default="s")
+    tc.add_argument("--out", required=True, metavar="FILE.toml", help="fitted parameter file to write")
+    tc.add_argument("--force", action="store_true", help="overwrite --out if it exists")
     return parser
 
 
@@ -78,6 +96,85 @@ def _positive_int(name):
         return value
 
     return parse
+
+
+def _fit_rates(args):
+    from .fitting.rates import HillCurve, fit_rates
+    from .parameters import preset
+
+    fit = fit_rates(HillCurve(args.vmax, args.curvature, args.asymptote), preset(args.preset).gamma, args.procedure)
+    print(f"procedure {fit.procedure} ({'converged' if fit.converged else 'NOT converged'}, {fit.iterations} iterations)")
+    print(f"f1 = g1 = {fit.f1:.4f} 1/s\ng2 = {fit.g2:.3f} 1/s\ng3 = {fit.g3:.4f} 1/s")
+    print(f"cost {fit.cost:.6g}, RMS force residual {fit.rms_residual:.4g} F0")
+    return 0
+
+
+def _read_trace(path, time_unit):
+    """(t in s, force) from a two-column CSV with an optional header line; errors name the file and line."""
+    import math
+    from pathlib import Path
+
+    import numpy as np
+
+    from .data import DataError
+
+    path = Path(path)
+    if not path.is_file():
+        raise DataError(f"data file '{path}' does not exist")
+    rows = []
+    for number, line in enumerate(path.read_text(encoding="utf-8", errors="replace").splitlines(), start=1):
+        text = line.strip()
+        if not text:
+            continue
+        parts = [p.strip() for p in text.replace(";", ",").split(",")]
+        try:
+            values = [float(p) for p in parts]
+        except ValueError:
+            if number == 1 and not rows:
+                continue  # a header line
+            raise DataError(f"{path}, line {number}: expected two numbers, got {text!r}") from None
+        if len(values) != 2 or not all(math.isfinite(v) for v in values):
+            raise DataError(f"{path}, line {number}: expected two finite numbers, got {text!r}")
+        rows.append(values)
+    if len(rows) < 3:
+        raise DataError(f"data file '{path}' needs at least three rows of time, force")
+    data = np.array(rows)
+    if np.any(np.diff(data[:, 0]) <= 0):
+        bad = int(np.flatnonzero(np.diff(data[:, 0]) <= 0)[0]) + 2
+        raise DataError(f"{path}: times must increase (row {bad})")
+    scale = 1e-3 if time_unit == "ms" else 1.0
+    return data[:, 0] * scale, data[:, 1]
+
+
+def _fit_time_constants(args):
+    from pathlib import Path
+
+    from .fitting.traces import fit_time_constants
+    from .parameters import load_parameters, preset
+
+    out = Path(args.out)
+    if out.exists() and not args.force:
+        raise FileExistsError(f"output file '{out}' already exists; choose another name or allow overwriting")
+    free = tuple(s.strip() for s in args.free.split(",") if s.strip())
+    params = load_parameters(args.params) if args.params else preset(args.preset)
+    t_tw, f_tw = _read_trace(args.twitch, args.time_unit)
+    t_tet, f_tet = _read_trace(args.tetanus, args.time_unit)
+    base, top = f_tet[0], f_tet.max()
+    if top <= base:
+        raise ParameterError(f"tetanus file '{args.tetanus}': the force never rises above its first sample")
+    fit = fit_time_constants((t_tw, (f_tw - base) / (top - base)), (t_tet, (f_tet - base) / (top - base)), params,
+                             args.model, free)
+    print(fit.summary())
+    fit.params.replace(name=f"{params.name}-fitted").to_toml(out, extra={"fit": {
+        "model": args.model, "free": list(free), "r2_twitch": fit.r2["twitch"], "r2_tetanus": fit.r2["tetanus"],
+        "cost": fit.cost, "converged": fit.success, "twitch": str(args.twitch), "tetanus": str(args.tetanus),
+        "time_unit": args.time_unit, **{f"relative_se_{k}": v for k, v in fit.relative_standard_error.items()}}})
+    print(f"R² twitch {fit.r2['twitch']:.4f}, R² tetanus {fit.r2['tetanus']:.4f}; wrote {out}")
+    return 0
+
+
+def _fit(args):
+    return {"rates": _fit_rates, "time-constants": _fit_time_constants}[args.fit_command](args)
 
 
 def _reproduce(args):
@@ -141,7 +238,7 @@ def main(argv=None):
     from .simulation import IntegrationError
 
     try:
-        return {"simulate": _simulate, "reproduce": _reproduce}[args.command](args)
+        return {"simulate": _simulate, "reproduce": _reproduce, "fit": _fit}[args.command](args)
     except FileExistsError as exc:
         print(f"cafaxc: error: {exc} (pass --force to overwrite)", file=sys.stderr)
         return 2

@@ -139,10 +139,12 @@ class PulseTrain:
 
 @dataclass(frozen=True)
 class Sampled:
-    """Not-a-knot cubic spline through (times, values) (§11.1 'interpolated'); held constant after the last node."""
+    """Interpolation through (times, values): not-a-knot cubic spline (§11.1 'interpolated') or ``kind="linear"``;
+    held constant before the first and after the last node."""
 
     times: tuple
     values: tuple
+    kind: str = "cubic"
 
     def __post_init__(self):
         t = np.asarray(self.times, float)
@@ -156,13 +158,19 @@ class Sampled:
             raise ParameterError("excitation 'times' must be strictly increasing")
         if t[0] < 0:
             raise ParameterError("excitation 'times' must start at or after 0")
+        if self.kind not in ("cubic", "linear"):
+            raise ParameterError(f"excitation 'kind' must be 'cubic' or 'linear', got {self.kind!r}")
 
     def piecewise(self, t_end):
         from scipy.interpolate import CubicSpline
 
         t = np.asarray(self.times, float)
         v = np.asarray(self.values, float)
-        if len(t) == 2:
+        if self.kind == "linear":
+            spline_c = np.zeros((4, len(t) - 1))
+            spline_c[2] = np.diff(v) / np.diff(t)
+            spline_c[3] = v[:-1]
+        elif len(t) == 2:
             spline_c = np.array([[0.0], [0.0], [(v[1] - v[0]) / (t[1] - t[0])], [v[0]]])
         else:
             spline_c = CubicSpline(t, v, bc_type="not-a-knot").c

@@ -95,8 +95,12 @@ def fit_rates(curve: HillCurve, gamma: float, procedure: str = "P1") -> RateFit:
     raise ParameterError(f"rate-fit procedure must be 'P1' or 'P2', got {procedure!r}")
 
 
-def dm_steady_force_velocity(params, velocities):
-    """DM steady-state force Q1/Q̂1 at imposed normalised velocities, marching out from isometric (§7.6)."""
+def dm_steady_force_velocity(params, velocities, step=0.02):
+    """DM steady-state force Q1/Q̂1 at imposed normalised velocities (§7.6).
+
+    Marches outward from isometric on a ladder of velocities no more than ``step`` ℓ_opt/s apart (concentric and
+    eccentric separately), each solution the next initial guess, as the reference does.
+    """
     from scipy.optimize import fsolve
 
     from ..equations.crossbridge import dm_kinetics, dm_moment_rates
@@ -104,18 +108,23 @@ def dm_steady_force_velocity(params, velocities):
     rates = (params.f1, params.g1, params.g2, params.g3)
     q_hat = np.array(params.q_hat)
     velocities = np.asarray(velocities, float)
-    out = np.empty_like(velocities)
-    for side in (velocities >= 0, velocities < 0):
-        idx = np.flatnonzero(side)
-        idx = idx[np.argsort(np.abs(velocities[idx]))]
+    out = np.full(velocities.shape, np.nan)
+    for sign in (1.0, -1.0):
+        wanted = velocities[(velocities * sign) > 0] * sign
+        if wanted.size == 0:
+            continue
+        ladder = np.union1d(np.arange(step, wanted.max(), step), wanted)
         guess = q_hat.copy()
-        for i in idx:
-            w = velocities[i] / params.gamma
+        for v in ladder * sign:
+            w = v / params.gamma
 
             def residual(q, w=w):
                 psi = dm_kinetics(q[0], q[1], q[2], 1.0, *rates)
                 return dm_moment_rates(*psi, q[0], q[1], w)
 
-            guess = fsolve(residual, guess, xtol=1e-12)
-            out[i] = guess[1] / q_hat[1]
+            guess, info, ier, msg = fsolve(residual, guess, xtol=1e-12, full_output=True)
+            if ier != 1 and np.max(np.abs(residual(guess))) > 1e-8 * params.f1:
+                raise RuntimeError(f"DM steady state did not converge at v = {v:.4g} l_opt/s: {msg}")
+            out[velocities == v] = guess[1] / q_hat[1]
+    out[velocities == 0] = 1.0
     return out

@@ -22,7 +22,7 @@ from ..simulation import IntegrationError
 @dataclass(frozen=True)
 class Recording:
     """A measured trace: ``y`` at times ``t`` (s) under ``protocol``; ``normalise_by``: name of the recording whose
-    rise normalises this one (None: itself), or "f_max" for F/F_max."""
+    rise normalises this one (None: itself), "f_max" for F/F_max, or "newton" for F in N."""
 
     name: str
     protocol: Protocol
@@ -84,8 +84,8 @@ def _predict(model, params, recordings):
     for rec in recordings:
         result = runs[rec.name]
         f = np.interp(rec.t, result.t, result.F_se, left=result.F_se[0])
-        if rec.normalise_by == "f_max":
-            out[rec.name] = f / params.f_max
+        if rec.normalise_by in ("f_max", "newton"):
+            out[rec.name] = f / params.f_max if rec.normalise_by == "f_max" else f
             continue
         ref = runs[rec.normalise_by or rec.name].F_se
         span = ref.max() - ref[0]
@@ -121,7 +121,7 @@ def fit_parameters(model, params, recordings, free, bounds=None, starts=3, seed=
         raise ParameterError("no recordings to fit")
     known = {r.name for r in recordings}
     for r in recordings:
-        if r.normalise_by not in (None, "f_max") and r.normalise_by not in known:
+        if r.normalise_by not in (None, "f_max", "newton") and r.normalise_by not in known:
             raise ParameterError(f"recording '{r.name}' is normalised by unknown recording '{r.normalise_by}'")
     limits = _check_free(base, list(free), dict(bounds or {}))
     names = list(limits)

@@ -1,0 +1,1 @@
+"""Optimal control: which excitation makes a model produce a target force (CasADi direct collocation + IPOPT)."""

@@ -1,0 +1,155 @@
+"""Direct collocation (Hermite–Simpson, separated form) with IPOPT on the CasADi evaluation of the model equations.
+
+The right-hand side is the one numba compiles (traced by :func:`cafaxc.engines.casadi_engine.symbolic_rhs`),
+with the smooth time-constant switch (§3.2, DESIGN.md §2) so that gradients exist everywhere.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from ..engines.casadi_engine import symbolic_rhs
+from ..inputs import FixedAngle, Sampled
+from ..models import get_model
+from ..models.initial import fibre_equilibrium, mtu_length_at
+from ..parameters import ParameterError, preset
+from ..simulation import ModelOptions, simulate
+
+SWITCH_WIDTH = 0.01  # smooth τ switch width (units of the activation state)
+
+
+def hermite_simpson(opti, f, X, U, h, scale=None, node_args=None):
+    """Add separated Hermite–Simpson defects for ẋ = f(x, u, *args): x_mid = (x_i + x_{i+1})/2 + h/8 (f_i − f_{i+1}),
+    x_{i+1} − x_i = h/6 (f_i + 4 f_mid + f_{i+1}), u_mid = (u_i + u_{i+1})/2; ``node_args[i]`` (the left node's
+    parameters) hold over interval i (§11.8). X, U are scaled by ``scale``; returns the mid-point states."""
+    n, N = X.shape
+    scale = np.ones(n) if scale is None else np.asarray(scale, float)
+    S = ca.DM(scale)
+    Xm = opti.variable(n, N - 1)
+    args = node_args if node_args is not None else [()] * N
+    F = [f(X[:, i] * S, U[:, i], *args[i]) for i in range(N)]
+    for i in range(N - 1):
+        fm = f(Xm[:, i] * S, 0.5 * (U[:, i] + U[:, i + 1]), *args[i])
+        fi, fj = (F[i], F[i + 1]) if node_args is None else (f(X[:, i] * S, U[:, i], *args[i]),
+                                                               f(X[:, i + 1] * S, U[:, i + 1], *args[i]))
+        opti.subject_to(Xm[:, i] * S == 0.5 * (X[:, i] + X[:, i + 1]) * S + h[i] / 8 * (fi - fj))
+        opti.subject_to(X[:, i + 1] - X[:, i] == h[i] / 6 * (fi + 4 * fm + fj) / S)
+    return Xm
+
+
+def solve(opti, max_iterations=3000, tolerance=1e-8, ipopt_options=None, verbose=False):
+    """IPOPT on an Opti problem; returns (solution or last iterate, success, status, iterations, seconds)."""
+    ipopt = {"max_iter": int(max_iterations), "tol": tolerance, "print_level": 5 if verbose else 0, "sb": "yes",
+             "max_cpu_time": 120.0, **(ipopt_options or {})}
+    opti.solver("ipopt", {"expand": True, "print_time": False}, ipopt)
+    start = time.perf_counter()
+    try:
+        sol, success = opti.solve(), True
+    except RuntimeError:  # the last iterate is used even if the solver fails (§11.8)
+        sol, success = opti.debug, False
+    stats = opti.stats()
+    return sol, success, str(stats.get("return_status")), int(stats.get("iter_count", -1)), time.perf_counter() - start
+
+
+@dataclass
+class ControlResult:
+    """The optimal excitation at the nodes, the collocated trajectory, and the solver's report."""
+
+    t: np.ndarray
+    u: np.ndarray
+    states: np.ndarray  # (N, n_states) at the nodes
+    output: np.ndarray  # tracked output at the nodes (F/F_max)
+    target: np.ndarray
+    status: str
+    success: bool
+    iterations: int
+    seconds: float
+    rms_error: float  # of the collocated output, relative to the target's peak
+
+    def excitation(self, kind="linear"):
+        """The excitation as an input for :func:`cafaxc.simulate` (linear between nodes, as collocated)."""
+        return Sampled(tuple(self.t), tuple(np.maximum(self.u, 0.0)), kind=kind)
+
+
+def _output_expr(model, params, x, l_mt, output):
+    if output == "F_ce":
+        i = model.state_names.index("Q1")
+        return x[i] / model.q1_max(params)
+    if output == "F_se":
+        from ..models.layout import pack
+        from ..models.stages import se_force_newton
+
+        p = pack(params, ModelOptions(), model.q1_max(params))
+        return se_force_newton(l_mt, x[model.n_states - 1], p) / params.f_max
+    raise ParameterError(f"'output' must be 'F_ce' or 'F_se', got {output!r}")
+
+
+def track_force(t, target, model="cafaxc", params="human-quadriceps", angle=None, *, output="F_ce",
+                u_initial=None, switch_width=SWITCH_WIDTH, max_iterations=3000, tolerance=1e-8, guess=None,
+                smoothing=0.0, ipopt_options=None, verbose=False):
+    """Excitation u(t) in [u_min, 1] that makes ``model`` produce ``target`` (F/F_max) at the nodes ``t``.
+
+    Isometric MTU at ``angle``; the state at t[0] is the rest state of §10. The cost is pure tracking,
+    Σ (y_i − target_i)², scaled by the target's peak, plus ``smoothing`` × Σ (u_{i+1} − u_i)² (0: none). ``u_initial`` fixes u at the first node (the paper's
+    u_min; None leaves it free). Returns a :class:`ControlResult` whose ``status`` is IPOPT's.
+    """
+    model = get_model(model)
+    params = preset(params)
+    t = np.asarray(t, float)
+    target = np.asarray(target, float)
+    if t.ndim != 1 or t.shape != target.shape or t.size < 3:
+        raise ParameterError("'t' and 'target' must be 1-D arrays of the same length (at least 3 nodes)")
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(target))) or np.any(np.diff(t) <= 0):
+        raise ParameterError("'t' must be strictly increasing and 't', 'target' finite")
+    if model.rhs is None:
+        raise ParameterError(f"model '{model.name}' has no moment-form right-hand side for optimal control")
+    u_lo, u_hi = params.u_min, 1.0
+    angle = params.angle if angle is None else float(angle)
+    l_mt = mtu_length_at(params, angle)
+    l_m0 = fibre_equilibrium(params, l_mt)
+    from ..equations.elements import force_length
+
+    f_l0 = force_length(l_m0, params.l_opt, params.fl_width)
+    if target.max() > 1.5 * max(f_l0, 1e-3):
+        raise ParameterError(f"target force peaks at {target.max():.3g} F_max, above what the muscle can produce "
+                             f"at {angle:g}° (about {f_l0:.3g} F_max)")
+    if target.min() < 0:
+        raise ParameterError("target force must be non-negative")
+    x_rest = np.array(model.initial_state(params, l_m0, f_l0, params.u_min))
+    f = symbolic_rhs(model, params, ModelOptions(switch_width=switch_width))
+    n, N = model.n_states, t.size
+    h = np.diff(t)
+
+    opti = ca.Opti()
+    X = opti.variable(n, N)
+    U = opti.variable(1, N)
+    scale = np.ones(n)  # activation states are O(1); moments O(0.1); the fibre length in metres
+    scale[model.state_names.index("l_ce")] = l_m0
+    Xm = hermite_simpson(opti, lambda x, u: f(x, u, l_mt, 0.0), X, U, h, scale)
+    opti.subject_to(X[:, 0] == x_rest / scale)
+    if u_initial is not None:
+        opti.subject_to(U[0] == u_initial)
+    opti.subject_to(opti.bounded(u_lo, U, u_hi))
+    S = ca.DM(scale)
+    y = ca.vertcat(*[_output_expr(model, params, X[:, i] * S, l_mt, output) for i in range(N)])
+    peak = max(float(target.max()), 1e-9)
+    opti.minimize(ca.sumsqr((y - target) / peak) + smoothing * ca.sumsqr(U[1:] - U[:-1]))
+    # initial guess: a forward simulation of the guessed (default: quasi-static) excitation
+    u0 = np.clip(target / max(f_l0, 1e-3), u_lo, u_hi) if guess is None else np.clip(np.asarray(guess, float), u_lo,
+                                                                                       u_hi)
+    sim = simulate(model, params, Sampled(tuple(t - t[0]), tuple(u0), kind="linear"), FixedAngle(angle),
+                   t_out=t - t[0])
+    xg = np.column_stack([sim.states[nm] for nm in model.state_names]) / scale
+    opti.set_initial(X, xg.T)
+    opti.set_initial(Xm, 0.5 * (xg[:-1] + xg[1:]).T)
+    opti.set_initial(U, u0)
+    sol, success, status, iterations, seconds = solve(opti, max_iterations, tolerance, ipopt_options, verbose)
+    u = np.array(sol.value(U)).ravel()
+    x = (np.array(sol.value(X)).reshape(n, N) * scale[:, None]).T
+    out = np.array(sol.value(y)).ravel()
+    rms = float(np.sqrt(np.mean((out - target) ** 2)) / peak)
+    return ControlResult(t, u, x, out, target, status, success, iterations, seconds, rms)

@@ -1,0 +1,61 @@
+"""Fig 8 low-pass panels: the cyclic optimal-control study (MODEL.md §11.8, §12.3), part of ``cafaxc reproduce``."""
+from __future__ import annotations
+
+import numpy as np
+
+from ..analysis.metrics import r_squared
+from ..control.cyclic import FREQUENCIES, forward_evaluation, staged_excitation
+from ..parameters import preset
+from .paper import Experiment, Metric
+
+STORED_PHASE = (-21.85, -44.75, -83.31, -113.27, -131.32)  # §15.2, the paper's model (f2f35e3 set)
+
+
+def run_lowpass(data, params="human-quadriceps"):
+    """Excitations by the staged method for 0.5–2.5 Hz (high → low, warm-started), forward gain and phase."""
+    p = preset(params)
+    exp = Experiment("lowpass", "Fig 8 — cyclic contractions: low-pass gain and phase (human CaFaXC)")
+    solutions, evaluations = {}, {}
+    guess = None
+    for f in sorted(FREQUENCIES, reverse=True):
+        sol = staged_excitation(p, f, guess)
+        guess = sol.r_star
+        solutions[f], evaluations[f] = sol, forward_evaluation(p, sol)
+    freqs = np.array(FREQUENCIES)
+    gain = np.array([evaluations[f].gain for f in freqs])
+    phase = np.array([evaluations[f].phase for f in freqs])
+    exp.traces["solutions"] = solutions
+    exp.traces["evaluations"] = evaluations
+    data_gain = data_phase = None
+    if data is not None:
+        data_f, data_gain, data_phase = data.lowpass()
+        scaled = gain * data_gain.mean() / gain.mean()
+        exp.traces["gain"] = (freqs, scaled, data_f, data_gain)
+        exp.traces["phase"] = (freqs, phase, data_f, data_phase)
+        exp.metrics += [
+            Metric("fig8.r2.gain", "R² low-pass gain (scaled, van der Zee & Kuo 2021)", "–",
+                   r_squared(data_f, data_gain, freqs, scaled), paper=0.93, tolerance=0.05),
+            Metric("fig8.r2.phase", "R² low-pass phase", "–", r_squared(data_f, data_phase, freqs, phase),
+                   paper=0.82, tolerance=0.05),
+        ]
+    else:
+        exp.traces["gain"] = (freqs, gain, None, None)
+        exp.traces["phase"] = (freqs, phase, None, None)
+    for i, f in enumerate(freqs):
+        ev, sol = evaluations[f], solutions[f]
+        exp.metrics += [
+            Metric(f"lowpass.{f:g}Hz.phase_deg", f"{f:g} Hz: phase of force after excitation", "deg", ev.phase,
+                   data=None if data_phase is None else float(data_phase[i]), reference=STORED_PHASE[i],
+                   note="reference: the paper's stored model phase (f2f35e3 parameters, MODEL.md §15.2)"),
+            Metric(f"lowpass.{f:g}Hz.tracking_rms_pct", f"{f:g} Hz: RMS force error of the forward run", "% of peak",
+                   100 * ev.rms_error, reference=0.0, tolerance=2.0),
+            Metric(f"lowpass.{f:g}Hz.solve_s", f"{f:g} Hz: solve time, three stages "
+                   f"({', '.join(sorted(set(sol.statuses.values())))})", "s", sol.seconds, reference=0.0,
+                   tolerance=30.0),
+        ]
+    exp.notes.append("Excitations by the paper's staged method (cross-bridge → facilitation → activation), frequencies "
+                     "solved high → low with warm starts, with a small Σ(Δu)² term (1e-4) against node-to-node "
+                     "chattering; gain 1/max u and phase from the forward CaFaXC run (§11.8). At 2–2.5 Hz the "
+                     "force cannot fall as fast as the target (calcium deactivation τ 50 ms), so tracking is "
+                     "worse than 2 % there for any excitation.")
+    return exp

@@ -1,0 +1,68 @@
+"""Optimal control: direct collocation on the full CaFaXC model, the staged cyclic method, the low-pass study."""
+import numpy as np
+import pytest
+
+import cafaxc
+from cafaxc.control.collocation import track_force
+from cafaxc.control.cyclic import cyclic_target, five_point_derivative, forward_evaluation, staged_excitation
+from cafaxc.data import Dataset, default_data_dir
+
+HUMAN = cafaxc.preset("human-quadriceps")
+
+
+@pytest.mark.parametrize("frequency", [0.5, 1.0])
+def test_full_model_collocation_converges_and_matches_forward_simulation(frequency):
+    t, target = cyclic_target(HUMAN, frequency)
+    res = track_force(t, target, "cafaxc", HUMAN, 20.0, u_initial=HUMAN.u_min)
+    assert res.success and res.status == "Solve_Succeeded"
+    assert res.seconds < 30
+    assert res.rms_error < 0.01
+    assert np.all(res.u >= HUMAN.u_min - 1e-9) and np.all(res.u <= 1 + 1e-9)
+    sim = cafaxc.simulate("cafaxc", HUMAN, res.excitation(), 20.0, t_out=t)
+    forward = sim["Q1"] / HUMAN.q_hat[1]
+    assert np.sqrt(np.mean((forward - target) ** 2)) <= 0.02 * target.max()
+    assert np.sqrt(np.mean((forward - res.output) ** 2)) <= 0.02 * target.max()  # collocation vs forward
+
+
+def test_tracking_an_impossible_target_fails_clearly():
+    t = np.linspace(0, 1, 50)
+    with pytest.raises(cafaxc.ParameterError, match="above what the muscle can produce"):
+        track_force(t, np.full(50, 3.0), "cafaxc", HUMAN, 20.0)
+    with pytest.raises(cafaxc.ParameterError, match="strictly increasing"):
+        track_force(t[::-1], np.zeros(50), "cafaxc", HUMAN, 20.0)
+    with pytest.raises(cafaxc.ParameterError, match="no moment-form"):
+        track_force(t, np.zeros(50), "huxley", HUMAN, 20.0)
+
+
+def test_five_point_derivative_is_exact_for_cubics():
+    t = np.linspace(0, 1, 21)
+    y = 2 * t**3 - t
+    d = five_point_derivative(y, t[1] - t[0])
+    assert np.allclose(d[2:-2], 6 * t[2:-2] ** 2 - 1, atol=1e-12)
+
+
+@pytest.mark.parametrize("frequency", [0.5, 1.5])
+def test_staged_method_tracks_the_cyclic_target(frequency):
+    sol = staged_excitation(HUMAN, frequency)
+    assert all(s == "Solve_Succeeded" for s in sol.statuses.values())
+    assert sol.seconds < 30
+    ev = forward_evaluation(HUMAN, sol)
+    assert ev.rms_error <= 0.02
+    assert 0 < ev.gain < 1 / HUMAN.u_min
+    assert -180 < ev.phase < 0
+
+
+@pytest.mark.skipif(default_data_dir() is None, reason="../shared/data is not beside this checkout")
+def test_lowpass_gain_and_phase_against_experiment():
+    from cafaxc.experiments.lowpass import run_lowpass
+
+    exp = run_lowpass(Dataset(default_data_dir()))
+    metrics = {m.key: m for m in exp.metrics}
+    assert metrics["fig8.r2.gain"].model >= 0.9
+    assert metrics["fig8.r2.phase"].model >= 0.8
+    for f in ("0.5", "1", "1.5"):
+        assert metrics[f"lowpass.{f}Hz.tracking_rms_pct"].model <= 2.0
+    for f in ("0.5", "1", "1.5", "2", "2.5"):
+        assert metrics[f"lowpass.{f}Hz.solve_s"].model <= 30.0
+    phases = [metrics[f"lowpass.{f}Hz.phase_deg"].model for f in ("0.5", "1", "1.5", "2", "2.5")]
+    assert all(a > b for a, b in zip(phases, phases[1:]))  # phase lag grows with frequency (low-pass)
