@@ -58,7 +58,9 @@ def test_simulate_refuses_to_overwrite(tmp_path, capsys):
     (["simulate", "--duration", "-1"], "--duration must be a positive"),
     (["simulate", "--model", "bogus"], "invalid choice"),
     (["simulate", "--params", "/nonexistent.toml"], "does not exist"),
-    (["simulate", "--tau-act", "abc"], "--tau-act must be a number"),
+    (["simulate", "--tau-act", "abc"], "--tau-act must be a positive finite number"),
+    (["simulate", "--angle", "nan"], "--angle must be a finite number"),
+    (["reproduce", "--jobs", "0"], "--jobs must be a positive integer"),
 ])
 def test_bad_options_get_one_sentence_and_exit_2(args, message):
     proc = subprocess.run([sys.executable, "-m", "cafaxc", *args], capture_output=True, text=True)

@@ -14,30 +14,33 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"cafaxc: error: {message}\n")
 
 
-def _positive(name):
+def _number(name, kind=float, minimum=None, strict=True):
+    """argparse type: a finite ``kind`` number above (``strict``) or at least ``minimum``, else one clear sentence."""
+    noun = "integer" if kind is int else "finite number"
+    positive = minimum is not None and ((minimum == 0 and strict) or (kind is int and minimum == 1 and not strict))
+    expected = f"a {'positive ' if positive else ''}{noun}" if minimum is None or positive else f"a {noun} >= {minimum}"
+
     def parse(text):
         try:
-            value = float(text)
+            value = kind(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}") from None
-        if not value > 0 or value != value or value == float("inf"):
-            raise argparse.ArgumentTypeError(f"{name} must be a positive finite number, got {text!r}")
+            raise argparse.ArgumentTypeError(f"{name} must be {expected}, got {text!r}") from None
+        bad = value != value or abs(value) == float("inf")
+        if minimum is not None:
+            bad = bad or (value <= minimum if strict else value < minimum)
+        if bad:
+            raise argparse.ArgumentTypeError(f"{name} must be {expected}, got {text!r}")
         return value
 
     return parse
+
+
+def _positive(name):
+    return _number(name, float, 0.0)
 
 
 def _finite(name):
-    def parse(text):
-        try:
-            value = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}") from None
-        if value != value or abs(value) == float("inf"):
-            raise argparse.ArgumentTypeError(f"{name} must be a finite number, got {text!r}")
-        return value
-
-    return parse
+    return _number(name, float)
 
 
 def build_parser():
@@ -86,16 +89,7 @@ def build_parser():
 
 
 def _positive_int(name):
-    def parse(text):
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be a positive integer, got {text!r}") from None
-        if value < 1:
-            raise argparse.ArgumentTypeError(f"{name} must be a positive integer, got {text!r}")
-        return value
-
-    return parse
+    return _number(name, int, 1, strict=False)
 
 
 def _fit_rates(args):

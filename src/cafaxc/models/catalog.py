@@ -24,9 +24,13 @@ def hill_rhs(x, p, u, l_mt, v_mt):
 
 
 @register_jitable
-def hill_forces(x, p, l_mt):
-    l_m = x[1]
+def _hill_type_forces(l_m, p, l_mt):
     return se_force_newton(l_mt, l_m, p), pe_force_newton(l_m, p), hill_ce_force(l_mt, l_m, p)
+
+
+@register_jitable
+def hill_forces(x, p, l_mt):
+    return _hill_type_forces(x[1], p, l_mt)
 
 
 @register_jitable
@@ -37,8 +41,7 @@ def cafac_rhs(x, p, u, l_mt, v_mt):
 
 @register_jitable
 def cafac_forces(x, p, l_mt):
-    l_m = x[2]
-    return se_force_newton(l_mt, l_m, p), pe_force_newton(l_m, p), hill_ce_force(l_mt, l_m, p)
+    return _hill_type_forces(x[2], p, l_mt)
 
 
 @register_jitable
@@ -49,9 +52,13 @@ def dm_rhs(x, p, u, l_mt, v_mt):
 
 
 @register_jitable
+def _dm_type_forces(l_m, q1, p, l_mt):
+    return se_force_newton(l_mt, l_m, p), pe_force_newton(l_m, p), dm_ce_force(q1, p)
+
+
+@register_jitable
 def dm_forces(x, p, l_mt):
-    l_m = x[4]
-    return se_force_newton(l_mt, l_m, p), pe_force_newton(l_m, p), dm_ce_force(x[2], p)
+    return _dm_type_forces(x[4], x[2], p, l_mt)
 
 
 @register_jitable
@@ -63,8 +70,7 @@ def cafaxc_rhs(x, p, u, l_mt, v_mt):
 
 @register_jitable
 def cafaxc_forces(x, p, l_mt):
-    l_m = x[5]
-    return se_force_newton(l_mt, l_m, p), pe_force_newton(l_m, p), dm_ce_force(x[3], p)
+    return _dm_type_forces(x[5], x[3], p, l_mt)
 
 
 def _dm_q1_max(params):
