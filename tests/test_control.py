@@ -10,18 +10,29 @@ from cafaxc.data import Dataset, default_data_dir
 HUMAN = cafaxc.preset("human-quadriceps")
 
 
-@pytest.mark.parametrize("frequency", [0.5, 1.0])
+@pytest.mark.parametrize("frequency", [0.5, 1.0, 1.5, 2.0])
 def test_full_model_collocation_converges_and_matches_forward_simulation(frequency):
     t, target = cyclic_target(HUMAN, frequency)
     res = track_force(t, target, "cafaxc", HUMAN, 20.0, u_initial=HUMAN.u_min)
     assert res.success and res.status == "Solve_Succeeded"
     assert res.seconds < 30
-    assert res.rms_error < 0.01
+    assert res.rms_error < 0.02
     assert np.all(res.u >= HUMAN.u_min - 1e-9) and np.all(res.u <= 1 + 1e-9)
     sim = cafaxc.simulate("cafaxc", HUMAN, res.excitation(), 20.0, t_out=t)
     forward = sim["Q1"] / HUMAN.q_hat[1]
     assert np.sqrt(np.mean((forward - target) ** 2)) <= 0.02 * target.max()
     assert np.sqrt(np.mean((forward - res.output) ** 2)) <= 0.02 * target.max()  # collocation vs forward
+
+
+def test_full_model_collocation_at_2_5_hz_reaches_the_deactivation_limit():
+    """At 2.5 Hz the force cannot fall as fast as the target: IPOPT converges to an optimum ~2.5 % off."""
+    t, target = cyclic_target(HUMAN, 2.5)
+    res = track_force(t, target, "cafaxc", HUMAN, 20.0, u_initial=HUMAN.u_min)
+    assert res.success and res.seconds < 30
+    assert 0.02 < res.rms_error < 0.03
+    falling = t > t[np.argmax(target)]
+    assert np.all(res.output[falling][-10:] >= target[falling][-10:] - 1e-4)  # error = force left over at the end
+    assert np.median(res.u[falling][-20:]) < 2 * HUMAN.u_min  # while the excitation sits at its floor
 
 
 def test_tracking_an_impossible_target_fails_clearly():

@@ -120,7 +120,9 @@ def track_force(t, target, model="cafaxc", params="human-quadriceps", angle=None
     if target.min() < 0:
         raise ParameterError("target force must be non-negative")
     x_rest = np.array(model.initial_state(params, l_m0, f_l0, params.u_min))
-    f = symbolic_rhs(model, params, ModelOptions(switch_width=switch_width))
+    # u >= u_min is a bound of the problem, so the excitation floor max(u, u_min) of §3.1 is redundant here; it is
+    # dropped (u_min = 0 in the traced equations) because its kink at the bound would stall IPOPT's dual steps
+    f = symbolic_rhs(model, params.replace(u_min=0.0), ModelOptions(switch_width=switch_width))
     n, N = model.n_states, t.size
     h = np.diff(t)
 
@@ -148,7 +150,7 @@ def track_force(t, target, model="cafaxc", params="human-quadriceps", angle=None
     opti.set_initial(Xm, 0.5 * (xg[:-1] + xg[1:]).T)
     opti.set_initial(U, u0)
     sol, success, status, iterations, seconds = solve(opti, max_iterations, tolerance, ipopt_options, verbose)
-    u = np.array(sol.value(U)).ravel()
+    u = np.clip(np.array(sol.value(U)).ravel(), u_lo, u_hi)  # IPOPT relaxes bounds by ~1e-8; report them exact
     x = (np.array(sol.value(X)).reshape(n, N) * scale[:, None]).T
     out = np.array(sol.value(y)).ravel()
     rms = float(np.sqrt(np.mean((out - target) ** 2)) / peak)

@@ -145,7 +145,7 @@ def staged_excitation(params, frequency, guess=None):
                           {"crossbridge": s1, "facilitation": s2, "activation": s3}, t1 + t2 + t3, r_star)
 
 
-def full_model_excitation(params, frequency, warm_start=None, smoothing=1e-4):
+def full_model_excitation(params, frequency, warm_start=None, smoothing=0.0):
     """One problem on the full CaFaXC model with its tendon (smooth τ switch), warm-started from ``warm_start``."""
     params = preset(params)
     t, target = cyclic_target(params, frequency)

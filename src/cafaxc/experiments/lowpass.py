@@ -4,7 +4,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..analysis.metrics import r_squared
-from ..control.cyclic import FREQUENCIES, forward_evaluation, staged_excitation
+from ..control.cyclic import FREQUENCIES, forward_evaluation, full_model_excitation, staged_excitation
+from ..inputs import FixedAngle
+from ..simulation import simulate
 from ..parameters import preset
 from .paper import Experiment, Metric
 
@@ -52,6 +54,18 @@ def run_lowpass(data, params="human-quadriceps"):
             Metric(f"lowpass.{f:g}Hz.solve_s", f"{f:g} Hz: solve time, three stages "
                    f"({', '.join(sorted(set(sol.statuses.values())))})", "s", sol.seconds, reference=0.0,
                    tolerance=30.0),
+        ]
+    for f in freqs:  # the same targets by one problem on the full model with its tendon
+        sol, res = full_model_excitation(p, f)
+        run = simulate("cafaxc", p, res.excitation(), FixedAngle(20.0), t_out=sol.t)
+        rms = float(np.sqrt(np.mean((run["Q1"] / p.q_hat[1] - sol.target) ** 2)) / sol.target.max())
+        exp.metrics += [
+            Metric(f"control.{f:g}Hz.full_model_rms_pct", f"{f:g} Hz, full CaFaXC model: RMS force error of the "
+                   f"forward run ({res.status})", "% of peak", 100 * rms, reference=0.0, tolerance=2.0,
+                   note="" if rms <= 0.02 else "The collocated optimum itself misses by "
+                   f"{100 * res.rms_error:.2f} %: no excitation lets the force fall as fast as this target."),
+            Metric(f"control.{f:g}Hz.full_model_solve_s", f"{f:g} Hz, full CaFaXC model: IPOPT time", "s",
+                   res.seconds, reference=0.0, tolerance=30.0),
         ]
     exp.notes.append("Excitations by the paper's staged method (cross-bridge → facilitation → activation), frequencies "
                      "solved high → low with warm starts, with a small Σ(Δu)² term (1e-4) against node-to-node "
