@@ -189,6 +189,37 @@ def figure_fig8(experiments, out_dir):
     return _save(fig, out_dir, "fig8")
 
 
+def figure_rates(exp, out_dir):
+    fig, axes = plt.subplots(1, 2, figsize=(7.2, 3.0))
+    for ax, species in zip(axes, ("human", "mouse")):
+        tr = exp.traces[species]
+        v_hill, f_hill = tr["hill"]
+        ax.plot(v_hill, f_hill, color="k", label="Hill curve (§4.3)")
+        ax.plot(tr["v"], tr["huxley"], color=MODEL_COLOURS["huxley"], linestyle="--", label="Huxley steady state")
+        ax.plot(tr["v"], tr["dm"], color=MODEL_COLOURS["dm"], linestyle=":", label="DM steady state")
+        ax.set(xlabel="fibre velocity (l_opt/s, + lengthening)", ylabel="force / F0 (–)", title=species,
+               xlim=(tr["v"][0], tr["v"][-1]), ylim=(0, 1.6))
+        ax.legend(fontsize=6)
+    return _save(fig, out_dir, "rates")
+
+
+def figure_time_constants(exp, out_dir):
+    data = exp.traces.get("data")
+    if data is None:
+        return None
+    fig, axes = plt.subplots(1, 2, figsize=(7.2, 3.0))
+    for ax, kind in zip(axes, ("tetanus", "twitch")):
+        _data(ax, _ms(data[kind]))
+        for model in ("cafaxc", "hill"):
+            fit = exp.traces[model]
+            curve = data[kind]
+            ax.plot(curve.x * 1e3, curve.y + fit.residuals[kind], color=MODEL_COLOURS[model],
+                    label=f"{model} fitted (R² {fit.r2[kind]:.3f})")
+        ax.set(xlabel="time (ms)", ylabel="normalised force (–)", title=f"human {kind}")
+        ax.legend(fontsize=6)
+    return _save(fig, out_dir, "time_constants")
+
+
 def make_figures(experiments, out_dir):
     """All figures for the experiments present; returns {name: png path}."""
     made = {}
@@ -202,4 +233,8 @@ def make_figures(experiments, out_dir):
     if any(k in experiments for k in ("force_velocity", "force_length", "force_frequency", "fig7", "lowpass",
                                       "contributions")):
         made["fig8"] = figure_fig8(experiments, out_dir)
+    if "rates" in experiments:
+        made["rates"] = figure_rates(experiments["rates"], out_dir)
+    if "time_constants" in experiments and figure_time_constants(experiments["time_constants"], out_dir):
+        made["time_constants"] = Path(out_dir) / "time_constants.png"
     return made

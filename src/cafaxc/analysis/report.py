@@ -20,6 +20,8 @@ SECTIONS = [  # (experiment, figure, heading)
     ("force_length", None, "Fig 8 — force–length"),
     ("force_frequency", None, "Fig 8 — force–frequency"),
     ("lowpass", None, "Fig 8 — cyclic contractions: low-pass gain and phase"),
+    ("rates", "rates", "Cross-bridge rates from the Hill curve; Hill, Huxley and DM force–velocity"),
+    ("time_constants", "time_constants", "Time constants fitted to twitch and tetanus: CaFaXC vs Hill"),
     ("cost", None, "Cost of one tetanus"),
 ]
 

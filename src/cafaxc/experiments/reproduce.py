@@ -48,9 +48,7 @@ class Progress:
 
 
 def available():
-    from . import paper
-
-    names = list(EXPERIMENTS)
+    names = list(EXPERIMENTS) + ["rates", "time_constants"]
     try:
         from . import lowpass  # noqa: F401  (the cyclic optimal-control study)
 
@@ -61,6 +59,10 @@ def available():
 
 
 def _runner(name):
+    if name in ("rates", "time_constants"):
+        from . import identification
+
+        return getattr(identification, f"run_{name}")
     if name == "lowpass":
         from .lowpass import run_lowpass
 
