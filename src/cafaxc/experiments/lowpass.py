@@ -50,7 +50,9 @@ def run_lowpass(data, params="human-quadriceps"):
                    data=None if data_phase is None else float(data_phase[i]), reference=STORED_PHASE[i],
                    note="reference: the paper's stored model phase (f2f35e3 parameters, MODEL.md §15.2)"),
             Metric(f"lowpass.{f:g}Hz.tracking_rms_pct", f"{f:g} Hz: RMS force error of the forward run", "% of peak",
-                   100 * ev.rms_error, reference=0.0, tolerance=2.0),
+                   100 * ev.rms_error, reference=0.0, tolerance=2.0,
+                   note="" if ev.rms_error <= 0.02 else "Near the deactivation limit (see the full-model rows below, "
+                   "whose optimum misses by ~2.5 % at 2.5 Hz) plus the error of the 30 Hz smoothing between stages."),
             Metric(f"lowpass.{f:g}Hz.solve_s", f"{f:g} Hz: solve time, three stages "
                    f"({', '.join(sorted(set(sol.statuses.values())))})", "s", sol.seconds, reference=0.0,
                    tolerance=30.0),

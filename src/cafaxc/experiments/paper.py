@@ -154,7 +154,10 @@ B1_NOTE = (" The paper-state mouse slow Hill twitch also carries the eccentric-s
            "guarded here.")
 
 
-HISTORICAL = {MOUSE: "mouse-edl-7140063", HUMAN: "human-quadriceps-a6d888d"}  # sets of the stored Huxley outputs
+HISTORICAL = {  # parameter sets of the stored outputs the captions were written from (§14.4, §15.2 brackets)
+    (MOUSE, "huxley"): "mouse-edl-7140063", (HUMAN, "huxley"): "human-quadriceps-a6d888d",
+    (MOUSE, "hill"): "mouse-edl-7140063",  # the initial-commit human Hill outputs' full parameter set is not known
+}
 
 
 def _range_values(species, model, kind, tet_rel, tw_rel, runs, data_peak, t_max):
@@ -169,7 +172,7 @@ def _range_values(species, model, kind, tet_rel, tw_rel, runs, data_peak, t_max)
 
 def _historical_values(species, model, data_peak, t_max):
     """The Fig 4/5 differences recomputed with the parameter set of the paper's stored outputs (§14.4)."""
-    name = HISTORICAL[species]
+    name = HISTORICAL[(species, model)]
     base = preset(name)
     runs = {"fast": (tetanus(base).run(model), twitch(base).run(model)),
             "slow": (tetanus(base, SLOW_TAU[species]).run(model), twitch(base, SLOW_TAU[species]).run(model))}
@@ -221,7 +224,7 @@ def run_conventional(figure, species, models, data):
                         m.note = RANGE_REASON.get(model, "")
                         if model == "hill" and species == MOUSE and kind == "slow":
                             m.note += B1_NOTE
-                        if model == "huxley":
+                        if (species, model) in HISTORICAL:
                             if historical is None:
                                 historical = _historical_values(species, model, data_peak, t_max)
                             m.note += (f" With the stored outputs' set '{historical[0]}' this implementation gives "
