@@ -8,7 +8,6 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass
-from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -163,8 +162,3 @@ class Dataset:
         adjusted = raw - raw.mean(axis=0, keepdims=True) + raw.mean()
         phase = -360.0 * LOWPASS_FREQUENCIES[:, None] * mat["time_delay"]
         return LOWPASS_FREQUENCIES, adjusted.mean(axis=1), phase.mean(axis=1)
-
-
-@lru_cache(maxsize=8)
-def dataset(directory):
-    return Dataset(directory)

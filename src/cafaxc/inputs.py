@@ -278,9 +278,6 @@ class LengthTrajectory:
     def start_angle(self, params):
         return None
 
-    def start_length(self):
-        return float(self.lengths[0])
-
     def piecewise(self, params, t_end):
         return Sampled(self.times, self.lengths).piecewise(t_end)
 

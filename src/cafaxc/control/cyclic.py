@@ -14,6 +14,7 @@ import casadi as ca
 import numpy as np
 from scipy.signal import butter, filtfilt
 
+from ..equations.activation import first_order_rate
 from ..equations.crossbridge import dm_kinetics, dm_moment_rates, rate_scale
 from ..equations.elements import force_length, se_strain
 from ..inputs import FixedAngle, Sampled
@@ -102,8 +103,8 @@ def _first_order_stage(t, target, tau_rise, tau_fall, x0, u0, lower):
     opti = ca.Opti()
     X = opti.variable(1, N)
     U = opti.variable(1, N)
-    hermite_simpson(opti, lambda x, u, tau: (fmax(u, 0.0) - fmax(x, 0.0)) / tau, X, U, np.diff(t),
-                    node_args=[(taus[i],) for i in range(N)])
+    hermite_simpson(opti, lambda x, u, tau: first_order_rate(fmax(u, 0.0), fmax(x, 0.0), tau, tau, 0.0), X, U,
+                    np.diff(t), node_args=[(taus[i],) for i in range(N)])
     opti.subject_to(X[0] == x0)
     opti.subject_to(U[0] == u0)
     opti.subject_to(opti.bounded(lower, U, 1.0))

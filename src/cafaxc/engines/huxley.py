@@ -153,7 +153,7 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
             else:
                 a_half = ubar + (a - ubar) * math.exp(-0.5 * h / tau)
                 a_new = ubar + (a - ubar) * math.exp(-h / tau)
-            l_mt_end, v_mt_end = eval_piece(inp[2], inp[3], t_end, t_lo)
+            l_mt_end, _ = eval_piece(inp[2], inp[3], t_end, t_lo)
             l_mt_start, _ = eval_piece(inp[2], inp[3], t, t_lo)
             shift_a = (l - l_m0) * alpha
             if p[NO_TENDON] > 0.5:
