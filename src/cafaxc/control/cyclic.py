@@ -91,7 +91,8 @@ def _crossbridge_stage(params, t, target, f_l, w, guess=None):
     r0 = np.clip(target / np.maximum(f_l, 1e-3), params.u_min, 1.0) if guess is None else guess
     opti.set_initial(R, r0)
     opti.set_initial(Q, np.outer(params.q_hat, r0 * f_l))
-    sol, ok, status, iters, secs = solve(opti, 10000)
+    # the adaptive barrier update avoids thousands of iterations at some frequencies (1 Hz: 4476 → ~60)
+    sol, ok, status, iters, secs = solve(opti, 10000, ipopt_options={"mu_strategy": "adaptive"})
     return np.array(sol.value(R)).ravel(), status, secs
 
 
