@@ -108,10 +108,6 @@ def _conventional_runs(species, model):
     return {"fast": fast, "slow": slow}
 
 
-def _activation(result):
-    return result["a"]
-
-
 def _normalised(species, runs):
     """§13.1: Fig 4 (mouse) and Fig 5 (human) normalisations of tetanus and twitch per activation type."""
     out = {}
@@ -196,8 +192,8 @@ def run_conventional(figure, species, models, data):
         runs = _conventional_runs(species, model)
         rel = _normalised(species, runs)
         exp.traces[model] = {kind: {"t": FIGURE_GRID, "tetanus": rel[kind][0], "twitch": rel[kind][1],
-                                    "activation_tetanus": _activation(runs[kind][0]),
-                                    "activation_twitch": _activation(runs[kind][1])} for kind in runs}
+                                    "activation_tetanus": runs[kind][0]["a"],
+                                    "activation_twitch": runs[kind][1]["a"]} for kind in runs}
         for kind in ("fast", "slow"):
             tet_rel, tw_rel = rel[kind]
             tau90 = rise_time(FIGURE_GRID, tet_rel) * 1e3
