@@ -64,6 +64,13 @@ def test_integration_failure_names_time_and_state():
         cafaxc.simulate("cafaxc", HUMAN, max_steps=3)
 
 
+def test_huxley_grid_exhaustion_is_an_error_not_a_wrong_answer():
+    # 3 l_opt/s for 0.25 s moves the bins 82 h: beyond the ±50 h grid
+    with pytest.raises(cafaxc.IntegrationError, match="huxley_range"):
+        cafaxc.simulate("huxley", HUMAN, cafaxc.Constant(1.0), cafaxc.Ramp(velocity=-3 * HUMAN.l_opt), duration=0.25,
+                        options=cafaxc.ModelOptions(optimum=1.0, no_tendon=True, maximal=True), initial={"a": 1.0})
+
+
 def test_toml_round_trip(tmp_path):
     path = tmp_path / "p.toml"
     HUMAN.replace(tau_fac=0.07).to_toml(path)

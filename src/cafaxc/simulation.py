@@ -46,7 +46,8 @@ def _pack(params, options, model):
     return layout.pack(params, options, model.q1_max(params))
 
 
-_FAILURES = {1: "step size fell below 1e-14 s", 2: "the state became NaN or infinite", 3: "too many steps"}
+_FAILURES = {1: "step size fell below 1e-14 s", 2: "the state became NaN or infinite", 3: "too many steps",
+             4: "the fibre moved past the end of the Huxley strain grid; increase the parameter 'huxley_range'"}
 
 
 @lru_cache(maxsize=256)

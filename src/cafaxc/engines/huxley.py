@@ -23,6 +23,7 @@ from ..models.stages import overlap, pe_force_newton, se_force_newton
 from .compiled import SOURCE_KEY, eval_piece
 
 ACTIVE_LO, ACTIVE_HI, N_TINY = -1.0, 2.0, 1e-16  # §9.4 active bins
+GRID_EXHAUSTED = 4  # the attachment region moved past the end of the strain grid
 
 
 def _update_bins(n, xi0, lo, hi, s_start, s_end, h, rho, fl, p):
@@ -96,8 +97,11 @@ def _equilibrium_length(l_guess, q0, q1_guess, l_mt, r0, p):
 
 
 def _active_range(xi0, dxi, shift_a, shift_b, lo, hi, nbin):
+    """Bins to update: those in −1 < ξ < 2 during the step plus the attached ones; (−1, −1) if the grid is exhausted."""
     lo_w = int(math.floor((ACTIVE_LO - max(shift_a, shift_b) - xi0[0]) / dxi))
     hi_w = int(math.ceil((ACTIVE_HI - min(shift_a, shift_b) - xi0[0]) / dxi))
+    if lo_w < 0 or hi_w > nbin - 1:
+        return -1, -1
     lo_w = min(max(lo_w, 0), nbin - 1)
     hi_w = min(max(hi_w, 0), nbin - 1)
     if hi >= lo:
@@ -165,6 +169,8 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
             for it in range(passes):
                 shift_b = (l_end - l_m0) * alpha
                 lo_p, hi_p = _active_range(xi0, dxi, shift_a, shift_b, lo, hi, nbin)
+                if lo_p < 0:
+                    return GRID_EXHAUSTED, t, steps
                 for i in range(lo_p, hi_p + 1):
                     n_work[i] = n[i]
                 fl = overlap(0.5 * (l + l_end), p)
