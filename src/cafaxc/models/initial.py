@@ -1,8 +1,6 @@
 """Initial conditions: fibre equilibrium at a joint angle and the exact cross-bridge state (MODEL.md §10)."""
 from functools import lru_cache
 
-from scipy.optimize import brentq
-
 from ..equations.elements import force_length, mtu_length, pe_force, se_force
 from ..parameters import ParameterError
 
@@ -32,6 +30,8 @@ def fibre_equilibrium(params, l_mt, u_min=None):
                                          params.se_shape)
         active = u_min * params.f_max * force_length(l_m, params.l_opt, params.fl_width)
         return pe_force(l_m, params.l_opt, params.f_max, params.pe_slack, params.pe_max_length) + active - tendon
+
+    from scipy.optimize import brentq  # imported here: keeps `import cafaxc` light
 
     lo, hi = pe_slack, guess
     if residual(lo) > 0:  # PE slack and the tiny active force already exceeds the tendon force
