@@ -169,6 +169,11 @@ def test_pulse_train_merges_into_tetanus_at_high_rates(human):
     assert train20.u[0] == 1.0 and train20.u[10] == 0.0 and train20.u[50] == 1.0
 
 
+def test_pulse_train_starting_after_the_window_is_rest(human):
+    r = cafaxc.simulate("cafaxc", human, cafaxc.PulseTrain(10.0, start=0.5), duration=0.1)
+    assert np.all(r.u == 0.0) and abs(r.F_se[-1] - r.F_se[0]) < 1e-6 * human.f_max
+
+
 def test_pulse_edges_are_exact(human):
     """Restart at the pulse edge: calcium peaks at exactly t = 5 ms."""
     r = cafaxc.simulate("cafaxc", human, cafaxc.Pulse(), t_out=np.array([0.0, 0.005, 0.0051]))

@@ -132,7 +132,7 @@ class PulseTrain:
             times += [on, min(on + width, self.stop)]
             levels += [self.level, 0.0]
             k += 1
-        if times[1] == 0.0:
+        if len(times) > 1 and times[1] == 0.0:
             times, levels = times[1:], levels[1:]
         return _constant_pieces(times, levels)
 
