@@ -51,8 +51,8 @@ def run_lowpass(data, params="human-quadriceps"):
                    note="reference: the paper's stored model phase (f2f35e3 parameters, MODEL.md §15.2)"),
             Metric(f"lowpass.{f:g}Hz.tracking_rms_pct", f"{f:g} Hz: RMS force error of the forward run", "% of peak",
                    100 * ev.rms_error, reference=0.0, tolerance=2.0,
-                   note="" if ev.rms_error <= 0.02 else "Near the deactivation limit (see the full-model rows below, "
-                   "whose optimum misses by ~2.5 % at 2.5 Hz) plus the error of the 30 Hz smoothing between stages."),
+                   note="" if ev.rms_error <= 0.02 else "The 30 Hz smoothing between stages costs accuracy near the "
+                   "deactivation limit; the full-model rows below show what one problem on the whole model reaches."),
             Metric(f"lowpass.{f:g}Hz.solve_s", f"{f:g} Hz: solve time, three stages "
                    f"({', '.join(sorted(set(sol.statuses.values())))})", "s", sol.seconds, reference=0.0,
                    tolerance=30.0),
@@ -71,7 +71,7 @@ def run_lowpass(data, params="human-quadriceps"):
         ]
     exp.notes.append("Excitations by the paper's staged method (cross-bridge → facilitation → activation), frequencies "
                      "solved high → low with warm starts, with a small Σ(Δu)² term (1e-4) against node-to-node "
-                     "chattering; gain 1/max u and phase from the forward CaFaXC run (§11.8). At 2–2.5 Hz the "
-                     "force cannot fall as fast as the target (calcium deactivation τ 50 ms), so tracking is "
-                     "worse than 2 % there for any excitation.")
+                     "chattering; gain 1/max u and phase from the forward CaFaXC run (§11.8). At 2.5 Hz the "
+                     "force cannot fall as fast as the target (calcium deactivation τ 50 ms): even the full-model "
+                     "optimum misses by ~2.5 %; the staged method adds the error of its 30 Hz smoothing.")
     return exp
