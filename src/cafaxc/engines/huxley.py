@@ -13,6 +13,7 @@ import math
 import numba
 import numpy as np
 
+from ..equations.activation import excitation_floor, first_order_time_constant
 from ..equations.crossbridge import attachment_rate, detachment_rate, rate_scale
 from ..equations.elements import pe_stiffness, se_stiffness
 from ..models.layout import (
@@ -149,8 +150,8 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
             t_mid = t + 0.5 * h
             t_end = t_lo + (step + 1) * h if step < m - 1 else segments[seg + 1]
             u, _ = eval_piece(inp[0], inp[1], t_mid, t_lo)
-            ubar = max(u, p[U_MIN])
-            tau = p[TAU_ACT] if ubar > a else p[TAU_DEACT]
+            ubar = excitation_floor(u, p[U_MIN])
+            tau = first_order_time_constant(ubar, a, p[TAU_ACT], p[TAU_DEACT], 0.0)  # exact update of §3.2
             if p[MAXIMAL] > 0.5:
                 a_half = a
                 a_new = a

@@ -11,8 +11,8 @@ def excitation_floor(u, u_min):
 
 
 @register_jitable
-def first_order_rate(target, state, tau_rise, tau_fall, switch_width):
-    """d(state)/dt = (target − state)/τ, τ = τ_rise if target > state else τ_fall (§3.2, §3.3).
+def first_order_time_constant(target, state, tau_rise, tau_fall, switch_width):
+    """τ of §3.2/§3.3: τ_rise if target > state else τ_fall (strict inequality).
 
     With ``switch_width > 0`` the switch is the smooth blend τ_fall + (τ_rise − τ_fall)(1 + tanh(Δ/width))/2,
     Δ = target − state, for gradient-based optimal control. ``switch_width`` is a number (never a symbol), so
@@ -20,5 +20,11 @@ def first_order_rate(target, state, tau_rise, tau_fall, switch_width):
     """
     diff = target - state
     if switch_width > 0.0:
-        return diff / (tau_fall + (tau_rise - tau_fall) * 0.5 * (1.0 + tanh(diff / switch_width)))
-    return diff / where(diff > 0.0, tau_rise, tau_fall)
+        return tau_fall + (tau_rise - tau_fall) * 0.5 * (1.0 + tanh(diff / switch_width))
+    return where(diff > 0.0, tau_rise, tau_fall)
+
+
+@register_jitable
+def first_order_rate(target, state, tau_rise, tau_fall, switch_width):
+    """d(state)/dt = (target − state)/τ with τ from :func:`first_order_time_constant` (§3.2, §3.3)."""
+    return (target - state) / first_order_time_constant(target, state, tau_rise, tau_fall, switch_width)
