@@ -21,17 +21,12 @@ def run_scipy(setup, method="DOP853", rtol=1e-10, atol=1e-12, max_step=np.inf, f
     x_out[t_out <= setup.segments[0]] = x
     evaluations = 0
     for t_lo, t_hi in zip(setup.segments[:-1], setup.segments[1:]):
-        if function is None:
-            def f(t, y, t_lo=t_lo):
-                out = np.empty(n)
-                system(t, t_lo, y, p, inp, out)
-                return out
-        else:
-            def f(t, y, t_lo=t_lo):
-                out = np.empty(n)
-                local = (np.zeros(1), np.array([[function(t), 0.0, 0.0, 0.0]]), *inp[2:])
-                system(t, t_lo, y, p, local, out)
-                return out
+        def f(t, y, t_lo=t_lo):
+            out = np.empty(n)
+            # a callable excitation replaces the polynomial input by its value at t (a one-piece constant)
+            local = inp if function is None else (np.zeros(1), np.array([[function(t), 0.0, 0.0, 0.0]]), *inp[2:])
+            system(t, t_lo, y, p, local, out)
+            return out
         mask = (t_out > t_lo) & (t_out <= t_hi)
         t_eval = np.union1d(t_out[mask], [t_hi])
         sol = solve_ivp(f, (t_lo, t_hi), x, method=method, rtol=rtol, atol=atol, max_step=max_step, t_eval=t_eval)
