@@ -144,3 +144,22 @@ def test_members_bad_input(human):
         cafaxc.simulate_members("huxley", [(human, None, None)])
     with pytest.raises(cafaxc.ParameterError, match="not a mix"):
         cafaxc.simulate_members("cafaxc", [(human, None, None), (human, None, cafaxc.Segment())])
+
+
+def test_members_on_table_inputs_equal_serial_simulate(human):
+    """Members whose excitations and paths come from `Sampled.many` / `LengthTrajectory.many` (one breaks array, the
+    coefficients rows of one table: the inputs are stacked without copies, u and l_MT tabulated together, the forces
+    in one parallel call) equal `simulate` on inputs built one by one from tuples (each its own spline), bitwise."""
+    rng = np.random.default_rng(7)
+    t = np.concatenate([[0.0], np.sort(rng.uniform(0.0, 0.1, 40)), [0.1]])
+    u = rng.uniform(0.0, 1.0, (t.size, 3))
+    lengths = human.l_mt0 + 0.06 + 0.01 * np.sin(np.outer(t * 40.0, [1.0, 2.0, 3.0]))
+    for kind in ("linear", "cubic"):
+        excitations = cafaxc.Sampled.many(t, u, kind=kind)
+        paths = cafaxc.LengthTrajectory.many(t, lengths)
+        members = [(human, e, m) for e, m in zip(excitations, paths)]
+        runs = cafaxc.simulate_members("cafaxc", members, t_out=t)
+        for i, member in enumerate(runs):
+            single = cafaxc.simulate("cafaxc", human, cafaxc.Sampled(tuple(t), tuple(u[:, i]), kind=kind),
+                                     cafaxc.LengthTrajectory(tuple(t), tuple(lengths[:, i])), t_out=t)
+            _assert_same_run(member, single)

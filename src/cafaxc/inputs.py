@@ -21,7 +21,7 @@ class Piecewise:
     breaks: np.ndarray  # (n,) piece start times, increasing, breaks[0] = 0
     coefficients: np.ndarray  # (n, 4)
     discontinuities: tuple = ()  # times (s) where the value jumps (or, for an MTU path, its slope: v_MT jumps)
-    kinks: tuple = ()  # times (s) where the value is continuous and only its slope jumps
+    kinks: tuple = ()  # times (s, a tuple or an increasing array) where the value is continuous, its slope jumps
 
     def __call__(self, t):
         """Value at t (right-continuous at breaks)."""
@@ -32,11 +32,71 @@ class Piecewise:
             if not (c[1] or c[2] or c[3]):
                 return np.full(t.shape, c[0]) if t.ndim else float(c[0])
             return c[0] + s * (c[1] + s * (c[2] + s * c[3]))
-        k = np.searchsorted(self.breaks, t, side="right") - 1
-        k = np.maximum(k, 0)
-        s = t - self.breaks[k]
-        c = self.coefficients[k]
-        return c[..., 0] + s * (c[..., 1] + s * (c[..., 2] + s * c[..., 3]))
+        return _cubic(self.coefficients, self.breaks, _piece_index(self.breaks, t), t)
+
+
+def _piece_index(breaks, t):
+    """Index of the piece holding each time of ``t`` (right-continuous at breaks; the first piece before it)."""
+    return np.maximum(np.searchsorted(breaks, t, side="right") - 1, 0)
+
+
+def _cubic(coefficients, breaks, k, t):
+    """c0 + c1 s + c2 s² + c3 s³ of pieces ``k`` at ``t`` (s = t − breaks[k]): (n_t,) from ``coefficients`` (n, 4),
+    (m, n_t) from (m, n, 4). Horner's rule in place (the same operations, so the same bits, as the expression
+    c0 + s (c1 + s (c2 + s c3))), gathering one coefficient at a time."""
+    shape = np.shape(t)
+    k = np.reshape(k, -1)
+    s = np.reshape(t, -1) - breaks[k]
+    out = np.take(coefficients[..., 3], k, axis=-1, mode="clip")
+    part = np.empty_like(out)
+    for j in (2, 1, 0):
+        out *= s
+        out += np.take(coefficients[..., j], k, axis=-1, out=part, mode="clip")
+    return out.reshape(coefficients.shape[:-2] + shape)[()]
+
+
+def tabulate(pieces, t):
+    """Several `Piecewise` at the same times: an (m, n_t) array whose row i equals ``pieces[i](t)`` bitwise.
+
+    Pieces sharing one ``breaks`` array (the inputs of `Sampled.many`) share the search for their pieces, and
+    pieces whose coefficients are consecutive rows of one (m, n, 4) array (likewise) are evaluated in one pass.
+    """
+    t = np.asarray(t, dtype=float)
+    out = np.empty((len(pieces), t.size))
+    i = 0
+    while i < len(pieces):
+        pp = pieces[i]
+        j = i + 1
+        if pp.breaks.size == 1:
+            out[i] = pp(t)
+            i = j
+            continue
+        while j < len(pieces) and pieces[j].breaks is pp.breaks:
+            j += 1
+        k = _piece_index(pp.breaks, t)
+        rows = _consecutive_rows([q.coefficients for q in pieces[i:j]])
+        if rows is not None:
+            out[i:j] = _cubic(rows, pp.breaks, k, t)
+        else:
+            for r in range(i, j):
+                out[r] = _cubic(pieces[r].coefficients, pp.breaks, k, t)
+        i = j
+    return out
+
+
+def _consecutive_rows(arrays):
+    """The (m, …) array whose rows are ``arrays`` when they are consecutive rows of one C-contiguous array (a view,
+    no copy), else None."""
+    first = arrays[0]
+    base = first.base
+    if base is None or not base.flags.c_contiguous or base.shape[1:] != first.shape or base.shape[0] != len(arrays):
+        return None
+    step = first.nbytes
+    start = base.__array_interface__["data"][0]
+    for i, a in enumerate(arrays):
+        if a.base is not base or a.__array_interface__["data"][0] != start + i * step or not a.flags.c_contiguous:
+            return None
+    return base
 
 
 def _constant_pieces(times, levels):
@@ -234,11 +294,13 @@ class PulseTrain:
         return _constant_pieces(times, levels)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Sampled:
     """Excitation through samples: a not-a-knot cubic spline (docs/model.md §11.1) or linear interpolation.
 
-    The value is held constant before the first and after the last sample.
+    The value is held constant before the first and after the last sample. Samples given as arrays are kept as
+    read-only copies (no conversion to tuples); equal samples compare and hash equal however they were given.
+    `Sampled.many` builds one input per column of a table with every interpolant in one pass.
 
     Parameters
     ----------
@@ -273,7 +335,16 @@ class Sampled:
         if self.kind not in ("cubic", "linear"):
             raise ParameterError(f"excitation 'kind' must be 'cubic' or 'linear', got {self.kind!r}")
         t.flags.writeable = v.flags.writeable = False
+        _keep_arrays(self, ("times", t), ("values", v))
         object.__setattr__(self, "_arrays", (t, v))  # the checked samples as arrays (not a field: no eq/hash)
+
+    def __eq__(self, other):
+        if type(other) is not type(self):
+            return NotImplemented
+        return self.kind == other.kind and all(np.array_equal(a, b) for a, b in zip(self._arrays, other._arrays))
+
+    def __hash__(self):
+        return hash((self.kind, *(_hash_bytes(a) for a in self._arrays)))
 
     @property
     def arrays(self):
@@ -281,24 +352,83 @@ class Sampled:
         return self._arrays
 
     def piecewise(self, t_end):
-        from scipy.interpolate import CubicSpline
+        """The interpolant as `Piecewise` (the same for every ``t_end``): built once, then kept on the object."""
+        pp = self.__dict__.get("_piecewise")
+        if pp is None:
+            t, v = self._arrays
+            breaks, coef = _sample_pieces(t, v[:, None], self.kind)
+            pp = self._with_pieces(breaks, coef[0])
+            object.__setattr__(self, "_piecewise", pp)
+        return pp
 
-        t, v = self._arrays
-        if self.kind == "linear":
-            spline_c = np.zeros((4, len(t) - 1))
-            spline_c[2] = np.diff(v) / np.diff(t)
-            spline_c[3] = v[:-1]
-        elif len(t) == 2:
-            spline_c = np.array([[0.0], [0.0], [(v[1] - v[0]) / (t[1] - t[0])], [v[0]]])
-        else:
-            spline_c = CubicSpline(t, v, bc_type="not-a-knot").c
-        coef = np.zeros((len(t) + 1, 4))
-        coef[1:-1] = spline_c[::-1].T
-        coef[0, 0], coef[-1, 0] = v[0], v[-1]
-        breaks = np.concatenate([[0.0], t])
-        if t[0] == 0.0:
-            breaks, coef = breaks[1:], coef[1:]
-        return Piecewise(breaks, coef, ())
+    def _with_pieces(self, breaks, coefficients):
+        """The `Piecewise` of these samples from its breaks and coefficients (a subclass may add kinks)."""
+        return Piecewise(breaks, coefficients, ())
+
+    @classmethod
+    def many(cls, times, values, **fields):
+        """One input per column of ``values`` (n, m) sampled at the shared ``times`` (s), with every interpolant
+        built in one pass (each bitwise equal to the one a single input builds). ``fields``: the other fields
+        (``kind``)."""
+        values = _table(values, times, "values")
+        inputs = [cls(times, values[:, i], **fields) for i in range(values.shape[1])]
+        _share_pieces(inputs, values)
+        return inputs
+
+
+def _keep_arrays(obj, *named):
+    """Store the checked read-only copies in the fields given as NumPy arrays (tuples and lists stay as given)."""
+    for name, checked in named:
+        if isinstance(getattr(obj, name), np.ndarray):
+            object.__setattr__(obj, name, checked)
+
+
+def _hash_bytes(a):
+    return (a + 0.0).tobytes()  # + 0.0: -0.0 becomes 0.0, which compares equal
+
+
+def _table(values, times, name):
+    """``values`` as an (n, m) float array with one row per time of ``times``."""
+    try:
+        values = np.asarray(values, float)
+    except (TypeError, ValueError):
+        raise ParameterError(f"'{name}' must be a 2-D array of numbers (one row per time)") from None
+    if values.ndim != 2 or values.shape[0] != len(times) or values.shape[1] == 0:
+        raise ParameterError(f"'{name}' must be a 2-D array with one row per time ({len(times)}) and at least one "
+                             f"column, got shape {values.shape}")
+    return values
+
+
+def _share_pieces(samples, values):
+    """Give every `Sampled` of ``samples`` (column i of ``values`` at shared times) its interpolant, all computed
+    in one pass: one breaks array, the coefficients consecutive rows of one (m, n, 4) array."""
+    breaks, coef = _sample_pieces(samples[0].arrays[0], values, samples[0].kind)
+    for s, c in zip(samples, coef):
+        object.__setattr__(s, "_piecewise", s._with_pieces(breaks, c))
+
+
+def _sample_pieces(t, values, kind):
+    """Breaks (s) and coefficients (m, n_pieces, 4) of the interpolants through the columns of ``values`` (n, m)
+    at times ``t``: held at the first value from 0 (when t[0] > 0) and at the last after t[-1]."""
+    from scipy.interpolate import CubicSpline
+
+    n, m = values.shape
+    lead = 0 if t[0] == 0.0 else 1
+    coef = np.zeros((m, n + lead, 4))
+    inner = coef[:, lead:lead + n - 1]
+    if kind == "linear" or n == 2:
+        inner[..., 0] = values[:-1].T
+        inner[..., 1] = (np.diff(values, axis=0) / np.diff(t)[:, None]).T
+    elif n == 3:  # SciPy solves this case densely, where several columns at once may round differently
+        for i in range(m):
+            inner[i] = CubicSpline(t, values[:, i], bc_type="not-a-knot").c[::-1].T
+    else:  # one tridiagonal solve (LAPACK gtsv) for every column: per column the operations of a single column
+        inner[...] = CubicSpline(t, values, bc_type="not-a-knot", axis=0).c[::-1].transpose(2, 1, 0)
+    coef[:, -1, 0] = values[-1]
+    if lead:
+        coef[:, 0, 0] = values[0]
+    breaks = np.concatenate([[0.0], t]) if lead else t.copy()
+    return breaks, coef
 
 
 def excitation_from(spec):
@@ -468,9 +598,12 @@ class Ramp:
         return Piecewise(np.array(times), np.array(coef, float), disc)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class LengthTrajectory:
     """A prescribed muscle–tendon length through samples (cubic spline); the velocity is its derivative.
+
+    Samples given as arrays are kept as read-only copies; `LengthTrajectory.many` builds one path per column of a
+    table with every spline in one pass.
 
     Parameters
     ----------
@@ -487,7 +620,25 @@ class LengthTrajectory:
         samples = Sampled(self.times, self.lengths)  # same checks
         if samples.arrays[1].min() <= 0:
             raise ParameterError("MTU 'lengths' must be positive (metres)")
+        _keep_arrays(self, ("times", samples.arrays[0]), ("lengths", samples.arrays[1]))
         object.__setattr__(self, "_samples", samples)  # not a field: no eq/hash
+
+    def __eq__(self, other):
+        if type(other) is not type(self):
+            return NotImplemented
+        return self._samples == other._samples
+
+    def __hash__(self):
+        return hash(self._samples)
+
+    @classmethod
+    def many(cls, times, lengths):
+        """One path per column of ``lengths`` (n, m; m) sampled at the shared ``times`` (s), every spline computed
+        in one pass (each bitwise equal to the one a single path builds)."""
+        lengths = _table(lengths, times, "lengths")
+        paths = [cls(times, lengths[:, i]) for i in range(lengths.shape[1])]
+        _share_pieces([p._samples for p in paths], lengths)
+        return paths
 
     def start_angle(self, params):
         return None

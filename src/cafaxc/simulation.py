@@ -12,8 +12,9 @@ import numpy as np
 from .engines.problem import EngineInput
 from .equations.segment import segment_mtu_length
 from .engines.status import IntegrationError, describe
-from .inputs import (Constant, FixedAngle, FunctionOfTime, Piecewise, Segment, Step, check_levels, check_start_length,
-                     excitation_from, mtu_from)
+from .inputs import (Constant, FixedAngle, FunctionOfTime, LengthTrajectory, Piecewise, Sampled, Segment, Step,
+                     _consecutive_rows, check_levels, check_start_length, excitation_from, mtu_from,
+                     tabulate)
 from .models import get_model
 from .models import layout
 from .models.initial import fibre_equilibrium, mtu_length_at
@@ -44,6 +45,14 @@ def _memo(build, *key):
         return _cached(build, *key)
     except TypeError:  # an input holding arrays (unhashable): build without the memo
         return build(*key)
+
+
+def _pieces(spec, *args):
+    """``spec.piecewise(*args)``: sampled inputs keep their own pieces (built once per object, so their samples are
+    never hashed); the other inputs' pieces go through the set-up memo."""
+    if isinstance(spec, (Sampled, LengthTrajectory)):
+        return spec.piecewise(*args)
+    return _memo(type(spec).piecewise, spec, *args)
 
 
 def _uniform_grid(duration, dt):
@@ -124,11 +133,16 @@ def _segments(u_pp, m_pp, t_end):
     excitation kink (u continuous, only its slope jumps) is a smooth boundary.
     """
     jumps = [t for t in (*u_pp.discontinuities, *m_pp.discontinuities, *m_pp.kinks) if 0.0 < t < t_end]
-    if not u_pp.kinks:
+    if len(u_pp.kinks) == 0:
         segments = np.array(sorted({0.0, t_end, *jumps}))
         return segments, np.zeros(segments.size, np.bool_)
     kinks = np.asarray(u_pp.kinks, float)
     kinks = kinks[(kinks > 0.0) & (kinks < t_end)]
+    if not jumps and np.all(np.diff(kinks) > 0):  # increasing kinks inside (0, t_end) and nothing else: no sorting
+        segments = np.concatenate([[0.0], kinks, [t_end]])
+        smooth = np.ones(segments.size, np.bool_)
+        smooth[0] = smooth[-1] = False
+        return segments, smooth
     segments = np.unique(np.concatenate([[0.0, t_end], jumps, kinks]))
     smooth = np.isin(segments, kinks) & ~np.isin(segments, jumps)
     return segments, smooth
@@ -160,7 +174,7 @@ def prepare(model, params, excitation, mtu=None, duration=0.3, dt=0.001, t_out=N
     t_end = float(t_out[-1])
     if t_end <= 0:
         raise ParameterError("the simulated time span must be positive")
-    u_pp = _memo(type(excitation).piecewise, excitation, t_end)
+    u_pp = _pieces(excitation, t_end)
     if not np.all(np.isfinite(u_pp.coefficients)):
         raise ParameterError("excitation contains NaN or infinite values; expected finite numbers")
     if not allow_unphysical:
@@ -172,7 +186,7 @@ def prepare(model, params, excitation, mtu=None, duration=0.3, dt=0.001, t_out=N
         m_pp = FixedAngle(0.0).piecewise(p, t_end)
         seg_vec = mtu.vector()
     else:
-        m_pp = _memo(type(mtu).piecewise, mtu, p, t_end)
+        m_pp = _pieces(mtu, p, t_end)
         l_mt_start = float(m_pp(0.0))
         seg_vec = np.zeros(3)
     if not allow_unphysical:
@@ -530,9 +544,13 @@ def _member_failure(base, status, t):
 
 
 def _stack(arrays):
-    """Arrays stacked along axis 0 and the offsets of each (member i: rows offsets[i]:offsets[i + 1])."""
+    """Arrays stacked along axis 0 and the offsets of each (member i: rows offsets[i]:offsets[i + 1]); arrays that
+    are already consecutive rows of one array (the inputs of `Sampled.many`) are that array, not copied."""
     offsets = np.zeros(len(arrays) + 1, np.int64)
     offsets[1:] = np.cumsum([a.shape[0] for a in arrays])
+    rows = _consecutive_rows(arrays)
+    if rows is not None:
+        return rows.reshape((-1,) + rows.shape[2:]), offsets
     return np.ascontiguousarray(np.concatenate(arrays)), offsets
 
 
@@ -612,7 +630,7 @@ def simulate_members(model="cafaxc", members=(), *, labels=None, duration=0.3, d
     if len({s.segment for s in setups}) != 1:
         raise ParameterError("simulate_members needs every member on a prescribed MTU path or every member on a "
                              "moving Segment, not a mix")
-    from .engines.compiled import entries
+    from .engines.compiled import entries, forces_entry
 
     segments, seg_off = _stack([s.segments for s in setups])
     smooth, _ = _stack([s.smooth for s in setups])
@@ -621,11 +639,18 @@ def simulate_members(model="cafaxc", members=(), *, labels=None, duration=0.3, d
     m_breaks, m_off = _stack([s.inputs[2] for s in setups])
     m_coef, _ = _stack([s.inputs[3] for s in setups])
     run = entries(base.model, base.segment)[3]
-    x_out, status, t_fail, stats = run(np.array([s.x0 for s in setups]), base.t_out, segments, smooth, seg_off,
-                                       np.array([s.p for s in setups]), u_breaks, u_coef, u_off, m_breaks, m_coef,
-                                       m_off, np.array([s.inputs[4] for s in setups]), rtol, atol, h_max, max_steps)
+    ps = np.array([s.p for s in setups])
+    x_out, status, t_fail, stats = run(np.array([s.x0 for s in setups]), base.t_out, segments, smooth, seg_off, ps,
+                                       u_breaks, u_coef, u_off, m_breaks, m_coef, m_off,
+                                       np.array([s.inputs[4] for s in setups]), rtol, atol, h_max, max_steps)
     _blank_failures(x_out, status, t_fail, failures, base.model.name, labels.__getitem__)
+    # the outputs of every member at once: u and l_MT tabulated together, the forces in one parallel compiled call
+    u = tabulate([s.excitation for s in setups], base.t_out)
+    l_mt = (np.array([s.l_mt(x) for s, x in zip(setups, x_out)]) if base.segment
+            else tabulate([s.mtu_length for s in setups], base.t_out))
+    forces = forces_entry(base.model)[1](x_out, ps, l_mt)
     return [s.result(x_out[i], {"steps": int(stats[i, 0]), "rejected": int(stats[i, 1]),
                                 "rhs_evaluations": int(stats[i, 2]), "engine": "numba-dopri5",
-                                "status": int(status[i]), "failure": _member_failure(base, int(status[i]), t_fail[i])})
+                                "status": int(status[i]), "failure": _member_failure(base, int(status[i]), t_fail[i])},
+                     u=u[i], l_mt=l_mt[i], forces=forces[i])
             for i, s in enumerate(setups)]

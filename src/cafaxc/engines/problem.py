@@ -91,20 +91,27 @@ class EngineInput:
         return IntegrationError(f"integration of model '{self.model.name}' failed at t = {t:.6g} s "
                                 f"({describe(status)}); state: {state}")
 
-    def result(self, x_out, stats, extra=None):
-        """A `Result` from the state table ``x_out`` at ``t_out`` and the solver statistics."""
+    def result(self, x_out, stats, extra=None, *, u=None, l_mt=None, forces=None):
+        """A `Result` from the state table ``x_out`` at ``t_out`` and the solver statistics.
+
+        ``u``, ``l_mt`` (at ``t_out``) and ``forces`` ((n_t, 3): F_se, F_pe, F_ce in N), when given, are this run's
+        rows computed with other runs' (`cafaxc.simulate_members`); they are the Result's arrays, not copied.
+        """
         from .compiled import forces_entry
 
-        l_mt = self.l_mt(x_out)
-        forces = forces_entry(self.model)[0](np.ascontiguousarray(x_out), self.p, l_mt)
+        if l_mt is None:
+            l_mt = self.l_mt(x_out)
+        if forces is None:
+            forces = forces_entry(self.model)[0](np.ascontiguousarray(x_out), self.p, l_mt)
+        u = self._tabulated[0].copy() if u is None else u
         columns = x_out.T.copy()  # one copy: every state a contiguous row of it
         states = {n: columns[i] for i, n in enumerate(self.state_names)}
         extra = dict(extra or {})
         if self.model.rhs is not None and "v_ce" not in extra:
             extra["velocity"] = lambda: self.fibre_velocity(x_out)  # evaluated on demand (energetics)
-        return Result(self.model.name, self.t_out.copy(), self._tabulated[0].copy(), states,
-                      dict(zip(self.state_names, self.state_units)), forces[:, 0], forces[:, 1], forces[:, 2],
-                      l_mt, stats, self.params, self.options, extra, self.settings)
+        return Result(self.model.name, self.t_out.copy(), u, states, dict(zip(self.state_names, self.state_units)),
+                      forces[:, 0], forces[:, 1], forces[:, 2], l_mt, stats, self.params, self.options, extra,
+                      self.settings)
 
     def fibre_velocity(self, x_out):
         """dℓ_M/dt in m/s at the output times, from the model's right-hand side (right limits at input jumps)."""

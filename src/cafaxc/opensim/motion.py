@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import math
 import os
+import threading
+from collections.abc import Mapping
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from ..data import DataError
-from ..inputs import LengthTrajectory, Sampled
+from ..inputs import LengthTrajectory, Piecewise, Sampled
 from ..parameters import ParameterError
 from ..settings import DEFAULT_SETTINGS
 from .excitations import Excitations, excitations_from
@@ -99,7 +101,7 @@ class OpenSimRun:
     to_csv = to_sto
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # eq=False: Sampled's equality and hash (on the checked samples)
 class KinkedSamples(Sampled):
     """Piecewise-linear excitation through samples whose slope changes are declared kinks of the input.
 
@@ -110,14 +112,12 @@ class KinkedSamples(Sampled):
 
     kind: str = "linear"
 
-    def piecewise(self, t_end):
-        from ..inputs import Piecewise
-
-        pp = super().piecewise(t_end)
+    def _with_pieces(self, breaks, coefficients):
         t, v = self.arrays
         slope = np.diff(v) / np.diff(t)
         kinks = t[1:-1][np.diff(slope) != 0.0]
-        return Piecewise(pp.breaks, pp.coefficients, (), tuple(float(k) for k in kinks))
+        kinks.flags.writeable = False
+        return Piecewise(breaks, coefficients, (), kinks)
 
 
 def _window(pieces, start, end):
@@ -145,7 +145,7 @@ def _crop(time, values, t0, t1, kind):
     ``values`` is (n,) or (n, muscles); returns the times and the values as (n_inside + 2,) or (n_inside + 2,
     muscles) arrays.
     """
-    inside = (time > t0) & (time < t1)
+    inside = slice(int(np.searchsorted(time, t0, "right")), int(np.searchsorted(time, t1, "left")))  # t0 < t < t1
     values = np.asarray(values, float)
     if kind == "linear":
         ends = np.array([[np.interp(te, time, column) for column in np.atleast_2d(values.T)] for te in (t0, t1)])
@@ -185,12 +185,13 @@ def _simulate_one(model_kind, params, exc, mtu, t_out, rtol, atol, settings):
 
 
 def _member_inputs(imported, names, exc, paths, t0, t1):
-    """muscle -> (parameters, excitation, MTU path) over the window [t0, t1] s, time shifted to start at 0."""
+    """muscle -> (parameters, excitation, MTU path) over the window [t0, t1] s, time shifted to start at 0; the
+    excitations' and the paths' interpolants each built in one pass over every muscle."""
     et, ev = _crop(exc.time, np.column_stack([exc.values[m] for m in names]), t0, t1, "linear")
     lt, lv = _crop(paths.time, np.column_stack([paths.lengths[m] for m in names]), t0, t1, "cubic")
-    et, lt = tuple(et.tolist()), tuple(lt.tolist())
-    return {m: (imported.muscles[m], KinkedSamples(et, tuple(ev[:, i].tolist())),
-                LengthTrajectory(lt, tuple(lv[:, i].tolist()))) for i, m in enumerate(names)}
+    excitations = KinkedSamples.many(et, ev)
+    mtus = LengthTrajectory.many(lt, lv)
+    return {m: (imported.muscles[m], e, mtu) for m, e, mtu in zip(names, excitations, mtus)}
 
 
 def _simulate_all(model_kind, names, jobs, t_out, rtol, atol, workers, settings):
@@ -280,23 +281,65 @@ def run(model, kinematics=None, excitations=None, model_kind="cafaxc", muscles=N
                       {m: imported.muscles[m] for m in names})
 
 
-def _outputs(results, model_kind):
-    """muscle -> {quantity: array}; the fibre velocities from one not-a-knot spline through every fibre length."""
-    from scipy.interpolate import CubicSpline
+class _FibreVelocities:
+    """dℓ_M/dt (m/s) of every muscle of a run at the output times: the derivative of one not-a-knot cubic spline
+    through all the fibre lengths, computed on first use (by any muscle's `MuscleOutputs`)."""
 
+    def __init__(self, t, fibre_lengths):
+        self._t, self._fibre_lengths = t, fibre_lengths
+        self._table = None
+        self._lock = threading.Lock()
+
+    def column(self, i):
+        with self._lock:
+            if self._table is None:
+                from scipy.interpolate import CubicSpline
+
+                l_ce = np.column_stack(self._fibre_lengths)
+                self._table = CubicSpline(self._t, l_ce, bc_type="not-a-knot", axis=0)(self._t, 1)
+        return self._table[:, i]
+
+
+class MuscleOutputs(Mapping):
+    """One muscle's outputs of an `OpenSimRun`, quantity -> (n,) array (a read-only mapping).
+
+    ``fibre_velocity`` is computed on first access (for every muscle of the run at once: one spline through the
+    fibre lengths); every other quantity is there from the start.
+    """
+
+    def __init__(self, columns, velocities, index):
+        self._columns, self._velocities, self._index = columns, velocities, index
+
+    def __getitem__(self, quantity):
+        value = self._columns[quantity]
+        if value is None:  # the fibre velocity, not computed yet
+            value = self._columns[quantity] = self._velocities.column(self._index)
+        return value
+
+    def __iter__(self):
+        return iter(self._columns)
+
+    def __len__(self):
+        return len(self._columns)
+
+    def __repr__(self):
+        return f"MuscleOutputs({', '.join(self._columns)})"
+
+
+def _outputs(results, model_kind):
+    """muscle -> `MuscleOutputs`; the fibre velocities (on first access) from one not-a-knot spline through every
+    fibre length."""
     names = list(results)
-    t = results[names[0]].t
-    l_ce = np.column_stack([results[m]["l_ce"] for m in names])
-    v_ce = CubicSpline(t, l_ce, bc_type="not-a-knot", axis=0)(t, 1)
+    velocities = _FibreVelocities(results[names[0]].t, [results[m]["l_ce"] for m in names])
     outputs = {}
     for i, m in enumerate(names):
         r = results[m]
-        out = {"tendon_force": r.F_se, "fibre_length": r["l_ce"], "fibre_velocity": v_ce[:, i],
+        out = {"tendon_force": r.F_se, "fibre_length": r["l_ce"], "fibre_velocity": None,
                "activation": r["c"] if model_kind == "cafaxc" else r["a"]}
         if model_kind == "cafaxc":
             out["facilitation"] = r["r"]
         if model_kind != "hill":
             out.update(Q0=r["Q0"], Q1=r["Q1"], Q2=r["Q2"])
         out.update(excitation=r.u, mtu_length=r.l_mt)
-        outputs[m] = out
+        outputs[m] = MuscleOutputs(out, velocities, i)
     return outputs
