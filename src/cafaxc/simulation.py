@@ -326,12 +326,17 @@ def simulate(model="cafaxc", params="human-quadriceps", excitation=None, mtu=Non
     from .engines.compiled import entries
 
     run = entries(setup.model, setup.segment)[0]
-    x_out, status, t, x, stats = run(setup.x0, setup.t_out, setup.segments, setup.smooth, setup.p, setup.inputs, rtol,
-                                     atol, h_max, max_steps)
+    n_t = setup.t_out.size
+    x_out = np.full((n_t, setup.x0.size), np.nan)
+    stats = np.zeros(3, np.int64)
+    l_mt = np.empty(n_t) if setup.segment else setup.l_mt(None)  # the entry fills a moving segment's
+    forces = np.empty((n_t, 3))
+    status, t, x = run(setup.x0, setup.t_out, setup.segments, setup.smooth, setup.p, setup.inputs, rtol, atol, h_max,
+                       max_steps, x_out, stats, l_mt, forces)
     if status != 0:
         raise setup.failure(status, t, x)
     return setup.result(x_out, {"steps": int(stats[0]), "rejected": int(stats[1]), "rhs_evaluations": int(stats[2]),
-                                "engine": "numba-dopri5", "status": 0, "failure": ""})
+                                "engine": "numba-dopri5", "status": 0, "failure": ""}, l_mt=l_mt, forces=forces)
 
 
 # Fields that enter the compiled parameter vector directly: varying them changes neither derived quantities

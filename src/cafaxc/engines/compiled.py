@@ -14,6 +14,7 @@ from ..equations.segment import segment_acceleration, segment_mtu_length
 from ..models.layout import L_MT0, MOMENT_ARM
 from ..models.stages import se_force_newton
 from .dopri import dopri5
+from .status import OK
 
 _SOURCES = sorted((Path(__file__).resolve().parent.parent).rglob("*.py"))
 # numba's cache only tracks the file of the entry point, not the files of the functions it inlines; key the
@@ -108,6 +109,9 @@ _ENTRIES = {}
 def entries(model, segment):
     """(simulate, batch, evaluate_rhs, batch_each) compiled for ``model``; ``segment`` selects the moving-joint system.
 
+    ``simulate`` writes into arrays its caller allocates (see `cafaxc.simulation.simulate`) and returns
+    (status, t, x); the others allocate and return their outputs.
+
     ``batch`` runs parameter sets on one excitation (each member its own MTU coefficients); ``batch_each`` runs
     members with their own excitation, MTU path and restart times (stacked arrays with per-member offsets).
     """
@@ -121,12 +125,20 @@ def _build(model, segment):
     system = system_for(model, segment)
     relax = model.relaxations  # a compile-time constant of the entries
 
-    def simulate(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps):
-        x_out = np.full((t_out.size, x0.size), np.nan)
-        stats = np.zeros(3, np.int64)
+    fill = _forces_fill(model)
+    n_muscle = model.n_states
+
+    def simulate(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_out, stats, l_mt, forces):
+        # the caller allocates the outputs (x_out NaN, stats zero): no array constructors compiled here; on success
+        # the entry also fills the MTU length (moving segment; given for a prescribed path) and the forces table
         status, t, x = dopri5(system, x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_out,
                               stats, relax)
-        return x_out, status, t, x, stats
+        if status == OK:
+            if segment:
+                for i in range(t_out.size):
+                    l_mt[i] = segment_mtu_length(x_out[i, n_muscle], p[L_MT0], p[MOMENT_ARM])
+            fill(x_out, p, l_mt, forces)
+        return status, t, x
 
     def batch(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps):
         # member i runs on its own MTU path: inp with the MTU coefficients replaced by mtu_coefficients[i]
@@ -173,9 +185,9 @@ def _build(model, segment):
                                                                       (evaluate, False), (batch_each, True)))
 
 
-def forces_entry(model):
-    """Compiled (F_se, F_pe, F_ce) over an output table, and over a batch of tables (parallel)."""
-    key = (model.name, "forces")
+def _forces_fill(model):
+    """The compiled loop writing (F_se, F_pe, F_ce) of each output row into a table (one per model)."""
+    key = (model.name, "fill")
     if key not in _ENTRIES:
         forces = model.forces
 
@@ -184,7 +196,18 @@ def forces_entry(model):
                 f = forces(x_out[i], p, l_mt[i])
                 out[i, 0], out[i, 1], out[i, 2] = f[0], f[1], f[2]
 
-        fill = _unique(fill, forces)
+        _ENTRIES[key] = _unique(fill, forces)
+    return _ENTRIES[key]
+
+
+def forces_entry(model):
+    """Compiled (F_se, F_pe, F_ce) over an output table, and over a batch of tables (parallel).
+
+    `simulate`'s entry fills its forces itself; these serve the other engines and the batches.
+    """
+    key = (model.name, "forces")
+    if key not in _ENTRIES:
+        fill = _forces_fill(model)
 
         def forces_table(x_out, p, l_mt):
             out = np.empty((x_out.shape[0], 3))

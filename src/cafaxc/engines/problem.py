@@ -95,7 +95,8 @@ class EngineInput:
         """A `Result` from the state table ``x_out`` at ``t_out`` and the solver statistics.
 
         ``u``, ``l_mt`` (at ``t_out``) and ``forces`` ((n_t, 3): F_se, F_pe, F_ce in N), when given, are this run's
-        rows computed with other runs' (`cafaxc.simulate_members`); they are the Result's arrays, not copied.
+        rows computed by the engine (`cafaxc.simulate`'s compiled entry) or with other runs'
+        (`cafaxc.simulate_members`); they are the Result's arrays, not copied.
         """
         from .compiled import forces_entry
 
