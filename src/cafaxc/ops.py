@@ -5,8 +5,10 @@ CasADi symbols (``SX``/``MX``/``DM``), so one definition of an equation serves t
 and the optimal-control engine.
 """
 import math
+import operator
 
-from numba.extending import overload
+from numba.core import types
+from numba.extending import lower_builtin, overload, type_callable
 from numba.extending import register_jitable as _numba_register_jitable
 
 try:  # CasADi is a declared dependency; keep the float path usable without it.
@@ -106,36 +108,85 @@ def erfcx(z):
 
 # ---- numba implementations -------------------------------------------------------------------
 
-def _unary(fn):
-    def typer(x):
-        return lambda x: fn(x)
+# exp … fabs, fmax, fmin and where are typed and lowered as numba builtins (numba's own implementation of the math
+# function, a compare-and-select), not as ``overload`` functions: an overload is a compiled function of its own for
+# every argument type, ~15 ms of a cold first call each.
 
-    return typer
-
-
-overload(exp, jit_options=_JIT_OPTIONS)(_unary(math.exp))
-overload(log, jit_options=_JIT_OPTIONS)(_unary(math.log))
-overload(sqrt, jit_options=_JIT_OPTIONS)(_unary(math.sqrt))
-overload(sin, jit_options=_JIT_OPTIONS)(_unary(math.sin))
-overload(cos, jit_options=_JIT_OPTIONS)(_unary(math.cos))
-overload(tanh, jit_options=_JIT_OPTIONS)(_unary(math.tanh))
-overload(erf, jit_options=_JIT_OPTIONS)(_unary(math.erf))
-overload(fabs, jit_options=_JIT_OPTIONS)(_unary(abs))
+def _lower_call(context, builder, fn, argtys, args):
+    """numba's lowering of the call ``fn(*args)`` for argument types ``argtys``: (value, its type)."""
+    fnty = context.typing_context.resolve_value_type(fn)
+    sig = context.typing_context.resolve_function_type(fnty, tuple(argtys), {})
+    args = [context.cast(builder, v, t, s) for v, t, s in zip(args, argtys, sig.args)]
+    return context.get_function(fnty, sig)(builder, args), sig.return_type
 
 
-@overload(fmax, jit_options=_JIT_OPTIONS)
-def _fmax_nb(a, b):
-    return lambda a, b: a if a > b else b
+def _builtin(fn, typer, lower, *argkinds):
+    type_callable(fn)(lambda context: typer(context))
+    lower_builtin(fn, *argkinds)(lower)
 
 
-@overload(fmin, jit_options=_JIT_OPTIONS)
-def _fmin_nb(a, b):
-    return lambda a, b: a if a < b else b
+def _unary(fn, base):
+    """``fn(x)`` in compiled code is ``base(x)`` (``math.exp``, ``abs``, …) for a scalar ``x``."""
+
+    def typer(context):
+        def typing(x):
+            if isinstance(x, (types.Number, types.Boolean)):
+                return context.resolve_function_type(context.resolve_value_type(base), (x,), {}).return_type
+            return None
+
+        return typing
+
+    def lower(context, builder, sig, args):
+        value, ty = _lower_call(context, builder, base, sig.args, args)
+        return context.cast(builder, value, ty, sig.return_type)
+
+    _builtin(fn, typer, lower, types.Any)
 
 
-@overload(where, jit_options=_JIT_OPTIONS)
-def _where_nb(cond, a, b):
-    return lambda cond, a, b: a if cond else b
+def _select(fn, compare):
+    """``fn(a, b)`` in compiled code is ``a if compare(a, b) else b`` for scalars ``a``, ``b``."""
+
+    def typer(context):
+        def typing(a, b):
+            if all(isinstance(x, (types.Number, types.Boolean)) for x in (a, b)):
+                return context.unify_pairs(a, b)
+            return None
+
+        return typing
+
+    def lower(context, builder, sig, args):
+        pick, ty = _lower_call(context, builder, compare, sig.args, args)
+        pick = context.cast(builder, pick, ty, types.boolean)
+        a, b = (context.cast(builder, v, t, sig.return_type) for v, t in zip(args, sig.args))
+        return builder.select(pick, a, b)
+
+    _builtin(fn, typer, lower, types.Any, types.Any)
+
+
+for _fn, _base in ((exp, math.exp), (log, math.log), (sqrt, math.sqrt), (sin, math.sin), (cos, math.cos),
+                   (tanh, math.tanh), (erf, math.erf), (fabs, abs)):
+    _unary(_fn, _base)
+_select(fmax, operator.gt)
+_select(fmin, operator.lt)
+
+
+def _where_typer(context):
+    def typing(cond, a, b):
+        if all(isinstance(x, (types.Number, types.Boolean)) for x in (cond, a, b)):
+            return context.unify_pairs(a, b)
+        return None
+
+    return typing
+
+
+def _where_lower(context, builder, sig, args):
+    """``a if cond else b``."""
+    cond = context.is_true(builder, sig.args[0], args[0])
+    a, b = (context.cast(builder, v, t, sig.return_type) for v, t in zip(args[1:], sig.args[1:]))
+    return builder.select(cond, a, b)
+
+
+_builtin(where, _where_typer, _where_lower, types.Any, types.Any, types.Any)
 
 
 @overload(erfcx, jit_options=_JIT_OPTIONS)
