@@ -163,3 +163,23 @@ def test_members_on_table_inputs_equal_serial_simulate(human):
             single = cafaxc.simulate("cafaxc", human, cafaxc.Sampled(tuple(t), tuple(u[:, i]), kind=kind),
                                      cafaxc.LengthTrajectory(tuple(t), tuple(lengths[:, i])), t_out=t)
             _assert_same_run(member, single)
+
+
+@pytest.mark.parametrize("mtu", [None, "segment"])
+def test_members_record_a_failed_member(human, mtu):
+    """A step budget exactly what the 2 ms member needs: the member with a 1 µs activation transient runs out of
+    steps. Its states and forces (filled by the integration entry only for members that succeed) are NaN, as is a
+    moving segment's l_MT; a prescribed path's l_MT and the excitation stay tabulated; the other member is its
+    `simulate`."""
+    path = cafaxc.Segment() if mtu else None
+    need = cafaxc.simulate("cafaxc", human, cafaxc.Step(), path).stats["steps"]
+    members = [(human, cafaxc.Step(), path), (human.replace(tau_act=1e-6), cafaxc.Step(), path)]
+    good, bad = cafaxc.simulate_members("cafaxc", members, max_steps=need, failures="record")
+    _assert_same_run(good, cafaxc.simulate("cafaxc", human, cafaxc.Step(), path, max_steps=need))
+    assert bad.stats["status"] == 3 and "too many steps" in bad.stats["failure"]
+    for values in (bad.F_se, bad.F_pe, bad.F_ce, *bad.states.values()):
+        assert np.all(np.isnan(values))
+    assert np.all(np.isnan(bad.l_mt)) if mtu else np.array_equal(bad.l_mt, good.l_mt)
+    assert np.array_equal(bad.u, good.u)
+    with pytest.raises(cafaxc.IntegrationError, match="member 1 of model 'cafaxc' failed"):
+        cafaxc.simulate_members("cafaxc", members, max_steps=need)

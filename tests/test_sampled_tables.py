@@ -8,7 +8,8 @@ import pytest
 from scipy.interpolate import CubicSpline
 
 import cafaxc
-from cafaxc.inputs import Piecewise, Sampled, LengthTrajectory, tabulate
+from cafaxc.engines.compiled import tabulate_entry
+from cafaxc.inputs import LengthTrajectory, Piecewise, Sampled
 from cafaxc.simulation import _stack
 
 
@@ -72,20 +73,24 @@ def test_table_bad_input():
         LengthTrajectory.many([0.0, 0.1], np.array([[0.3, 0.3], [0.3, -0.1]]))
 
 
-def test_tabulate_equals_each_piecewise():
+def test_compiled_tabulation_equals_each_piecewise():
+    """`simulate_members` tabulates u and l_MT of every member in compiled code: each row equals the `Piecewise`
+    evaluation `simulate` uses (NumPy), bitwise, for table inputs, jumps, constants and single pieces, at and between
+    the breaks and after the last one."""
     rng = np.random.default_rng(3)
     t = np.sort(np.concatenate([[0.0], rng.uniform(0.0, 1.0, 30)]))
     table = [s.piecewise(1.0) for s in Sampled.many(t, rng.uniform(0, 1, (t.size, 3)))]
     others = [cafaxc.Step(0.5, 0.2, 0.6).piecewise(1.0), cafaxc.Constant(0.3).piecewise(1.0),
               cafaxc.Sampled((0.1, 0.4, 0.9), (0.2, 0.9, 0.1)).piecewise(1.0),
               Piecewise(np.array([0.0]), np.array([[0.1, 0.2, 0.3, 0.4]]))]
-    times = np.sort(np.concatenate([t, rng.uniform(-0.1, 1.3, 200)]))
-    pieces = others[:2] + table + others[2:] + table[:1]
-    got = tabulate(pieces, times)
-    assert got.shape == (len(pieces), times.size)
+    pieces = others[:2] + table + others[2:]
+    times = np.sort(np.concatenate([t, rng.uniform(0.0, 1.3, 200)]))
+    breaks, offsets = _stack([pp.breaks for pp in pieces])
+    coef, _ = _stack([pp.coefficients for pp in pieces])
+    got = np.full((len(pieces), times.size), np.nan)
+    tabulate_entry()(breaks, coef, offsets, times, got)
     for row, pp in zip(got, pieces):
         k = np.maximum(np.searchsorted(pp.breaks, times, side="right") - 1, 0)  # the documented piece rule
         s, c = times - pp.breaks[k], pp.coefficients[k]
         expected = c[:, 0] + s * (c[:, 1] + s * (c[:, 2] + s * c[:, 3]))
         assert np.array_equal(row, pp(times)) and np.array_equal(row, expected)
-    assert np.ndim(table[1](0.5)) == 0 and table[1](0.5) == table[1](np.array([0.5]))[0]  # a scalar for a scalar

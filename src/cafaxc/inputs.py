@@ -32,56 +32,11 @@ class Piecewise:
             if not (c[1] or c[2] or c[3]):
                 return np.full(t.shape, c[0]) if t.ndim else float(c[0])
             return c[0] + s * (c[1] + s * (c[2] + s * c[3]))
-        return _cubic(self.coefficients, self.breaks, _piece_index(self.breaks, t), t)
-
-
-def _piece_index(breaks, t):
-    """Index of the piece holding each time of ``t`` (right-continuous at breaks; the first piece before it)."""
-    return np.maximum(np.searchsorted(breaks, t, side="right") - 1, 0)
-
-
-def _cubic(coefficients, breaks, k, t):
-    """c0 + c1 s + c2 s² + c3 s³ of pieces ``k`` at ``t`` (s = t − breaks[k]): (n_t,) from ``coefficients`` (n, 4),
-    (m, n_t) from (m, n, 4). Horner's rule in place (the same operations, so the same bits, as the expression
-    c0 + s (c1 + s (c2 + s c3))), gathering one coefficient at a time."""
-    shape = np.shape(t)
-    k = np.reshape(k, -1)
-    s = np.reshape(t, -1) - breaks[k]
-    out = np.take(coefficients[..., 3], k, axis=-1, mode="clip")
-    part = np.empty_like(out)
-    for j in (2, 1, 0):
-        out *= s
-        out += np.take(coefficients[..., j], k, axis=-1, out=part, mode="clip")
-    return out.reshape(coefficients.shape[:-2] + shape)[()]
-
-
-def tabulate(pieces, t):
-    """Several `Piecewise` at the same times: an (m, n_t) array whose row i equals ``pieces[i](t)`` bitwise.
-
-    Pieces sharing one ``breaks`` array (the inputs of `Sampled.many`) share the search for their pieces, and
-    pieces whose coefficients are consecutive rows of one (m, n, 4) array (likewise) are evaluated in one pass.
-    """
-    t = np.asarray(t, dtype=float)
-    out = np.empty((len(pieces), t.size))
-    i = 0
-    while i < len(pieces):
-        pp = pieces[i]
-        j = i + 1
-        if pp.breaks.size == 1:
-            out[i] = pp(t)
-            i = j
-            continue
-        while j < len(pieces) and pieces[j].breaks is pp.breaks:
-            j += 1
-        k = _piece_index(pp.breaks, t)
-        rows = _consecutive_rows([q.coefficients for q in pieces[i:j]])
-        if rows is not None:
-            out[i:j] = _cubic(rows, pp.breaks, k, t)
-        else:
-            for r in range(i, j):
-                out[r] = _cubic(pieces[r].coefficients, pp.breaks, k, t)
-        i = j
-    return out
+        k = np.searchsorted(self.breaks, t, side="right") - 1
+        k = np.maximum(k, 0)
+        s = t - self.breaks[k]
+        c = self.coefficients[k]
+        return c[..., 0] + s * (c[..., 1] + s * (c[..., 2] + s * c[..., 3]))
 
 
 def _consecutive_rows(arrays):

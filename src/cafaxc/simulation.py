@@ -13,8 +13,7 @@ from .engines.problem import EngineInput
 from .equations.segment import segment_mtu_length
 from .engines.status import IntegrationError, describe
 from .inputs import (Constant, FixedAngle, FunctionOfTime, LengthTrajectory, Piecewise, Sampled, Segment, Step,
-                     _consecutive_rows, check_levels, check_start_length, excitation_from, mtu_from,
-                     tabulate)
+                     _consecutive_rows, check_levels, check_start_length, excitation_from, mtu_from)
 from .models import get_model
 from .models import layout
 from .models.initial import fibre_equilibrium, mtu_length_at
@@ -635,7 +634,7 @@ def simulate_members(model="cafaxc", members=(), *, labels=None, duration=0.3, d
     if len({s.segment for s in setups}) != 1:
         raise ParameterError("simulate_members needs every member on a prescribed MTU path or every member on a "
                              "moving Segment, not a mix")
-    from .engines.compiled import entries, forces_entry
+    from .engines.compiled import entries, tabulate_entry
 
     segments, seg_off = _stack([s.segments for s in setups])
     smooth, _ = _stack([s.smooth for s in setups])
@@ -645,15 +644,24 @@ def simulate_members(model="cafaxc", members=(), *, labels=None, duration=0.3, d
     m_coef, _ = _stack([s.inputs[3] for s in setups])
     run = entries(base.model, base.segment)[3]
     ps = np.array([s.p for s in setups])
+    # u and a prescribed l_MT of every member tabulated in one compiled pass; the integration entry fills each
+    # member's forces (and a moving segment's l_MT) in its own parallel iteration
+    tabulate = tabulate_entry()
+    u = np.empty((len(setups), base.t_out.size))
+    tabulate(u_breaks, u_coef, u_off, base.t_out, u)
+    l_mt = np.empty_like(u)
+    if not base.segment:
+        tabulate(m_breaks, m_coef, m_off, base.t_out, l_mt)
+    forces = np.empty(u.shape + (3,))
     x_out, status, t_fail, stats = run(np.array([s.x0 for s in setups]), base.t_out, segments, smooth, seg_off, ps,
                                        u_breaks, u_coef, u_off, m_breaks, m_coef, m_off,
-                                       np.array([s.inputs[4] for s in setups]), rtol, atol, h_max, max_steps)
+                                       np.array([s.inputs[4] for s in setups]), rtol, atol, h_max, max_steps, l_mt,
+                                       forces)
     _blank_failures(x_out, status, t_fail, failures, base.model.name, labels.__getitem__)
-    # the outputs of every member at once: u and l_MT tabulated together, the forces in one parallel compiled call
-    u = tabulate([s.excitation for s in setups], base.t_out)
-    l_mt = (np.array([s.l_mt(x) for s, x in zip(setups, x_out)]) if base.segment
-            else tabulate([s.mtu_length for s in setups], base.t_out))
-    forces = forces_entry(base.model)[1](x_out, ps, l_mt)
+    failed = status != 0
+    forces[failed] = np.nan
+    if base.segment:
+        l_mt[failed] = np.nan
     return [s.result(x_out[i], {"steps": int(stats[i, 0]), "rejected": int(stats[i, 1]),
                                 "rhs_evaluations": int(stats[i, 2]), "engine": "numba-dopri5",
                                 "status": int(status[i]), "failure": _member_failure(base, int(status[i]), t_fail[i])},

@@ -156,10 +156,11 @@ def _build(model, segment):
         return x_out, status, t_fail, stats
 
     def batch_each(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off,
-                   seg_vecs, rtol, atol, h_max, max_steps):
+                   seg_vecs, rtol, atol, h_max, max_steps, l_mt, forces):
         # member i runs on its own inputs: rows u_off[i]:u_off[i+1] of the stacked excitation pieces, rows
         # m_off[i]:m_off[i+1] of the stacked MTU-path pieces, segments[seg_off[i]:seg_off[i+1]] as segment
-        # boundaries (smooth[seg_off[i]:seg_off[i+1]] their flags)
+        # boundaries (smooth[seg_off[i]:seg_off[i+1]] their flags); a member that succeeds also fills its row of
+        # the MTU lengths (moving segment; given for a prescribed path) and of the forces table (m, n_t, 3)
         m = ps.shape[0]
         x_out = np.full((m, t_out.size, x0s.shape[1]), np.nan)
         status = np.zeros(m, np.int64)
@@ -173,6 +174,11 @@ def _build(model, segment):
                               h_max, max_steps, x_out[i], stats[i], relax)
             status[i] = st
             t_fail[i] = t
+            if st == OK:
+                if segment:
+                    for j in range(t_out.size):
+                        l_mt[i, j] = segment_mtu_length(x_out[i, j, n_muscle], ps[i, L_MT0], ps[i, MOMENT_ARM])
+                fill(x_out[i], ps[i], l_mt[i], forces[i])
         return x_out, status, t_fail, stats
 
     def evaluate(t, x, p, inp):
@@ -222,3 +228,29 @@ def forces_entry(model):
 
         _ENTRIES[key] = (cached_entry(forces_table, model.name), cached_entry(forces_batch, model.name, True))
     return _ENTRIES[key]
+
+
+def tabulate_entry():
+    """Compiled values of stacked piecewise cubics at shared times (one pass per member over its breaks).
+
+    ``tabulate_each(breaks, coef, off, t, out)``: member i's pieces are rows off[i]:off[i+1] of ``breaks`` (s) and
+    ``coef`` (n, 4); ``out[i, j]`` is its value at t[j] by the rule of `cafaxc.inputs.Piecewise` (the piece with the
+    last break at or before t, c0 + s (c1 + s (c2 + s c3)), s = t − break: the same operations, hence the same
+    bits, as NumPy's evaluation).
+    """
+    if "tabulate" not in _ENTRIES:
+        def tabulate_each(breaks, coef, off, t, out):
+            for i in range(off.size - 1):
+                b = breaks[off[i]:off[i + 1]]
+                c = coef[off[i]:off[i + 1]]
+                k = 0
+                for j in range(t.size):
+                    if t[j] < b[k]:  # t went back (never for output times): search from the first piece
+                        k = 0
+                    while k + 1 < b.size and b[k + 1] <= t[j]:
+                        k += 1
+                    s = t[j] - b[k]
+                    out[i, j] = c[k, 0] + s * (c[k, 1] + s * (c[k, 2] + s * c[k, 3]))
+
+        _ENTRIES["tabulate"] = cached_entry(tabulate_each, "inputs")
+    return _ENTRIES["tabulate"]
