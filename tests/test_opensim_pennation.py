@@ -75,8 +75,11 @@ def test_initial_equilibrium_closed_form(pennate):
 @pytest.mark.parametrize("model", ["dm", "cafaxc"])
 def test_cross_bridge_velocity_keeps_the_pennated_equilibrium(pennate, model):
     # The compatibility velocity is derived from d/dt[F_T − (F_P + F_CE) cos α] = 0; if any pennation term were
-    # wrong the residual would drift during a tetanus with the MTU shortening and lengthening.
-    r = simulate(model, pennate, 1.0, Ramp(velocity=-0.1, hold=0.1, duration=0.1), duration=0.35, dt=0.001)
+    # wrong the residual would drift during a tetanus with the MTU shortening and lengthening. Integrated at rtol
+    # 1e-8 like the unpennated test (test_models): at rtol 1e-6 a step may leave ℓ_M off by ~1e-7 m, ~0.1 N of
+    # tendon force, more than the bound below (the integration error, not the equations).
+    r = simulate(model, pennate, 1.0, Ramp(velocity=-0.1, hold=0.1, duration=0.1), duration=0.35, dt=0.001,
+                 rtol=1e-8, atol=1e-10)
     assert r.F_se.max() > 0.5 * pennate.f_max
     assert np.max(np.abs(r.residual)) < 1e-5 * pennate.f_max
     # and the pennated muscle differs from the unpennated one

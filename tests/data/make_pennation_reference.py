@@ -5,7 +5,11 @@ The pennation stage must leave every zero-pennation result bit-for-bit unchanged
 Regenerate only if a deliberate numerical change elsewhere moves these runs, from a checkout WITHOUT that
 change's pennation dependence, e.g. ``PYTHONPATH=src python tests/data/make_pennation_reference.py``.
 Regenerated once: commit eed4029 plus the DP5 relaxation step cap (engines/dopri.py RELAX_*, which moves the
-two ramp runs), applied to that pre-pennation checkout.
+two ramp runs), applied to that pre-pennation checkout. Regenerated again for the exact excitation-driven state
+(dopri5 ``driven``, which moves every run but the Huxley one) from the current code: with that treatment switched
+off (``driven`` returning −1) the current code still reproduced the previous arrays bit for bit, so the pennation
+stage's zero-pennation identity held before the regeneration; the treatment touches only how the activation state
+is advanced, never the pennation terms.
 """
 from pathlib import Path
 

@@ -11,8 +11,8 @@ import numpy as np
 from ..ops import register_jitable
 
 from ..equations.segment import segment_acceleration, segment_mtu_length
-from ..models.layout import L_MT0, MOMENT_ARM
-from ..models.stages import se_force_newton
+from ..models.layout import L_MT0, MOMENT_ARM, SWITCH_WIDTH
+from ..models.stages import activation_segment, se_force_newton
 from .dopri import dopri5
 from .status import OK
 
@@ -57,6 +57,37 @@ def eval_piece(breaks, coef, t, t_lo):
     value = coef[k, 0] + s * (coef[k, 1] + s * (coef[k, 2] + s * coef[k, 3]))
     slope = coef[k, 1] + s * (2.0 * coef[k, 2] + 3.0 * s * coef[k, 3])
     return value, slope
+
+
+@register_jitable
+def constant_on(breaks, coef, t_lo, t_hi):
+    """(True, value) if the piecewise cubic is one constant on (t_lo, t_hi) (judged by its coefficients), else (False, 0)."""
+    first = piece_at(breaks, t_lo, t_lo)
+    last = piece_at(breaks, t_hi, t_lo)
+    value = coef[first, 0]
+    for k in range(first, last + 1):
+        if coef[k, 0] != value or coef[k, 1] != 0.0 or coef[k, 2] != 0.0 or coef[k, 3] != 0.0:
+            return False, 0.0
+    return True, value
+
+
+def _driven(index):
+    """The ``driven`` callback of `dopri5` for a model whose excitation drives the activation state ``index``.
+
+    Over a segment on which the excitation is one constant and the τ switch is sharp (docs/model.md §3.2), it returns
+    (index, target, τ) from `activation_segment`; otherwise (−1, 0, 1) and the state is integrated.
+    """
+
+    def driven(t_lo, t_hi, x, p, inp):
+        if p[SWITCH_WIDTH] == 0.0:
+            constant, u = constant_on(inp[0], inp[1], t_lo, t_hi)
+            if constant:
+                target, tau = activation_segment(u, x[index], p)
+                return index, target, tau
+        return -1, 0.0, 1.0
+
+    driven.__name__ = driven.__qualname__ = f"driven_{index}"
+    return register_jitable(driven)
 
 
 def _prescribed_system(rhs):
@@ -124,6 +155,7 @@ def entries(model, segment):
 def _build(model, segment):
     system = system_for(model, segment)
     relax = model.relaxations  # a compile-time constant of the entries
+    driven = _driven(model.state_names.index(model.activation_states[0]))
 
     fill = _forces_fill(model)
     n_muscle = model.n_states
@@ -132,7 +164,7 @@ def _build(model, segment):
         # the caller allocates the outputs (x_out NaN, stats zero): no array constructors compiled here; on success
         # the entry also fills the MTU length (moving segment; given for a prescribed path) and the forces table
         status, t, x = dopri5(system, x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_out,
-                              stats, relax)
+                              stats, relax, driven)
         if status == OK:
             if segment:
                 for i in range(t_out.size):
@@ -150,7 +182,7 @@ def _build(model, segment):
         for i in numba.prange(m):
             member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
             st, t, x = dopri5(system, x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max,
-                              max_steps, x_out[i], stats[i], relax)
+                              max_steps, x_out[i], stats[i], relax, driven)
             status[i] = st
             t_fail[i] = t
         return x_out, status, t_fail, stats
@@ -171,7 +203,7 @@ def _build(model, segment):
                           m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
             lo, hi = seg_off[i], seg_off[i + 1]
             st, t, x = dopri5(system, x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol,
-                              h_max, max_steps, x_out[i], stats[i], relax)
+                              h_max, max_steps, x_out[i], stats[i], relax, driven)
             status[i] = st
             t_fail[i] = t
             if st == OK:

@@ -11,6 +11,7 @@ compiles a slice assignment's shape check together with its error-message format
 import numpy as np
 from ..ops import register_jitable
 
+from ..equations.activation import first_order_solution
 from ..models.layout import SWITCH_WIDTH
 from .status import NOT_FINITE, OK, STEP_TOO_SMALL, TOO_MANY_STEPS
 
@@ -89,11 +90,14 @@ RELAX_GAP = 1e-14
 
 
 @register_jitable
-def _relaxation_step(f0, p, relax, blended):
+def _relaxation_step(f0, p, relax, blended, exact):
     """Step cap from the relaxation states ``relax`` (rows: state index, τ-rise slot, τ-fall slot in ``p``).
 
     The τ of the branch the state is on (rising if ẏ > 0) sets the resolving cap; the shorter τ the stable cap
-    and, with the smooth τ switch (``blended``), both.
+    and, with the smooth τ switch (``blended``), both. State ``exact`` (an index, or −1) is taken from its closed
+    form and cannot overshoot, so its resolving cap is never below its stable cap; the stable cap stays, because
+    it also keeps the steps of a stiff contraction state inside DP5's stability interval once the activation has
+    converged (without it a Hill fibre at rest creeps to its equilibrium with a global error above tolerance).
     """
     h = np.inf
     for r in range(relax.shape[0]):
@@ -103,14 +107,47 @@ def _relaxation_step(f0, p, relax, blended):
         tau_min = min(tau_rise, tau_fall)
         if abs(rate) * max(tau_rise, tau_fall) > RELAX_GAP:
             tau = tau_min if blended else (tau_rise if rate > 0.0 else tau_fall)
-            h = min(h, RELAX_STEP * tau)
+            cap = RELAX_STEP * tau
+            if relax[r, 0] == exact:
+                cap = max(cap, RELAX_STABLE * tau_min)
+            h = min(h, cap)
         else:
             h = min(h, RELAX_STABLE * tau_min)
     return h
 
 
+# A relaxation state whose target is another state (facilitation r → calcium c) switches τ where the two cross: its
+# rate passes through zero with a jump of its slope, a kink DP5's error estimate does not see (a twitch's r was off
+# by 60 rtol past its peak). Where the driving state is exact, a step across such a crossing is redone ending at
+# the crossing (estimated linearly from the gap target − state = rate·τ, which is smooth there), at most
+# SWITCH_TRIES times, unless it lies within SWITCH_MARGIN of an end of the step (a kink there costs ~(margin h)³).
+SWITCH_TRIES = 3
+SWITCH_MARGIN = 0.01
+
+
 @register_jitable
-def dopri5(system, x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_out, stats, relax):
+def _switch_fraction(k, p, relax, exact):
+    """Fraction of the step at which the first relaxation state other than ``exact`` crosses its target, or 1.
+
+    The gap target − state is rate × τ of the branch (``relax`` rows: state, τ-rise slot, τ-fall slot); it is
+    interpolated linearly between the start (``k[0]``) and the end (``k[6]``) of the step.
+    """
+    theta = 1.0
+    for r in range(relax.shape[0]):
+        i = relax[r, 0]
+        if i != exact:
+            a0 = k[0, i]
+            a1 = k[6, i]
+            if (a0 > 0.0 and a1 < 0.0) or (a0 < 0.0 and a1 > 0.0):
+                g0 = a0 * (p[relax[r, 1]] if a0 > 0.0 else p[relax[r, 2]])
+                g1 = a1 * (p[relax[r, 1]] if a1 > 0.0 else p[relax[r, 2]])
+                theta = min(theta, g0 / (g0 - g1))
+    return theta
+
+
+@register_jitable
+def dopri5(system, x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_out, stats, relax,
+           driven):
     """Integrate over consecutive ``segments``, writing states at ``t_out`` into ``x_out``.
 
     No step crosses a boundary. At a boundary ``segments[i]`` with ``smooth[i]`` false (an input jump) the
@@ -120,6 +157,13 @@ def dopri5(system, x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_s
     Returns (status, t, x) with status OK or the failure code, the time and state where it stopped.
     ``stats`` receives [accepted steps, rejected steps, rhs evaluations]; ``relax`` lists the first-order
     relaxation states whose steps are capped (see RELAX_STEP).
+
+    ``driven(t_lo, t_hi, x, p, inp)`` returns (index, target, τ) of a state that relaxes to a constant target over
+    the whole segment [t_lo, t_hi] (the excitation-driven activation under a constant excitation), or index −1.
+    That state is then exact, never integrated: its stage values, its final value and its dense output are
+    `first_order_solution` from its value at t_lo (its stage derivatives come from the system at those values),
+    its error estimate is zero and its resolving cap is relaxed (`_relaxation_step`); a step in which another
+    relaxation state crosses its target ends at the crossing (`SWITCH_TRIES`).
     """
     n = x0.size
     x = np.empty(n)
@@ -142,16 +186,19 @@ def dopri5(system, x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_s
         t = segments[seg]
         t_lo = t
         t_hi = segments[seg + 1]
+        d, d_target, d_tau = driven(t_lo, t_hi, x, p, inp)
+        d0 = x[d] if d >= 0 else 0.0  # the exact state's value at t_lo
         if seg == 0 or not smooth[seg]:
             system(t, t_lo, x, p, inp, k[0])
             stats[2] += 1
             h = _initial_step(system, t, t_lo, x, k[0], p, inp, rtol, atol, h_max, t_hi - t)
             stats[2] += 1
+        tries = 0
         while t < t_hi:
             if steps >= max_steps:
                 return TOO_MANY_STEPS, t, x
             last = False
-            h = min(h, _relaxation_step(k[0], p, relax, p[SWITCH_WIDTH] > 0.0))
+            h = min(h, _relaxation_step(k[0], p, relax, p[SWITCH_WIDTH] > 0.0, d))
             h_free = h  # the step before it is shortened to end at t_hi
             if t + h >= t_hi or t + 1.01 * h >= t_hi:
                 h = t_hi - t
@@ -165,6 +212,8 @@ def dopri5(system, x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_s
                         acc += h * _A[s, m] * k[m, i]
                     xs[i] = acc
                 ts = t_hi if (last and _C[s] == 1.0) else t + _C[s] * h
+                if d >= 0:
+                    xs[d] = first_order_solution(d_target, d0, d_tau, ts - t_lo)
                 system(ts, t_lo, xs, p, inp, k[s])
             stats[2] += 6
             finite = True
@@ -178,9 +227,20 @@ def dopri5(system, x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_s
                 err[i] = e
                 if not np.isfinite(acc):
                     finite = False
+            t_new = t_hi if last else t + h
+            if d >= 0:
+                x_new[d] = first_order_solution(d_target, d0, d_tau, t_new - t_lo)
+                err[d] = 0.0
             en = _error_norm(err, x, x_new, rtol, atol) if finite else np.inf
+            if en <= 1.0 and d >= 0 and tries < SWITCH_TRIES:
+                theta = _switch_fraction(k, p, relax, d)
+                if SWITCH_MARGIN < theta < 1.0 - SWITCH_MARGIN:  # redo the step ending at the crossing
+                    tries += 1
+                    stats[1] += 1
+                    h *= theta
+                    continue
             if en <= 1.0:
-                t_new = t_hi if last else t + h
+                tries = 0
                 while j < n_out and t_out[j] <= t_new:
                     theta = (t_out[j] - t) / h
                     for m in range(7):  # the interpolant's weights at θ, shared by every state
@@ -190,6 +250,8 @@ def dopri5(system, x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_s
                         for m in range(7):
                             acc += k[m, i] * q[m]
                         x_out[j, i] = x[i] + h * acc
+                    if d >= 0:
+                        x_out[j, d] = first_order_solution(d_target, d0, d_tau, t_out[j] - t_lo)
                     j += 1
                 t = t_new
                 for i in range(n):

@@ -64,7 +64,7 @@ def _integrate_segment(solver, setup, max_step, t_out, rows, x_out, method):
         if stop > solver.t:
             solver.t_bound, solver.status = stop, "running"
             while solver.status == "running":
-                solver.max_step = min(max_step, _relaxation_step(solver.f, setup.p, relax, blended))
+                solver.max_step = min(max_step, _relaxation_step(solver.f, setup.p, relax, blended, -1))
                 message = solver.step()
                 if solver.status == "failed":
                     raise IntegrationError(f"SciPy {method} failed at t = {solver.t:.6g} s: {message}")

@@ -1,7 +1,7 @@
 """First-order activation, calcium and facilitation dynamics (docs/model.md §3)."""
 from ..ops import register_jitable
 
-from ..ops import fmax, tanh, where
+from ..ops import exp, fmax, tanh, where
 
 
 @register_jitable
@@ -28,3 +28,14 @@ def first_order_time_constant(target, state, tau_rise, tau_fall, switch_width):
 def first_order_rate(target, state, tau_rise, tau_fall, switch_width):
     """d(state)/dt = (target − state)/τ with τ from `first_order_time_constant` (§3.2, §3.3)."""
     return (target - state) / first_order_time_constant(target, state, tau_rise, tau_fall, switch_width)
+
+
+@register_jitable
+def first_order_solution(target, state0, tau, elapsed):
+    """State after ``elapsed`` s of d(state)/dt = (target − state)/τ from ``state0``, target and τ constant (§3.2).
+
+    target + (state0 − target) e^(−elapsed/τ): exact while the target does not change (the state then moves
+    monotonically towards it, so the τ branch chosen at the start holds throughout). ``state0`` is returned
+    unchanged when it equals the target.
+    """
+    return target + (state0 - target) * exp(-elapsed / tau)

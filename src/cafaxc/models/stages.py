@@ -27,6 +27,18 @@ def activation_stage(u, a, p):
 
 
 @register_jitable
+def activation_segment(u, a0, p):
+    """(target, τ) of the activation state over a stretch of constant excitation u starting at ``a0`` (§3.2).
+
+    The target is ū = max(u, u_min) and τ the branch `activation_stage` takes at ``a0`` (τ_act if ū > a0,
+    else τ_deact), so that `cafaxc.equations.activation.first_order_solution` is the exact state there; under
+    maximal stimulation the target is ``a0`` itself (the state does not move). Only without the smooth τ switch.
+    """
+    target = where(p[MAXIMAL] > 0.5, a0, excitation_floor(u, p[U_MIN]))
+    return target, where(target > a0, p[TAU_ACT], p[TAU_DEACT])
+
+
+@register_jitable
 def facilitation_stage(c, r, p):
     """ṙ from calcium c (§3.3)."""
     return first_order_rate(c, r, p[TAU_FAC], p[TAU_DEF], p[SWITCH_WIDTH])
