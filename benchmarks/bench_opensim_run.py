@@ -4,9 +4,12 @@ Run: ``python benchmarks/bench_opensim_run.py [--data DIR] [--repeats N]`` — p
 are read once (in memory), then, per model (median of the repeats after a warm-up):
 
 * ``run``: parameters and lengths in memory to forces (every muscle through `cafaxc.simulate_members`,
-  one numba ``prange`` call);
+  one numba ``prange`` call), its wall time and its cpu time (every thread; the machine's load inflates the
+  wall time, the cpu time much less);
+* the member inputs alone (the window's samples, every muscle's excitation and MTU-path interpolant built in one
+  pass: ``Sampled.many``/``LengthTrajectory.many``);
 * the compiled call alone (``simulate_members`` on the already-built member inputs; set-up included is only
-  `cafaxc.simulation.prepare` and the Results);
+  `cafaxc.simulation.prepare`, the tabulated inputs and the Results);
 * one `cafaxc.simulate` per muscle after another (the previous implementation's serial path).
 
 Prints a Markdown table with the integrator work per muscle. ``bench_opensim.py`` times OpenSim beside it.
@@ -14,6 +17,7 @@ Prints a Markdown table with the integrator work per muscle. ``bench_opensim.py`
 import argparse
 import os
 import sys
+import time
 
 import numpy as np
 
@@ -43,9 +47,9 @@ def main():
     cpus = os.cpu_count() or 1
     print(f"{len(model.muscles)} muscles, {controls.time[0]:.3g}–{controls.time[-1]:.3g} s, "
           f"{controls.time.size} output times, {cpus} CPUs, load average {os.getloadavg()[0]:.1f}")
-    print("| model | run (s) | compiled call + prepare (s) | one simulate per muscle, serial (s) | steps per muscle "
-          "| rejected | rhs evaluations |")
-    print("|---|---|---|---|---|---|---|")
+    print("| model | run (s) | run cpu (s) | member inputs (s) | compiled call + prepare (s) | one simulate per muscle, "
+          "serial (s) | steps per muscle | rejected | rhs evaluations |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for kind in ("cafaxc", "hill", "dm"):
         r = run(model, None, controls, kind, lengths=lengths)  # warm-up: numba compilation / cache load
         t_out = r.results[r.muscles[0]].t
@@ -53,12 +57,18 @@ def main():
                                 r.time[-1])  # the members run() builds
         members = [inputs[m] for m in r.muscles]
         t_run = median_time(lambda: run(model, None, controls, kind, lengths=lengths), args.repeats, warmup=0)
+        cpu_run = median_time(lambda: run(model, None, controls, kind, lengths=lengths), args.repeats, warmup=0,
+                              clock=time.process_time)
+        exc = excitations_from(controls, r.muscles)
+        t_inputs = median_time(lambda: _member_inputs(model, r.muscles, exc, lengths, r.time[0], r.time[-1]),
+                               args.repeats, warmup=0)
         t_members = median_time(lambda: simulate_members(kind, members, t_out=t_out), args.repeats, warmup=0)
         t_serial = median_time(lambda: [simulate(kind, *member, t_out=t_out) for member in members],
                                max(1, args.repeats // 2), warmup=1)  # warm-up: the simulate entry loads
         stats = {k: np.mean([res.stats[k] for res in r.results.values()]) for k in ("steps", "rejected",
                                                                                       "rhs_evaluations")}
-        print(f"| {kind} | {t_run:.3f} | {t_members:.3f} | {t_serial:.3f} | {stats['steps']:.0f} | "
+        print(f"| {kind} | {t_run:.4f} | {cpu_run:.4f} | {t_inputs:.4f} | {t_members:.4f} | {t_serial:.3f} | "
+              f"{stats['steps']:.0f} | "
               f"{stats['rejected']:.0f} | {stats['rhs_evaluations']:.0f} |")
 
 
