@@ -92,3 +92,61 @@ def test_compiled_functions_are_registered_in_one_place():
             if re.search(r"from numba\.extending import .*\b(register_jitable|overload)\b", line):
                 offenders.append(f"{path.relative_to(PACKAGE)}:{number}")
     assert not offenders, offenders
+
+
+def test_source_key_changes_with_every_source_file(tmp_path):
+    """The cache key covers every module: an edit to any one file, a rename, or code moved from one file to the next
+    (the concatenation of the files unchanged) each give a new key; the same sources give the same key."""
+    from cafaxc.engines.compiled import SOURCE_KEY, source_key
+
+    root = tmp_path / "cafaxc"
+    shutil.copytree(PACKAGE, root, ignore=shutil.ignore_patterns("__pycache__"))
+    base = source_key(root)
+    assert base == SOURCE_KEY  # the copy is the package that is running
+    files = sorted(root.rglob("*.py"))
+    assert len(files) > 50
+    keys = set()
+    for path in files:
+        text = path.read_bytes()
+        path.write_bytes(text + b"#")
+        keys.add(source_key(root))
+        path.write_bytes(text)
+    assert base not in keys and len(keys) == len(files)
+    assert source_key(root) == base
+
+    first, second = files[0], files[1]  # move the last byte of one file to the start of the next in key order
+    a, b = first.read_bytes(), second.read_bytes()
+    first.write_bytes(a[:-1])
+    second.write_bytes(a[-1:] + b)
+    assert source_key(root) != base
+    first.write_bytes(a)
+    second.write_bytes(b)
+    first.rename(first.with_name("renamed_" + first.name))
+    assert source_key(root) != base
+
+
+FIRST_CALL = """
+import sys
+from numba.core import event
+import cafaxc
+from cafaxc.engines.compiled import SOURCE_KEY
+compiled = []
+class Listener(event.Listener):
+    def on_start(self, ev):
+        compiled.append(ev.data["dispatcher"].py_func.__qualname__)
+    def on_end(self, ev):
+        pass
+event.register("numba:compile", Listener())
+cafaxc.simulate("cafaxc", "human-quadriceps", cafaxc.Step())
+print("\\n".join(name.replace(SOURCE_KEY, "KEY") for name in compiled if name.endswith(SOURCE_KEY)))
+"""
+
+
+def test_first_call_compiles_one_cached_entry(tmp_path):
+    """A first `simulate` with an empty cache compiles (and caches) only its own entry: the forces table is filled by
+    that entry, so no second entry (forces_table) is compiled or looked up."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith("NUMBA_")}
+    env.update(NUMBA_CACHE_DIR=str(tmp_path / "cache"))
+    out = subprocess.run([sys.executable, "-c", FIRST_CALL], env=env, check=True, capture_output=True, text=True,
+                         timeout=900).stdout
+    assert out.split() == ["simulate_cafaxc_prescribed_KEY"]

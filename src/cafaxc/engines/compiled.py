@@ -16,10 +16,21 @@ from ..models.stages import activation_segment, se_force_newton
 from .dopri import dopri5
 from .status import OK
 
-_SOURCES = sorted((Path(__file__).resolve().parent.parent).rglob("*.py"))
+
+def source_key(root):
+    """12 hex digits of a SHA-1 over every ``*.py`` file under ``root``: its path (relative to ``root``), its size
+    and its bytes, so an edit, a rename or code moved from one file to another all give a new key."""
+    digest = hashlib.sha1()
+    for path in sorted(root.rglob("*.py")):
+        data = path.read_bytes()
+        digest.update(f"{path.relative_to(root).as_posix()}\0{len(data)}\0".encode())
+        digest.update(data)
+    return digest.hexdigest()[:12]
+
+
 # numba's cache only tracks the file of the entry point, not the files of the functions it inlines; key the
 # entries on every source file of the package instead.
-SOURCE_KEY = hashlib.sha1(b"".join(p.read_bytes() for p in _SOURCES)).hexdigest()[:12]
+SOURCE_KEY = source_key(Path(__file__).resolve().parent.parent)
 
 
 def cached_entry(fn, tag, parallel=False):
