@@ -19,7 +19,7 @@ from cafaxc.simulation import prepare
 from scipy.integrate import solve_ivp
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchtools import fresh_process, median_time, print_table  # noqa: E402
+from benchtools import compiled_core, fresh_process, median_time, print_table  # noqa: E402
 from plain_rhs import cafaxc_rhs, constants  # noqa: E402
 
 
@@ -81,14 +81,9 @@ def main():
     rows.append(("DM human tetanus, simulate()", f"{t_dm * 1e3:.3f} ms", ""))
 
     # compiled core alone (no Python set-up): what a batch member or an inner loop pays
-    from cafaxc.engines.compiled import entries
-
-    s = scipy_setup
-    core = entries(s.model, False)[0]
-    t_core = median_time(lambda: core(s.x0, s.t_out, s.segments, s.smooth, s.p, s.inputs, 1e-6, 1e-9, np.inf, 10**6), repeat=200)
+    t_core = median_time(compiled_core(scipy_setup), repeat=200)
     hs = prepare("hill", human, tetanus, None, 0.3, 0.001, None, None, None)
-    hcore = entries(hs.model, False)[0]
-    t_hcore = median_time(lambda: hcore(hs.x0, hs.t_out, hs.segments, hs.smooth, hs.p, hs.inputs, 1e-6, 1e-9, np.inf, 10**6), repeat=200)
+    t_hcore = median_time(compiled_core(hs), repeat=200)
     rows.append(("CaFaXC tetanus, compiled core only", f"{t_core * 1e3:.3f} ms", ""))
     rows.append(("Hill tetanus, compiled core only", f"{t_hcore * 1e3:.3f} ms", ""))
 

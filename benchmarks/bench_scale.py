@@ -26,7 +26,7 @@ import numpy as np
 import cafaxc
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchtools import fresh_process, median_time, print_table  # noqa: E402
+from benchtools import compiled_core, fresh_process, median_time, print_table  # noqa: E402
 
 OPENSIM_CHILD = textwrap.dedent("""
     import json, sys, time
@@ -148,12 +148,10 @@ def main(argv=None):
     tetanus = cafaxc.Step()
     t_sim = median_time(lambda: cafaxc.simulate("cafaxc", human, tetanus), repeat=200)
     result = cafaxc.simulate("cafaxc", human, tetanus)
-    from cafaxc.engines.compiled import entries
     from cafaxc.simulation import prepare
 
     s = prepare("cafaxc", human, tetanus, None, 0.3, 0.001, None, None, None)
-    core = entries(s.model, False)[0]
-    t_core = median_time(lambda: core(s.x0, s.t_out, s.segments, s.smooth, s.p, s.inputs, 1e-6, 1e-9, np.inf, 10**6), repeat=300)
+    t_core = median_time(compiled_core(s), repeat=300)
     rows.append(("single CaFaXC human tetanus 0.3 s, simulate()", f"{t_sim * 1e3:.3f} ms", "<= 0.1 ms"))
     rows.append(("  compiled core alone (no Python set-up)", f"{t_core * 1e3:.3f} ms",
                  f"{result.stats['steps']} steps, {result.stats['rejected']} rejected, "

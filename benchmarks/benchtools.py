@@ -1,9 +1,12 @@
-"""Shared by the benchmark scripts: the median time of a call, a fresh-process timing, the Markdown table."""
+"""Shared by the benchmark scripts: the median time of a call, a fresh-process timing, the compiled core of a run,
+the Markdown table."""
 import os
 import statistics
 import subprocess
 import sys
 import time
+
+import numpy as np
 
 
 def median_time(fn, repeat=50, warmup=3, clock=time.perf_counter):
@@ -19,6 +22,24 @@ def median_time(fn, repeat=50, warmup=3, clock=time.perf_counter):
         fn()
         samples.append(clock() - t)
     return statistics.median(samples)
+
+
+def compiled_core(setup, rtol=1e-6, atol=1e-9, h_max=np.inf, max_steps=10**6):
+    """A zero-argument callable running ``setup``'s compiled `simulate` entry alone (no Python set-up, no Result).
+
+    Like `cafaxc.simulate`, it allocates the entry's outputs (states, statistics, MTU length, forces) per call.
+    """
+    from cafaxc.engines.compiled import entries
+
+    run = entries(setup.model, setup.segment)[0]
+    n_t, n_x = setup.t_out.size, setup.x0.size
+
+    def core():
+        l_mt = np.empty(n_t) if setup.segment else setup.l_mt(None)
+        return run(setup.x0, setup.t_out, setup.segments, setup.smooth, setup.p, setup.inputs, rtol, atol, h_max,
+                   max_steps, np.full((n_t, n_x), np.nan), np.zeros(3, np.int64), l_mt, np.empty((n_t, 3)))
+
+    return core
 
 
 def fresh_process(code, env=None):
