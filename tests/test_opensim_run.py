@@ -192,6 +192,12 @@ def test_run_cafaxc_is_the_single_muscle_simulation(gait, files):
     assert ref.stats["rejected"] < plain.stats["rejected"] / 2
     o = r.outputs["vasti_r"]
     assert set(o) >= {"activation", "facilitation", "Q0", "Q1", "Q2", "fibre_length", "fibre_velocity"}
+    # the fibre velocity (computed when first read, for every muscle of the run) is the derivative of the spline
+    # through the fibre length
+    from scipy.interpolate import CubicSpline
+
+    expected = CubicSpline(r.time, o["fibre_length"], bc_type="not-a-knot")(r.time, 1)
+    assert np.array_equal(o["fibre_velocity"], expected)
     # several muscles in one parallel compiled call: each equals its own simulate() (its own excitation and path)
     both = run(gait, None, files["u"], "cafaxc", lengths=files["l"], start=0.4, end=0.6)
     for m in MUSCLES:
@@ -201,6 +207,8 @@ def test_run_cafaxc_is_the_single_muscle_simulation(gait, files):
             np.interp(t, u_file.time, u_file.column(m)))), mtu, t_out=t - 0.4)
         assert np.array_equal(both.forces()[m], alone.F_se), m
         assert np.array_equal(both.outputs[m]["activation"], alone["c"]), m
+        velocity = CubicSpline(both.time, both.outputs[m]["fibre_length"], bc_type="not-a-knot")(both.time, 1)
+        assert np.allclose(both.outputs[m]["fibre_velocity"], velocity, rtol=1e-12, atol=1e-15), m
     assert np.array_equal(o["facilitation"], ref["r"]) and np.array_equal(o["activation"], ref["c"])
 
 
