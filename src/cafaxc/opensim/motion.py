@@ -145,7 +145,7 @@ def _crop(time, values, t0, t1, kind):
     ``values`` is (n,) or (n, muscles); returns the times and the values as (n_inside + 2,) or (n_inside + 2,
     muscles) arrays.
     """
-    inside = slice(int(np.searchsorted(time, t0, "right")), int(np.searchsorted(time, t1, "left")))  # t0 < t < t1
+    inside = (time > t0) & (time < t1)
     values = np.asarray(values, float)
     if kind == "linear":
         ends = np.array([[np.interp(te, time, column) for column in np.atleast_2d(values.T)] for te in (t0, t1)])
