@@ -4,7 +4,8 @@ Run: ``python benchmarks/bench_first_call.py`` (runs itself in fresh interpreter
 one with the cache that run filled). Prints the wall and cpu time of ``import cafaxc`` and of the first
 ``simulate('cafaxc', 'human-quadriceps', Step())``, then for the empty-cache run the cpu time of every function
 numba compiled (its own time: nested compiles subtracted), the split into numba passes (type inference,
-lowering to LLVM IR) and LLVM (optimising and JIT-compiling each library), and the time outside numba.
+lowering to LLVM IR) and LLVM (optimising and JIT-compiling each library: the entry's and every callee's), and the
+time outside numba.
 CPU times are less distorted by other load than wall times; compare runs on a quiet machine.
 """
 import os
@@ -49,6 +50,9 @@ def _child(report):
     listener = Listener()
     event.register("numba:compile", listener)
     event.register("numba:run_pass", listener)
+    from cafaxc.engines.compiled import SOURCE_KEY
+
+    libraries = defaultdict(int)
     for method in ("finalize", "add_ir_module"):  # LLVM work: parse + optimise each module; optimise + JIT each library
         original = getattr(codegen.CPUCodeLibrary, method)
 
@@ -57,7 +61,11 @@ def _child(report):
             try:
                 return _original(self, *args, **kwargs)
             finally:
-                llvm[_method] += time.process_time() - start
+                key = _method
+                if _method == "finalize":  # an entry point's library, or a callee's (linked into its caller)
+                    key = "finalize entry" if SOURCE_KEY in self.name else "finalize callee"
+                    libraries[key] += 1
+                llvm[key] += time.process_time() - start
 
         setattr(codegen.CPUCodeLibrary, method, timed)
 
@@ -73,6 +81,10 @@ def _child(report):
           f"{c2 - c_call - compiled:.2f} s cpu")
     print(f"  LLVM (parse + optimise modules, optimise + JIT libraries): {sum(llvm.values()):.2f} s cpu; "
           f"numba passes: " + ", ".join(f"{n} {c:.2f}" for n, c in sorted(own_pass.items(), key=lambda x: -x[1])[:4]))
+    print(f"  LLVM split: modules parsed + function passes {llvm['add_ir_module']:.2f}; finalised (callees linked in, "
+          f"optimised, machine code): entries {llvm['finalize entry']:.2f} ({libraries['finalize entry']} libraries), "
+          f"callees {llvm['finalize callee']:.2f} ({libraries['finalize callee']} libraries; numba finalises every "
+          f"callee's library too, before linking it into its caller, where it is optimised again)")
     print(f"  functions compiled: {len(own_fn)}; the largest (own cpu, s):")
     for name, cpu in sorted(own_fn.items(), key=lambda x: -x[1])[:15]:
         print(f"    {cpu:6.3f}  {name}")
