@@ -8,7 +8,8 @@ import math
 import operator
 
 from numba.core import types
-from numba.extending import lower_builtin, overload, type_callable
+from numba.extending import intrinsic, lower_builtin, overload, type_callable
+from numba.np.arrayobj import populate_array
 from numba.extending import register_jitable as _numba_register_jitable
 
 try:  # CasADi is a declared dependency; keep the float path usable without it.
@@ -197,3 +198,33 @@ def _erfcx_nb(z):
         return _erfcx_asymptotic(z)
 
     return impl
+
+
+# ---- arrays without reference counting --------------------------------------------------------------------
+
+def borrowed(a):
+    """``a`` itself in Python; in compiled code the same array without its reference-count handle (meminfo).
+
+    numba increments and decrements (atomically) the count of every array argument that stays alive across a call
+    it cannot see through (any call may raise): ~25 % of a CaFaXC run went to the counts of the state and parameter
+    arrays passed to the right-hand sides. A borrowed array skips both; it must not outlive ``a`` (the integrator
+    passes borrowed arrays only to calls that return before it does, and never returns one).
+    """
+    return a
+
+
+@intrinsic
+def _borrowed(typingctx, a):
+    def codegen(context, builder, sig, args):
+        source = context.make_array(sig.args[0])(context, builder, args[0])
+        view = context.make_array(sig.return_type)(context, builder)
+        populate_array(view, data=source.data, shape=source.shape, strides=source.strides,
+                       itemsize=source.itemsize, meminfo=None)
+        return view._getvalue()
+
+    return a(a), codegen
+
+
+@overload(borrowed, jit_options=_JIT_OPTIONS)
+def _borrowed_numba(a):
+    return lambda a: _borrowed(a)

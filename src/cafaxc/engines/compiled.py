@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numba
 import numpy as np
-from ..ops import register_jitable
+from ..ops import borrowed, register_jitable
 
 from ..equations.segment import segment_acceleration, segment_mtu_length
 from ..models.layout import L_MT0, MOMENT_ARM, SWITCH_WIDTH
@@ -72,7 +72,7 @@ def eval_piece(breaks, coef, t, t_lo):
 
 @register_jitable
 def constant_on(breaks, coef, t_lo, t_hi):
-    """(True, value) if the piecewise cubic is one constant on (t_lo, t_hi) (judged by its coefficients), else (False, 0)."""
+    """(True, value) if the piecewise cubic is one constant on (t_lo, t_hi), judged by its coefficients; else (False, 0)."""
     first = piece_at(breaks, t_lo, t_lo)
     last = piece_at(breaks, t_hi, t_lo)
     value = coef[first, 0]
@@ -241,6 +241,7 @@ def _forces_fill(model):
         forces = model.forces
 
         def fill(x_out, p, l_mt, out):
+            x_out, p = borrowed(x_out), borrowed(p)  # rows and parameters without reference counting per row
             for i in range(x_out.shape[0]):
                 f = forces(x_out[i], p, l_mt[i])
                 out[i, 0], out[i, 1], out[i, 2] = f[0], f[1], f[2]

@@ -9,11 +9,13 @@ Arrays are copied element by element, never by slice assignment (``a[:] = b``) o
 compiles a slice assignment's shape check together with its error-message formatting, ~2 s of a cold first call.
 """
 import numpy as np
-from ..ops import register_jitable
 
+from ..ops import borrowed, register_jitable
 from ..equations.activation import first_order_solution
 from ..models.layout import SWITCH_WIDTH
 from .status import NOT_FINITE, OK, STEP_TOO_SMALL, TOO_MANY_STEPS
+
+
 
 _C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0])
 _A = np.array([
@@ -166,12 +168,14 @@ def dopri5(system, x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_s
     relaxation state crosses its target ends at the crossing (`SWITCH_TRIES`).
     """
     n = x0.size
-    x = np.empty(n)
+    x_own = np.empty(n)
+    k_own = np.empty((7, n))
+    xs_own = np.empty(n)
+    # borrowed (see `cafaxc.ops.borrowed`): owned by the arrays above (and p by the caller) until dopri5 returns
+    x, k, xs, p = borrowed(x_own), borrowed(k_own), borrowed(xs_own), borrowed(p)
     for i in range(n):
         x[i] = x0[i]
-    k = np.empty((7, n))
     x_new = np.empty(n)
-    xs = np.empty(n)
     err = np.empty(n)
     q = np.empty(7)
     n_out = t_out.size
@@ -196,7 +200,7 @@ def dopri5(system, x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_s
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return TOO_MANY_STEPS, t, x
+                return TOO_MANY_STEPS, t, x_own
             last = False
             h = min(h, _relaxation_step(k[0], p, relax, p[SWITCH_WIDTH] > 0.0, d))
             h_free = h  # the step before it is shortened to end at t_hi
@@ -204,7 +208,7 @@ def dopri5(system, x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_s
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max(1.0, abs(t)):
-                return STEP_TOO_SMALL, t, x
+                return STEP_TOO_SMALL, t, x_own
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -267,8 +271,8 @@ def dopri5(system, x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_s
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return NOT_FINITE, t, x
+                        return NOT_FINITE, t, x_own
                     h *= 0.1
                 else:
                     h *= max(0.2, 0.9 * en ** -0.25)
-    return OK, t, x
+    return OK, t, x_own  # the owned array, never a borrowed one, leaves dopri5
