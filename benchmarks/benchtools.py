@@ -37,7 +37,7 @@ def compiled_core(setup, rtol=1e-6, atol=1e-9, h_max=np.inf, max_steps=10**6):
     def core():
         l_mt = np.empty(n_t) if setup.segment else setup.l_mt(None)
         return run(setup.x0, setup.t_out, setup.segments, setup.smooth, setup.p, setup.inputs, rtol, atol, h_max,
-                   max_steps, np.full((n_t, n_x), np.nan), np.zeros(3, np.int64), l_mt, np.empty((n_t, 3)))
+                   max_steps, np.full((n_t, n_x), np.nan), np.zeros(3, np.int64), (l_mt, np.empty((n_t, 3))))
 
     return core
 

@@ -331,7 +331,7 @@ def simulate(model="cafaxc", params="human-quadriceps", excitation=None, mtu=Non
     l_mt = np.empty(n_t) if setup.segment else setup.l_mt(None)  # the entry fills a moving segment's
     forces = np.empty((n_t, 3))
     status, t, x = run(setup.x0, setup.t_out, setup.segments, setup.smooth, setup.p, setup.inputs, rtol, atol, h_max,
-                       max_steps, x_out, stats, l_mt, forces)
+                       max_steps, x_out, stats, (l_mt, forces))
     if status != 0:
         raise setup.failure(status, t, x)
     return setup.result(x_out, {"steps": int(stats[0]), "rejected": int(stats[1]), "rhs_evaluations": int(stats[2]),

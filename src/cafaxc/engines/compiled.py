@@ -1,7 +1,7 @@
 """Compiled entry points: one per model and MTU kind, built from the model's stage composition and cached on disk.
 
 The system callbacks evaluate the piecewise inputs (excitation, MTU path) and call the model's right-hand
-side; ``simulate_*`` and ``batch_*`` wrap `dopri5`.
+side; ``simulate_*`` is the model's `integrator` itself, ``batch_*`` call it in parallel loops.
 """
 import hashlib
 from pathlib import Path
@@ -13,8 +13,7 @@ from ..ops import borrowed, register_jitable
 from ..equations.segment import segment_acceleration, segment_mtu_length
 from ..models.layout import L_MT0, MOMENT_ARM, SWITCH_WIDTH
 from ..models.stages import activation_segment, se_force_newton
-from .dopri import dopri5
-from .status import OK
+from .dopri import integrator
 
 
 def source_key(root):
@@ -167,21 +166,15 @@ def _build(model, segment):
     system = system_for(model, segment)
     relax = model.relaxations  # a compile-time constant of the entries
     driven = _driven(model.state_names.index(model.activation_states[0]))
+    tag = f"{model.name}_{'segment' if segment else 'prescribed'}"
+    finish = _finish(model, segment)
 
-    fill = _forces_fill(model)
-    n_muscle = model.n_states
-
-    def simulate(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_out, stats, l_mt, forces):
-        # the caller allocates the outputs (x_out NaN, stats zero): no array constructors compiled here; on success
-        # the entry also fills the MTU length (moving segment; given for a prescribed path) and the forces table
-        status, t, x = dopri5(system, x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_out,
-                              stats, relax, driven)
-        if status == OK:
-            if segment:
-                for i in range(t_out.size):
-                    l_mt[i] = segment_mtu_length(x_out[i, n_muscle], p[L_MT0], p[MOMENT_ARM])
-            fill(x_out, p, l_mt, forces)
-        return status, t, x
+    # The single run's entry is the integrator itself, not a wrapper calling it (numba would otherwise also compile,
+    # optimise and machine-code the integrator with the whole right-hand side as a function of its own). Its caller
+    # allocates the outputs: x_out (NaN), stats (zero) and out = (l_mt, forces), filled by `_finish` on success.
+    simulate = integrator(system, relax, driven, finish, "simulate")
+    integrate = register_jitable(integrator(system, relax, driven, _no_finish, f"dopri5_{tag}"))
+    integrate_finish = register_jitable(integrator(system, relax, driven, finish, f"dopri5_finish_{tag}"))
 
     def batch(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps):
         # member i runs on its own MTU path: inp with the MTU coefficients replaced by mtu_coefficients[i]
@@ -192,8 +185,8 @@ def _build(model, segment):
         stats = np.zeros((m, 3), np.int64)
         for i in numba.prange(m):
             member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
-            st, t, x = dopri5(system, x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max,
-                              max_steps, x_out[i], stats[i], relax, driven)
+            st, t, x = integrate(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps,
+                                 x_out[i], stats[i], ())
             status[i] = st
             t_fail[i] = t
         return x_out, status, t_fail, stats
@@ -213,15 +206,10 @@ def _build(model, segment):
             member_inp = (u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]],
                           m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
             lo, hi = seg_off[i], seg_off[i + 1]
-            st, t, x = dopri5(system, x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol,
-                              h_max, max_steps, x_out[i], stats[i], relax, driven)
+            st, t, x = integrate_finish(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol,
+                                        atol, h_max, max_steps, x_out[i], stats[i], (l_mt[i], forces[i]))
             status[i] = st
             t_fail[i] = t
-            if st == OK:
-                if segment:
-                    for j in range(t_out.size):
-                        l_mt[i, j] = segment_mtu_length(x_out[i, j, n_muscle], ps[i, L_MT0], ps[i, MOMENT_ARM])
-                fill(x_out[i], ps[i], l_mt[i], forces[i])
         return x_out, status, t_fail, stats
 
     def evaluate(t, x, p, inp):
@@ -229,9 +217,33 @@ def _build(model, segment):
         system(t, t, x, p, inp, out)
         return out
 
-    tag = f"{model.name}_{'segment' if segment else 'prescribed'}"
     return tuple(cached_entry(fn, tag, parallel) for fn, parallel in ((simulate, False), (batch, True),
                                                                       (evaluate, False), (batch_each, True)))
+
+
+@register_jitable
+def _no_finish(x_out, p, out):
+    """No output work after a successful run (``out`` is ``()``)."""
+
+
+def _finish(model, segment):
+    """After a successful run, with ``out = (l_mt, forces)``: a moving segment's ℓ_MT (m) at the output times (given
+    for a prescribed path), then the forces table (n_t, 3) of F_se, F_pe, F_ce (N)."""
+    key = (model.name, segment, "finish")
+    if key not in _ENTRIES:
+        fill = _forces_fill(model)
+        n_muscle = model.n_states
+
+        def finish(x_out, p, out):
+            l_mt, forces = out
+            if segment:
+                for i in range(x_out.shape[0]):
+                    l_mt[i] = segment_mtu_length(x_out[i, n_muscle], p[L_MT0], p[MOMENT_ARM])
+            fill(x_out, p, l_mt, forces)
+
+        finish.__name__ = finish.__qualname__ = f"finish_{model.name}_{'segment' if segment else 'prescribed'}"
+        _ENTRIES[key] = register_jitable(finish)
+    return _ENTRIES[key]
 
 
 def _forces_fill(model):

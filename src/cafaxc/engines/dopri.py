@@ -3,11 +3,14 @@
 Segment boundaries where the right-hand side stays continuous (an excitation kink: only u's slope jumps) end a
 step without a restart: the last stage f(t, x) is the next step's first and the step size carries over.
 
-Written as ``register_jitable`` functions over a ``system(t, t_lo, x, p, inp, out)`` callback so that each
-model's compiled entry point inlines its own right-hand side (and numba can cache it).
+Written as ``register_jitable`` helpers and `dopri5`, which `integrator` binds to a model's
+``system(t, t_lo, x, p, inp, out)`` callback so that each model's compiled entry point inlines its own right-hand
+side (and numba can cache it).
 Arrays are copied element by element, never by slice assignment (``a[:] = b``) or array expressions: numba
 compiles a slice assignment's shape check together with its error-message formatting, ~2 s of a cold first call.
 """
+import types
+
 import numpy as np
 
 from ..ops import borrowed, register_jitable
@@ -147,16 +150,34 @@ def _switch_fraction(k, p, relax, exact):
     return theta
 
 
-@register_jitable
-def dopri5(system, x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_out, stats, relax,
-           driven):
-    """Integrate over consecutive ``segments``, writing states at ``t_out`` into ``x_out``.
+# The integrator's model-specific parts, read by `dopri5` as globals and bound per model by `integrator`:
+system = relax = driven = finish = None
+
+
+def integrator(system, relax, driven, finish, name):
+    """`dopri5` bound to one model: ``system(t, t_lo, x, p, inp, out)`` (its derivative, a ``register_jitable``
+    function), ``relax`` (the relaxation states capped by RELAX_STEP), ``driven`` and ``finish(x_out, p, out)``.
+
+    Returns a plain-Python function named ``name`` on `dopri5`'s code that reads these as globals. numba compiles it
+    as an entry point of its own (`cafaxc.engines.compiled` caches the single run's ``simulate`` so: the integrator
+    is then not also a separately compiled, optimised and machine-coded function linked into a wrapper, ~0.25 s of
+    a cold first call) or, once registered, as the callee of the batch loops.
+    """
+    scope = dict(dopri5.__globals__, system=system, relax=relax, driven=driven, finish=finish)
+    bound = types.FunctionType(dopri5.__code__, scope, name)
+    bound.__qualname__, bound.__doc__ = name, dopri5.__doc__
+    return bound
+
+
+def dopri5(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_out, stats, out):
+    """Integrate over consecutive ``segments``, writing states at ``t_out`` into ``x_out`` (bound by `integrator`).
 
     No step crosses a boundary. At a boundary ``segments[i]`` with ``smooth[i]`` false (an input jump) the
     integration restarts (new derivative, new initial step); with ``smooth[i]`` true the right-hand side is
     continuous there, so the last stage's derivative is reused and the step size the controller proposed before
     the step was shortened to end at the boundary carries over. ``smooth[0]`` is ignored (always a start).
-    Returns (status, t, x) with status OK or the failure code, the time and state where it stopped.
+    Returns (status, t, x) with status OK or the failure code, the time and state where it stopped; on success
+    ``finish(x_out, p, out)`` runs first (an entry's own output work, such as the forces table, into ``out``).
     ``stats`` receives [accepted steps, rejected steps, rhs evaluations]; ``relax`` lists the first-order
     relaxation states whose steps are capped (see RELAX_STEP).
 
@@ -275,4 +296,5 @@ def dopri5(system, x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_s
                     h *= 0.1
                 else:
                     h *= max(0.2, 0.9 * en ** -0.25)
+    finish(x_out, p, out)
     return OK, t, x_own  # the owned array, never a borrowed one, leaves dopri5
