@@ -65,7 +65,7 @@ def _initial_step(system, t, t_lo, x, f0, p, inp, rtol, atol, h_max, span):
     d0 = np.sqrt(d0 / n)
     d1 = np.sqrt(d1 / n)
     h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
-    h0 = min(h0, span, h_max)
+    h0 = min(min(h0, span), h_max)  # two-argument min/max throughout: numba compiles each arity apart (same fold)
     x1 = np.empty(n)
     for i in range(n):
         x1[i] = x[i] + h0 * f0[i]
@@ -80,7 +80,7 @@ def _initial_step(system, t, t_lo, x, f0, p, inp, rtol, atol, h_max, span):
         h1 = max(1e-6, h0 * 1e-3)
     else:
         h1 = (0.01 / max(d1, d2)) ** 0.2
-    return min(100 * h0, h1, span, h_max)
+    return min(min(min(100 * h0, h1), span), h_max)
 
 
 # First-order relaxation states ẏ = (target − y)/τ (activation, calcium, facilitation: bounded by their target).
