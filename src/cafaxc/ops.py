@@ -207,8 +207,9 @@ def borrowed(a):
 
     numba increments and decrements (atomically) the count of every array argument that stays alive across a call
     it cannot see through (any call may raise): ~25 % of a CaFaXC run went to the counts of the state and parameter
-    arrays passed to the right-hand sides. A borrowed array skips both; it must not outlive ``a`` (the integrator
-    passes borrowed arrays only to calls that return before it does, and never returns one).
+    arrays passed to the right-hand sides. A borrowed array skips both; it must not outlive ``a``, and numba frees an
+    array right after its last use: borrow only from an argument of the function (its caller holds it) or from an
+    array still used later (the integrator borrows from a buffer whose row it returns), and never return a borrowed one.
     """
     return a
 

@@ -189,11 +189,13 @@ def dopri5(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_
     relaxation state crosses its target ends at the crossing (`SWITCH_TRIES`).
     """
     n = x0.size
-    x_own = np.empty(n)
-    k_own = np.empty((7, n))
-    xs_own = np.empty(n)
-    # borrowed (see `cafaxc.ops.borrowed`): owned by the arrays above (and p by the caller) until dopri5 returns
-    x, k, xs, p = borrowed(x_own), borrowed(k_own), borrowed(xs_own), borrowed(p)
+    # One owned buffer: row 0 the state, rows 1–7 the stages, row 8 a stage's state. The state is returned as x_own,
+    # a view that holds the buffer, so the buffer lives until dopri5 returns; x, k and xs are borrowed from it (see
+    # `cafaxc.ops.borrowed`; p is borrowed from the caller). Never borrow from an array of its own without a later
+    # use: numba frees an array right after its last use, and a borrowed view of it then reads freed memory.
+    work = np.empty((9, n))
+    x_own = work[0]
+    x, k, xs, p = borrowed(x_own), borrowed(work[1:8]), borrowed(work[8]), borrowed(p)
     for i in range(n):
         x[i] = x0[i]
     x_new = np.empty(n)
