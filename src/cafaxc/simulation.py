@@ -103,7 +103,12 @@ def _initial_value(name, value, allow_unphysical):
 
 
 def _solver_settings(rtol, atol, max_step, max_steps, allow_unphysical):
-    """(rtol, atol, largest step in s, step budget) checked for every engine before any work."""
+    """(rtol, atol, largest step in s, step budget) checked for every engine before any work (memoised: a
+    refused value raises every time, an accepted one is the same tuple)."""
+    return _memo(_checked_solver_settings, rtol, atol, max_step, max_steps, allow_unphysical)
+
+
+def _checked_solver_settings(rtol, atol, max_step, max_steps, allow_unphysical):
     rtol = number("'rtol'", rtol, positive=True, what="positive number")
     atol = number("'atol'", atol, positive=True, what="positive number")
     if rtol > MAX_RTOL and not allow_unphysical:

@@ -215,6 +215,7 @@ def dopri5(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_
         t_hi = segments[seg + 1]
         d, d_target, d_tau = driven(t_lo, t_hi, x, p, inp)
         d0 = x[d] if d >= 0 else 0.0  # the exact state's value at t_lo
+        d_ts, d_value = -np.inf, d0  # the last time its closed form was evaluated at, and its value there
         if seg == 0 or not smooth[seg]:
             system(t, t_lo, x, p, inp, k[0])
             stats[2] += 1
@@ -240,7 +241,10 @@ def dopri5(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_
                     xs[i] = acc
                 ts = t_hi if (last and _C[s] == 1.0) else t + _C[s] * h
                 if d >= 0:
-                    xs[d] = first_order_solution(d_target, d0, d_tau, ts - t_lo)
+                    if ts != d_ts:  # stages 5 and 6 (and the step's end) share one time
+                        d_ts = ts
+                        d_value = first_order_solution(d_target, d0, d_tau, ts - t_lo)
+                    xs[d] = d_value
                 system(ts, t_lo, xs, p, inp, k[s])
             stats[2] += 6
             finite = True
@@ -256,7 +260,7 @@ def dopri5(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_
                     finite = False
             t_new = t_hi if last else t + h
             if d >= 0:
-                x_new[d] = first_order_solution(d_target, d0, d_tau, t_new - t_lo)
+                x_new[d] = d_value if t_new == d_ts else first_order_solution(d_target, d0, d_tau, t_new - t_lo)
                 err[d] = 0.0
             en = _error_norm(err, x, x_new, rtol, atol) if finite else np.inf
             if en <= 1.0 and d >= 0 and tries < SWITCH_TRIES:
