@@ -344,6 +344,8 @@ def _hash_bytes(a):
 
 def _table(values, times, name):
     """``values`` as an (n, m) float array with one row per time of ``times``."""
+    if np.ndim(times) != 1:
+        raise ParameterError(f"'times' must be a 1-D sequence of times in s, got {times!r}")
     try:
         values = np.asarray(values, float)
     except (TypeError, ValueError):
@@ -588,8 +590,8 @@ class LengthTrajectory:
 
     @classmethod
     def many(cls, times, lengths):
-        """One path per column of ``lengths`` (n, m; m) sampled at the shared ``times`` (s), every spline computed
-        in one pass (each bitwise equal to the one a single path builds)."""
+        """One path per column of ``lengths`` (n, m; in m) sampled at the shared ``times`` (s), every spline
+        computed in one pass (each bitwise equal to the one a single path builds)."""
         lengths = _table(lengths, times, "lengths")
         paths = [cls(times, lengths[:, i]) for i in range(lengths.shape[1])]
         _share_pieces([p._samples for p in paths], lengths)
