@@ -4,6 +4,7 @@ import pytest
 
 import cafaxc
 from cafaxc.parameters import parameter_names
+from cafaxc.inputs import Piecewise
 
 # A valid changed value for every field (geometry, elements, cross-bridges, time constants).
 CHANGED = {
@@ -183,3 +184,36 @@ def test_members_record_a_failed_member(human, mtu):
     assert np.array_equal(bad.u, good.u)
     with pytest.raises(cafaxc.IntegrationError, match="member 1 of model 'cafaxc' failed"):
         cafaxc.simulate_members("cafaxc", members, max_steps=need)
+
+
+class _TablePieces:
+    """An excitation object whose pieces are (a slice of) one row of a shared coefficient table."""
+
+    def __init__(self, breaks, coefficients):
+        self.breaks, self.coefficients = breaks, coefficients
+
+    def piecewise(self, t_end):
+        return Piecewise(self.breaks, self.coefficients, tuple(float(b) for b in self.breaks[1:]))
+
+
+def test_members_whose_pieces_are_rows_of_one_table_but_not_all_whole_rows(human):
+    # member 1's pieces are the first two of row 1: the rows are consecutive in memory but not of one length, so
+    # they must be stacked by copy (taken as the table itself, member 2 ran on the tail of row 1: F_se off by kN)
+    table = np.zeros((3, 4, 4))
+    table[:, :, 0] = [(0.2, 0.6, 0.3, 0.8), (0.5, 0.9, 0.1, 0.4), (1.0, 0.3, 0.7, 0.2)]
+    breaks = np.array([0.0, 0.05, 0.1, 0.15])
+    members = [(human, _TablePieces(breaks, table[0]), None), (human, _TablePieces(breaks[:2], table[1][:2]), None),
+               (human, _TablePieces(breaks, table[2]), None)]
+    runs = cafaxc.simulate_members("cafaxc", members, duration=0.2)
+    for (params, excitation, mtu), run in zip(members, runs):
+        serial = cafaxc.simulate("cafaxc", params, excitation, mtu, duration=0.2)
+        assert np.array_equal(run.u, serial.u) and np.array_equal(run.F_se, serial.F_se)
+
+
+def test_members_on_pieces_read_from_a_buffer(human):
+    # an array over a bytes buffer has the bytes as its base, not an array (was an AttributeError on .flags)
+    coefficients = np.frombuffer(np.array([[0.4, 0.0, 0.0, 0.0]]).tobytes()).reshape(1, 4)
+    breaks = np.frombuffer(np.zeros(1).tobytes())
+    run, = cafaxc.simulate_members("cafaxc", [(human, _TablePieces(breaks, coefficients), None)], duration=0.1)
+    serial = cafaxc.simulate("cafaxc", human, cafaxc.Constant(0.4), duration=0.1)
+    assert np.array_equal(run.F_se, serial.F_se)

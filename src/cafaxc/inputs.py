@@ -44,13 +44,15 @@ def _consecutive_rows(arrays):
     no copy), else None."""
     first = arrays[0]
     base = first.base
-    if base is None or not base.flags.c_contiguous or base.shape[1:] != first.shape or base.shape[0] != len(arrays):
-        return None
+    if (not isinstance(base, np.ndarray) or not base.flags.c_contiguous or base.dtype != first.dtype
+            or base.shape[1:] != first.shape or base.shape[0] != len(arrays)):
+        return None  # no base, or one that is no array (a memory map's, a buffer's): not rows of one array
     step = first.nbytes
     start = base.__array_interface__["data"][0]
     for i, a in enumerate(arrays):
-        if a.base is not base or a.__array_interface__["data"][0] != start + i * step or not a.flags.c_contiguous:
-            return None
+        if (a.base is not base or a.shape != first.shape or a.__array_interface__["data"][0] != start + i * step
+                or not a.flags.c_contiguous):
+            return None  # a shorter row (a slice of one) would shift every later member's offset
     return base
 
 
