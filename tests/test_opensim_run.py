@@ -344,3 +344,21 @@ def test_run_huxley_on_the_walk_agrees_with_its_moment_approximation(gait, files
     for m in ("vasti_r", "soleus_r"):
         assert hux.forces()[m][0] == pytest.approx(dm.forces()[m][0], abs=1e-9 * gait.muscles[m].f_max)
         assert hux.forces()[m].max() == pytest.approx(dm.forces()[m].max(), rel=0.02), m
+
+
+def test_fibre_velocity_read_late_is_of_the_run_not_of_an_output_changed_in_place():
+    # the velocity is computed when first read: an output array scaled in place before that (fibre length to mm)
+    # must not scale it (it did, by 1000); the reference is the spline's derivative through the run's own lengths
+    from scipy.interpolate import CubicSpline
+
+    from cafaxc.opensim.motion import _outputs
+
+    results = {m: cafaxc.simulate("cafaxc", "human-quadriceps", cafaxc.Pulse(),
+                                  cafaxc.Ramp(velocity=v, hold=0.05, duration=0.05)) for m, v in (("a", -0.05), ("b", 0.03))}
+    expected = {m: CubicSpline(r.t, r["l_ce"], bc_type="not-a-knot")(r.t, 1) for m, r in results.items()}
+    outputs = _outputs(results, "cafaxc")
+    for m in results:
+        length = outputs[m]["fibre_length"]
+        length *= 1000.0
+    for m in results:
+        assert np.allclose(outputs[m]["fibre_velocity"], expected[m], rtol=1e-12, atol=1e-15), m

@@ -283,10 +283,14 @@ def run(model, kinematics=None, excitations=None, model_kind="cafaxc", muscles=N
 
 class _FibreVelocities:
     """dℓ_M/dt (m/s) of every muscle of a run at the output times: the derivative of one not-a-knot cubic spline
-    through all the fibre lengths, computed on first use (by any muscle's `MuscleOutputs`)."""
+    through all the fibre lengths, computed on first use (by any muscle's `MuscleOutputs`).
+
+    The fibre lengths (m) are copied here, so a caller changing an output array in place (say to mm) before the
+    first read does not change the velocities.
+    """
 
     def __init__(self, t, fibre_lengths):
-        self._t, self._fibre_lengths = t, fibre_lengths
+        self._t, self._fibre_lengths = t.copy(), np.column_stack(fibre_lengths)
         self._table = None
         self._lock = threading.Lock()
 
@@ -295,8 +299,7 @@ class _FibreVelocities:
             if self._table is None:
                 from scipy.interpolate import CubicSpline
 
-                l_ce = np.column_stack(self._fibre_lengths)
-                self._table = CubicSpline(self._t, l_ce, bc_type="not-a-knot", axis=0)(self._t, 1)
+                self._table = CubicSpline(self._t, self._fibre_lengths, bc_type="not-a-knot", axis=0)(self._t, 1)
         return self._table[:, i]
 
 
