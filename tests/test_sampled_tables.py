@@ -69,6 +69,8 @@ def test_table_bad_input():
         Sampled.many([0.0, 0.1], [["a", "b"], ["c", "d"]])
     with pytest.raises(cafaxc.ParameterError, match="'times' must be a 1-D sequence of times in s, got 5"):
         Sampled.many(5, np.ones((3, 2)))
+    with pytest.raises(cafaxc.ParameterError, match="'times' must be a 1-D sequence of times in s"):
+        LengthTrajectory.many([[0.0, 0.1], [0.2]], np.ones((3, 2)))  # ragged: was NumPy's ValueError
     with pytest.raises(cafaxc.ParameterError, match="excitation 'times' must be strictly increasing"):
         Sampled.many([0.0, 0.2, 0.1], np.ones((3, 2)))
     with pytest.raises(cafaxc.ParameterError, match="MTU 'lengths' must be positive"):

@@ -346,7 +346,11 @@ def _hash_bytes(a):
 
 def _table(values, times, name):
     """``values`` as an (n, m) float array with one row per time of ``times``."""
-    if np.ndim(times) != 1:
+    try:
+        one_dimensional = np.ndim(times) == 1
+    except ValueError:  # a ragged nesting of sequences
+        one_dimensional = False
+    if not one_dimensional:
         raise ParameterError(f"'times' must be a 1-D sequence of times in s, got {times!r}")
     try:
         values = np.asarray(values, float)
