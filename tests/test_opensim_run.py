@@ -362,3 +362,23 @@ def test_fibre_velocity_read_late_is_of_the_run_not_of_an_output_changed_in_plac
         length *= 1000.0
     for m in results:
         assert np.allclose(outputs[m]["fibre_velocity"], expected[m], rtol=1e-12, atol=1e-15), m
+
+
+def test_outputs_with_their_velocity_not_yet_computed_copy_and_pickle():
+    # the outputs hold a lock for the velocity computed on first read: copy.deepcopy of an OpenSimRun and pickling
+    # its outputs raised "cannot pickle '_thread.lock' object" (the plain dicts before did not)
+    import copy
+    import pickle
+
+    from cafaxc.opensim.motion import OpenSimRun, _outputs
+
+    results = {m: cafaxc.simulate("cafaxc", "human-quadriceps", cafaxc.Pulse(), duration=0.1) for m in ("a", "b")}
+    outputs = _outputs(results, "cafaxc")
+    run = OpenSimRun(results["a"].t, "cafaxc", outputs, results)
+    copied = copy.deepcopy(run)
+    loaded = pickle.loads(pickle.dumps(outputs))
+    for m in results:
+        velocity = outputs[m]["fibre_velocity"]
+        assert np.array_equal(copied.outputs[m]["fibre_velocity"], velocity)
+        assert np.array_equal(loaded[m]["fibre_velocity"], velocity)
+        assert np.array_equal(loaded[m]["tendon_force"], results[m].F_se)

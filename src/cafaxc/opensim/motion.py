@@ -302,6 +302,13 @@ class _FibreVelocities:
                 self._table = CubicSpline(self._t, self._fibre_lengths, bc_type="not-a-knot", axis=0)(self._t, 1)
         return self._table[:, i]
 
+    def __getstate__(self):  # a copy or a pickle (of an OpenSimRun, its outputs) gets a lock of its own
+        return {k: v for k, v in self.__dict__.items() if k != "_lock"}
+
+    def __setstate__(self, state):
+        self.__dict__.update(state)
+        self._lock = threading.Lock()
+
 
 class MuscleOutputs(Mapping):
     """One muscle's outputs of an `OpenSimRun`, quantity -> (n,) array (a read-only mapping).
