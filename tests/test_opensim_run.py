@@ -382,3 +382,20 @@ def test_outputs_with_their_velocity_not_yet_computed_copy_and_pickle():
         assert np.array_equal(copied.outputs[m]["fibre_velocity"], velocity)
         assert np.array_equal(loaded[m]["fibre_velocity"], velocity)
         assert np.array_equal(loaded[m]["tendon_force"], results[m].F_se)
+
+
+def test_outputs_behave_as_a_dict():
+    # the outputs were plain dicts before the velocity became lazy: `o["tendon_force"] /= weight` changed the array
+    # in place and then raised TypeError on the read-only mapping; `in` computed the spline
+    from cafaxc.opensim.motion import _outputs
+
+    results = {m: cafaxc.simulate("cafaxc", "human-quadriceps", cafaxc.Pulse(), duration=0.1) for m in ("a", "b")}
+    outputs = _outputs(results, "cafaxc")
+    o = outputs["a"]
+    assert "fibre_velocity" in o and o._columns["fibre_velocity"] is None  # membership computes nothing
+    o["tendon_force"] = o["tendon_force"] / 700.0
+    assert np.array_equal(o["tendon_force"], results["a"].F_se / 700.0)
+    o["fibre_velocity"] = np.zeros(results["a"].t.size)  # the user's value replaces the one not yet computed
+    assert not o["fibre_velocity"].any()
+    del o["Q2"]
+    assert "Q2" not in o and "Q2" in outputs["b"]

@@ -71,7 +71,10 @@ def eval_piece(breaks, coef, t, t_lo):
 
 @register_jitable
 def constant_on(breaks, coef, t_lo, t_hi):
-    """(True, value) if the piecewise cubic is one constant on (t_lo, t_hi) by its coefficients, else (False, 0)."""
+    """(True, value) if the piecewise cubic is one constant on (t_lo, t_hi) (times in s) by its coefficients.
+
+    Else (False, 0.0); ``value`` is in the unit of the pieces (the excitation: dimensionless).
+    """
     first = piece_at(breaks, t_lo, t_lo)
     last = piece_at(breaks, t_hi, t_lo)
     value = coef[first, 0]

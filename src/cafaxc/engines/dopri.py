@@ -18,8 +18,6 @@ from ..equations.activation import first_order_solution
 from ..models.layout import SWITCH_WIDTH
 from .status import NOT_FINITE, OK, STEP_TOO_SMALL, TOO_MANY_STEPS
 
-
-
 _C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0])
 _A = np.array([
     [0, 0, 0, 0, 0, 0],

@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 import os
 import threading
-from collections.abc import Mapping
+from collections.abc import MutableMapping
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -310,11 +310,12 @@ class _FibreVelocities:
         self._lock = threading.Lock()
 
 
-class MuscleOutputs(Mapping):
-    """One muscle's outputs of an `OpenSimRun`, quantity -> (n,) array (a read-only mapping).
+class MuscleOutputs(MutableMapping):
+    """One muscle's outputs of an `OpenSimRun`, quantity -> (n,) array (a dict-like mapping).
 
-    ``fibre_velocity`` is computed on first access (for every muscle of the run at once: one spline through the
-    fibre lengths); every other quantity is there from the start.
+    ``fibre_velocity`` (m/s) is computed on first read (for every muscle of the run at once: one spline through
+    the fibre lengths of the run); every other quantity is there from the start. Entries can be replaced or
+    removed like a dict's (``o["tendon_force"] /= body_weight`` works), and ``in`` does not compute anything.
     """
 
     def __init__(self, columns, velocities, index):
@@ -325,6 +326,15 @@ class MuscleOutputs(Mapping):
         if value is None:  # the fibre velocity, not computed yet
             value = self._columns[quantity] = self._velocities.column(self._index)
         return value
+
+    def __setitem__(self, quantity, value):
+        self._columns[quantity] = value
+
+    def __delitem__(self, quantity):
+        del self._columns[quantity]
+
+    def __contains__(self, quantity):
+        return quantity in self._columns
 
     def __iter__(self):
         return iter(self._columns)
