@@ -39,7 +39,7 @@ class Piecewise:
         return c[..., 0] + s * (c[..., 1] + s * (c[..., 2] + s * c[..., 3]))
 
 
-def _consecutive_rows(arrays):
+def consecutive_rows(arrays):
     """The (m, …) array whose rows are ``arrays`` when they are consecutive rows of one C-contiguous array (a view,
     no copy), else None."""
     first = arrays[0]

@@ -13,7 +13,7 @@ from .engines.problem import EngineInput
 from .equations.segment import segment_mtu_length
 from .engines.status import IntegrationError, describe
 from .inputs import (Constant, FixedAngle, FunctionOfTime, LengthTrajectory, Piecewise, Sampled, Segment, Step,
-                     _consecutive_rows, check_levels, check_start_length, excitation_from, mtu_from)
+                     consecutive_rows, check_levels, check_start_length, excitation_from, mtu_from)
 from .models import get_model
 from .models import layout
 from .models.initial import fibre_equilibrium, mtu_length_at
@@ -557,7 +557,7 @@ def _stack(arrays):
     are already consecutive rows of one array (the inputs of `Sampled.many`) are that array, not copied."""
     offsets = np.zeros(len(arrays) + 1, np.int64)
     offsets[1:] = np.cumsum([a.shape[0] for a in arrays])
-    rows = _consecutive_rows(arrays)
+    rows = consecutive_rows(arrays)
     if rows is not None:
         return rows.reshape((-1,) + rows.shape[2:]), offsets
     return np.ascontiguousarray(np.concatenate(arrays)), offsets
