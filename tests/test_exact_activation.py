@@ -14,6 +14,7 @@ import pytest
 import cafaxc
 from cafaxc.engines.compiled import constant_on
 from cafaxc.simulation import prepare
+from pulse_reference import pulse_calcium_and_facilitation
 
 HERE = Path(__file__).parent / "data"
 sys.path.insert(0, str(HERE))
@@ -91,25 +92,9 @@ def test_maximal_stimulation_and_the_floor_keep_calcium_exactly(human):
 def test_facilitation_after_a_twitch_matches_an_independent_solution_at_default_tolerances(human):
     """r(t) integrated here from §3.3 with the closed-form c(t): the τ switch at the peak of r (c = r) is a kink
     that the step now ends at; the engine before was off by 2e-5 there (60 rtol of the peak)."""
-    from scipy.integrate import solve_ivp
-
     p, u_min = human, cafaxc.NumericalSettings().u_min
     r = cafaxc.simulate("cafaxc", p, cafaxc.Pulse())
-    c5 = 1.0 - (1.0 - u_min) * math.exp(-0.005 / p.tau_act)
-
-    def calcium(s):
-        if s < 0.005:
-            return 1.0 - (1.0 - u_min) * math.exp(-s / p.tau_act)
-        return u_min + (c5 - u_min) * math.exp(-(s - 0.005) / p.tau_deact)
-
-    def rate(s, y):
-        target = calcium(s)
-        return [(target - y[0]) / (p.tau_fac if target > y[0] else p.tau_def)]
-
-    first = solve_ivp(rate, (0, 0.005), [u_min], rtol=1e-12, atol=1e-14, dense_output=True)
-    second = solve_ivp(rate, (0.005, 0.3), first.y[:, -1], rtol=1e-12, atol=1e-14, dense_output=True)
-    t = r.t
-    facilitation = np.where(t <= 0.005, first.sol(np.minimum(t, 0.005))[0], second.sol(np.maximum(t, 0.005))[0])
+    _, facilitation = pulse_calcium_and_facilitation(p, u_min, r.t)
     assert np.max(np.abs(r["r"] - facilitation)) <= 3e-6 * np.max(facilitation)  # 3 rtol
 
 

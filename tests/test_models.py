@@ -166,28 +166,12 @@ def test_maximal_stimulation_freezes_calcium(human):
 @pytest.mark.parametrize("name", ["cafac", "cafaxc"])
 def test_calcium_and_facilitation_after_a_pulse_match_independent_solutions(human, name):
     """c(t) of a 5 ms pulse in closed form (§3.2) and r(t) integrated here from §3.3 with that c(t)."""
-    from scipy.integrate import solve_ivp
+    from pulse_reference import pulse_calcium_and_facilitation
 
     p = human
     r = cafaxc.simulate(name, p, cafaxc.Pulse(), rtol=1e-10, atol=1e-12)
-    t = r.t
-    c5 = 1.0 - (1.0 - U_MIN) * math.exp(-0.005 / p.tau_act)
-    c = np.where(t < 0.005, 1.0 - (1.0 - U_MIN) * np.exp(-t / p.tau_act),
-                 U_MIN + (c5 - U_MIN) * np.exp(-(t - 0.005) / p.tau_deact))
+    c, facilitation = pulse_calcium_and_facilitation(p, U_MIN, r.t)
     assert np.max(np.abs(r["c"] - c)) < 1e-9
-
-    def calcium(s):
-        if s < 0.005:
-            return 1.0 - (1.0 - U_MIN) * math.exp(-s / p.tau_act)
-        return U_MIN + (c5 - U_MIN) * math.exp(-(s - 0.005) / p.tau_deact)
-
-    def rate(s, y):
-        target = calcium(s)
-        return [(target - y[0]) / (p.tau_fac if target > y[0] else p.tau_def)]
-
-    first = solve_ivp(rate, (0, 0.005), [U_MIN], rtol=1e-12, atol=1e-14, dense_output=True)
-    second = solve_ivp(rate, (0.005, t[-1]), first.y[:, -1], rtol=1e-12, atol=1e-14, dense_output=True)
-    facilitation = np.where(t <= 0.005, first.sol(np.minimum(t, 0.005))[0], second.sol(np.maximum(t, 0.005))[0])
     assert np.max(np.abs(r["r"] - facilitation)) < 1e-8
     assert r["r"].max() == pytest.approx(0.329, abs=2e-3)  # docs/model.md §15.3
 
