@@ -310,3 +310,26 @@ def test_cli_sweep_and_sensitivity(tmp_path, capsys):
     assert set(data["outputs"]["y"]["parameters"]) == {"x1", "x2", "x3"}
     assert main(["sweep", str(tmp_path / "nothere.toml")]) == 2
     assert "does not exist" in capsys.readouterr().err
+
+
+def test_rerun_of_a_finished_sweep_skips_every_chunk_without_a_cluster(tmp_path, client):
+    """Issue 9 §2: a rerun of the same spec into the same folder skips finished chunks; with all of them done it
+    needs no cluster. The command runs in a process of its own, where no Dask client exists (it raised 'No clients
+    found' from Dask's as_completed there)."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    spec = _ishigami(tmp_path, n=64, chunk=100)
+    first = run_sweep(spec, tmp_path / "out", client=client, progress=False)
+    assert first.chunks == 4 and first.skipped_chunks == 0
+    before = {p.name: p.stat().st_mtime_ns for p in (tmp_path / "out").glob("part-*.parquet")}
+    src = str(Path(__file__).resolve().parents[1] / "src")
+    for extra in ([], ["--resume"]):
+        proc = subprocess.run([sys.executable, "-m", "cafaxc", "sweep", spec.path, "--out", str(tmp_path / "out"),
+                               *extra], capture_output=True, text=True, timeout=120,
+                              env={**os.environ, "PYTHONPATH": src})
+        assert proc.returncode == 0, proc.stderr
+        assert "320 runs in 4 chunks of 100 (4 already done): 320 ok, 0 failed" in proc.stdout
+        assert "Dask dashboard" not in proc.stderr  # no cluster was started
+    assert {p.name: p.stat().st_mtime_ns for p in (tmp_path / "out").glob("part-*.parquet")} == before

@@ -277,7 +277,7 @@ def run_sweep(spec, out, *, scheduler=None, workers=None, resume=False, client=N
                                  key=f"cafaxc-chunk-{spec.digest[:12]}-{i}", pure=False, retries=2)
                    for i in todo]
         try:
-            for future in as_completed(futures):
+            for future in as_completed(futures) if futures else ():  # none when every chunk is already done
                 try:
                     i, runs, nf, _, rs = future.result()
                 except Exception as exc:  # a chunk raised (not a failed run: those are rows)
