@@ -333,3 +333,71 @@ def test_rerun_of_a_finished_sweep_skips_every_chunk_without_a_cluster(tmp_path,
         assert "320 runs in 4 chunks of 100 (4 already done): 320 ok, 0 failed" in proc.stdout
         assert "Dask dashboard" not in proc.stderr  # no cluster was started
     assert {p.name: p.stat().st_mtime_ns for p in (tmp_path / "out").glob("part-*.parquet")} == before
+
+
+def _silent_and_garbage_servers():
+    """Two TCP services on 127.0.0.1 that are no Dask scheduler: one accepts and never answers (a web server waiting
+    for a request line), one answers garbage at once. Returns their ports and a function that stops both."""
+    import socket
+    import threading
+
+    stop = threading.Event()
+    conns = []
+
+    def serve(sock, reply):
+        sock.settimeout(0.2)
+        while not stop.is_set():
+            try:
+                conn, _ = sock.accept()
+            except OSError:
+                continue
+            conns.append(conn)
+            if reply:
+                conn.sendall(reply)
+
+    ports, threads = [], []
+    for reply in (b"", b"\xff" * 64):
+        sock = socket.socket()
+        sock.bind(("127.0.0.1", 0))
+        sock.listen()
+        ports.append(sock.getsockname()[1])
+        t = threading.Thread(target=serve, args=(sock, reply), daemon=True)
+        t.start()
+        threads.append((t, sock))
+
+    def close():
+        stop.set()
+        for t, sock in threads:
+            t.join()
+            sock.close()
+        for c in conns:
+            c.close()
+
+    return ports, close
+
+
+def test_a_service_that_is_no_dask_scheduler_is_one_sentence_within_seconds():
+    """A --scheduler address where something else listens (a web server, the dashboard's port): the client waited
+    for Dask's handshake forever, or read a garbage frame length and raised MemoryError with a traceback."""
+    (silent, garbage), close = _silent_and_garbage_servers()
+    try:
+        t0 = time.perf_counter()
+        with pytest.raises(SweepError, match=rf"the service at 'tcp://127.0.0.1:{silent}' accepted the connection "
+                                             "but sent no Dask handshake within 3 s: it is not a Dask scheduler"):
+            connect(f"tcp://127.0.0.1:{silent}", timeout=2.0)
+        assert time.perf_counter() - t0 < 8
+        with pytest.raises(SweepError, match=rf"the service at 'tcp://127.0.0.1:{garbage}' is not a Dask scheduler"):
+            connect(f"tcp://127.0.0.1:{garbage}", timeout=2.0)
+        for address in ("nonsense", "tcp://127.0.0.1:abc", "inproc://x", "tcp://:8786", "tcp://host:99999"):
+            with pytest.raises(SweepError, match=rf"^--scheduler '{address}' is not a scheduler address; expected "
+                                                 "tcp://HOST:PORT$"):
+                connect(address, timeout=2.0)
+    finally:
+        close()
+
+
+def test_an_existing_scheduler_is_used(tmp_path, client):
+    """--scheduler with the address of a running scheduler: the sweep runs there (the probe does not get in the way)."""
+    spec = _ishigami(tmp_path, n=64, chunk=160)
+    summary = run_sweep(spec, tmp_path / "out", scheduler=client.scheduler.address, progress=False)
+    assert (summary.runs, summary.ok, summary.chunks) == (320, 320, 2)

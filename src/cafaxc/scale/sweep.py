@@ -170,6 +170,7 @@ def connect(scheduler=None, workers=None, timeout=5.0):
     if scheduler is not None:
         if workers is not None:
             raise SweepError("give either --scheduler or --workers, not both")
+        _probe_scheduler(scheduler, timeout)
         try:
             return Client(scheduler, timeout=f"{timeout}s"), None
         except (OSError, TimeoutError, ValueError) as exc:
@@ -181,6 +182,43 @@ def connect(scheduler=None, workers=None, timeout=5.0):
     cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
                            dashboard_address="127.0.0.1:0", env=env, silence_logs=50)
     return Client(cluster), cluster
+
+
+def _probe_scheduler(address, timeout):
+    """Open one Dask connection to ``address`` and read its handshake, all within ``timeout`` s, else SweepError.
+
+    ``Client`` bounds only the TCP connect: a service that accepts the connection but is no Dask scheduler (a web
+    server, the dashboard's port) made it wait for the handshake forever, or read a garbage frame length and raise
+    MemoryError. The probe runs its own event loop in a thread, so it also works where a loop is running (Jupyter).
+    """
+    import asyncio
+    import concurrent.futures
+
+    from distributed.comm import connect as dask_connect
+
+    scheme, _, location = str(address).rpartition("://")
+    host, _, port = location.rpartition(":")
+    if scheme not in ("", "tcp", "tls") or not host or not port.isdigit() or not 0 < int(port) < 65536:
+        raise SweepError(f"--scheduler '{address}' is not a scheduler address; expected tcp://HOST:PORT")
+
+    async def probe():
+        # Dask's own connect gives up after `timeout` with an OSError naming the cause; the extra second is
+        # for the handshake, which only a service that accepted the connection can leave unanswered
+        comm = await asyncio.wait_for(dask_connect(address, timeout=timeout), timeout + 1.0)
+        await comm.close()
+
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:
+        try:
+            pool.submit(asyncio.run, probe()).result()
+        except (asyncio.TimeoutError, TimeoutError):
+            raise SweepError(f"the service at '{address}' accepted the connection but sent no Dask handshake within "
+                             f"{timeout + 1:g} s: it is not a Dask scheduler (the dashboard's port?); expected "
+                             "tcp://HOST:PORT of a running dask scheduler") from None
+        except OSError as exc:
+            raise SweepError(f"cannot reach the Dask scheduler at '{address}' within {timeout:g} s ({exc})") from None
+        except Exception as exc:  # the service answered, but not in Dask's protocol
+            raise SweepError(f"the service at '{address}' is not a Dask scheduler (its answer is not Dask's protocol:"
+                             f" {type(exc).__name__}); expected tcp://HOST:PORT of a running dask scheduler") from None
 
 
 def dashboard_of(client):
