@@ -110,10 +110,24 @@ def test_bad_parameter_entries(tmp_path, entry, message):
     ("[protocols.p]\nkind = \"pulse_train\"\nrate = -5\n", "protocol 'p'"),
     ("[outputs]\nmetrics = [\"tau99\"]\n", "unknown output 'tau99'"),
     ("[outputs]\nr2 = {tetanus = \"missing.csv\"}\n", "does not exist"),
+    # a protocol no run could do is the spec's mistake (every run failed with it, each a row advising an
+    # allow_unphysical switch a sweep does not have)
+    ("[protocols.p]\nkind = \"constant\"\nlevel = 3\n[outputs]\nmetrics = [\"peak_force\"]\n",
+     r"protocol 'p': excitation level 3 \(from t = 0 s\) lies outside \[0, 1\], the range of neural excitation$"),
+    ("[protocols.p]\nkind = \"isometric_maximal\"\nangle = 500\n[outputs]\nmetrics = [\"peak_force\"]\n",
+     r"protocol 'p': joint angle 500 deg lies outside \[-16.4, 167.8\] deg, the range of parameter set "
+     r"'human-quadriceps' where the resting fibre \(MTU length minus 'se_slack'\) is 0.5 to 2 l_opt$"),
+    # beyond its end a protocol's force was its last value, held (np.interp): a silent wrong trace
+    ("[outputs]\ntraces = {protocols = [\"twitch\"], start = 0.0, stop = 3.0, n = 5}\n",
+     r"outputs 'traces' time 3 s lies beyond the end of protocol 'twitch' \(0.3 s\); expected times within "
+     r"\[0, 0.3\] s$"),
+    ("[protocols.p]\nkind = \"constant\"\nduration = 0.2\n[outputs]\ntraces = {protocols = [\"p\"], times = [0.1, 0.25]}\n",
+     r"time 0.25 s lies beyond the end of protocol 'p' \(0.2 s\)"),
 ])
 def test_bad_protocols_and_outputs(tmp_path, extra, message):
-    with pytest.raises(SpecError, match=message):
+    with pytest.raises(SpecError, match=message) as info:
         load_spec(_write(tmp_path, MUSCLE + extra))
+    assert "\n" not in str(info.value) and "allow_unphysical" not in str(info.value)
 
 
 @pytest.mark.parametrize("design, message", [
@@ -126,6 +140,13 @@ def test_bad_designs(tmp_path, design, message):
     text = MUSCLE.replace("kind = \"lhs\"\nn = 6", design)
     with pytest.raises(SpecError, match=message):
         load_spec(_write(tmp_path, text))
+
+
+def test_a_negative_seed_is_one_sentence(tmp_path):
+    """It was numpy's 'ValueError: expected non-negative integer' with a traceback, from the design's generator."""
+    for seed in ("-1", "-12345"):
+        with pytest.raises(SpecError, match=rf"design 'seed' must be a non-negative integer, got {seed}$"):
+            load_spec(_write(tmp_path, MUSCLE.replace("seed = 2", f"seed = {seed}")))
 
 
 def test_design_sizes_and_distributions(tmp_path):

@@ -247,6 +247,7 @@ class MuscleEvaluator:
             raise _Spec.error(f"{where}: 'rtol' must be a number in (0, 1), got {rtol!r}")
         kinds = _protocol_kinds()
         user = {}
+        ends = {k: kinds[k][0]["duration"] for k in ("twitch", "tetanus")}  # s, last time of each protocol
         for name, entry in protocols.items():
             if not _NAME.match(name) or name in _BUILTIN or name.startswith("ff_"):
                 raise _Spec.error(f"{where}: protocol name '{name}' must be letters, digits and _ and not one of the "
@@ -272,12 +273,11 @@ class MuscleEvaluator:
                 options[key] = value
             try:
                 proto = build(base, **options)
-                from ..simulation import _time_grid
-
-                _time_grid(proto.duration, proto.dt, proto.t_out)
+                _check_protocol(model, proto, settings)
             except ParameterError as exc:
-                raise _Spec.error(f"{where}: protocol '{name}': {exc}") from None
+                raise _Spec.error(f"{where}: protocol '{name}': {_without_advice(exc)}") from None
             user[name] = {"kind": kind, **options}
+            ends[name] = proto.t_out[-1] if proto.t_out is not None else proto.duration
         _check_keys(outputs, ("metrics", "force_frequency", "r2", "traces"), "[outputs]", where)
         metrics = outputs.get("metrics", ["tau90", "twitch_peak", "twitch_time_to_peak", "half_relaxation"])
         if not isinstance(metrics, list):
@@ -305,7 +305,7 @@ class MuscleEvaluator:
             r2[pname] = {"path": str(path), "sha256": _sha256(path)}
         traces = outputs.get("traces")
         if traces is not None:
-            traces = cls._traces(dict(traces), user, where)
+            traces = cls._traces(dict(traces), user, ends, where)
         if not (metrics or rates or r2 or traces):
             raise _Spec.error(f"{where}: [outputs] asks for nothing; name metrics, force_frequency, r2 or traces")
         config = {"model": model, "params": base.to_dict(), "rtol": float(rtol), "protocols": user,
@@ -315,7 +315,7 @@ class MuscleEvaluator:
         return config
 
     @staticmethod
-    def _traces(traces, user, where):
+    def _traces(traces, user, ends, where):
         _check_keys(traces, ("protocols", "times", "start", "stop", "n"), "outputs 'traces'", where)
         names = traces.get("protocols")
         if not isinstance(names, list) or not names:
@@ -333,6 +333,10 @@ class MuscleEvaluator:
         arr = np.asarray(times, float) if isinstance(times, list) else np.array([])
         if arr.ndim != 1 or arr.size == 0 or not np.all(np.isfinite(arr)) or np.any(np.diff(arr) < 0) or arr[0] < 0:
             raise _Spec.error(f"{where}: outputs 'traces' times must be a non-empty increasing list of times >= 0 s")
+        for n in names:  # beyond its end a protocol's force would be its last value, held (np.interp)
+            if arr[-1] > ends[n] + 1e-12:
+                raise _Spec.error(f"{where}: outputs 'traces' time {arr[-1]:g} s lies beyond the end of protocol "
+                                  f"'{n}' ({ends[n]:g} s); expected times within [0, {ends[n]:g}] s")
         return {"protocols": list(names), "times": arr.tolist()}
 
     # ---- the evaluator interface -----------------------------------------------------------------
@@ -519,6 +523,24 @@ class MuscleEvaluator:
             for s in keep:
                 result[s] = np.full((m, grid.size), np.nan)
         return result
+
+
+def _check_protocol(model, proto, settings):
+    """Every check of a run (time grid, excitation levels, joint angle, initial equilibrium) for the base parameter
+    set, so a protocol no run could do is refused with the spec, not as one failed row per run."""
+    from ..models import get_model
+    from ..simulation import prepare
+
+    states = get_model(model).state_names
+    prepare(model, proto.parameters, proto.excitation, proto.mtu, duration=proto.duration, dt=proto.dt,
+            t_out=None if proto.t_out is None else np.asarray(proto.t_out), options=proto.options,
+            initial={k: v for k, v in proto.initial if k in states},
+            settings=settings if proto.settings == DEFAULT_SETTINGS else proto.settings)
+
+
+def _without_advice(exc):
+    """A library message without its 'pass allow_unphysical=True …' advice (a sweep has no such switch)."""
+    return re.sub(r"; pass allow_unphysical=True.*$", "", str(exc))
 
 
 def _first_crossing(t, Y, level):

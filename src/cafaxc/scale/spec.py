@@ -173,6 +173,8 @@ def _design(table, k, where):
     if kind not in DESIGNS:
         raise SpecError(f"{where}: unknown design '{kind}'; choose one of {', '.join(DESIGNS)}")
     seed = _number(table.get("seed", 0), "design 'seed'", where, integer=True)
+    if not 0 <= seed < 2**63:  # numpy's and SALib's generators take non-negative seeds only
+        raise SpecError(f"{where}: design 'seed' must be a non-negative integer, got {seed}")
     levels = _number(table.get("levels", 0 if kind != "grid" else 3), "design 'levels'", where, integer=True)
     second = table.get("second_order", False)
     if not isinstance(second, bool):
