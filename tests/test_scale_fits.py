@@ -57,9 +57,33 @@ def test_batch_fit_recovers_each_recording(tmp_path):
         assert float(r["tau_fac"]) == pytest.approx(tf, rel=0.05)
         assert float(r["r2_twitch"]) > 0.99 and float(r["r2_tetanus"]) > 0.99
         assert 0 < float(r["relative_se_tau_fac"]) < 0.1
+        assert (r["quality"], r["problems"]) == ("acceptable", "")
         fitted = load_parameters(out / f"{r['name']}.toml")
         assert fitted.tau_fac == pytest.approx(float(r["tau_fac"]))
     assert (out / "distribution.png").stat().st_size > 5000
+
+
+def test_batch_summary_states_a_poor_fit_as_the_single_fit_does(tmp_path, capsys):
+    """The shared human recording with all three time constants free: tau_def runs to its 1 ms bound. The single
+    fit refuses to write it (POOR); the batch summary said nothing of it (converged = True, no quality column)."""
+    human = Path("/work/shared/data/human")
+    if not human.is_dir():
+        pytest.skip("the shared human data are not here")
+    out = tmp_path / "fits"
+    assert main(["fit", "time-constants", "--batch", str(human), "--starts", "1", "--workers", "1",
+                 "--out", str(out)]) == 0
+    problem = "'tau_def' = 0.001 sits at its lower bound 0.001, so the data do not determine it"
+    (row,) = list(csv.DictReader(open(out / "summary.csv")))
+    assert float(row["tau_def"]) == pytest.approx(0.001)
+    assert (row["quality"], row["problems"]) == ("poor", problem)
+    assert "fit quality: 0 acceptable, 1 POOR" in capsys.readouterr().out
+    import tomllib
+
+    fit = tomllib.loads((out / "human.toml").read_text())["fit"]
+    assert fit["acceptable"] is False and fit["problems"] == [problem]
+    single = main(["fit", "time-constants", "--twitch", str(human / "twitch.csv"), "--tetanus",
+                   str(human / "tetanus.csv"), "--starts", "1", "--out", str(tmp_path / "one.toml")])
+    assert single == 3 and problem in capsys.readouterr().err  # the same verdict
 
 
 def test_batch_sources_and_bad_input(tmp_path):

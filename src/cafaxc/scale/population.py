@@ -3,7 +3,8 @@
 Recordings are found in a folder (``twitch.csv`` + ``tetanus.csv`` directly in it or in each sub-folder, or pairs
 ``NAME_twitch.csv`` + ``NAME_tetanus.csv``) or listed in a CSV table with the header ``name,twitch,tetanus``
 (paths relative to the table). Each fit is `fit_time_constants`; the results are one
-parameter file per recording, ``summary.csv`` (values, R², relative standard errors) and ``distribution.png``.
+parameter file per recording, ``summary.csv`` (values, R², relative standard errors, the fit quality and its
+problems as `FitResult.problems` states them) and ``distribution.png``.
 """
 from __future__ import annotations
 
@@ -92,7 +93,7 @@ def fit_one(name, twitch, tetanus, params, model, free, starts):
 
     fit = fit_time_constants(twitch, tetanus, params, model, tuple(free), starts=starts)
     return {"name": name, "values": fit.values, "r2": fit.r2, "rse": fit.relative_standard_error,
-            "converged": bool(fit.success), "message": fit.message, "cost": fit.cost,
+            "converged": bool(fit.success), "message": fit.message, "cost": fit.cost, "problems": list(fit.problems),
             "params": fit.params.replace(name=f"{name}-fitted").to_dict()}
 
 
@@ -123,17 +124,20 @@ def write_population(results, out, free):
     out.mkdir(parents=True, exist_ok=True)
     for r in results:
         extra = {"fit": {"free": list(free), "r2_twitch": r["r2"]["twitch"], "r2_tetanus": r["r2"]["tetanus"],
-                         "cost": r["cost"], "converged": r["converged"],
+                         "cost": r["cost"], "converged": r["converged"], "acceptable": not r["problems"],
+                         "problems": list(r["problems"]),
                          **{f"relative_se_{k}": v for k, v in r["rse"].items()}}}
         text = MuscleParameters(**r["params"]).to_toml(extra=extra)
         _atomic_write(lambda tmp, text=text: tmp.write_text(text, encoding="utf-8"), out / f"{r['name']}.toml")
-    header = ["name", *free, "r2_twitch", "r2_tetanus", *[f"relative_se_{n}" for n in free], "converged"]
+    header = ["name", *free, "r2_twitch", "r2_tetanus", *[f"relative_se_{n}" for n in free], "converged", "quality",
+              "problems"]
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(header)
     for r in results:
         w.writerow([r["name"], *[repr(r["values"][n]) for n in free], repr(r["r2"]["twitch"]), repr(r["r2"]["tetanus"]),
-                    *[repr(r["rse"][n]) for n in free], r["converged"]])
+                    *[repr(r["rse"][n]) for n in free], r["converged"], "poor" if r["problems"] else "acceptable",
+                    "; ".join(r["problems"])])
     _atomic_write(lambda tmp: tmp.write_text(buf.getvalue(), encoding="utf-8"), out / "summary.csv")
     _distribution_figure(results, free, out / "distribution.png")
     return out / "summary.csv"
@@ -174,4 +178,8 @@ def summary_text(results, free):
                      f"range {v.min():.4g}–{v.max():.4g} ms")
     r2 = np.array([[r["r2"]["twitch"], r["r2"]["tetanus"]] for r in results])
     lines.append(f"  R² twitch {r2[:, 0].min():.3f}–{r2[:, 0].max():.3f}, tetanus {r2[:, 1].min():.3f}–{r2[:, 1].max():.3f}")
+    poor = [r for r in results if r["problems"]]
+    lines.append(f"fit quality: {len(results) - len(poor)} acceptable, {len(poor)} POOR"
+                 + (" (the single fit would refuse these; column 'problems' of summary.csv)" if poor else ""))
+    lines += [f"  - {r['name']}: {'; '.join(r['problems'])}" for r in poor]
     return "\n".join(lines)
