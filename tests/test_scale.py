@@ -422,3 +422,25 @@ def test_an_existing_scheduler_is_used(tmp_path, client):
     spec = _ishigami(tmp_path, n=64, chunk=160)
     summary = run_sweep(spec, tmp_path / "out", scheduler=client.scheduler.address, progress=False)
     assert (summary.runs, summary.ok, summary.chunks) == (320, 320, 2)
+
+
+def test_sensitivity_command_refuses_before_the_sweep(tmp_path, capsys):
+    """Each a sentence naming the option or the design entry, and no sweep run: --resamples 0 was reported as
+    '--workers must be …', a second-order Saltelli design as needing kind = "saltelli", a --report that is a file
+    as '[Errno 17] File exists' after the whole sweep had run."""
+    from cafaxc.cli import main
+
+    spec = _ishigami(tmp_path, n=64, chunk=400)
+    with pytest.raises(SystemExit) as info:
+        main(["sensitivity", spec.path, "--resamples", "0"])
+    assert info.value.code == 2
+    assert capsys.readouterr().err.strip().endswith("--resamples must be a positive integer, got '0'")
+    second = _write(tmp_path, ISHIGAMI.replace("CHUNK", "400").replace("DELAY", "0.0").replace("= N\n", "= 64\n")
+                    .replace("seed = 7", "seed = 7\nsecond_order = true"), "second.toml")
+    assert main(["sensitivity", str(second), "--out", str(tmp_path / "s2")]) == 2
+    assert ("sensitivity needs [design] kind = \"saltelli\" without second_order (first and total order indices), "
+            "got kind = \"saltelli\" with second_order = true") in capsys.readouterr().err
+    (tmp_path / "taken").write_text("x")
+    assert main(["sensitivity", spec.path, "--out", str(tmp_path / "s"), "--report", str(tmp_path / "taken")]) == 2
+    assert f"--report '{tmp_path / 'taken'}' is a file; expected a folder" in capsys.readouterr().err
+    assert not (tmp_path / "s").exists() and not (tmp_path / "s2").exists()

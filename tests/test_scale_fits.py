@@ -141,3 +141,26 @@ def test_posterior_refuses_to_report_an_unconverged_chain(tmp_path, capsys):
                  "--out", str(tmp_path / "p.toml")])
     assert code == 2 and "NOT converged" in capsys.readouterr().err
     assert not (tmp_path / "p.toml").exists()
+
+
+@pytest.mark.parametrize("extra, message", [
+    (["--steps", "50"], "--steps must be at least 100 (a chain long enough to estimate its autocorrelation), got 50"),
+    (["--walkers", "3"], "--walkers must be at least 6 (twice the 3 sampled parameters: the free time constants and "
+                         "the two noise scales), got 3"),
+    (["--starts", "0"], "--starts must be a positive integer, got '0'"),  # was '--workers must be …'
+    (["--walkers", "x"], "--walkers must be a positive integer, got 'x'"),
+])
+def test_posterior_options_are_checked_before_the_fit(tmp_path, capsys, extra, message):
+    """--steps below 100 was emcee's 'max_steps' sentence after the least-squares fit; walkers too few the same;
+    every count option's error named --workers."""
+    for kind in ("twitch", "tetanus"):
+        np.savetxt(tmp_path / f"{kind}.csv", np.c_[T, T], delimiter=",")
+    argv = ["fit", "time-constants", "--twitch", str(tmp_path / "twitch.csv"), "--tetanus", str(tmp_path / "tetanus.csv"),
+            "--free", "tau_fac", "--posterior", "--out", str(tmp_path / "p.toml"), *extra]
+    try:
+        code = main(argv)
+    except SystemExit as exc:  # argparse
+        code = exc.code
+    err = capsys.readouterr()
+    assert code == 2 and err.err.strip().endswith(message) and err.out == ""  # no fit summary printed: no work
+    assert not (tmp_path / "p.toml").exists()

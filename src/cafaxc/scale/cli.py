@@ -5,21 +5,27 @@ import sys
 from pathlib import Path
 
 
-def _workers(text):
-    import argparse
+def _count(option):
+    """argparse type of ``option``: a positive integer, else one sentence naming the option."""
 
-    try:
-        value = int(text)
-    except ValueError:
-        value = 0
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"--workers must be a positive integer, got {text!r}")
-    return value
+    def parse(text):
+        import argparse
+
+        try:
+            value = int(text)
+        except ValueError:
+            value = 0
+        if value < 1:
+            raise argparse.ArgumentTypeError(f"{option} must be a positive integer, got {text!r}")
+        return value
+
+    return parse
 
 
 def _cluster_arguments(p):
     p.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="existing Dask scheduler (default: a LocalCluster)")
-    p.add_argument("--workers", type=_workers, metavar="N", help="LocalCluster worker processes (default: one per core)")
+    p.add_argument("--workers", type=_count("--workers"), metavar="N",
+                   help="LocalCluster worker processes (default: one per core)")
 
 
 def register(sub):
@@ -35,7 +41,8 @@ def register(sub):
     se.add_argument("--out", metavar="DIR", help="dataset folder (default: SPEC name + '-sweep')")
     se.add_argument("--report", metavar="DIR", help="report folder (default: the dataset folder + '-report')")
     se.add_argument("--resume", action="store_true", help="continue an interrupted sweep in --out")
-    se.add_argument("--resamples", type=_workers, default=1000, help="bootstrap resamples for the CIs (default 1000)")
+    se.add_argument("--resamples", type=_count("--resamples"), default=1000,
+                    help="bootstrap resamples for the CIs (default 1000)")
     _cluster_arguments(se)
     se.set_defaults(handler=_sensitivity)
 
@@ -69,11 +76,16 @@ def _sensitivity(args):
 
     spec = load_spec(args.spec)
     if spec.design.kind != "saltelli" or spec.design.second_order:
-        raise SpecError(f"sweep spec '{args.spec}': sensitivity needs [design] kind = \"saltelli\"")
+        raise SpecError(f"sweep spec '{args.spec}': sensitivity needs [design] kind = \"saltelli\" without "
+                        f"second_order (first and total order indices), got kind = \"{spec.design.kind}\""
+                        + (" with second_order = true" if spec.design.second_order else ""))
+    out = _default_out(args.spec, args.out)
+    report = Path(args.report) if args.report else out.with_name(out.name + "-report")
+    if report.exists() and not report.is_dir():  # checked before the sweep, not after it
+        raise SpecError(f"--report '{report}' is a file; expected a folder for the report page")
     spec, summary = _run(args)
     table, _ = read_dataset(summary.out)
     results = sobol_indices(table, spec, resamples=args.resamples)
-    report = Path(args.report) if args.report else summary.out.with_name(summary.out.name + "-report")
     page = write_report(results, spec, report, summary.text().splitlines()[0])
     for name, ind in results.items():
         top = ", ".join(f"{n} {v:.2f}±{c:.2f}" for n, v, c in ranked(ind, "ST", 3))
@@ -90,11 +102,11 @@ def register_fit_options(tc):
     tc.add_argument("--batch", metavar="DIR|TABLE.csv",
                     help="fit every twitch/tetanus pair of a folder (or a table name,twitch,tetanus) on Dask; "
                          "--out is then a folder")
-    tc.add_argument("--starts", type=_workers, default=3, help="least-squares starts per recording (default 3)")
+    tc.add_argument("--starts", type=_count("--starts"), default=3, help="least-squares starts per recording (default 3)")
     tc.add_argument("--posterior", action="store_true",
                     help="also sample the posterior with emcee (means, 95 %% intervals, ESS, corner plot)")
-    tc.add_argument("--steps", type=_workers, default=6000, help="largest number of MCMC steps (default 6000)")
-    tc.add_argument("--walkers", type=_workers, help="MCMC walkers (default 4 x the sampled parameters, >= 16)")
+    tc.add_argument("--steps", type=_count("--steps"), default=6000, help="largest number of MCMC steps (default 6000)")
+    tc.add_argument("--walkers", type=_count("--walkers"), help="MCMC walkers (default 4 x the sampled parameters, >= 16)")
     _cluster_arguments(tc)
     tc.set_defaults(handler=_fit_time_constants)
 
@@ -179,6 +191,13 @@ def _fit_posterior(args):
     if out.exists() and not args.force:
         raise FileExistsError(f"output file '{out}' already exists; choose another name or allow overwriting")
     free = _free(args)
+    ndim = len(free) + 2  # the free time constants and the two noise scales
+    if args.steps < 100:
+        raise ParameterError(f"--steps must be at least 100 (a chain long enough to estimate its autocorrelation), "
+                             f"got {args.steps}")
+    if args.walkers is not None and args.walkers < 2 * ndim:
+        raise ParameterError(f"--walkers must be at least {2 * ndim} (twice the {ndim} sampled parameters: the free "
+                             f"time constants and the two noise scales), got {args.walkers}")
     params = _base_params(args)
     tw, tet = normalised(cli._read_trace(args.twitch, args.time_unit), cli._read_trace(args.tetanus, args.time_unit),
                          str(args.twitch))
