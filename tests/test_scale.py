@@ -444,3 +444,24 @@ def test_sensitivity_command_refuses_before_the_sweep(tmp_path, capsys):
     assert main(["sensitivity", spec.path, "--out", str(tmp_path / "s"), "--report", str(tmp_path / "taken")]) == 2
     assert f"--report '{tmp_path / 'taken'}' is a file; expected a folder" in capsys.readouterr().err
     assert not (tmp_path / "s").exists() and not (tmp_path / "s2").exists()
+
+
+def test_r2_data_the_protocol_cannot_be_compared_with_are_refused(tmp_path):
+    """R² leaves out samples beyond the model's end and compares force over the tetanic rise: the shared human
+    tetanus as recorded (a.u., to 0.63 s) gave R² = -1.76 for every run, marked ok; in ms it compared one sample."""
+    t = np.linspace(0.005, 0.63, 126)
+    np.savetxt(tmp_path / "long.csv", np.c_[t, 1 - np.exp(-t / 0.06)], delimiter=",")
+    np.savetxt(tmp_path / "ms.csv", np.c_[t[t <= 0.3] * 1e3, 1 - np.exp(-t[t <= 0.3] / 0.06)], delimiter=",")
+    np.savetxt(tmp_path / "au.csv", np.c_[t[t <= 0.3], 357.68 * (1 - np.exp(-t[t <= 0.3] / 0.06))], delimiter=",")
+    cases = [("{tetanus = \"long.csv\"}", r"data file '.*long.csv' runs to t = 0.63 s, beyond the protocol's end at "
+                                          r"0.3 s \(R² would leave those samples out\)"),
+             ("{twitch = \"ms.csv\"}", r"data file '.*ms.csv' runs to t = 300 s, beyond the protocol's end at 0.3 s"),
+             ("{tetanus = \"au.csv\"}", r"data file '.*au.csv' holds forces up to 355.27; expected force over the "
+                                        r"tetanic rise \(0 at rest, 1 at the tetanic plateau\)$")]
+    for r2, message in cases:
+        with pytest.raises(SpecError, match=message):
+            load_spec(_write(tmp_path, MUSCLE + f"[outputs]\nr2 = {r2}\n"))
+    # a protocol of one's own as long as the recording takes it
+    spec = load_spec(_write(tmp_path, MUSCLE + "[protocols.tet_long]\nkind = \"tetanus\"\nduration = 0.65\n"
+                            "[outputs]\nr2 = {tet_long = \"long.csv\"}\n"))
+    assert list(spec.config["r2"]) == ["tet_long"]

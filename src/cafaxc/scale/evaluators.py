@@ -152,6 +152,7 @@ def _protocol_kinds():
     }
 
 
+MAX_RELATIVE_FORCE = 5.0  # |force over the tetanic rise| beyond which an r2 data file is not normalised
 METRICS = ("tau90", "twitch_peak", "twitch_time_to_peak", "half_relaxation", "contributions", "peak_force")
 CONTRIBUTIONS = ("calcium", "facilitation", "crossbridge", "contraction")
 _BUILTIN = {"twitch": {"kind": "twitch"}, "tetanus": {"kind": "tetanus"},
@@ -302,6 +303,17 @@ class MuscleEvaluator:
                 t, y = read_two_columns(path)
             except DataError as exc:
                 raise _Spec.error(f"{where}: output r2 of '{pname}': {exc}") from None
+            # R² (analysis.metrics.r_squared) leaves out samples beyond the model's end, and compares the model's
+            # force over the tetanic rise: a recording in its own unit, or in ms, gave a plausible-looking number
+            if t.max() > ends[pname] + 1e-9:
+                raise _Spec.error(f"{where}: output r2 of '{pname}': data file '{path}' runs to t = {t.max():g} s, "
+                                  f"beyond the protocol's end at {ends[pname]:g} s (R² would leave those samples "
+                                  "out); expected times in s within it, or a protocol of your own with a longer "
+                                  "'duration'")
+            if np.abs(y).max() > MAX_RELATIVE_FORCE:
+                raise _Spec.error(f"{where}: output r2 of '{pname}': data file '{path}' holds forces up to "
+                                  f"{np.abs(y).max():g}; expected force over the tetanic rise (0 at rest, 1 at the "
+                                  "tetanic plateau)")
             r2[pname] = {"path": str(path), "sha256": _sha256(path)}
         traces = outputs.get("traces")
         if traces is not None:
