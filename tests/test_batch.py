@@ -186,6 +186,23 @@ def test_members_record_a_failed_member(human, mtu):
         cafaxc.simulate_members("cafaxc", members, max_steps=need)
 
 
+@pytest.mark.parametrize("mtu", [None, "segment"])
+def test_batch_records_a_failed_member(human, mtu):
+    """simulate_batch fills forces (and a moving segment's l_MT) in the integration entry, for members that succeed:
+    a member that runs out of steps has NaN states and forces (F_pe too, which from NaN states was 0) and, on a
+    moving segment, NaN l_MT; a prescribed path's l_MT stays tabulated; the other member is its `simulate`."""
+    path = cafaxc.Segment() if mtu else None
+    need = cafaxc.simulate("cafaxc", human, cafaxc.Step(), path).stats["steps"]
+    batch = cafaxc.simulate_batch("cafaxc", human, cafaxc.Step(), path, vary={"tau_act": [human.tau_act, 1e-6]},
+                                  max_steps=need, failures="record")
+    _assert_same_run(batch[0], cafaxc.simulate("cafaxc", human, cafaxc.Step(), path, max_steps=need))
+    assert list(batch.stats["status"]) == [0, 3]
+    bad = batch[1]
+    for values in (bad.F_se, bad.F_pe, bad.F_ce, *bad.states.values()):
+        assert np.all(np.isnan(values))
+    assert np.all(np.isnan(bad.l_mt)) if mtu else np.array_equal(bad.l_mt, batch[0].l_mt)
+
+
 class _TablePieces:
     """An excitation object whose pieces are (a slice of) one row of a shared coefficient table."""
 

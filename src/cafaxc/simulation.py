@@ -10,7 +10,6 @@ from functools import lru_cache
 import numpy as np
 
 from .engines.problem import EngineInput
-from .equations.segment import segment_mtu_length
 from .engines.status import IntegrationError, describe
 from .inputs import (Constant, FixedAngle, FunctionOfTime, LengthTrajectory, Piecewise, Sampled, Segment, Step,
                      consecutive_rows, check_levels, check_start_length, excitation_from, mtu_from)
@@ -515,20 +514,25 @@ def simulate_batch(model="cafaxc", params="human-quadriceps", excitation=None, m
         x0s = np.array([s.x0 for s in setups])
         mtu_coefficients = np.array([s.inputs[3] for s in setups])
         member_params = [s.params for s in setups]
-    from .engines.compiled import entries, forces_entry
+    from .engines.compiled import entries
 
     run = entries(base.model, base.segment)[1]
-    x_out, status, t_fail, stats = run(x0s, base.t_out, base.segments, base.smooth, ps, base.inputs,
-                                       np.ascontiguousarray(mtu_coefficients), rtol, atol, h_max, max_steps)
-    _blank_failures(x_out, status, t_fail, failures, base.model.name, lambda i: f"batch member {i}")
+    m = len(ps)
     if base.segment:
-        l_mt = segment_mtu_length(x_out[:, :, base.model.n_states], ps[:, layout.L_MT0, None],
-                                  ps[:, layout.MOMENT_ARM, None])
+        l_mt = np.empty((m, base.t_out.size))  # filled by the entry from each member's joint angle
     else:
         shared = bool(np.all(mtu_coefficients == base.inputs[3]))  # every member on the base path
-        l_mt = np.tile(base.l_mt(None), (len(ps), 1)) if shared else np.array(
+        l_mt = np.tile(base.l_mt(None), (m, 1)) if shared else np.array(
             [Piecewise(base.mtu_length.breaks, c)(base.t_out) for c in mtu_coefficients])
-    forces = forces_entry(base.model)[1](x_out, ps, np.ascontiguousarray(l_mt))
+    forces = np.empty((m, base.t_out.size, 3))  # filled by the entry for each member that succeeds
+    x_out, status, t_fail, stats = run(x0s, base.t_out, base.segments, base.smooth, ps, base.inputs,
+                                       np.ascontiguousarray(mtu_coefficients), rtol, atol, h_max, max_steps, l_mt,
+                                       forces)
+    _blank_failures(x_out, status, t_fail, failures, base.model.name, lambda i: f"batch member {i}")
+    failed = status != 0
+    forces[failed] = np.nan
+    if base.segment:
+        l_mt[failed] = np.nan
     states = {n: x_out[:, :, i] for i, n in enumerate(base.state_names)}
     stats = {"steps": stats[:, 0], "rejected": stats[:, 1], "rhs_evaluations": stats[:, 2], "engine": "numba-dopri5",
              "status": status, "failure": _failures(base, status, t_fail)}

@@ -157,7 +157,8 @@ def entries(model, segment):
     (status, t, x); the others allocate and return their outputs.
 
     ``batch`` runs parameter sets on one excitation (each member its own MTU coefficients); ``batch_each`` runs
-    members with their own excitation, MTU path and restart times (stacked arrays with per-member offsets).
+    members with their own excitation, MTU path and restart times (stacked arrays with per-member offsets). Both
+    fill each successful member's forces (and a moving segment's ℓ_MT) into the arrays their caller passes.
     """
     key = (model.name, segment)
     if key not in _ENTRIES:
@@ -176,20 +177,26 @@ def _build(model, segment):
     # optimise and machine-code the integrator with the whole right-hand side as a function of its own). Its caller
     # allocates the outputs: x_out (NaN), stats (zero) and out = (l_mt, forces), filled by `_finish` on success.
     simulate = integrator(system, relax, driven, finish, "simulate")
-    integrate = register_jitable(integrator(system, relax, driven, _no_finish, f"dopri5_{tag}"))
     integrate_finish = register_jitable(integrator(system, relax, driven, finish, f"dopri5_finish_{tag}"))
 
-    def batch(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps):
-        # member i runs on its own MTU path: inp with the MTU coefficients replaced by mtu_coefficients[i]
+    def batch(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, l_mt, forces):
+        # member i runs on its own MTU path: inp with the MTU coefficients replaced by mtu_coefficients[i]; a member
+        # that succeeds fills its row of the MTU lengths (moving segment; given for a prescribed path) and of the
+        # forces table (m, n_t, 3) while its states are still in cache. Each member's rows start as NaN inside the
+        # parallel loop (no serial pass over the whole table before it).
         m = ps.shape[0]
-        x_out = np.full((m, t_out.size, x0s.shape[1]), np.nan)
+        x_out = np.empty((m, t_out.size, x0s.shape[1]))
         status = np.zeros(m, np.int64)
         t_fail = np.zeros(m)
         stats = np.zeros((m, 3), np.int64)
         for i in numba.prange(m):
+            rows = x_out[i]
+            for j in range(rows.shape[0]):
+                for k in range(rows.shape[1]):
+                    rows[j, k] = np.nan
             member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
-            st, t, x = integrate(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps,
-                                 x_out[i], stats[i], ())
+            st, t, x = integrate_finish(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max,
+                                        max_steps, rows, stats[i], (l_mt[i], forces[i]))
             status[i] = st
             t_fail[i] = t
         return x_out, status, t_fail, stats
@@ -222,11 +229,6 @@ def _build(model, segment):
 
     return tuple(cached_entry(fn, tag, parallel) for fn, parallel in ((simulate, False), (batch, True),
                                                                       (evaluate, False), (batch_each, True)))
-
-
-@register_jitable
-def _no_finish(x_out, p, out):
-    """No output work after a successful run (``out`` is ``()``)."""
 
 
 def _finish(model, segment):
@@ -266,9 +268,9 @@ def _forces_fill(model):
 
 
 def forces_entry(model):
-    """Compiled (F_se, F_pe, F_ce) over an output table, and over a batch of tables (parallel).
+    """Compiled (F_se, F_pe, F_ce) in N over an output table (n_t, 3), from its states, parameters and ℓ_MT (m).
 
-    `simulate`'s entry fills its forces itself; these serve the other engines and the batches.
+    `simulate`'s entry and the batch entries fill their forces themselves; this serves the other engines.
     """
     key = (model.name, "forces")
     if key not in _ENTRIES:
@@ -279,13 +281,7 @@ def forces_entry(model):
             fill(x_out, p, l_mt, out)
             return out
 
-        def forces_batch(x_out, ps, l_mt):
-            out = np.empty((x_out.shape[0], x_out.shape[1], 3))
-            for k in numba.prange(x_out.shape[0]):
-                fill(x_out[k], ps[k], l_mt[k], out[k])
-            return out
-
-        _ENTRIES[key] = (cached_entry(forces_table, model.name), cached_entry(forces_batch, model.name, True))
+        _ENTRIES[key] = cached_entry(forces_table, model.name)
     return _ENTRIES[key]
 
 

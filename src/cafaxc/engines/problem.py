@@ -103,7 +103,7 @@ class EngineInput:
         if l_mt is None:
             l_mt = self.l_mt(x_out)
         if forces is None:
-            forces = forces_entry(self.model)[0](np.ascontiguousarray(x_out), self.p, l_mt)
+            forces = forces_entry(self.model)(np.ascontiguousarray(x_out), self.p, l_mt)
         u = self._tabulated[0].copy() if u is None else u
         columns = x_out.T.copy()  # one copy: every state a contiguous row of it
         states = {n: columns[i] for i, n in enumerate(self.state_names)}
