@@ -215,6 +215,19 @@ def prepare(model, params, excitation, mtu=None, duration=0.3, dt=0.001, t_out=N
                        segment, tuple(state_names), tuple(state_units), settings)
 
 
+_COMPILED = []
+
+
+def _compiled():
+    """`cafaxc.engines.compiled`, imported on first use (its import hashes the package sources for the compile cache);
+    kept here because an import statement costs ~0.5 us on every `simulate` call."""
+    if not _COMPILED:
+        from .engines import compiled
+
+        _COMPILED.append(compiled)
+    return _COMPILED[0]
+
+
 def _prepare_for(_identity, *args):
     return prepare(*args)
 
@@ -326,9 +339,7 @@ def simulate(model="cafaxc", params="human-quadriceps", excitation=None, mtu=Non
         from .engines.huxley import run_huxley
 
         return run_huxley(setup, huxley_step)
-    from .engines.compiled import entries
-
-    run = entries(setup.model, setup.segment)[0]
+    run = _compiled().entries(setup.model, setup.segment)[0]
     n_t = setup.t_out.size
     x_out = np.full((n_t, setup.x0.size), np.nan)
     stats = np.zeros(3, np.int64)

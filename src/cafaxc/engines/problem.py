@@ -98,11 +98,11 @@ class EngineInput:
         rows computed by the engine (`cafaxc.simulate`'s compiled entry) or with other runs'
         (`cafaxc.simulate_members`); they are the Result's arrays, not copied.
         """
-        from .compiled import forces_entry
-
         if l_mt is None:
             l_mt = self.l_mt(x_out)
         if forces is None:
+            from .compiled import forces_entry  # only here: an import statement costs ~0.5 us a call
+
             forces = forces_entry(self.model)(np.ascontiguousarray(x_out), self.p, l_mt)
         u = self._tabulated[0].copy() if u is None else u
         columns = x_out.T.copy()  # one copy: every state a contiguous row of it
