@@ -465,3 +465,38 @@ def test_r2_data_the_protocol_cannot_be_compared_with_are_refused(tmp_path):
     spec = load_spec(_write(tmp_path, MUSCLE + "[protocols.tet_long]\nkind = \"tetanus\"\nduration = 0.65\n"
                             "[outputs]\nr2 = {tet_long = \"long.csv\"}\n"))
     assert list(spec.config["r2"]) == ["tet_long"]
+
+
+def test_ctrl_c_in_a_sweep_is_a_sentence_and_leaves_no_worker(tmp_path):
+    """Ctrl-C (SIGINT) mid-sweep: Dask's KeyboardInterrupt traceback was printed; now one line saying how many
+    chunks are done and that --resume finishes it, exit status 130, the LocalCluster's worker processes gone."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    spec = _ishigami(tmp_path, n=64, chunk=10, delay=0.05)  # 32 chunks of 0.5 s on 2 workers: ~8 s
+    src = str(Path(__file__).resolve().parents[1] / "src")
+    proc = subprocess.Popen([sys.executable, "-m", "cafaxc", "sweep", spec.path, "--workers", "2", "--out",
+                             str(tmp_path / "out")], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            env={**os.environ, "PYTHONPATH": src},
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    try:
+        deadline = time.time() + 60
+        while not list((tmp_path / "out").glob("part-*.parquet")) and time.time() < deadline:
+            time.sleep(0.1)
+        children = subprocess.run(["pgrep", "-P", str(proc.pid)], capture_output=True, text=True).stdout.split()
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    done = len(list((tmp_path / "out").glob("part-*.parquet")))
+    assert proc.returncode == 130 and "Traceback" not in err, err
+    assert err.strip().splitlines()[-1] == (f"cafaxc: interrupted: {done} of 32 chunks are done in "
+                                            f"'{tmp_path / 'out'}'; the same command with --resume finishes it")
+    assert 0 < done < 32 and children
+    deadline = time.time() + 15
+    while [c for c in children if os.path.exists(f"/proc/{c}")] and time.time() < deadline:
+        time.sleep(0.2)
+    left = [open(f"/proc/{c}/cmdline").read() for c in children if os.path.exists(f"/proc/{c}")]
+    assert not left  # no worker process left behind

@@ -59,14 +59,33 @@ def _run(args):
     out = _default_out(args.spec, args.out)
     print(f"sweep: {spec.n_runs} runs of {spec.evaluator} ({spec.design.kind} design, {len(spec.varied)} parameters)"
           f" -> {out}", file=sys.stderr)
-    summary = run_sweep(spec, out, scheduler=args.scheduler, workers=args.workers, resume=args.resume)
+    try:
+        summary = run_sweep(spec, out, scheduler=args.scheduler, workers=args.workers, resume=args.resume)
+    except KeyboardInterrupt:  # Ctrl-C: the cluster is closed by run_sweep; say where the sweep stands
+        print(f"\ncafaxc: interrupted: {_chunks_done(out)}; the same command with --resume finishes it",
+              file=sys.stderr)
+        return spec, None
     print(summary.text())
     return spec, summary
 
 
+def _chunks_done(out):
+    """'K of N chunks are done in OUT' for a sweep folder (or that none is)."""
+    import json
+
+    from .sweep import MANIFEST, chunk_path
+
+    try:
+        chunks = json.loads((Path(out) / MANIFEST).read_text(encoding="utf-8"))["chunks"]
+    except (OSError, ValueError, KeyError):
+        return f"no chunk was finished in '{out}'"
+    done = sum(chunk_path(out, i).exists() for i in range(chunks))
+    return f"{done} of {chunks} chunks are done in '{out}'"
+
+
 def _sweep(args):
-    _run(args)
-    return 0
+    _, summary = _run(args)
+    return 0 if summary is not None else 130
 
 
 def _sensitivity(args):
@@ -84,6 +103,8 @@ def _sensitivity(args):
     if report.exists() and not report.is_dir():  # checked before the sweep, not after it
         raise SpecError(f"--report '{report}' is a file; expected a folder for the report page")
     spec, summary = _run(args)
+    if summary is None:
+        return 130
     table, _ = read_dataset(summary.out)
     results = sobol_indices(table, spec, resamples=args.resamples)
     page = write_report(results, spec, report, summary.text().splitlines()[0])
