@@ -164,3 +164,38 @@ def test_posterior_options_are_checked_before_the_fit(tmp_path, capsys, extra, m
     err = capsys.readouterr()
     assert code == 2 and err.err.strip().endswith(message) and err.out == ""  # no fit summary printed: no work
     assert not (tmp_path / "p.toml").exists()
+
+
+def test_a_params_files_settings_reach_batch_fits_and_posteriors(tmp_path):
+    """--params FILE with a [settings] table: the single fit simulates with them, the batch fit and the posterior
+    used the defaults (silently another fit: u_min = 0.05 moves tau_fac), and the written files lost them."""
+    from cafaxc.parameters import load_settings
+    from cafaxc.settings import NumericalSettings
+
+    settings = NumericalSettings(u_min=0.05)
+    base = preset("human-quadriceps")
+    params_file = tmp_path / "base.toml"
+    base.to_toml(params_file, settings=settings)
+    tw, tet = _synthetic(base.replace(tau_fac=0.07), 0.003, 5)
+    data = tmp_path / "rec"
+    data.mkdir()
+    _write_pair(data, "a", tw, tet)
+    assert main(["fit", "time-constants", "--batch", str(data), "--params", str(params_file), "--free", "tau_fac",
+                 "--workers", "1", "--out", str(tmp_path / "fits")]) == 0
+    (row,) = list(csv.DictReader(open(tmp_path / "fits" / "summary.csv")))
+    assert main(["fit", "time-constants", "--twitch", str(data / "a_twitch.csv"), "--tetanus",
+                 str(data / "a_tetanus.csv"), "--params", str(params_file), "--free", "tau_fac",
+                 "--out", str(tmp_path / "one.toml")]) == 0
+    single = load_parameters(tmp_path / "one.toml").tau_fac
+    assert float(row["tau_fac"]) == pytest.approx(single, rel=1e-9)
+    assert load_settings(tmp_path / "fits" / "a.toml") == settings
+    assert main(["fit", "time-constants", "--batch", str(data), "--free", "tau_fac", "--workers", "1",
+                 "--out", str(tmp_path / "default")]) == 0
+    (default,) = list(csv.DictReader(open(tmp_path / "default" / "summary.csv")))
+    assert abs(float(default["tau_fac"]) / single - 1) > 1e-3  # the settings matter for this fit
+    values = np.array([[0.05], [0.08]])
+    batch = BatchPredictor(tw, tet, free=("tau_fac",), settings=settings)(values)
+    for i, (tf,) in enumerate(values):
+        serial = _predict("cafaxc", base.replace(tau_fac=tf), twitch_tetanus_recordings(tw, tet), settings)
+        for name in ("twitch", "tetanus"):
+            assert np.allclose(batch[name][i], serial[name], rtol=0, atol=1e-9)

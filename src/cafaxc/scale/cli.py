@@ -156,9 +156,13 @@ def _free(args):
 
 
 def _base_params(args):
-    from ..parameters import load_parameters, preset
+    """The base parameter set and its numerical settings (a --params file's [settings], as the single fit reads)."""
+    from ..parameters import load_parameters, load_settings, preset
+    from ..settings import DEFAULT_SETTINGS
 
-    return load_parameters(args.params) if args.params else preset(args.preset)
+    if args.params:
+        return load_parameters(args.params), load_settings(args.params)
+    return preset(args.preset), DEFAULT_SETTINGS
 
 
 def _fit_batch(args):
@@ -175,7 +179,7 @@ def _fit_batch(args):
     for name in free:
         if name not in TIME_CONSTANTS:
             raise ParameterError(f"'{name}' is not a time constant; choose from {', '.join(TIME_CONSTANTS)}")
-    params = _base_params(args)
+    params, settings = _base_params(args)
     pairs = find_pairs(args.batch)
     recordings = {}
     for pair in pairs:  # every file is read and checked before any fit starts
@@ -190,12 +194,12 @@ def _fit_batch(args):
         def progress(k, n, name):
             print(f"  [{k}/{n}] {name}", file=sys.stderr)
 
-        results = fit_population(recordings, params, args.model, free, args.starts, client, progress)
+        results = fit_population(recordings, params, args.model, free, args.starts, client, progress, settings)
     finally:
         client.close()
         if cluster is not None:
             cluster.close()
-    summary = write_population(results, out, free)
+    summary = write_population(results, out, free, settings)
     print(summary_text(results, free))
     print(f"wrote {len(results)} parameter files, {summary} and {out / 'distribution.png'}")
     return 0
@@ -219,15 +223,15 @@ def _fit_posterior(args):
     if args.walkers is not None and args.walkers < 2 * ndim:
         raise ParameterError(f"--walkers must be at least {2 * ndim} (twice the {ndim} sampled parameters: the free "
                              f"time constants and the two noise scales), got {args.walkers}")
-    params = _base_params(args)
+    params, settings = _base_params(args)
     tw, tet = normalised(cli._read_trace(args.twitch, args.time_unit), cli._read_trace(args.tetanus, args.time_unit),
                          str(args.twitch))
     from ..fitting.traces import fit_time_constants
 
-    fit = fit_time_constants(tw, tet, params, args.model, free, starts=args.starts)
+    fit = fit_time_constants(tw, tet, params, args.model, free, starts=args.starts, settings=settings)
     print(fit.summary())
     post = sample_posterior(tw, tet, params, args.model, free, walkers=args.walkers, max_steps=args.steps,
-                            start=fit.values)
+                            start=fit.values, settings=settings)
     if not post.converged:
         raise ParameterError(f"posterior {post.message}: no summary written; raise --steps")
     print(post.summary())
@@ -238,7 +242,7 @@ def _fit_posterior(args):
                       f"{n}_ess": post.ess[n], f"{n}_autocorrelation_steps": post.autocorr[n]})
     table.update({"walkers": post.walkers, "steps": post.steps, "acceptance": post.acceptance})
     fitted = fit.params.replace(name=f"{params.name}-posterior-mean", **{n: post.mean[n] for n in free})
-    text = fitted.to_toml(extra={"posterior": table, "fit": {"model": args.model, "free": list(free),
+    text = fitted.to_toml(settings=settings, extra={"posterior": table, "fit": {"model": args.model, "free": list(free),
                                                              "r2_twitch": fit.r2["twitch"],
                                                              "r2_tetanus": fit.r2["tetanus"]}})
     _atomic_write(lambda tmp: tmp.write_text(text, encoding="utf-8"), out)

@@ -87,25 +87,30 @@ def normalised(twitch, tetanus, label):
     return (t_tw, (f_tw - base) / (top - base)), (t_tet, (f_tet - base) / (top - base))
 
 
-def fit_one(name, twitch, tetanus, params, model, free, starts):
-    """Fit one recording (runs on a worker); returns a plain dict (values, R², relative SEs, fitted parameters)."""
-    from ..fitting.traces import fit_time_constants
+def fit_one(name, twitch, tetanus, params, model, free, starts, settings=None):
+    """Fit one recording (runs on a worker); returns a plain dict (values, R², relative SEs, fitted parameters).
 
-    fit = fit_time_constants(twitch, tetanus, params, model, tuple(free), starts=starts)
+    ``settings``: the `NumericalSettings` of the simulated runs (default: the defaults)."""
+    from ..fitting.traces import fit_time_constants
+    from ..settings import DEFAULT_SETTINGS
+
+    fit = fit_time_constants(twitch, tetanus, params, model, tuple(free), starts=starts,
+                             settings=DEFAULT_SETTINGS if settings is None else settings)
     return {"name": name, "values": fit.values, "r2": fit.r2, "rse": fit.relative_standard_error,
             "converged": bool(fit.success), "message": fit.message, "cost": fit.cost, "problems": list(fit.problems),
             "params": fit.params.replace(name=f"{name}-fitted").to_dict()}
 
 
 def fit_population(recordings, params, model="cafaxc", free=("tau_deact", "tau_fac", "tau_def"), starts=3,
-                   client=None, progress=None):
+                   client=None, progress=None, settings=None):
     """Fit every recording in ``recordings`` ({name: (twitch, tetanus)}, normalised) as one Dask task each.
 
-    Returns the per-recording dicts of `fit_one` in input order.
+    ``settings``: the `NumericalSettings` of the simulated runs (default: the defaults). Returns the
+    per-recording dicts of `fit_one` in input order.
     """
     from distributed import as_completed
 
-    futures = {client.submit(fit_one, name, tw, tet, params, model, list(free), starts, pure=False): name
+    futures = {client.submit(fit_one, name, tw, tet, params, model, list(free), starts, settings, pure=False): name
                for name, (tw, tet) in recordings.items()}
     results = {}
     for k, future in enumerate(as_completed(futures), start=1):
@@ -115,8 +120,9 @@ def fit_population(recordings, params, model="cafaxc", free=("tau_deact", "tau_f
     return [results[name] for name in recordings]
 
 
-def write_population(results, out, free):
-    """One TOML per recording, ``summary.csv`` and ``distribution.png`` in ``out``; returns the summary path."""
+def write_population(results, out, free, settings=None):
+    """One TOML per recording (with ``settings``' [settings] table when given), ``summary.csv`` and
+    ``distribution.png`` in ``out``; returns the summary path."""
     from ..parameters import MuscleParameters
     from .sweep import _atomic_write
 
@@ -127,7 +133,7 @@ def write_population(results, out, free):
                          "cost": r["cost"], "converged": r["converged"], "acceptable": not r["problems"],
                          "problems": list(r["problems"]),
                          **{f"relative_se_{k}": v for k, v in r["rse"].items()}}}
-        text = MuscleParameters(**r["params"]).to_toml(extra=extra)
+        text = MuscleParameters(**r["params"]).to_toml(extra=extra, settings=settings)
         _atomic_write(lambda tmp, text=text: tmp.write_text(text, encoding="utf-8"), out / f"{r['name']}.toml")
     header = ["name", *free, "r2_twitch", "r2_tetanus", *[f"relative_se_{n}" for n in free], "converged", "quality",
               "problems"]

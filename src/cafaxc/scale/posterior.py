@@ -55,10 +55,12 @@ class BatchPredictor:
     """Normalised model force of a twitch/tetanus pair for many time-constant sets at once (simulate_batch)."""
 
     def __init__(self, twitch, tetanus, params="human-quadriceps", model="cafaxc", free=("tau_deact", "tau_fac",
-                                                                                         "tau_def")):
+                                                                                         "tau_def"), settings=None):
         from ..inputs import Pulse, Step
+        from ..settings import DEFAULT_SETTINGS
 
         self.base = preset(params)
+        self.settings = DEFAULT_SETTINGS if settings is None else settings
         self.model = model
         self.free = list(free)
         self.data = {"twitch": twitch, "tetanus": tetanus}
@@ -79,7 +81,7 @@ class BatchPredictor:
         try:
             for name, exc in self.protocols.items():
                 b = simulate_batch(self.model, self.base, exc, vary={n: values[:, j] for j, n in enumerate(self.free)},
-                                   t_out=self.grids[name], failures="record")
+                                   t_out=self.grids[name], failures="record", settings=self.settings)
                 runs[name] = b.F_se
         finally:
             numba.set_num_threads(threads)
@@ -106,10 +108,11 @@ def _log_prior(theta, log_base):
 
 def sample_posterior(twitch, tetanus, params="human-quadriceps", model="cafaxc",
                      free=("tau_deact", "tau_fac", "tau_def"), walkers=None, max_steps=6000, check_every=500,
-                     seed=0, start=None):
+                     seed=0, start=None, settings=None):
     """Sample the posterior of ``free`` (and the two noise scales) given normalised (t, F_rel) recordings.
 
-    ``start``: least-squares values {name: s} to centre the walkers on (default: fitted here with one start).
+    ``start``: least-squares values {name: s} to centre the walkers on (default: fitted here with one start);
+    ``settings``: the `NumericalSettings` of the simulated runs (default: the defaults).
     Returns a `Posterior`; ``converged`` is False if the chain stayed shorter than 50 autocorrelation times.
     """
     import emcee
@@ -124,9 +127,9 @@ def sample_posterior(twitch, tetanus, params="human-quadriceps", model="cafaxc",
             raise ParameterError(f"'{label}' must be an integer of at least 100, got {v!r}")
     base = preset(params)
     free = list(free)
-    predictor = BatchPredictor(twitch, tetanus, base, model, free)
+    predictor = BatchPredictor(twitch, tetanus, base, model, free, settings)
     if start is None:
-        fit = fit_time_constants(twitch, tetanus, base, model, tuple(free), starts=1)
+        fit = fit_time_constants(twitch, tetanus, base, model, tuple(free), starts=1, settings=predictor.settings)
         start = fit.values
     resid = predictor(np.array([[start[n] for n in free]]))
     sig0 = [max(float(np.sqrt(np.nanmean((resid[k][0] - y) ** 2))), 2 * SIGMA_LOW)
