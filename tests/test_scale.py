@@ -93,6 +93,9 @@ BAD = [
     ("fl_width = {range = [0.5, 1.2]}", "leaves its valid domain"),
     ("tau_fac = {range = [0.01, 0.05], distribution = \"cauchy\"}", "unknown distribution 'cauchy'"),
     ("tau_fac = {range = [0.01, 0.05], distribution = \"normal\", mean = 0.2}", "lies outside its range"),
+    # was "range [0, 0] is empty or inverted": true, but not why
+    ("pennation = {relative = 0.5}", r"parameter 'pennation' has the base value 0, so 'relative' gives no range; "
+                                     r"give 'range = \[low, high\]'$"),
 ]
 
 

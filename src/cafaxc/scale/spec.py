@@ -217,6 +217,9 @@ def _varied(name, entry, base_value, check, where):
             raise SpecError(f"{where}: {what} has no base value; give 'range = [low, high]'")
         if not 0 < rel:
             raise SpecError(f"{where}: {what} 'relative' must be positive, got {rel}")
+        if base_value == 0:
+            raise SpecError(f"{where}: {what} has the base value 0, so 'relative' gives no range; give "
+                            "'range = [low, high]'")
         low, high = sorted((base_value * (1 - rel), base_value * (1 + rel)))
     else:
         rng = entry["range"]
