@@ -43,6 +43,20 @@ _P = np.array([
 
 
 @register_jitable
+def _dense_weight(theta, m):
+    """Weight of stage ``m`` in the interpolant at θ (the fraction of the step): θ Σ_c P[m, c] θ^c."""
+    return theta * (_P[m, 0] + theta * (_P[m, 1] + theta * (_P[m, 2] + theta * _P[m, 3])))
+
+
+@register_jitable
+def _dense_weights(theta):
+    """The 7 stage weights of the interpolant at θ, shared by every state (a tuple: held in registers, where an
+    array's elements would be stored and reloaded around every write of the output table, which may alias it)."""
+    return (_dense_weight(theta, 0), _dense_weight(theta, 1), _dense_weight(theta, 2), _dense_weight(theta, 3),
+            _dense_weight(theta, 4), _dense_weight(theta, 5), _dense_weight(theta, 6))
+
+
+@register_jitable
 def _error_norm(err, x, x_new, rtol, atol):
     s = 0.0
     for i in range(x.size):
@@ -198,7 +212,6 @@ def dopri5(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_
         x[i] = x0[i]
     x_new = np.empty(n)
     err = np.empty(n)
-    q = np.empty(7)
     n_out = t_out.size
     j = 0
     while j < n_out and t_out[j] <= segments[0]:
@@ -271,14 +284,18 @@ def dopri5(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_
             if en <= 1.0:
                 tries = 0
                 while j < n_out and t_out[j] <= t_new:
-                    theta = (t_out[j] - t) / h
-                    for m in range(7):  # the interpolant's weights at θ, shared by every state
-                        q[m] = theta * (_P[m, 0] + theta * (_P[m, 1] + theta * (_P[m, 2] + theta * _P[m, 3])))
+                    q0, q1, q2, q3, q4, q5, q6 = _dense_weights((t_out[j] - t) / h)
                     for i in range(n):
-                        acc = 0.0
-                        for m in range(7):
-                            acc += k[m, i] * q[m]
-                        x_out[j, i] = x[i] + h * acc
+                        if i != d:  # the exact state is its closed form (below), not the interpolant
+                            acc = 0.0
+                            acc += k[0, i] * q0
+                            acc += k[1, i] * q1
+                            acc += k[2, i] * q2
+                            acc += k[3, i] * q3
+                            acc += k[4, i] * q4
+                            acc += k[5, i] * q5
+                            acc += k[6, i] * q6
+                            x_out[j, i] = x[i] + h * acc
                     if d >= 0:
                         x_out[j, d] = first_order_solution(d_target, d0, d_tau, t_out[j] - t_lo)
                     j += 1
