@@ -503,3 +503,20 @@ def test_ctrl_c_in_a_sweep_is_a_sentence_and_leaves_no_worker(tmp_path):
         time.sleep(0.2)
     left = [open(f"/proc/{c}/cmdline").read() for c in children if os.path.exists(f"/proc/{c}")]
     assert not left  # no worker process left behind
+
+
+def test_the_guides_example_spec_is_valid():
+    """The annotated spec of docs/guide/scale.md, as printed there, passes validation (every key it shows)."""
+    import re
+    import tomllib
+    from pathlib import Path
+
+    from cafaxc.scale.spec import spec_from_dict
+
+    guide = (Path(__file__).resolve().parents[1] / "docs" / "guide" / "scale.md").read_text(encoding="utf-8")
+    block = re.search(r"```toml\n(\[sweep\].*?)```", guide, re.S).group(1)
+    spec = spec_from_dict(tomllib.loads(block))
+    assert spec.n_runs == 4096 and spec.names == ["tau_fac", "tau_deact", "f_max"]
+    cols = [c for c, _ in spec.make_evaluator().columns()]
+    assert cols[:5] == ["tau90", "twitch_peak", "twitch_time_to_peak", "half_relaxation", "contribution_calcium"]
+    assert "force_frequency_50Hz" in cols and "trace_twitch" in cols and "peak_force_train_20" in cols
