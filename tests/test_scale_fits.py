@@ -100,6 +100,11 @@ def test_batch_sources_and_bad_input(tmp_path):
         find_pairs(tmp_path)
     with pytest.raises(ParameterError, match="does not exist"):
         find_pairs(tmp_path / "nothing")
+    for name in ("../escape", "a/b", "", ".hidden"):  # the name becomes FITS/NAME.toml, written after every fit
+        table.write_text(f"name,twitch,tetanus\n{name},a_tw.csv,a_tet.csv\n")
+        with pytest.raises(ParameterError, match=r"list.csv, line 2: recording name .* cannot name its parameter "
+                                                 r"file NAME.toml"):
+            find_pairs(table)
     bad = tmp_path / "bad.csv"
     bad.write_text("who,what\n")
     with pytest.raises(ParameterError, match="header line 'name,twitch,tetanus'"):

@@ -68,6 +68,9 @@ def _pairs_from_table(path):
         if len(row) != 3:
             raise ParameterError(f"{path}, line {number}: expected name,twitch,tetanus, got {','.join(row)!r}")
         name, tw, tet = (c.strip() for c in row)
+        if not name or name.startswith(".") or any(sep in name for sep in ("/", "\\", ":")):
+            raise ParameterError(f"{path}, line {number}: recording name {name!r} cannot name its parameter file "
+                                 "NAME.toml; expected letters, digits, '-', '_' (no '/', '\\', ':' or leading '.')")
         pairs.append(Pair(name, path.parent / tw, path.parent / tet))
     if not pairs:
         raise ParameterError(f"table '{path}' lists no recordings")
