@@ -193,7 +193,8 @@ def test_ishigami_sobol_indices_match_the_analytic_values(tmp_path, client):
         assert np.all(np.abs(got - exact[key]) < 0.06)
     # a different spec into the same folder is refused
     other = _ishigami(tmp_path, n=2048, chunk=5000, name="other.toml")
-    with pytest.raises(SweepError, match="holds another sweep"):
+    with pytest.raises(SweepError, match=r"holds another sweep \(its spec differs in design.n: 4096 there, 2048 "
+                                         r"here\); choose another --out$"):
         run_sweep(other, tmp_path / "out", client=client)
 
 
@@ -520,3 +521,23 @@ def test_the_guides_example_spec_is_valid():
     cols = [c for c, _ in spec.make_evaluator().columns()]
     assert cols[:5] == ["tau90", "twitch_peak", "twitch_time_to_peak", "half_relaxation", "contribution_calcium"]
     assert "force_frequency_50Hz" in cols and "trace_twitch" in cols and "peak_force_train_20" in cols
+
+
+
+def test_the_refusal_of_another_sweeps_folder_names_what_differs(tmp_path):
+    """'holds another sweep (a different spec)' left the user to find what changed: a range, a data file."""
+    from cafaxc.scale.sweep import check_output
+
+    spec = _ishigami(tmp_path, n=64)
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "_sweep.json").write_text(json.dumps({"digest": spec.digest, "spec": spec.canonical}))
+    assert check_output(spec, out) is not None
+    text = ISHIGAMI.replace("CHUNK", "1000").replace("DELAY", "0.0").replace("= N\n", "= 64\n")
+    wider = load_spec(_write(tmp_path, text.replace(f"x2 = {{range = [{-PI!r}, {PI!r}]}}",
+                                                    f"x2 = {{range = [{-PI!r}, 4.0]}}"), "wider.toml"))
+    with pytest.raises(SweepError, match=r"its spec differs in parameters\[x2\].high: 3.14159\d* there, 4.0 here"):
+        check_output(wider, out)
+    seeded = load_spec(_write(tmp_path, text.replace("seed = 7", "seed = 8"), "seed.toml"))
+    with pytest.raises(SweepError, match=r"its spec differs in design.seed: 7 there, 8 here"):
+        check_output(seeded, out)

@@ -153,13 +153,42 @@ def check_output(spec, out, resume=False):
         except (ValueError, KeyError):
             raise SweepError(f"output folder '{out}' holds an unreadable sweep manifest '{MANIFEST}'") from None
         if digest != spec.digest:
-            raise SweepError(f"output folder '{out}' holds another sweep (a different spec); choose another --out")
+            where = _difference(stored["spec"], spec.canonical) if isinstance(stored.get("spec"), dict) else None
+            raise SweepError(f"output folder '{out}' holds another sweep (its spec differs"
+                             + (f" in {where}" if where else "") + "); choose another --out")
         return stored
     if resume:
         raise SweepError(f"--resume: output folder '{out}' holds no sweep to resume")
     if out.exists() and any(out.iterdir()):
         raise SweepError(f"output folder '{out}' is not empty and holds no sweep; choose an empty or new folder")
     return None
+
+
+def _difference(there, here, path=""):
+    """The first entry where two canonical specs differ, as 'path: value there, value here' (None if equal)."""
+    absent = object()
+
+    def short(v):
+        if v is absent:
+            return "absent"
+        text = json.dumps(v, sort_keys=True) if not isinstance(v, str) else repr(v)
+        return text if len(text) <= 40 else text[:37] + "..."
+
+    if there == here:
+        return None
+    if isinstance(there, dict) and isinstance(here, dict):
+        for key in sorted(set(there) | set(here)):
+            a, b = there.get(key, absent), here.get(key, absent)
+            if a is absent or b is absent:
+                return f"{path}.{key}: {short(a)} there, {short(b)} here".lstrip(".")
+            if a != b:
+                return _difference(a, b, f"{path}.{key}" if path else key)
+    if isinstance(there, list) and isinstance(here, list) and len(there) == len(here):
+        for i, (a, b) in enumerate(zip(there, here)):
+            if a != b:
+                label = a["name"] if isinstance(a, dict) and a.get("name") == (b or {}).get("name") else i
+                return _difference(a, b, f"{path}[{label}]")
+    return f"{path}: {short(there)} there, {short(here)} here"
 
 
 def connect(scheduler=None, workers=None, timeout=5.0):
