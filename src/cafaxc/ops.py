@@ -6,10 +6,15 @@ and the optimal-control engine.
 """
 import math
 import operator
+import weakref
 
+import numpy as np
 from numba.core import types
-from numba.extending import intrinsic, lower_builtin, overload, type_callable
-from numba.np.arrayobj import populate_array
+from numba.core.imputils import impl_ret_new_ref
+from numba.core.typing.npydecl import parse_shape
+from numba.cpython.builtins import do_minmax
+from numba.extending import lower_builtin, overload, type_callable
+from numba.np.arrayobj import _empty_nd_impl, _parse_shape, populate_array
 from numba.extending import register_jitable as _numba_register_jitable
 
 try:  # CasADi is a declared dependency; keep the float path usable without it.
@@ -25,13 +30,25 @@ except ImportError:  # pragma: no cover
 _JIT_OPTIONS = {"no_cfunc_wrapper": True}
 
 
+_REGISTERED = weakref.WeakSet()
+
+
 def register_jitable(fn):
     """``fn`` made callable from numba-compiled code (inlined by the caller) and returned unchanged for Python.
 
     numba's ``register_jitable`` without the C-callable wrapper; every compiled function of the package is
-    registered through this one.
+    registered through this one (`is_registered` tells; `cafaxc.engines.flatten` inlines such functions).
     """
+    _REGISTERED.add(fn)
     return _numba_register_jitable(**_JIT_OPTIONS)(fn)
+
+
+def is_registered(fn):
+    """True if ``fn`` was registered by `register_jitable`."""
+    try:
+        return fn in _REGISTERED
+    except TypeError:  # not weak-referenceable (an int, a tuple ...)
+        return False
 
 
 _ERFCX_SWITCH = 20.0  # above this erfcx uses its asymptotic series (exp(z^2) would overflow at ~26.6)
@@ -214,18 +231,82 @@ def borrowed(a):
     return a
 
 
-@intrinsic
-def _borrowed(typingctx, a):
-    def codegen(context, builder, sig, args):
-        source = context.make_array(sig.args[0])(context, builder, args[0])
-        view = context.make_array(sig.return_type)(context, builder)
-        populate_array(view, data=source.data, shape=source.shape, strides=source.strides,
-                       itemsize=source.itemsize, meminfo=None)
-        return view._getvalue()
+def _borrowed_typer(context):
+    def typing(a):
+        return a if isinstance(a, types.Array) else None
 
-    return a(a), codegen
+    return typing
 
 
-@overload(borrowed, jit_options=_JIT_OPTIONS)
-def _borrowed_numba(a):
-    return lambda a: _borrowed(a)
+def _borrowed_lower(context, builder, sig, args):
+    """The array struct of ``a`` with its meminfo left out (a builtin: no function of its own to compile)."""
+    source = context.make_array(sig.args[0])(context, builder, args[0])
+    view = context.make_array(sig.return_type)(context, builder)
+    populate_array(view, data=source.data, shape=source.shape, strides=source.strides, itemsize=source.itemsize,
+                   meminfo=None)
+    return view._getvalue()
+
+
+_builtin(borrowed, _borrowed_typer, _borrowed_lower, types.Any)
+
+
+# ---- builtins for numba's overloads of min, max and np.empty ------------------------------------------------------
+# numba compiles its overloads of min/max and np.empty as functions of their own (one per signature, ~30-60 ms of a
+# cold first call each); `cafaxc.engines.flatten` compiles min(a, b), max(a, b) and np.empty(shape) as these builtins,
+# the same operations lowered in place.
+
+def empty(shape):
+    """``np.empty(shape)``: an uninitialised float64 array in C order of ``shape`` (an int or a tuple of ints)."""
+    return np.empty(shape)
+
+
+def _empty_typer(context):
+    def typing(shape):
+        ndim = parse_shape(shape)
+        return None if ndim is None else types.Array(types.float64, ndim, "C")
+
+    return typing
+
+
+def _empty_lower(context, builder, sig, args):
+    """numba's own allocation of ``np.empty`` (shape checks, NRT allocation, C strides)."""
+    shapes = _parse_shape(context, builder, sig.args[0], args[0])
+    array = _empty_nd_impl(context, builder, sig.return_type, shapes)
+    return impl_ret_new_ref(context, builder, sig.return_type, array._getvalue())
+
+
+_builtin(empty, _empty_typer, _empty_lower, types.Any)
+
+
+def min2(a, b):
+    """``min(a, b)`` of two numbers (the first unless the second is smaller)."""
+    return min(a, b)
+
+
+def max2(a, b):
+    """``max(a, b)`` of two numbers (the first unless the second is larger)."""
+    return max(a, b)
+
+
+def _minmax_typer(context):
+    def typing(a, b):
+        if all(isinstance(x, (types.Number, types.Boolean)) for x in (a, b)):
+            return context.unify_pairs(a, b)
+        return None
+
+    return typing
+
+
+def _minmax(compare):
+    def lower(context, builder, sig, args):
+        """numba's own lowering of ``min``/``max`` (Python's rule: the first of equal or unordered values), inline
+        instead of compiling numba's ``min``/``max`` overload as a function per signature."""
+        value = do_minmax(context, builder, sig.args, args, compare)
+        ty = context.typing_context.unify_types(*sig.args)
+        return context.cast(builder, value, ty, sig.return_type)
+
+    return lower
+
+
+_builtin(min2, _minmax_typer, _minmax(operator.lt), types.Any, types.Any)
+_builtin(max2, _minmax_typer, _minmax(operator.gt), types.Any, types.Any)

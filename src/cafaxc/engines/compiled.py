@@ -4,6 +4,8 @@ The system callbacks evaluate the piecewise inputs (excitation, MTU path) and ca
 side; ``simulate_*`` is the model's `integrator` itself, ``batch_*`` call it in parallel loops.
 """
 import hashlib
+import threading
+from collections.abc import Sequence
 from pathlib import Path
 
 import numba
@@ -14,6 +16,7 @@ from ..equations.segment import segment_acceleration, segment_mtu_length
 from ..models.layout import L_MT0, MOMENT_ARM, SWITCH_WIDTH
 from ..models.stages import activation_segment, se_force_newton
 from .dopri import integrator
+from .flatten import flatten
 
 
 def source_key(root):
@@ -32,16 +35,38 @@ def source_key(root):
 SOURCE_KEY = source_key(Path(__file__).resolve().parent.parent)
 
 
-def cached_entry(fn, tag, parallel=False):
+def cached_entry(fn, tag, parallel=False, keep=()):
     """``fn`` compiled by numba with an on-disk cache keyed on every package source file.
 
     The one place that turns on numba's cache: the compiled name carries `SOURCE_KEY`, so an edit to
     any module (an equation it inlines included) makes a new cache entry instead of loading stale code.
     Everything ``fn`` calls must be ``register_jitable`` (compiled into this entry), never a separately
-    cached ``njit`` function.
+    cached ``njit`` function. numba compiles `flatten` (fn, keep): the registered callees inlined at source level,
+    except those in ``keep`` (compiled once, as a function of their own, for all their call sites).
     """
+    fn = flatten(fn, keep)
     fn.__qualname__ = fn.__name__ = f"{fn.__name__}_{tag}_{SOURCE_KEY}"
     return numba.njit(cache=True, parallel=parallel, nogil=True, error_model="numpy")(fn)
+
+
+class _Lazy(Sequence):
+    """Entries made (flattened and handed to numba) when first indexed: a run uses one of a model's entries."""
+
+    def __init__(self, makers):
+        self._makers, self._made = makers, [None] * len(makers)
+        self._lock = threading.Lock()
+
+    def __len__(self):
+        return len(self._makers)
+
+    def __getitem__(self, i):
+        entry = self._made[i]
+        if entry is None:
+            with self._lock:
+                if self._made[i] is None:
+                    self._made[i] = self._makers[i]()
+                entry = self._made[i]
+        return entry
 
 
 @register_jitable
@@ -73,15 +98,18 @@ def eval_piece(breaks, coef, t, t_lo):
 def constant_on(breaks, coef, t_lo, t_hi):
     """(True, value) if the piecewise cubic is one constant on (t_lo, t_hi) (times in s) by its coefficients.
 
-    Else (False, 0.0); ``value`` is in the unit of the pieces (the excitation: dimensionless).
+    Else (False, 0.0); ``value`` is in the unit of the pieces (the excitation: dimensionless). One return, at the
+    end, so that `cafaxc.engines.flatten` inlines it.
     """
     first = piece_at(breaks, t_lo, t_lo)
     last = piece_at(breaks, t_hi, t_lo)
     value = coef[first, 0]
+    constant = True
     for k in range(first, last + 1):
         if coef[k, 0] != value or coef[k, 1] != 0.0 or coef[k, 2] != 0.0 or coef[k, 3] != 0.0:
-            return False, 0.0
-    return True, value
+            constant = False
+            break
+    return constant, value if constant else 0.0
 
 
 def _driven(index):
@@ -152,6 +180,8 @@ _ENTRIES = {}
 
 def entries(model, segment):
     """(simulate, batch, evaluate_rhs, batch_each) compiled for ``model``; ``segment`` selects the moving-joint system.
+
+    A sequence whose items are made when first indexed.
 
     ``simulate`` writes into arrays its caller allocates (see `cafaxc.simulation.simulate`) and returns
     (status, t, x); the others allocate and return their outputs.
@@ -227,8 +257,10 @@ def _build(model, segment):
         system(t, t, x, p, inp, out)
         return out
 
-    return tuple(cached_entry(fn, tag, parallel) for fn, parallel in ((simulate, False), (batch, True),
-                                                                      (evaluate, False), (batch_each, True)))
+    # the right-hand side is called at three places of the integrator: compiled once, as a function of its own
+    keep = (system,)
+    return _Lazy([lambda fn=fn, parallel=parallel: cached_entry(fn, tag, parallel, keep)
+                  for fn, parallel in ((simulate, False), (batch, True), (evaluate, False), (batch_each, True))])
 
 
 def _finish(model, segment):

@@ -1,0 +1,143 @@
+"""Source-level inlining of registered callees (cafaxc.engines.flatten): the flat function computes what the calls do.
+
+Each case compiles a small entry from registered functions both ways (flattened, and numba's own calls) and
+compares results bitwise; the model entries are covered bitwise by the reference tests (test_models, test_engines).
+"""
+import math
+import os
+import subprocess
+import sys
+
+import numba
+import numpy as np
+import pytest
+
+from cafaxc.engines.flatten import flat_source, flatten
+from cafaxc.ops import borrowed, fmax, max2, min2, register_jitable, where
+
+
+@register_jitable
+def _early(x, width):
+    if width > 0.0:
+        return x * width
+    return where(x > 1.0, x, 2.0 * x)
+
+
+@register_jitable
+def _nested(x, k):
+    if k > 0:
+        if x > 0.0:
+            return 1.0, x
+    return 0.0, -x
+
+
+@register_jitable
+def _writes(a, i, v):
+    a[i] = v
+    return v + 1.0
+
+
+@register_jitable
+def _default(x, scale=3.0):
+    y = x
+    y = y * scale  # a parameter's copy is assigned: the caller's x is not touched
+    return y
+
+
+@register_jitable
+def _loop_return(a):
+    for i in range(a.size):
+        if a[i] < 0.0:
+            return i
+    return -1
+
+
+def _entry(a, x):
+    """Every construct the inliner handles, and some it leaves as calls."""
+    s = _early(x, 0.5) + _early(x, 0.0)
+    c, d = _nested(x, 1)
+    e, f = _nested(-x, 0)
+    old = a[0]
+    before = a[0] + _writes(a, 0, 7.0)  # a[0] is read before the call's body writes it
+    g = _default(x) + _default(x, 2.0)
+    h = _loop_return(a)  # a return inside a loop: a call
+    m = x if x > 10.0 else _early(x, 2.0)  # a whole conditional assignment becomes an if statement
+    n = x > 10.0 and _early(x, 1.0) > 0.0  # the second operand of `and` keeps its call
+    k = 0
+    while k < 2 and _early(float(k), 1.0) < 5.0:  # a while condition keeps its call
+        k += 1
+    lo, hi = min(x, math.nan), max(math.nan, x)  # Python's rule: the first of unordered values
+    z = np.empty(3)
+    for i in range(3):
+        z[i] = fmax(float(i), 1.0)
+    b = borrowed(z)
+    return s, c, d, e, f, old, before, a[0], g, h, m, n, k, lo, hi, b[0] + b[2]
+
+
+def test_flat_function_computes_what_the_calls_compute():
+    flat = flatten(_entry)
+    source = flat_source(flat)
+    assert "_early(x" not in source and "_nested(" not in source and "_writes(" not in source  # inlined
+    assert "value__5 = a[0]" in source  # read before _writes' body runs
+    assert "_loop_return_g1(a)" in source and "_early_g1(x, 1.0)" in source  # calls to flat copies
+    assert "min2(" in source and "max2(" in source and "empty(3)" in source
+    args = (np.array([1.5, -2.0, 3.0]), 1.25)
+    plain = numba.njit(_entry)(args[0].copy(), args[1])
+    flat_result = numba.njit(flat)(args[0].copy(), args[1])
+    python = _entry(args[0].copy(), args[1])
+    for a, b, c in zip(plain, flat_result, python):
+        assert np.array_equal(a, b, equal_nan=True) and np.array_equal(a, c, equal_nan=True)
+    assert flat_result[5] == 1.5 and flat_result[6] == 1.5 + 8.0 and flat_result[7] == 7.0
+
+
+def test_kept_callee_stays_one_call():
+    @register_jitable
+    def twice(x):
+        return _early(x, 2.0) + _early(x, 3.0)
+
+    def entry(x):
+        return twice(x) + twice(2.0 * x)
+
+    flat = flatten(entry, keep=(twice,))
+    source = flat_source(flat)
+    assert source.count("twice_g1(") == 2  # both calls go to twice's own flat copy
+    assert "_early(" not in flat_source(flat.__globals__["twice_g1"])  # inlined into the copy
+    assert numba.njit(flat)(0.75) == numba.njit(entry)(0.75)
+
+
+def test_prange_body_keeps_its_calls():
+    def entry(x):
+        out = np.empty(x.size)
+        for i in numba.prange(x.size):
+            out[i] = _early(x[i], 0.5)
+        return out
+
+    flat = flatten(entry)
+    assert "_early_g1(x[i], 0.5)" in flat_source(flat)
+    x = np.linspace(-2.0, 3.0, 7)
+    assert np.array_equal(numba.njit(flat, parallel=True)(x), numba.njit(entry, parallel=True)(x))
+
+
+@pytest.mark.parametrize("a, b", [(1.0, 2.0), (2.0, 1.0), (0.0, -0.0), (-0.0, 0.0), (math.nan, 1.0), (1.0, math.nan),
+                                  (3, 2.5), (True, 0)])
+def test_min2_max2_are_pythons_min_and_max(a, b):
+    compiled = numba.njit(lambda a, b: (min2(a, b), max2(a, b)))(a, b)
+    for got, want in zip(compiled, (min(a, b), max(a, b))):
+        assert np.array_equal(np.float64(got), np.float64(want), equal_nan=True)
+        assert math.copysign(1.0, got) == math.copysign(1.0, want)
+
+
+def test_first_call_compiles_few_functions(tmp_path):
+    """The first simulate compiles its entry, the right-hand side once (called at three places of the
+    integrator) and numba's own allocator: not one function per equation (~50 before the inliner)."""
+    code = ("from numba.core import event\nimport cafaxc\nnames = []\n"
+            "class L(event.Listener):\n"
+            "    def on_start(self, ev): names.append(ev.data['dispatcher'].py_func.__qualname__)\n"
+            "    def on_end(self, ev): pass\n"
+            "event.register('numba:compile', L())\n"
+            "cafaxc.simulate('cafaxc', 'human-quadriceps', cafaxc.Step())\nprint(len(names))\n")
+    env = {k: v for k, v in os.environ.items() if not k.startswith("NUMBA_")}
+    env.update(NUMBA_CACHE_DIR=str(tmp_path))
+    out = subprocess.run([sys.executable, "-c", code], env=env, check=True, capture_output=True, text=True,
+                         timeout=900).stdout
+    assert int(out.split()[-1]) <= 4
