@@ -222,3 +222,36 @@ def test_equilibrium_table(name, angle, l_mt, l_m, fl):
     assert l_m0 == pytest.approx(l_m, abs=1e-6)
     assert force_length(l_m0, p.l_opt, p.fl_width) == pytest.approx(fl, abs=1e-6)
 
+
+
+def test_exp_shape_slot_is_the_exp_compiled_code_takes():
+    """The parameter vector holds e^σ (layout.SE_EXP_SHAPE, math.exp in Python) so that the right-hand side and the
+    forces table do not evaluate exp(σ) at every call; it is bitwise the exp numba-compiled code computes, so the
+    tendon force and stiffness are bitwise those of se_force / se_stiffness, which take σ alone."""
+    import numba
+
+    import cafaxc
+    from cafaxc.equations.elements import SE_SHAPE_BRACKET, se_force_given_exp, se_stiffness_given_exp
+    from cafaxc.models import layout
+    from cafaxc.models.catalog import CAFAXC
+    from cafaxc.settings import DEFAULT_SETTINGS
+
+    compiled_exp = numba.njit(lambda s: math.exp(s))
+    shapes = np.concatenate([np.linspace(*SE_SHAPE_BRACKET, 20001),
+                             np.random.default_rng(3).uniform(*SE_SHAPE_BRACKET, 20000)])
+    assert all(compiled_exp(s) == math.exp(s) for s in shapes)
+
+    @numba.njit
+    def both(strain, args, e):
+        a = (se_force(strain, *args), se_stiffness(strain, *args))
+        b = (se_force_given_exp(strain, *args, e), se_stiffness_given_exp(strain, *args, e))
+        return a, b
+
+    for name in cafaxc.PRESETS:
+        params = cafaxc.preset(name)
+        p = layout.pack(params, cafaxc.ModelOptions(), CAFAXC.q1_max(params), DEFAULT_SETTINGS)
+        assert p[layout.SE_EXP_SHAPE] == math.exp(params.se_shape) == compiled_exp(params.se_shape)
+        args = (params.se_toe_strain, params.se_toe_force, params.se_stiffness, params.se_shape)
+        for strain in np.linspace(-0.02, 2 * params.se_toe_strain, 101):
+            a, b = both(strain, args, p[layout.SE_EXP_SHAPE])
+            assert a == b, (name, strain)

@@ -40,7 +40,8 @@ def _root(name, residual, x0, parameters):
 
 def _derived_parameter_vector(theta, p_num, params):
     """The flat vector of `cafaxc.models.layout` with fields and derived slots as expressions of ``theta``."""
-    if set(layout.DERIVED_SLOTS) != {layout.GAMMA, layout.L_MT0, layout.SE_SHAPE, layout.Q1_MAX, layout.PENNATION_H}:
+    if set(layout.DERIVED_SLOTS) != {layout.GAMMA, layout.L_MT0, layout.SE_SHAPE, layout.Q1_MAX, layout.PENNATION_H,
+                                     layout.SE_EXP_SHAPE}:
         raise NotImplementedError("a derived parameter slot has no symbolic expression in the sensitivity form")
     th = {name: theta[i] for i, name in enumerate(SENSITIVITY_PARAMETERS)}
     p = [ca.MX(float(v)) for v in p_num]  # option switches stay numbers
@@ -52,6 +53,7 @@ def _derived_parameter_vector(theta, p_num, params):
     p[layout.SE_SHAPE] = _root("se_shape", lambda s, q: [se_shape_residual(s[0], q[0], q[1], q[2]) / s[0]],
                                [params.se_shape], ca.vertcat(th["se_toe_strain"], th["se_toe_force"],
                                                              th["se_stiffness"]))
+    p[layout.SE_EXP_SHAPE] = ca.exp(p[layout.SE_SHAPE])
     # Q̂: the DM isometric steady state at ρ = f_L = 1 (§7.5); Q1_max = Q̂1 for every moment-form model
     q_hat = _root("q_hat", lambda x, q: dm_kinetics(x[0], x[1], x[2], 1.0, q[0], q[1], q[2], q[3]), params.q_hat,
                   ca.vertcat(th["f1"], th["g1"], th["g2"], th["g3"]))

@@ -51,8 +51,14 @@ def pe_stiffness(l_m, l_opt, f_max, slack, max_length, width=0.0):
 @register_jitable
 def se_force(strain, toe_strain, toe_force, stiffness, shape):
     """Normalised series-elastic force F_T/F_max (§2.3): zero when slack, exponential toe, then linear."""
+    return se_force_given_exp(strain, toe_strain, toe_force, stiffness, shape, exp(shape))
+
+
+@register_jitable
+def se_force_given_exp(strain, toe_strain, toe_force, stiffness, shape, exp_shape):
+    """`se_force` with e^σ given (``exp_shape``; the parameter vector holds it, computed once per parameter set)."""
     # the toe branch is used below ε_m only: capping its exponent there keeps the unused branch finite
-    toe = toe_force / (exp(shape) - 1.0) * (exp(shape * fmin(strain, toe_strain) / toe_strain) - 1.0)
+    toe = toe_force / (exp_shape - 1.0) * (exp(shape * fmin(strain, toe_strain) / toe_strain) - 1.0)
     linear = toe_force + stiffness * (strain - toe_strain)
     return where(strain <= 0.0, 0.0, where(strain < toe_strain, toe, linear))
 
@@ -60,7 +66,13 @@ def se_force(strain, toe_strain, toe_force, stiffness, shape):
 @register_jitable
 def se_stiffness(strain, toe_strain, toe_force, stiffness, shape):
     """d(F_T/F_max)/dε (§2.3), as implemented: the toe slope also for a slack tendon (§16 B3)."""
-    toe = shape / toe_strain * toe_force / (exp(shape) - 1.0) * exp(shape * fmin(strain, toe_strain) / toe_strain)
+    return se_stiffness_given_exp(strain, toe_strain, toe_force, stiffness, shape, exp(shape))
+
+
+@register_jitable
+def se_stiffness_given_exp(strain, toe_strain, toe_force, stiffness, shape, exp_shape):
+    """`se_stiffness` with e^σ given (``exp_shape``, as in `se_force_given_exp`)."""
+    toe = shape / toe_strain * toe_force / (exp_shape - 1.0) * exp(shape * fmin(strain, toe_strain) / toe_strain)
     return where(strain < toe_strain, toe, stiffness)
 
 

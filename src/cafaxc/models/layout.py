@@ -5,6 +5,8 @@ Compiled code indexes ``p[F_MAX]`` etc.; `pack` builds the vector from
 
 Section numbers (§) refer to docs/model.md.
 """
+import math
+
 import numpy as np
 
 NAMES = (
@@ -12,13 +14,13 @@ NAMES = (
     "PE_SLACK", "PE_MAX", "SE_SLACK", "SE_TOE_STRAIN", "SE_TOE_FORCE", "SE_STIFFNESS", "SE_SHAPE",
     "GAMMA", "MU", "F1", "G1", "G2", "G3", "TAU_ACT", "TAU_DEACT", "TAU_FAC", "TAU_DEF", "Q1_MAX",
     "FIXED_OVERLAP", "FIXED_OVERLAP_VALUE", "NO_TENDON", "MAXIMAL", "HILL_GUARD", "SWITCH_WIDTH", "L_MT0", "MOMENT_ARM",
-    "PENNATION_H", "PE_WIDTH",
+    "PENNATION_H", "PE_WIDTH", "SE_EXP_SHAPE",
 )
 (F_MAX, L_OPT, FL_WIDTH, V_MAX, HILL_CURVATURE, HILL_ASYMPTOTE, HILL_SLOPE, U_MIN,
  PE_SLACK, PE_MAX, SE_SLACK, SE_TOE_STRAIN, SE_TOE_FORCE, SE_STIFFNESS, SE_SHAPE,
  GAMMA, MU, F1, G1, G2, G3, TAU_ACT, TAU_DEACT, TAU_FAC, TAU_DEF, Q1_MAX,
  FIXED_OVERLAP, FIXED_OVERLAP_VALUE, NO_TENDON, MAXIMAL, HILL_GUARD, SWITCH_WIDTH, L_MT0, MOMENT_ARM,
- PENNATION_H, PE_WIDTH) = range(len(NAMES))
+ PENNATION_H, PE_WIDTH, SE_EXP_SHAPE) = range(len(NAMES))
 SIZE = len(NAMES)
 
 
@@ -31,7 +33,9 @@ FIELD_SLOTS = {
     "tau_deact": TAU_DEACT, "tau_fac": TAU_FAC, "tau_def": TAU_DEF, "moment_arm": MOMENT_ARM,
 }
 SETTING_SLOTS = {"u_min": U_MIN}  # slots holding a NumericalSettings field as it is
-DERIVED_SLOTS = (SE_SHAPE, GAMMA, Q1_MAX, L_MT0, PENNATION_H)  # σ, γ, Q1_max, ℓ_MT0, h = ℓ_opt sin α_opt
+# σ, γ, Q1_max, ℓ_MT0, h = ℓ_opt sin α_opt and e^σ (computed once here: the right-hand side and the forces table
+# would evaluate exp(σ) at every call, since numba cannot hoist a read of p past the integrator's stores)
+DERIVED_SLOTS = (SE_SHAPE, GAMMA, Q1_MAX, L_MT0, PENNATION_H, SE_EXP_SHAPE)
 OPTION_SLOTS = (FIXED_OVERLAP, FIXED_OVERLAP_VALUE, NO_TENDON, MAXIMAL, HILL_GUARD, SWITCH_WIDTH, PE_WIDTH)
 
 
@@ -45,6 +49,7 @@ def pack(params, options, q1_max, settings):
         p[slot] = getattr(settings, name)
     p[SE_SHAPE], p[GAMMA], p[Q1_MAX], p[L_MT0] = params.se_shape, params.gamma, q1_max, params.l_mt0
     p[PENNATION_H] = params.pennation_height
+    p[SE_EXP_SHAPE] = math.exp(p[SE_SHAPE])  # the same libm exp as compiled code's: bitwise its exp(σ)
     p[FIXED_OVERLAP] = 1.0 if options.fixed_overlap is not None else 0.0
     p[FIXED_OVERLAP_VALUE] = options.fixed_overlap if options.fixed_overlap is not None else 1.0
     p[NO_TENDON] = float(options.no_tendon)

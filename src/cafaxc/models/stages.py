@@ -8,13 +8,13 @@ from ..ops import register_jitable
 from ..equations.activation import excitation_floor, first_order_rate
 from ..equations.compatibility import compatible_velocity
 from ..equations.crossbridge import dm_kinetics, dm_moment_rates, rate_scale
-from ..equations.elements import force_length, pe_force, pe_stiffness, se_force, se_stiffness
+from ..equations.elements import force_length, pe_force, pe_stiffness, se_force_given_exp, se_stiffness_given_exp
 from ..equations.hill import hill_velocity
 from ..equations.pennation import pennation_cosine, pennation_tan2
 from ..ops import fmax, where
 from .layout import (
     F1, F_MAX, FL_WIDTH, G1, G2, G3, GAMMA, HILL_ASYMPTOTE, HILL_CURVATURE, HILL_GUARD, HILL_SLOPE, L_OPT,
-    MAXIMAL, MU, NO_TENDON, FIXED_OVERLAP, FIXED_OVERLAP_VALUE, PE_MAX, PE_SLACK, PE_WIDTH, PENNATION_H, Q1_MAX, SE_SHAPE, SE_SLACK, SE_STIFFNESS,
+    MAXIMAL, MU, NO_TENDON, FIXED_OVERLAP, FIXED_OVERLAP_VALUE, PE_MAX, PE_SLACK, PE_WIDTH, PENNATION_H, Q1_MAX, SE_EXP_SHAPE, SE_SHAPE, SE_SLACK, SE_STIFFNESS,
     SE_TOE_FORCE, SE_TOE_STRAIN, SWITCH_WIDTH, TAU_ACT, TAU_DEACT, TAU_DEF, TAU_FAC, U_MIN, V_MAX,
 )
 
@@ -66,7 +66,8 @@ def tendon_strain(l_mt, l_m, p):
 def se_force_newton(l_mt, l_m, p):
     """F_T in N (§2.3)."""
     eps = tendon_strain(l_mt, l_m, p)
-    return p[F_MAX] * se_force(eps, p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE])
+    return p[F_MAX] * se_force_given_exp(eps, p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE],
+                                         p[SE_EXP_SHAPE])
 
 
 @register_jitable
@@ -96,8 +97,8 @@ def dm_contraction(rho, q0, q1, q2, l_m, l_mt, v_mt, p):
     s = rate_scale(rho, p[MU])
     psi0, psi1, psi2 = dm_kinetics(q0, q1, q2, rho * overlap(l_m, p), s * p[F1], s * p[G1], s * p[G2], s * p[G3])
     v_mt_n = v_mt / p[L_OPT]
-    k_se = se_stiffness(tendon_strain(l_mt, l_m, p), p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS],
-                        p[SE_SHAPE]) * p[L_OPT] / p[SE_SLACK]
+    k_se = se_stiffness_given_exp(tendon_strain(l_mt, l_m, p), p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS],
+                                  p[SE_SHAPE], p[SE_EXP_SHAPE]) * p[L_OPT] / p[SE_SLACK]
     k_pe = pe_stiffness(l_m, p[L_OPT], p[F_MAX], p[PE_SLACK], p[PE_MAX], p[PE_WIDTH]) * p[L_OPT] / p[F_MAX]
     cos_a = fibre_cosine(l_m, p)
     fibre_force = q1 / p[Q1_MAX] + pe_force_newton(l_m, p) / p[F_MAX]
