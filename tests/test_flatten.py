@@ -141,3 +141,58 @@ def test_first_call_compiles_few_functions(tmp_path):
     out = subprocess.run([sys.executable, "-c", code], env=env, check=True, capture_output=True, text=True,
                          timeout=900).stdout
     assert int(out.split()[-1]) <= 4
+
+
+@register_jitable
+def _bump(a, i):
+    a[i] = a[i] + 100.0
+    return 1.0
+
+
+@register_jitable
+def _first(a):
+    a[0] = a[0] + 100.0
+    return 1
+
+
+@register_jitable
+def _difference(p, q):
+    return p - 2.0 * q
+
+
+@register_jitable
+def _factorial(n):
+    if n <= 1:
+        return 1.0
+    return n * _factorial(n - 1)
+
+
+def _evaluation_order(a, out):
+    """Statements whose operands Python evaluates in an order that an inlined body placed before them would break."""
+    a[0] += _bump(a, 0)  # a[0] is loaded before _bump writes it: 1 + 1, not 101 + 1
+    out[_first(a)] = a[1]  # the value before the target: a[1] before _first runs (it writes a[0] only)
+    out[2] = a[0]
+    out[_first(a)] += a[0]  # the target's call before the value's load
+    r = _difference(q=a[0], p=_bump(a, 0))  # keyword arguments in the call's order: a[0] read before _bump
+    s = _difference(q=_bump(a, 1), p=a[1])
+    return a[0], a[1], out[0], out[1], out[2], r, s
+
+
+def test_inlined_bodies_keep_pythons_evaluation_order():
+    flat = flatten(_evaluation_order)
+    assert flat is not _evaluation_order
+    args = (np.array([1.0, 2.0, 3.0]), np.zeros(3))
+    python = _evaluation_order(*(a.copy() for a in args))
+    plain = numba.njit(_evaluation_order)(*(a.copy() for a in args))
+    flat_result = numba.njit(flat)(*(a.copy() for a in args))
+    assert python == plain == flat_result, (python, plain, flat_result)
+
+
+def test_recursive_callee_stays_a_call():
+    def entry(n):
+        return _factorial(n) + 1.0
+
+    flat = flatten(entry)  # was a RecursionError: the callee inlined into itself without end
+    source = flat_source(flat)
+    assert "_factorial_g1(n - 1)" in source or "_factorial(n - 1)" in source
+    assert flat(5) == entry(5) == 121.0

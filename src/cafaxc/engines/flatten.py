@@ -177,6 +177,7 @@ class _Flat:
         self.keep = keep
         self.names = {}
         self.counter = itertools.count(1)
+        self.inlining = []  # the functions whose bodies are being inlined (a recursive call stays a call)
 
     def name_for(self, value, name):
         """A global name holding ``value``: ``name`` unless a local or another value has it."""
@@ -241,11 +242,16 @@ class _Flat:
                                                value=s.value.orelse)])
             return self.statement(_at(branch, s), in_prange)
         elif isinstance(s, (ast.Assign, ast.AugAssign, ast.AnnAssign)) and s.value is not None:
-            s.value = self.expression(s.value, hoist)  # the value is evaluated before the targets
+            # Python evaluates the value before the targets, but loads an augmented subscript or attribute target
+            # (a[i] += v: a, i, a[i], then v) first: the targets' calls stay in place (to flat copies), and so do
+            # the calls of an augmented non-name target's value (a body hoisted before the statement would run
+            # before those loads: a[i] += f(a) with f writing a[i] added to the new a[i])
+            loaded_first = isinstance(s, ast.AugAssign) and not isinstance(s.target, ast.Name)
+            s.value = self.expression(s.value, None if loaded_first else hoist)
             if isinstance(s, ast.Assign):
-                s.targets = [self.expression(t, hoist) for t in s.targets]
+                s.targets = [self.expression(t, None) for t in s.targets]
             else:
-                s.target = self.expression(s.target, hoist)
+                s.target = self.expression(s.target, None)
         elif isinstance(s, ast.Expr):
             s.value = self.expression(s.value, hoist)
             if isinstance(s.value, (ast.Constant, ast.Name)):  # an inlined call whose result is unused
@@ -286,6 +292,8 @@ class _Flat:
 
     def inline(self, call, fn, pre):
         """Append the body of ``fn`` bound to the (flat) arguments of ``call`` to ``pre``; return its result."""
+        if fn in self.inlining:
+            raise NotInlinable(f"{fn.__qualname__} calls itself")  # inlining it into itself would never end
         form = _inline_form(fn)
         if len(call.args) > len(form.params) or any(isinstance(a, ast.Starred) for a in call.args) \
                 or any(k.arg is None for k in call.keywords):
@@ -299,7 +307,10 @@ class _Flat:
         mapping = {name: f"{name}__{k}" for name in form.locals}
         self.locals.update(mapping.values())
         bound, setup = {}, []
-        for name in form.params:  # the arguments in order, each evaluated once
+        # the arguments in the call's order (positional, then keywords as written: f(q=a[0], p=g(a)) reads a[0]
+        # before g runs), each evaluated once, then the defaults
+        order = form.params[:len(call.args)] + [k.arg for k in call.keywords]
+        for name in order + [name for name in form.params if name not in given]:
             if name in given:
                 value = given[name]
             elif name in form.defaults:
@@ -314,7 +325,11 @@ class _Flat:
         free = {name: self.name_for(value, name) for name, value in form.free.items()}
         body = [_instance(s, mapping, bound, free, call) for s in form.body]
         pre.extend(setup)  # the arguments are flat already
-        pre.extend(self.block(body))
+        self.inlining.append(fn)
+        try:
+            pre.extend(self.block(body))
+        finally:
+            self.inlining.pop()
         if form.result is None:
             return _at(ast.Constant(None), call)
         return _instance(form.result, mapping, bound, free, call)
