@@ -196,3 +196,20 @@ def test_recursive_callee_stays_a_call():
     source = flat_source(flat)
     assert "_factorial_g1(n - 1)" in source or "_factorial(n - 1)" in source
     assert flat(5) == entry(5) == 121.0
+
+
+def test_source_edited_after_import_is_not_compiled(tmp_path, monkeypatch):
+    """flatten reads source files; one edited since its import (an open session, a checkout) must not be compiled
+    as it is now: the entry would compute what the code running in Python does not, and numba's cache would keep
+    it under the key of the sources as imported."""
+    module = tmp_path / "edited_after_import.py"
+    module.write_text("from cafaxc.ops import register_jitable\n\n\n@register_jitable\ndef gain(x):\n"
+                      "    return 2.0 * x\n\n\ndef entry(x):\n    return gain(x) + 1.0\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    import edited_after_import
+
+    module.write_text(module.read_text().replace("2.0 * x", "3.0 * x"))
+    flat = flatten(edited_after_import.entry)
+    assert "3.0" not in flat_source(flat)
+    assert flat(1.0) == edited_after_import.entry(1.0) == 3.0
+    assert numba.njit(flat)(1.0) == 3.0

@@ -36,27 +36,41 @@ class NotInlinable(Exception):
     """A function that cannot be inlined at source level (its calls stay calls)."""
 
 
-_DEFS = {}  # file name -> {first line: FunctionDef} of every def in it
+_DEFS = {}  # file name -> ({first line: FunctionDef} of every def in it, {(first line, name): code compiled from it})
 
 
 def _function_def(fn):
     """The ``ast.FunctionDef`` of ``fn`` in its parsed file (shared: never modify it).
 
-    Found by its first line (``co_firstlineno``: the first decorator's line or the def's).
+    Found by its first line (``co_firstlineno``: the first decorator's line or the def's), and only if the file's
+    text compiles to the very code ``fn`` runs: a file edited since it was imported would otherwise be compiled as
+    it is now (and cached under the key of the sources as they were imported).
     """
     filename = fn.__code__.co_filename
     if filename not in _DEFS:
         lines = linecache.getlines(filename)
         try:
             tree = ast.parse("".join(lines)) if lines else None
-        except SyntaxError:
+            module = compile(tree, filename, "exec", dont_inherit=True) if tree else None
+        except (SyntaxError, ValueError):
             tree = None
-        _DEFS[filename] = {min([n.lineno] + [d.lineno for d in n.decorator_list]): n for n in _defs(tree)} \
-            if tree else {}
-    node = _DEFS[filename].get(fn.__code__.co_firstlineno)
+        _DEFS[filename] = ({min([n.lineno] + [d.lineno for d in n.decorator_list]): n for n in _defs(tree)},
+                           {(c.co_firstlineno, c.co_name): c for c in _codes(module)}) if tree else ({}, {})
+    defs, codes = _DEFS[filename]
+    node = defs.get(fn.__code__.co_firstlineno)
     if node is None or node.name != fn.__code__.co_name:
         raise NotInlinable(f"no source for {fn!r}")
+    if codes.get((fn.__code__.co_firstlineno, fn.__code__.co_name)) != fn.__code__:
+        raise NotInlinable(f"the source file of {fn!r} changed since it was imported")
     return node
+
+
+def _codes(code):
+    """``code`` and every code object nested in it (functions, comprehensions, classes)."""
+    yield code
+    for const in code.co_consts:
+        if isinstance(const, type(code)):
+            yield from _codes(const)
 
 
 def _defs(node):
