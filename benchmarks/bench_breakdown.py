@@ -25,6 +25,7 @@ import numpy as np
 
 import cafaxc
 from cafaxc.engines import compiled, dopri
+from cafaxc.engines.flatten import flatten
 from cafaxc.ops import borrowed
 from cafaxc.simulation import prepare
 
@@ -51,7 +52,8 @@ def interleaved(fns, rounds=40, calls=10, warmup=20):
 
 
 def system_loop(system):
-    """A compiled loop calling ``system`` on every row of a state table (borrowed, as dopri5 passes its arrays)."""
+    """A compiled loop calling ``system`` on every row of a state table (borrowed, as dopri5 passes its arrays),
+    flattened like the entries: the system a call of its own, its callees inlined at source level."""
 
     def loop(states, times, p, inp, repeat):
         out = np.empty(states.shape[1])
@@ -64,7 +66,7 @@ def system_loop(system):
                     acc += out[i]
         return acc
 
-    return numba.njit(loop)
+    return numba.njit(flatten(loop, keep=(system,)))  # as the entries compile it (cafaxc.engines.compiled)
 
 
 def rhs_call(setup, run, repeat=20):
