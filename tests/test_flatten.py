@@ -213,3 +213,17 @@ def test_source_edited_after_import_is_not_compiled(tmp_path, monkeypatch):
     assert "3.0" not in flat_source(flat)
     assert flat(1.0) == edited_after_import.entry(1.0) == 3.0
     assert numba.njit(flat)(1.0) == 3.0
+
+
+_GAIN = 2.0
+
+
+def _annotated_entry(x: np.float64, k=_GAIN):
+    """Its default and annotation name globals its body does not use (the flat namespace holds only those)."""
+    return _early(x, 0.5) * k
+
+
+def test_defaults_and_annotations_of_the_entry():
+    flat = flatten(_annotated_entry)  # was NameError: name '_GAIN' is not defined (the def evaluated in the flat namespace)
+    assert flat is not _annotated_entry and flat.__defaults__ == (2.0,)
+    assert flat(1.5) == numba.njit(flat)(1.5) == _annotated_entry(1.5) == numba.njit(_annotated_entry)(1.5)

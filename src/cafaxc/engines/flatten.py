@@ -555,8 +555,8 @@ def flatten(fn, keep=()):
         flat = _Flat(own, keep)
         free = {sub.id: flat.name_for(_resolve(fn, sub.id), sub.id) for s in source.body for sub in ast.walk(s)
                 if isinstance(sub, ast.Name) and sub.id not in own}
-        node = ast.copy_location(ast.FunctionDef(name="__flat__", args=source.args, body=[], decorator_list=[],
-                                                 returns=None, type_comment=None), source)
+        node = ast.copy_location(ast.FunctionDef(name="__flat__", args=_bare_arguments(source.args), body=[],
+                                                 decorator_list=[], returns=None, type_comment=None), source)
         node.body = flat.block(_instance(source.body, {name: name for name in own}, {}, free, None))
     except NotInlinable:
         return fn
@@ -567,9 +567,20 @@ def flatten(fn, keep=()):
     new = namespace.pop("__flat__")
     new.__name__, new.__qualname__, new.__doc__, new.__module__ = fn.__name__, fn.__qualname__, fn.__doc__, \
         fn.__module__
-    new.__defaults__ = fn.__defaults__
+    new.__defaults__, new.__kwdefaults__ = fn.__defaults__, fn.__kwdefaults__
     new.__flat_module__ = module
     return new
+
+
+def _bare_arguments(args):
+    """``args`` without defaults and annotations: their expressions name values of ``fn``'s module, which the flat
+    function's namespace need not hold (its defaults are ``fn``'s own, set after)."""
+    def bare(a):
+        return None if a is None else ast.arg(arg=a.arg)
+
+    return ast.arguments(posonlyargs=[bare(a) for a in args.posonlyargs], args=[bare(a) for a in args.args],
+                         vararg=bare(args.vararg), kwonlyargs=[bare(a) for a in args.kwonlyargs],
+                         kw_defaults=[None] * len(args.kwonlyargs), kwarg=bare(args.kwarg), defaults=[])
 
 
 def flat_source(fn):
