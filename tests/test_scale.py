@@ -541,3 +541,13 @@ def test_the_refusal_of_another_sweeps_folder_names_what_differs(tmp_path):
     seeded = load_spec(_write(tmp_path, text.replace("seed = 7", "seed = 8"), "seed.toml"))
     with pytest.raises(SweepError, match=r"its spec differs in design.seed: 7 there, 8 here"):
         check_output(seeded, out)
+
+
+def test_spec_difference_in_lists_of_unnamed_or_mixed_entries():
+    """A registered evaluator's config may hold lists of tables without 'name' (KeyError: 'name'), or a table
+    where the other spec has a value (AttributeError: 'int' object has no attribute 'get')."""
+    from cafaxc.scale.sweep import _difference
+
+    assert _difference({"x": [{"a": 1}]}, {"x": [{"a": 2}]}) == "x[0].a: 1 there, 2 here"
+    assert _difference({"x": [{"a": 1}, {"a": 3}]}, {"x": [{"a": 1}, 2]}) == 'x[1]: {"a": 3} there, 2 here'
+    assert _difference({"x": [{"name": "p", "low": 1}]}, {"x": [{"name": "p", "low": 2}]}) == "x[p].low: 1 there, 2 here"

@@ -186,7 +186,8 @@ def _difference(there, here, path=""):
     if isinstance(there, list) and isinstance(here, list) and len(there) == len(here):
         for i, (a, b) in enumerate(zip(there, here)):
             if a != b:
-                label = a["name"] if isinstance(a, dict) and a.get("name") == (b or {}).get("name") else i
+                named = isinstance(a, dict) and isinstance(b, dict) and a.get("name") is not None
+                label = a["name"] if named and a["name"] == b.get("name") else i
                 return _difference(a, b, f"{path}[{label}]")
     return f"{path}: {short(there)} there, {short(here)} here"
 
