@@ -551,3 +551,29 @@ def test_spec_difference_in_lists_of_unnamed_or_mixed_entries():
     assert _difference({"x": [{"a": 1}]}, {"x": [{"a": 2}]}) == "x[0].a: 1 there, 2 here"
     assert _difference({"x": [{"a": 1}, {"a": 3}]}, {"x": [{"a": 1}, 2]}) == 'x[1]: {"a": 3} there, 2 here'
     assert _difference({"x": [{"name": "p", "low": 1}]}, {"x": [{"name": "p", "low": 2}]}) == "x[p].low: 1 there, 2 here"
+
+
+def test_sensitivity_names_outputs_without_indices(tmp_path, capsys):
+    """Only trace outputs: the sweep ran and an empty report was written, silently; an output that is the same in
+    every run (tau90 when only tau_deact varies) vanished from the report and the terminal without a word."""
+    from cafaxc.cli import main
+
+    traces = _write(tmp_path, "[sweep]\npreset = \"human-quadriceps\"\n[design]\nkind = \"saltelli\"\nn = 64\n"
+                    "[parameters]\ntau_fac = {relative = 0.5}\n[outputs]\nmetrics = []\n"
+                    "traces = {protocols = [\"twitch\"], start = 0.0, stop = 0.3, n = 11}\n", "traces.toml")
+    assert main(["sensitivity", str(traces), "--out", str(tmp_path / "t")]) == 2
+    assert ("sensitivity needs a scalar output in [outputs] (metrics, force_frequency or r2); traces are not "
+            "analysed") in capsys.readouterr().err
+    assert not (tmp_path / "t").exists()
+    deact = _write(tmp_path, "[sweep]\npreset = \"human-quadriceps\"\n[design]\nkind = \"saltelli\"\nn = 64\n"
+                   "[parameters]\ntau_deact = {relative = 0.5}\n[outputs]\nmetrics = [\"tau90\", \"twitch_peak\"]\n",
+                   "deact.toml")
+    assert main(["sensitivity", str(deact), "--workers", "1", "--out", str(tmp_path / "d"), "--resamples", "20"]) == 0
+    out = capsys.readouterr().out
+    assert "tau90: the same in every run (no variance), no indices" in out
+    import re
+
+    assert re.search(r"twitch_peak: largest total-order indices tau_deact (0\.9\d|1\.0\d)±", out)  # alone: ST ≈ 1
+    data = json.loads((tmp_path / "d-report" / "sensitivity.json").read_text())
+    assert data["constant_outputs"] == ["tau90"] and list(data["outputs"]) == ["twitch_peak"]
+    assert "no indices): tau90." in (tmp_path / "d-report" / "sensitivity.html").read_text()

@@ -98,6 +98,10 @@ def _sensitivity(args):
         raise SpecError(f"sweep spec '{args.spec}': sensitivity needs [design] kind = \"saltelli\" without "
                         f"second_order (first and total order indices), got kind = \"{spec.design.kind}\""
                         + (" with second_order = true" if spec.design.second_order else ""))
+    scalars = [name for name, kind in spec.make_evaluator().columns() if kind != "list"]
+    if not scalars:
+        raise SpecError(f"sweep spec '{args.spec}': sensitivity needs a scalar output in [outputs] (metrics, "
+                        "force_frequency or r2); traces are not analysed")
     out = _default_out(args.spec, args.out)
     report = Path(args.report) if args.report else out.with_name(out.name + "-report")
     if report.exists() and not report.is_dir():  # checked before the sweep, not after it
@@ -107,10 +111,14 @@ def _sensitivity(args):
         return 130
     table, _ = read_dataset(summary.out)
     results = sobol_indices(table, spec, resamples=args.resamples)
-    page = write_report(results, spec, report, summary.text().splitlines()[0])
-    for name, ind in results.items():
-        top = ", ".join(f"{n} {v:.2f}±{c:.2f}" for n, v, c in ranked(ind, "ST", 3))
-        print(f"{name}: largest total-order indices {top}")
+    constant = [name for name in scalars if name not in results]  # no variance to apportion
+    page = write_report(results, spec, report, summary.text().splitlines()[0], constant)
+    for name in scalars:
+        if name in results:
+            top = ", ".join(f"{n} {v:.2f}±{c:.2f}" for n, v, c in ranked(results[name], "ST", 3))
+            print(f"{name}: largest total-order indices {top}")
+        else:
+            print(f"{name}: the same in every run (no variance), no indices")
     print(f"report: {page}")
     return 0
 

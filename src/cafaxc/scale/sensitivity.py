@@ -124,13 +124,16 @@ def _figures(ind):
     return bars, _png(fig)
 
 
-def write_report(results, spec, out, summary_text=""):
-    """``out/sensitivity.html`` (bar charts, convergence) and ``out/sensitivity.json``; returns the HTML path."""
+def write_report(results, spec, out, summary_text="", constant=()):
+    """``out/sensitivity.html`` (bar charts, convergence) and ``out/sensitivity.json``; returns the HTML path.
+
+    ``constant``: outputs that were the same in every run (so without indices), named on the page."""
     from ..files import atomic_write
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    data = {"spec": spec.canonical, "digest": spec.digest, "outputs": {k: v.as_dict() for k, v in results.items()}}
+    data = {"spec": spec.canonical, "digest": spec.digest, "outputs": {k: v.as_dict() for k, v in results.items()},
+            "constant_outputs": list(constant)}
     atomic_write(out / "sensitivity.json", json.dumps(data, indent=1))
     parts = ["<!doctype html><html><head><meta charset='utf-8'><title>Sobol sensitivity</title>",
              "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}table{border-collapse:collapse}"
@@ -140,6 +143,9 @@ def write_report(results, spec, out, summary_text=""):
              f"{summary_text}</p>",
              "<p>Parameters and ranges: " + ", ".join(f"{v.name} [{v.low:.4g}, {v.high:.4g}] ({v.distribution})"
                                                        for v in spec.varied) + "</p>"]
+    if constant:
+        parts.append("<p>The same in every run (no variance to apportion, no indices): " + ", ".join(constant)
+                     + ".</p>")
     for name, ind in results.items():
         bars, conv = _figures(ind)
         order = np.argsort(ind.ST)[::-1]
