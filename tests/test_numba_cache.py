@@ -150,3 +150,37 @@ def test_first_call_compiles_one_cached_entry(tmp_path):
     out = subprocess.run([sys.executable, "-c", FIRST_CALL], env=env, check=True, capture_output=True, text=True,
                          timeout=900).stdout
     assert out.split() == ["simulate_cafaxc_prescribed_KEY"]
+
+
+EDITED_AFTER_IMPORT = """
+import re
+import sys
+from pathlib import Path
+import numpy as np
+import cafaxc
+source = Path(cafaxc.__file__).parent / "equations" / "crossbridge.py"
+edited, count = re.subn(r"return mu \\+ rho \\* \\(1\\.0 - mu\\)", "return 2.0 * (mu + rho * (1.0 - mu))",
+                        source.read_text())
+assert count == 1, "the rate scaling s(rho) is no longer written as expected; update this test"
+source.write_text(edited)  # after the import, before the first simulation (which imports the compiled entries)
+np.savez(sys.argv[1], cafaxc=cafaxc.simulate("cafaxc", "human-quadriceps", cafaxc.Pulse(), duration=0.1).F_se)
+"""
+
+
+def test_edit_between_import_and_first_simulation_is_not_cached(tmp_path):
+    """A file edited after `import cafaxc` and before the first simulation (an open session, a checkout): the key
+    was taken when the compiled module was imported (the edited files) while the equations ran as imported, and
+    the entry compiled from them was cached under the edited files' key; every later process with those files
+    loaded it (the old rate scaling: 1386 N where the edit gives 1611 N). Now nothing is cached then."""
+    root = tmp_path / "pkg"
+    shutil.copytree(PACKAGE, root / "cafaxc", ignore=shutil.ignore_patterns("__pycache__"))
+    cache = tmp_path / "cache"
+    env = {k: v for k, v in os.environ.items() if not k.startswith("NUMBA_")}
+    env.update(PYTHONPATH=str(root), NUMBA_CACHE_DIR=str(cache))
+    subprocess.run([sys.executable, "-c", EDITED_AFTER_IMPORT, str(tmp_path / "session.npz")], env=env, check=True,
+                   cwd=root, timeout=900)
+    later = _run(root, cache, tmp_path / "later.npz")  # a new process on the edited files, the same cache
+    p = cafaxc.preset("human-quadriceps")  # doubling s(ρ) = doubling every rate constant (§5.2)
+    doubled = cafaxc.simulate("cafaxc", p.replace(f1=2 * p.f1, g1=2 * p.g1, g2=2 * p.g2, g3=2 * p.g3), cafaxc.Pulse(),
+                              duration=0.1)
+    assert later["cafaxc"] == pytest.approx(doubled.F_se, rel=1e-8, abs=1e-9 * p.f_max)

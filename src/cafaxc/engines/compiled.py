@@ -3,10 +3,8 @@
 The system callbacks evaluate the piecewise inputs (excitation, MTU path) and call the model's right-hand
 side; ``simulate_*`` is the model's `integrator` itself, ``batch_*`` call it in parallel loops.
 """
-import hashlib
 import threading
 from collections.abc import Sequence
-from pathlib import Path
 
 import numba
 import numpy as np
@@ -18,21 +16,9 @@ from ..models.stages import activation_segment, se_force_newton
 from .dopri import integrator
 from .flatten import flatten
 
-
-def source_key(root):
-    """12 hex digits of a SHA-1 over every ``*.py`` file under ``root``: its path (relative to ``root``), its size
-    and its bytes, so an edit, a rename or code moved from one file to another all give a new key."""
-    digest = hashlib.sha1()
-    for path in sorted(root.rglob("*.py")):
-        data = path.read_bytes()
-        digest.update(f"{path.relative_to(root).as_posix()}\0{len(data)}\0".encode())
-        digest.update(data)
-    return digest.hexdigest()[:12]
-
-
-# numba's cache only tracks the file of the entry point, not the files of the functions it inlines; key the
-# entries on every source file of the package instead.
-SOURCE_KEY = source_key(Path(__file__).resolve().parent.parent)
+# numba's cache only tracks the file of the entry point, not the files of the functions it inlines; the entries are
+# keyed on every source file of the package instead, as they were when the package was imported
+from .._sources import ROOT, SOURCE_KEY, source_key  # noqa: F401 (source_key: for tests and tools)
 
 
 def cached_entry(fn, tag, parallel=False, keep=()):
@@ -46,6 +32,10 @@ def cached_entry(fn, tag, parallel=False, keep=()):
     """
     fn = flatten(fn, keep)
     fn.__qualname__ = fn.__name__ = f"{fn.__name__}_{tag}_{SOURCE_KEY}"
+    if source_key(ROOT) != SOURCE_KEY:
+        # a file was edited since the package was imported: what is compiled now (modules imported before the
+        # edit, or after it) is the code of neither key, so it is compiled for this process only, never cached
+        return numba.njit(parallel=parallel, nogil=True, error_model="numpy")(fn)
     return numba.njit(cache=True, parallel=parallel, nogil=True, error_model="numpy")(fn)
 
 
