@@ -227,3 +227,22 @@ def test_defaults_and_annotations_of_the_entry():
     flat = flatten(_annotated_entry)  # was NameError: name '_GAIN' is not defined (the def evaluated in the flat namespace)
     assert flat is not _annotated_entry and flat.__defaults__ == (2.0,)
     assert flat(1.5) == numba.njit(flat)(1.5) == _annotated_entry(1.5) == numba.njit(_annotated_entry)(1.5)
+
+
+def _prange_max(x):
+    m = -np.inf
+    for i in numba.prange(x.size):
+        m = max(m, x[i])  # a parfor reduction: numba's max, not the max2 builtin
+    s = np.empty(2)
+    s[0], s[1] = m, max(m, 0.0)
+    return s
+
+
+def test_prange_reduction_keeps_min_and_max():
+    flat = flatten(_prange_max)
+    source = flat_source(flat)
+    assert "m = max(m, x[i])" in source and "max2(m, 0.0)" in source  # substituted outside the loop only
+    x = np.random.default_rng(0).normal(size=1001)
+    # was ValueError: Use of reduction variable m in an unsupported reduction function
+    assert np.array_equal(numba.njit(flat, parallel=True)(x), numba.njit(_prange_max, parallel=True)(x))
+    assert numba.njit(flat, parallel=True)(x)[0] == x.max()

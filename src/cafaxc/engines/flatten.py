@@ -192,6 +192,7 @@ class _Flat:
         self.names = {}
         self.counter = itertools.count(1)
         self.inlining = []  # the functions whose bodies are being inlined (a recursive call stays a call)
+        self.in_prange = False  # the statement being flattened is in a prange loop body
 
     def name_for(self, value, name):
         """A global name holding ``value``: ``name`` unless a local or another value has it."""
@@ -204,7 +205,12 @@ class _Flat:
                 return candidate
 
     def substitute(self, call):
-        """The `_SUBSTITUTES` builtin for ``call`` (``min(a, b)``, ``max(a, b)``, ``np.empty(shape)``), else None."""
+        """The `_SUBSTITUTES` builtin for ``call`` (``min(a, b)``, ``max(a, b)``, ``np.empty(shape)``), else None.
+
+        None in a prange loop body: numba's parfors recognise ``m = max(m, x[i])`` as a reduction, not ``max2``.
+        """
+        if self.in_prange:
+            return None
         func = call.func
         if isinstance(func, ast.Name):
             called = self.names.get(func.id)
@@ -238,6 +244,7 @@ class _Flat:
         """``s`` flattened: the statements of the calls it inlines, then ``s`` itself."""
         pre = []
         hoist = None if in_prange else pre
+        self.in_prange = in_prange  # for its expressions (evaluated here, before any block it holds)
         if isinstance(s, ast.If):
             s.test = self.expression(s.test, hoist)
             s.body, s.orelse = self.block(s.body, in_prange), self.block(s.orelse, in_prange)
