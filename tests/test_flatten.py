@@ -246,3 +246,21 @@ def test_prange_reduction_keeps_min_and_max():
     # was ValueError: Use of reduction variable m in an unsupported reduction function
     assert np.array_equal(numba.njit(flat, parallel=True)(x), numba.njit(_prange_max, parallel=True)(x))
     assert numba.njit(flat, parallel=True)(x)[0] == x.max()
+
+
+@register_jitable
+def _positive_or_none(x):
+    if x > 0.0:
+        return x
+    return
+
+
+def _optional_entry(x):
+    return _positive_or_none(x) is None
+
+
+def test_callee_returning_a_value_or_none_stays_a_call():
+    flat = flatten(_optional_entry)
+    assert "_positive_or_none_g1(x)" in flat_source(flat)  # was inlined: its result unassigned on the bare return
+    for x in (1.0, -1.0):  # flattened and compiled, -1.0 gave False (the unassigned result read as a value)
+        assert numba.njit(flat)(x) == numba.njit(_optional_entry)(x) == _optional_entry(x) == (x < 0.0)

@@ -371,6 +371,9 @@ class _Form:
             raise NotInlinable("unsupported construct")
         returns = [sub for sub in nodes if isinstance(sub, ast.Return)]
         returns_value = any(sub.value is not None for sub in returns)
+        if returns_value and any(sub.value is None for sub in returns):
+            # return x on one path, a bare return (None) on another: the result would be unassigned there
+            raise NotInlinable(f"{fn.__qualname__} returns a value on some paths and None on others")
         names = [sub for sub in nodes if isinstance(sub, ast.Name)]
         self.params = [a.arg for a in args.args]
         self.stored = {sub.id for sub in names if isinstance(sub.ctx, ast.Store)}
