@@ -5,7 +5,8 @@ one with the cache that run filled). Prints the wall and cpu time of ``import ca
 ``simulate('cafaxc', 'human-quadriceps', Step())``, then for the empty-cache run the cpu time of every function
 numba compiled (its own time: nested compiles subtracted), the split into numba passes (type inference,
 lowering to LLVM IR) and LLVM (optimising and JIT-compiling each library: the entry's and every callee's), and the
-time outside numba.
+time outside numba (of it: the source-level inlining of the entry, `cafaxc.engines.flatten`; last, the cpu of
+``import scipy.optimize``, whose root finders the preset's derived values need in both first calls).
 CPU times are less distorted by other load than wall times; compare runs on a quiet machine.
 """
 import os
@@ -50,7 +51,20 @@ def _child(report):
     listener = Listener()
     event.register("numba:compile", listener)
     event.register("numba:run_pass", listener)
+    from cafaxc.engines import compiled
     from cafaxc.engines.compiled import SOURCE_KEY
+
+    flattening = [0.0]  # cpu of the source-level inlining (cafaxc.engines.flatten) the entries go through
+    flatten = compiled.flatten
+
+    def timed_flatten(*args, **kwargs):
+        start = time.process_time()
+        try:
+            return flatten(*args, **kwargs)
+        finally:
+            flattening[0] += time.process_time() - start
+
+    compiled.flatten = timed_flatten
 
     libraries = defaultdict(int)
     for method in ("finalize", "add_ir_module"):  # LLVM work: parse + optimise each module; optimise + JIT each library
@@ -73,18 +87,20 @@ def _child(report):
     exec(CALL, {"cafaxc": cafaxc})
     w2, c2 = time.perf_counter(), time.process_time()
     print(f"import cafaxc: {w1 - w0:.2f} s wall, {c1 - c0:.2f} s cpu")
-    print(f"first call: {w2 - w_call:.2f} s wall, {c2 - c_call:.2f} s cpu")
+    print(f"first call: {w2 - w_call:.2f} s wall, {c2 - c_call:.2f} s cpu (of which flattening the entry "
+          f"{flattening[0]:.3f} s)")
     if not report:
         return
-    compiled = sum(own_fn.values())
-    print(f"  inside numba compilation: {compiled:.2f} s cpu; outside (set-up, cache look-up, run): "
-          f"{c2 - c_call - compiled:.2f} s cpu")
+    compiled_cpu = sum(own_fn.values())
+    print(f"  inside numba compilation: {compiled_cpu:.2f} s cpu; outside (set-up, flattening, cache look-up, run): "
+          f"{c2 - c_call - compiled_cpu:.2f} s cpu")
     print(f"  LLVM (parse + optimise modules, optimise + JIT libraries): {sum(llvm.values()):.2f} s cpu; "
           f"numba passes: " + ", ".join(f"{n} {c:.2f}" for n, c in sorted(own_pass.items(), key=lambda x: -x[1])[:4]))
     print(f"  LLVM split: modules parsed + function passes {llvm['add_ir_module']:.2f}; finalised (callees linked in, "
           f"optimised, machine code): entries {llvm['finalize entry']:.2f} ({libraries['finalize entry']} libraries), "
           f"callees {llvm['finalize callee']:.2f} ({libraries['finalize callee']} libraries; numba finalises every "
-          f"callee's library too, before linking it into its caller, where it is optimised again)")
+          f"callee's library too, before linking it into its caller, where it is optimised again: the flattened "
+          f"right-hand side and numba's allocator)")
     print(f"  functions compiled: {len(own_fn)}; the largest (own cpu, s):")
     for name, cpu in sorted(own_fn.items(), key=lambda x: -x[1])[:15]:
         print(f"    {cpu:6.3f}  {name}")
@@ -100,6 +116,10 @@ def main():
             print(f"## {label}")
             subprocess.run([sys.executable, __file__, "--child", report], env={**env, "NUMBA_CACHE_DIR": cache},
                            check=True)
+    # part of both first calls' set-up: SciPy's root finders for the preset's derived values (q_hat, sigma, l_M0)
+    probe = ("import time, cafaxc; c = time.process_time(); import scipy.optimize; "
+             "print(f'## of the set-up: import scipy.optimize {time.process_time() - c:.2f} s cpu')")
+    subprocess.run([sys.executable, "-c", probe], env=env, check=True)
 
 
 if __name__ == "__main__":

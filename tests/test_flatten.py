@@ -100,8 +100,8 @@ def test_kept_callee_stays_one_call():
 
     flat = flatten(entry, keep=(twice,))
     source = flat_source(flat)
-    assert source.count("twice_g1(") == 2  # both calls go to twice's own flat copy
-    assert "_early(" not in flat_source(flat.__globals__["twice_g1"])  # inlined into the copy
+    assert source.count("twice_g1(") == 2  # both calls go to one stand-in for twice, compiled once
+    assert "_early(" not in flat_source(flatten(twice))  # the stand-in's compiled code: twice flattened
     assert numba.njit(flat)(0.75) == numba.njit(entry)(0.75)
 
 
@@ -264,3 +264,38 @@ def test_callee_returning_a_value_or_none_stays_a_call():
     assert "_positive_or_none_g1(x)" in flat_source(flat)  # was inlined: its result unassigned on the bare return
     for x in (1.0, -1.0):  # flattened and compiled, -1.0 gave False (the unassigned result read as a value)
         assert numba.njit(flat)(x) == numba.njit(_optional_entry)(x) == _optional_entry(x) == (x < 0.0)
+
+
+@pytest.mark.parametrize("n", [0, 1, 2, 3, 4, 7])
+def test_integer_power_is_numbas_power(n):
+    """x ** <int constant> in flattened code is the ops.ipow builtin: numba's float-to-int power, unrolled."""
+    def entry(x):
+        return x ** n if n == 0 else (x ** 2, x ** 3, x ** n)
+
+    flat = flatten(entry)
+    assert "ipow(x, " in flat_source(flat)
+    for x in (1.1, -2.5, 0.0, -0.0, 1e200, math.inf, -math.inf, math.nan, 3):
+        want, got = numba.njit(entry)(x), numba.njit(flat)(x)
+        assert np.array_equal(np.asarray(want, float), np.asarray(got, float), equal_nan=True)
+        assert [math.copysign(1.0, v) for v in np.atleast_1d(want)] == [math.copysign(1.0, v) for v in
+                                                                          np.atleast_1d(got)]
+
+
+def test_kept_callee_is_flattened_only_when_compiled(monkeypatch):
+    from cafaxc.engines import flatten as module
+
+    @register_jitable
+    def kept(x):
+        return _early(x, 2.0)
+
+    calls = []
+    original = module.flatten
+    monkeypatch.setattr(module, "flatten", lambda fn, keep=(): calls.append(fn) or original(fn, keep))
+
+    def entry(x):
+        return kept(x) + 1.0
+
+    flat = module.flatten(entry, keep=(kept,))
+    assert calls == [entry]  # the stand-in for kept is made, kept itself is not flattened yet
+    assert numba.njit(flat)(0.5) == entry(0.5)
+    assert calls == [entry, kept]  # numba asked for its code when it typed the call

@@ -43,6 +43,14 @@ def register_jitable(fn):
     return _numba_register_jitable(**_JIT_OPTIONS)(fn)
 
 
+def register_implementation(fn, implementation):
+    """Register ``fn`` for compiled code with its code given by ``implementation(*argument types)`` (a function of
+    ``fn``'s signature), asked for when numba first types a call to ``fn``; ``fn`` is returned unchanged."""
+    _REGISTERED.add(fn)
+    overload(fn, jit_options=_JIT_OPTIONS, strict=False)(implementation)
+    return fn
+
+
 def is_registered(fn):
     """True if ``fn`` was registered by `register_jitable`."""
     try:
@@ -250,10 +258,51 @@ def _borrowed_lower(context, builder, sig, args):
 _builtin(borrowed, _borrowed_typer, _borrowed_lower, types.Any)
 
 
-# ---- builtins for numba's overloads of min, max and np.empty ------------------------------------------------------
+# ---- builtins for numba's overloads of min, max, np.empty and x ** n --------------------------------------------------
 # numba compiles its overloads of min/max and np.empty as functions of their own (one per signature, ~30-60 ms of a
-# cold first call each); `cafaxc.engines.flatten` compiles min(a, b), max(a, b) and np.empty(shape) as these builtins,
-# the same operations lowered in place.
+# cold first call each), and x ** n (a float to an int) as a compiled loop; `cafaxc.engines.flatten` compiles min(a, b),
+# max(a, b), np.empty(shape) and x ** <int constant> as these builtins, the same operations lowered in place.
+
+def ipow(x, n):
+    """``x ** n``; compiled, a float to an int constant is numba's unrolled product (its ``x ** n`` loop's operations)."""
+    return x ** n
+
+
+def _unrolled(x, n):
+    return isinstance(x, types.Float) and isinstance(n, types.IntegerLiteral) and 0 <= n.literal_value <= 0x10000
+
+
+def _ipow_typer(context):
+    def typing(x, n):
+        if isinstance(x, types.Float) and not isinstance(n, types.Literal):
+            return None  # numba retries with the literal exponent
+        if _unrolled(x, n):
+            return x  # numba's float ** int is of the float's type
+        return context.resolve_function_type(operator.pow, (x, n), {}).return_type
+
+    return typing
+
+
+def _ipow_lower(context, builder, sig, args):
+    """numba's float ** int (``int_power``: r = 1; per bit of n from the lowest: r *= x if set, x *= x) unrolled for
+    the constant n; any other ``**`` as numba lowers it."""
+    if not _unrolled(*sig.args):
+        value, ty = _lower_call(context, builder, operator.pow, sig.args, args)
+        return context.cast(builder, value, ty, sig.return_type)
+    x = context.cast(builder, args[0], sig.args[0], sig.return_type)
+    result = context.get_constant(sig.return_type, 1.0)
+    n = sig.args[1].literal_value
+    while n:
+        if n & 1:
+            result = builder.fmul(result, x)
+        n >>= 1
+        if n:
+            x = builder.fmul(x, x)
+    return result
+
+
+_builtin(ipow, _ipow_typer, _ipow_lower, types.Any, types.Any)
+
 
 def empty(shape):
     """``np.empty(shape)``: an uninitialised float64 array in C order of ``shape`` (an int or a tuple of ints)."""

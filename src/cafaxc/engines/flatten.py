@@ -20,11 +20,12 @@ import builtins
 import linecache
 import itertools
 import re
+import types
 
 import numpy as np
 
 from .. import ops
-from ..ops import is_registered, register_jitable
+from ..ops import is_registered
 
 # calls compiled as builtins of `cafaxc.ops` doing the same operations in place (numba compiles its overloads of
 # these as functions of their own): the function called -> (builtin, number of positional arguments it takes)
@@ -193,6 +194,7 @@ class _Flat:
         self.counter = itertools.count(1)
         self.inlining = []  # the functions whose bodies are being inlined (a recursive call stays a call)
         self.in_prange = False  # the statement being flattened is in a prange loop body
+        self._inlines = {}
 
     def name_for(self, value, name):
         """A global name holding ``value``: ``name`` unless a local or another value has it."""
@@ -294,8 +296,16 @@ class _Flat:
         return any(isinstance(sub, ast.Call) and self.callee(sub) is not None for sub in ast.walk(node))
 
     def inlines_in(self, node):
-        """True if evaluating ``node`` may inline a call (a call of a registered function outside ``keep``)."""
-        return any(isinstance(sub, ast.Call) and self.callee(sub) not in (None, *self.keep) for sub in ast.walk(node))
+        """True if evaluating ``node`` may inline a call (a call of a registered function outside ``keep``).
+
+        Memoised per node (the node is kept with its answer, so that its id is not reused while the memo lives)."""
+        known = self._inlines.get(id(node))
+        if known is not None:
+            return known[1]
+        answer = isinstance(node, ast.Call) and self.callee(node) not in (None, *self.keep)
+        answer = any([self.inlines_in(child) for child in ast.iter_child_nodes(node)]) or answer
+        self._inlines[id(node)] = (node, answer)
+        return answer
 
     def temporary(self, value, pre):
         """A new local assigned ``value`` in ``pre``; its name."""
@@ -468,6 +478,12 @@ class _Calls:
         if isinstance(node, ast.Lambda):
             raise NotInlinable("lambda")
         node = self._children(node, self)
+        if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Pow) and isinstance(node.right, ast.Constant) \
+                and type(node.right.value) is int and not self.flat.in_prange:
+            # x ** 2: numba compiles its float-to-int power as a loop of its own; the builtin unrolls it (not in a
+            # prange body, where numba's parfor analysis sees the operators themselves)
+            return ast.copy_location(ast.Call(func=ast.Name(id=self.flat.name_for(ops.ipow, "ipow"), ctx=ast.Load()),
+                                              args=[node.left, node.right], keywords=[]), node)
         return self._call(node) if isinstance(node, ast.Call) else node
 
     def _kept(self, node):
@@ -524,19 +540,30 @@ def _set(node, slot, value):
 
 
 _COPIES = {}
-_FLAT_COPIES = set()  # flattened copies: never inlined (their source is generated)
+_FLAT_COPIES = set()  # the callees of calls that are not inlined: never inlined themselves
 
 
 def flat_copy(fn, keep=()):
-    """``fn`` flattened (with ``keep``) and registered, memoised: the callee of a call that is not inlined."""
+    """A registered stand-in for ``fn`` whose compiled code is `flatten` (fn, keep), memoised: the callee of a call
+    that is not inlined.
+
+    The stand-in runs ``fn``'s own code in Python; numba asks for its implementation (and so flattens ``fn``) only
+    when it types a call to it, i.e. when it compiles: an entry loaded from numba's cache never flattens it.
+    """
     key = (fn, tuple(keep))
     if key not in _COPIES:
-        _COPIES[key] = fn  # a recursive function calls itself unflattened
-        flat = flatten(fn, keep)
-        if flat is not fn:
-            register_jitable(flat)
-            _FLAT_COPIES.add(flat)
-        _COPIES[key] = flat
+        stand_in = types.FunctionType(fn.__code__, fn.__globals__, fn.__name__, fn.__defaults__, fn.__closure__)
+        stand_in.__qualname__, stand_in.__doc__, stand_in.__module__ = fn.__qualname__, fn.__doc__, fn.__module__
+        flat = []
+
+        def implementation(*args):
+            if not flat:
+                flat.append(flatten(fn, keep))
+            return flat[0]
+
+        ops.register_implementation(stand_in, implementation)
+        _FLAT_COPIES.add(stand_in)
+        _COPIES[key] = stand_in
     return _COPIES[key]
 
 
