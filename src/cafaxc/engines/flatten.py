@@ -7,13 +7,16 @@ replaced by the callees' bodies (locals renamed, arguments bound), so numba comp
 equations stay written once: the transform reads their source (`inspect`) as it is.
 
 Only the compiled code changes, not its arithmetic: an inlined function's statements run in the same order on the
-same values (its arguments are evaluated once, left to right, before its body; its result replaces the call), so
-results are bitwise those of the calls. A callee is inlined when every ``return`` is in a tail position (an ``if``
-that returns gets the rest of the body in both branches). A callee with a ``return`` inside a loop, a call in a
-place evaluated conditionally or repeatedly (a branch of ``a if c else b`` that is not a whole assignment,
-``and``/``or``, a ``while`` condition, a comprehension, a ``prange`` loop body) and a callee in ``keep`` stay calls,
-to a flattened copy of the callee: numba then compiles it once for all its call sites (a large function called
-from several places, such as a model's right-hand side, is cheaper to compile once).
+same values (its arguments are evaluated once, in the call's order, before its body; its result replaces the call),
+so results are bitwise those of the calls. A callee is inlined when every ``return`` is in a tail position (an
+``if`` that returns gets the rest of the body in both branches). A callee with a ``return`` inside a loop or with
+both ``return x`` and a bare ``return``, a recursive call, a call in a place evaluated conditionally or repeatedly
+(a branch of ``a if c else b`` that is not a whole assignment, ``and``/``or``, a ``while`` condition, a
+comprehension, a ``prange`` loop body), a call in an assignment target or in the value of an augmented subscript
+(``a[i] += v`` loads ``a[i]`` before ``v``) and a callee in ``keep`` stay calls, to a flattened copy of the callee:
+numba then compiles it once for all its call sites (a large function called from several places, such as a model's
+right-hand side, is cheaper to compile once). A function whose source file no longer compiles to the code it runs
+(edited since its import) is not flattened: numba compiles its bytecode.
 """
 import ast
 import builtins
