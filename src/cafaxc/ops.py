@@ -169,16 +169,18 @@ def _unary(fn, base):
     _builtin(fn, typer, lower, types.Any)
 
 
+def _scalar_pair_typer(context):
+    """Typing of a builtin of two scalars (numbers or booleans): their unified type; anything else is not typed."""
+    def typing(a, b):
+        if all(isinstance(x, (types.Number, types.Boolean)) for x in (a, b)):
+            return context.unify_pairs(a, b)
+        return None
+
+    return typing
+
+
 def _select(fn, compare):
     """``fn(a, b)`` in compiled code is ``a if compare(a, b) else b`` for scalars ``a``, ``b``."""
-
-    def typer(context):
-        def typing(a, b):
-            if all(isinstance(x, (types.Number, types.Boolean)) for x in (a, b)):
-                return context.unify_pairs(a, b)
-            return None
-
-        return typing
 
     def lower(context, builder, sig, args):
         pick, ty = _lower_call(context, builder, compare, sig.args, args)
@@ -186,7 +188,7 @@ def _select(fn, compare):
         a, b = (context.cast(builder, v, t, sig.return_type) for v, t in zip(args, sig.args))
         return builder.select(pick, a, b)
 
-    _builtin(fn, typer, lower, types.Any, types.Any)
+    _builtin(fn, _scalar_pair_typer, lower, types.Any, types.Any)
 
 
 for _fn, _base in ((exp, math.exp), (log, math.log), (sqrt, math.sqrt), (sin, math.sin), (cos, math.cos),
@@ -337,15 +339,6 @@ def max2(a, b):
     return max(a, b)
 
 
-def _minmax_typer(context):
-    def typing(a, b):
-        if all(isinstance(x, (types.Number, types.Boolean)) for x in (a, b)):
-            return context.unify_pairs(a, b)
-        return None
-
-    return typing
-
-
 def _minmax(compare):
     def lower(context, builder, sig, args):
         """numba's own lowering of ``min``/``max`` (Python's rule: the first of equal or unordered values), inline
@@ -357,5 +350,5 @@ def _minmax(compare):
     return lower
 
 
-_builtin(min2, _minmax_typer, _minmax(operator.lt), types.Any, types.Any)
-_builtin(max2, _minmax_typer, _minmax(operator.gt), types.Any, types.Any)
+_builtin(min2, _scalar_pair_typer, _minmax(operator.lt), types.Any, types.Any)
+_builtin(max2, _scalar_pair_typer, _minmax(operator.gt), types.Any, types.Any)

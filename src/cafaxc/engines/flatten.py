@@ -103,18 +103,13 @@ _UNSUPPORTED = (ast.Global, ast.Nonlocal, ast.FunctionDef, ast.AsyncFunctionDef,
                 ast.YieldFrom, ast.Try, ast.With, ast.NamedExpr, ast.Delete)
 
 
-def _local_names(node, strict):
-    """Parameters and names bound in the body of the function ``node`` (its locals).
-
-    ``strict``: raise NotInlinable for constructs the inliner does not rename (nested functions, try, with, ...).
-    """
+def _local_names(node):
+    """Parameters and names bound in the body of the function ``node`` (its locals)."""
     names = {a.arg for a in node.args.posonlyargs + node.args.args + node.args.kwonlyargs}
     for stmt in node.body:
         for sub in ast.walk(stmt):
             if isinstance(sub, ast.Name) and isinstance(sub.ctx, ast.Store):
                 names.add(sub.id)
-            elif strict and isinstance(sub, _UNSUPPORTED):
-                raise NotInlinable(f"unsupported construct {type(sub).__name__}")
     return names
 
 
@@ -589,7 +584,7 @@ def flatten(fn, keep=()):
     """
     try:
         source = _function_def(fn)
-        own = _local_names(source, strict=False)
+        own = _local_names(source)
         if any(_SUFFIX.search(name) for name in own):
             return fn
         flat = _Flat(own, keep)
