@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 
+from cafaxc.experiments.reproduce import MARKER
 from cafaxc.files import atomic_folder, atomic_write
 
 SRC = str(Path(__file__).resolve().parents[1] / "src")
@@ -118,7 +119,12 @@ def test_reproduce_stops_at_once(tmp_path, signum):
     proc = subprocess.Popen([sys.executable, "-m", "cafaxc", "reproduce", "--out", str(tmp_path / "report"),
                              "--jobs", "1"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
     try:
-        time.sleep(8)  # importing, then inside the first experiments
+        # the report folder's marker is written inside the command's signal handlers, just before the experiments
+        # start (a fixed sleep of 8 s was sometimes still the import on a loaded machine: killed by the signal itself)
+        deadline = time.monotonic() + 180
+        while not (tmp_path / "report" / MARKER).exists() and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.2)
+        time.sleep(2)  # inside the first experiments
         assert proc.poll() is None
         proc.send_signal(signum)
         sent = time.monotonic()
