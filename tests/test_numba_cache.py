@@ -33,6 +33,15 @@ cfx = cafaxc.simulate("cafaxc", p, cafaxc.Pulse(), duration=0.1)
 assert cafaxc.__file__.startswith(sys.argv[2]), cafaxc.__file__
 np.savez(sys.argv[1], huxley=hux.F_se, cafaxc=cfx.F_se)
 """
+CAFAXC_ONLY = """
+import sys
+import numpy as np
+import cafaxc
+cfx = cafaxc.simulate("cafaxc", "human-quadriceps", cafaxc.Pulse(), duration=0.1)
+assert cafaxc.__file__.startswith(sys.argv[2]), cafaxc.__file__
+np.savez(sys.argv[1], cafaxc=cfx.F_se)
+"""
+"""`SCRIPT` without its Huxley run (no cold compile of the Huxley entry where only the CaFaXC force is checked)."""
 
 
 def _env(root, cache):
@@ -41,8 +50,8 @@ def _env(root, cache):
     return env
 
 
-def _run(root, cache, out):
-    subprocess.run([sys.executable, "-c", SCRIPT, str(out), str(root)], env=_env(root, cache), check=True, cwd=root,
+def _run(root, cache, out, script=SCRIPT):
+    subprocess.run([sys.executable, "-c", script, str(out), str(root)], env=_env(root, cache), check=True, cwd=root,
                    timeout=900)
     with np.load(out) as data:
         return {k: data[k] for k in data.files}
@@ -187,7 +196,7 @@ def test_edit_between_import_and_first_simulation_is_not_cached(tmp_path):
     assert session.returncode != 0 and STALE.format("model_cafaxc.py") in session.stderr, session.stderr
     assert STALE.format("shared.py") in _refused(root, cache, tmp_path / "refused.npz")
     _regenerate(root)
-    later = _run(root, cache, tmp_path / "later.npz")  # a new process on the edited files, the same cache
+    later = _run(root, cache, tmp_path / "later.npz", CAFAXC_ONLY)  # a new process, the edited files, the cache
     p = cafaxc.preset("human-quadriceps")  # doubling s(ρ) = doubling every rate constant (§5.2)
     doubled = cafaxc.simulate("cafaxc", p.replace(f1=2 * p.f1, g1=2 * p.g1, g2=2 * p.g2, g3=2 * p.g3), cafaxc.Pulse(),
                               duration=0.1)
