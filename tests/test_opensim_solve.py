@@ -221,8 +221,12 @@ def test_state_floors_on_the_command_line_reach_the_solve(tmp_path, monkeypatch)
 def test_the_right_leg_in_early_stance_converges_without_the_state_floors():
     # the nine right-leg muscles, 0.62–1.0 s, nodes 0.02 s, no floors: the explicit form under IPOPT's monotone barrier
     # update ended in a restoration failure (123 iterations), the implicit form under it at the iteration limit
-    # (1000); the implicit form under the adaptive update (redundancy.BARRIER_STRATEGIES) converges (235 iterations)
-    # at the optimum the floors reach (6.4 %, 6.6 %, 0.8 % of the ID RMS)
+    # (1000); the implicit form under the adaptive update (redundancy.BARRIER_STRATEGIES) converges (235 iterations
+    # with every moment arm computed, 140 since the pruned pairs are exact zeros) at the optimum the floors reach
+    # (6.4 %, 6.6 %, 0.8 % of the ID RMS). Which of two nearby optima IPOPT reaches depends on the last bits of the
+    # inputs: the moment arms scaled by 1 ± 1e-15 converge at the other (hip 10.0 %, knee 8.0 %; the optimum of the
+    # 10.16 % hip reserve of two full runs at c579f23), so this bound holds for the geometry bitwise as OpenSim's
+    # child computes it (three fresh children gave one hash), not for one perturbed by rounding
     leg = ["hamstrings_r", "bifemsh_r", "glut_max_r", "iliopsoas_r", "rect_fem_r", "vasti_r", "gastroc_r", "soleus_r",
            "tib_ant_r"]
     r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
