@@ -234,3 +234,41 @@ def test_members_on_pieces_read_from_a_buffer(human):
     run, = cafaxc.simulate_members("cafaxc", [(human, _TablePieces(breaks, coefficients), None)], duration=0.1)
     serial = cafaxc.simulate("cafaxc", human, cafaxc.Constant(0.4), duration=0.1)
     assert np.array_equal(run.F_se, serial.F_se)
+
+
+@pytest.mark.parametrize("mtu", [None, "segment"])
+def test_batch_into_an_earlier_batch_is_the_fresh_batch(human, mtu):
+    """``out=``: a batch written into an earlier batch's arrays (a different one, with a failed member whose NaN
+    rows must be overwritten) equals a fresh batch bitwise, in the earlier batch's memory; a member that fails in
+    the second call leaves NaN rows there too."""
+    path = cafaxc.Segment() if mtu else None
+    need = 200  # steps: ~100 for a twitch, ~1750 with a 1 µs activation time constant
+    first = cafaxc.simulate_batch("cafaxc", human, cafaxc.Pulse(), path, vary={"tau_act": [1e-6, 0.004, 0.02]},
+                                  max_steps=need, failures="record")
+    assert list(first.stats["status"]) == [3, 0, 0]
+    vary = {"tau_act": [0.02, human.tau_act, 1e-6], "tau_deact": [0.03, human.tau_deact, 0.1]}
+    fresh = cafaxc.simulate_batch("cafaxc", human, cafaxc.Pulse(), path, vary=vary, max_steps=need, failures="record")
+    assert list(fresh.stats["status"]) == [0, 0, 3]
+    into = cafaxc.simulate_batch("cafaxc", human, cafaxc.Pulse(), path, vary=vary, max_steps=need, failures="record",
+                                 out=first)
+    for name in (*fresh.states, "F_se", "F_pe", "F_ce"):
+        assert np.array_equal(into[name], fresh[name], equal_nan=True), name
+        assert np.shares_memory(into[name], first[name]), name
+    assert np.array_equal(into.l_mt, fresh.l_mt, equal_nan=True) and np.shares_memory(into.l_mt, first.l_mt)
+    assert np.all(np.isnan(into.states["Q1"][2])) and not np.any(np.isnan(into.states["Q1"][0]))
+
+
+def test_batch_into_a_batch_of_another_shape_is_refused(human):
+    first = cafaxc.simulate_batch("cafaxc", human, cafaxc.Pulse(), vary={"tau_fac": [0.03, 0.06]}, duration=0.1)
+    with pytest.raises(cafaxc.ParameterError, match=r"'out' holds 2 members of model 'cafaxc' at 101 output times; "
+                                                    r"expected 3 members of model 'cafaxc' at the 101 output times"):
+        cafaxc.simulate_batch("cafaxc", human, cafaxc.Pulse(), vary={"tau_fac": [0.03, 0.06, 0.1]}, duration=0.1,
+                              out=first)
+    with pytest.raises(cafaxc.ParameterError, match="expected 2 members of model 'hill'"):
+        cafaxc.simulate_batch("hill", human, cafaxc.Pulse(), vary={"tau_fac": [0.03, 0.06]}, duration=0.1, out=first)
+    with pytest.raises(cafaxc.ParameterError, match="expected 2 members of model 'cafaxc' at the 201 output times"):
+        cafaxc.simulate_batch("cafaxc", human, cafaxc.Pulse(), vary={"tau_fac": [0.03, 0.06]}, duration=0.2, out=first)
+    with pytest.raises(cafaxc.ParameterError, match="'out' must be a BatchResult returned by simulate_batch, got "
+                                                    "Result"):
+        cafaxc.simulate_batch("cafaxc", human, cafaxc.Pulse(), vary={"tau_fac": [0.03, 0.06]}, duration=0.1,
+                              out=first[0])

@@ -159,6 +159,9 @@ class BatchResult:
     params: list  # one parameter set per member
     options: object = None
     settings: list = None  # one NumericalSettings per member (None: the defaults)
+    # the contiguous tables the arrays above are views of: states (m, n_t, n_x), forces (m, n_t, 3) and l_mt, which a
+    # later `simulate_batch(..., out=this)` overwrites instead of allocating its own
+    tables: tuple = field(default=None, repr=False, compare=False)
 
     def __len__(self):
         return self.F_se.shape[0]

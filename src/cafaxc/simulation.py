@@ -450,7 +450,7 @@ def _member_setup(i, vary, model, params, *rest):
 def simulate_batch(model="cafaxc", params="human-quadriceps", excitation=None, mtu=None, *, vary=None,
                    param_sets=None, duration=0.3, dt=0.001, t_out=None, options=None, initial=None, rtol=1e-6,
                    atol=1e-9, max_step=None, max_steps=2_000_000, failures="raise", allow_unphysical=False,
-                   settings=DEFAULT_SETTINGS):
+                   settings=DEFAULT_SETTINGS, out=None):
     """Simulate many parameter sets of one model on shared inputs, in parallel threads (numba ``prange``).
 
     Each member gets its own MTU path (ℓ_MT depends on ``se_slack``, ``l_m0``, ``moment_arm``),
@@ -496,6 +496,11 @@ def simulate_batch(model="cafaxc", params="human-quadriceps", excitation=None, m
         As in `simulate`: run inputs that are not physical instead of refusing them.
     settings : NumericalSettings or sequence of NumericalSettings, default NumericalSettings()
         Numerical settings (as in `simulate`) shared by every member, or with ``param_sets`` one per member.
+    out : BatchResult, optional
+        An earlier batch of the same model, number of members and output times whose arrays this call
+        overwrites and returns in a new `BatchResult` (``out`` then shows this call's values too): a loop of
+        batches reuses its memory instead of asking the operating system for fresh pages every time
+        (benchmarks/bench_batch.py). The values are those of a call without ``out``.
 
     Returns
     -------
@@ -587,16 +592,17 @@ def simulate_batch(model="cafaxc", params="human-quadriceps", excitation=None, m
 
     run = entries(base.model, base.segment).batch
     m = len(ps)
-    if base.segment:
-        l_mt = np.empty((m, base.t_out.size))  # filled by the entry from each member's joint angle
-    else:
-        shared = bool(np.all(mtu_coefficients == base.inputs[3]))  # every member on the base path
-        l_mt = np.tile(base.l_mt(None), (m, 1)) if shared else np.array(
-            [Piecewise(base.mtu_length.breaks, c)(base.t_out) for c in mtu_coefficients])
-    forces = np.empty((m, base.t_out.size, 3))  # filled by the entry for each member that succeeds
-    x_out, status, t_fail, stats = run(x0s, base.t_out, base.segments, base.smooth, ps, base.inputs,
-                                       np.ascontiguousarray(mtu_coefficients), rtol, atol, h_max, max_steps, l_mt,
-                                       forces)
+    # the tables the entry fills: each member's state rows (NaN if it fails), forces and, for a moving segment, l_MT
+    x_out, forces, l_mt = _batch_tables(out, base, m)
+    if not base.segment:
+        if bool(np.all(mtu_coefficients == base.inputs[3])):  # every member on the base path
+            l_mt[:] = base.l_mt(None)
+        else:
+            for i, c in enumerate(mtu_coefficients):
+                l_mt[i] = Piecewise(base.mtu_length.breaks, c)(base.t_out)
+    status, t_fail, stats = run(x0s, base.t_out, base.segments, base.smooth, ps, base.inputs,
+                                np.ascontiguousarray(mtu_coefficients), rtol, atol, h_max, max_steps, x_out, l_mt,
+                                forces)
     _blank_failures(x_out, status, t_fail, failures, base.model.name, lambda i: f"batch member {i}")
     failed = status != 0
     if base.model.muscle_class is not None and not base.segment:
@@ -612,7 +618,23 @@ def simulate_batch(model="cafaxc", params="human-quadriceps", excitation=None, m
              "status": status, "failure": _failures(base, status, t_fail)}
     return BatchResult(base.model.name, base.t_out.copy(), base.excitation(base.t_out), states,
                        dict(zip(base.state_names, base.state_units)), forces[..., 0], forces[..., 1], forces[..., 2],
-                       l_mt, stats, member_params, base.options, member_settings)
+                       l_mt, stats, member_params, base.options, member_settings, (x_out, forces, l_mt))
+
+
+def _batch_tables(out, base, m):
+    """The states (m, n_t, n_x), forces (m, n_t, 3) and l_MT (m, n_t) tables of a batch: ``out``'s (a `BatchResult`
+    of the same model, member count and output times, checked) or new ones."""
+    shapes = ((m, base.t_out.size, base.x0.size), (m, base.t_out.size, 3), (m, base.t_out.size))
+    if out is None:
+        return tuple(np.empty(shape) for shape in shapes)
+    if not isinstance(out, BatchResult) or out.tables is None:
+        raise ParameterError(f"'out' must be a BatchResult returned by simulate_batch, got {type(out).__name__}")
+    if (out.model != base.model.name or tuple(out.states) != tuple(base.state_names)
+            or tuple(a.shape for a in out.tables) != shapes or not np.array_equal(out.t, base.t_out)):
+        raise ParameterError(f"'out' holds {len(out)} members of model '{out.model}' at {out.t.size} output times; "
+                             f"expected {m} members of model '{base.model.name}' at the {base.t_out.size} output "
+                             "times of this call")
+    return out.tables
 
 
 def _failures(base, status, t_fail):
@@ -736,10 +758,11 @@ def simulate_members(model="cafaxc", members=(), *, labels=None, duration=0.3, d
     if not base.segment:
         tabulate(m_breaks, m_coef, m_off, base.t_out, l_mt)
     forces = np.empty(u.shape + (3,))
-    x_out, status, t_fail, stats = run(np.array([s.x0 for s in setups]), base.t_out, segments, smooth, seg_off, ps,
-                                       u_breaks, u_coef, u_off, m_breaks, m_coef, m_off,
-                                       np.array([s.inputs[4] for s in setups]), rtol, atol, h_max, max_steps, l_mt,
-                                       forces)
+    x0s = np.array([s.x0 for s in setups])
+    x_out = np.empty((len(setups), base.t_out.size, x0s.shape[1]))  # the entry fills each member's rows
+    status, t_fail, stats = run(x0s, base.t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks,
+                                m_coef, m_off, np.array([s.inputs[4] for s in setups]), rtol, atol, h_max, max_steps,
+                                x_out, l_mt, forces)
     _blank_failures(x_out, status, t_fail, failures, base.model.name, labels.__getitem__)
     failed = status != 0
     forces[failed] = np.nan

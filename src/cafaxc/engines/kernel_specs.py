@@ -60,6 +60,14 @@ def constant_on(breaks, coef, t_lo, t_hi):
     return constant, value if constant else 0.0
 
 
+@register_jitable
+def fill_nan(rows):
+    """Every entry of the 2-D table ``rows`` set to NaN (a batch member's state rows before its integration)."""
+    for j in range(rows.shape[0]):
+        for k in range(rows.shape[1]):
+            rows[j, k] = np.nan
+
+
 def _driven(index):
     """The ``driven`` callback of `dopri5` for a model whose excitation drives the activation state ``index``.
 
@@ -189,48 +197,49 @@ def _segment_kernels(model, segment):
     simulate = integrator(system, relax, driven, finish, "simulate")
     integrate_finish = register_jitable(integrator(system, relax, driven, finish, f"dopri5_finish_{tag}"))
 
-    def batch(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, l_mt, forces):
+    def batch(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, x_out, l_mt,
+              forces):
         # member i runs on its own MTU path: inp with the MTU coefficients replaced by mtu_coefficients[i]; a member
-        # that succeeds fills its row of the MTU lengths (moving segment; given for a prescribed path) and of the
-        # forces table (m, n_t, 3) while its states are still in cache. Each member's rows start as NaN inside the
-        # parallel loop (no serial pass over the whole table before it).
+        # that succeeds fills its rows of the states table x_out (m, n_t, n_x), of the MTU lengths (moving segment;
+        # given for a prescribed path) and of the forces table (m, n_t, 3) while its states are still in cache. The
+        # caller allocates the three tables; each member's state rows start as NaN inside the parallel loop (no
+        # serial pass over the whole table before it).
         m = ps.shape[0]
-        x_out = np.empty((m, t_out.size, x0s.shape[1]))
         status = np.zeros(m, np.int64)
         t_fail = np.zeros(m)
         stats = np.zeros((m, 3), np.int64)
         for i in numba.prange(m):
             rows = x_out[i]
-            for j in range(rows.shape[0]):
-                for k in range(rows.shape[1]):
-                    rows[j, k] = np.nan
+            fill_nan(rows)
             member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
             st, t, x = integrate_finish(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max,
                                         max_steps, rows, stats[i], (l_mt[i], forces[i]))
             status[i] = st
             t_fail[i] = t
-        return x_out, status, t_fail, stats
+        return status, t_fail, stats
 
     def batch_each(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off,
-                   seg_vecs, rtol, atol, h_max, max_steps, l_mt, forces):
+                   seg_vecs, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
         # member i runs on its own inputs: rows u_off[i]:u_off[i+1] of the stacked excitation pieces, rows
         # m_off[i]:m_off[i+1] of the stacked MTU-path pieces, segments[seg_off[i]:seg_off[i+1]] as segment
-        # boundaries (smooth[seg_off[i]:seg_off[i+1]] their flags); a member that succeeds also fills its row of
-        # the MTU lengths (moving segment; given for a prescribed path) and of the forces table (m, n_t, 3)
+        # boundaries (smooth[seg_off[i]:seg_off[i+1]] their flags); a member that succeeds fills its rows of the
+        # states table x_out, of the MTU lengths (moving segment; given for a prescribed path) and of the forces
+        # table (m, n_t, 3), the three allocated by the caller; its state rows start as NaN, as in `batch`
         m = ps.shape[0]
-        x_out = np.full((m, t_out.size, x0s.shape[1]), np.nan)
         status = np.zeros(m, np.int64)
         t_fail = np.zeros(m)
         stats = np.zeros((m, 3), np.int64)
         for i in numba.prange(m):
+            rows = x_out[i]
+            fill_nan(rows)
             member_inp = (u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]],
                           m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
             lo, hi = seg_off[i], seg_off[i + 1]
             st, t, x = integrate_finish(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol,
-                                        atol, h_max, max_steps, x_out[i], stats[i], (l_mt[i], forces[i]))
+                                        atol, h_max, max_steps, rows, stats[i], (l_mt[i], forces[i]))
             status[i] = st
             t_fail[i] = t
-        return x_out, status, t_fail, stats
+        return status, t_fail, stats
 
     def evaluate(t, x, p, inp):
         out = np.empty(x.size)

@@ -25,7 +25,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'engines/codegen.py': '35f76d23326870ec',
     'engines/dopri.py': 'e0ef296ff108e312',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
-    'engines/kernel_specs.py': 'fe08ce91a1bdd6da',
+    'engines/kernel_specs.py': '7f7f1ee9719ec3fa',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/elements.py': 'd7f065ff659bb4b2',
     'equations/pennation.py': '31fead14f3417535',
@@ -415,22 +415,19 @@ def system_thelen_rhs(t, t_lo, x, p, inp, out):
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_prescribed(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_prescribed(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = empty((m, t_out.size, x0s.shape[1]))
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
         rows = x_out[i]
-        for j in range(rows.shape[0]):
-            for k in range(rows.shape[1]):
-                rows[j, k] = np.nan
+        fill_nan(rows)
         member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
         st, t, x = dopri5_finish_thelen2003_prescribed(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], (l_mt[i], forces[i]))
         status[i] = st
         t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+    return (status, t_fail, stats)
 
 
 @_register_jitable
@@ -669,6 +666,13 @@ def dopri5_finish_thelen2003_prescribed(x0, t_out, segments, smooth, p, inp, rto
     return (OK, t, x_own)
 
 
+@_register_jitable
+def fill_nan(rows):
+    for j in range(rows.shape[0]):
+        for k in range(rows.shape[1]):
+            rows[j, k] = np.nan
+
+
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
 def evaluate_prescribed(t, x, p, inp):
     out = empty(x.size)
@@ -677,19 +681,20 @@ def evaluate_prescribed(t, x, p, inp):
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_each_prescribed(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_each_prescribed(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = np.full((m, t_out.size, x0s.shape[1]), np.nan)
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
+        rows = x_out[i]
+        fill_nan(rows)
         member_inp = (u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
         lo, hi = (seg_off[i], seg_off[i + 1])
-        st, t, x = dopri5_finish_thelen2003_prescribed(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], (l_mt[i], forces[i]))
+        st, t, x = dopri5_finish_thelen2003_prescribed(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], (l_mt[i], forces[i]))
         status[i] = st
         t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+    return (status, t_fail, stats)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -1035,22 +1040,19 @@ def segment_system_thelen_rhs(t, t_lo, x, p, inp, out):
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_segment(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_segment(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = empty((m, t_out.size, x0s.shape[1]))
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
         rows = x_out[i]
-        for j in range(rows.shape[0]):
-            for k in range(rows.shape[1]):
-                rows[j, k] = np.nan
+        fill_nan_1(rows)
         member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
         st, t, x = dopri5_finish_thelen2003_segment(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], (l_mt[i], forces[i]))
         status[i] = st
         t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+    return (status, t_fail, stats)
 
 
 @_register_jitable
@@ -1289,6 +1291,13 @@ def dopri5_finish_thelen2003_segment(x0, t_out, segments, smooth, p, inp, rtol, 
     return (OK, t, x_own)
 
 
+@_register_jitable
+def fill_nan_1(rows):
+    for j in range(rows.shape[0]):
+        for k in range(rows.shape[1]):
+            rows[j, k] = np.nan
+
+
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
 def evaluate_segment(t, x, p, inp):
     out = empty(x.size)
@@ -1297,19 +1306,20 @@ def evaluate_segment(t, x, p, inp):
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_each_segment(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_each_segment(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = np.full((m, t_out.size, x0s.shape[1]), np.nan)
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
+        rows = x_out[i]
+        fill_nan_1(rows)
         member_inp = (u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
         lo, hi = (seg_off[i], seg_off[i + 1])
-        st, t, x = dopri5_finish_thelen2003_segment(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], (l_mt[i], forces[i]))
+        st, t, x = dopri5_finish_thelen2003_segment(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], (l_mt[i], forces[i]))
         status[i] = st
         t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+    return (status, t_fail, stats)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')

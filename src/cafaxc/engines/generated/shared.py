@@ -27,7 +27,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'engines/energy_tables.py': '453d75bb5efbc4fb',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
     'engines/huxley.py': 'd0191f49135b70d5',
-    'engines/kernel_specs.py': 'fe08ce91a1bdd6da',
+    'engines/kernel_specs.py': '7f7f1ee9719ec3fa',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/crossbridge.py': '6115e80faab17eb3',
     'equations/elements.py': 'd7f065ff659bb4b2',
