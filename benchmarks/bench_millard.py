@@ -27,6 +27,9 @@ What is inside each timer (OpenSim | CaFaXC):
 * OpenSim reporting every 1 ms like CaFaXC's output (``integrate`` called at each of 300 output times: each call
   restarts the integrator), for the record.
 
+The row "outside its integration" is what CaFaXC's per-call Python costs and the ratio a call would reach with none
+of it (OpenSim's whole run over CaFaXC's compiled entry alone): the ceiling of removing per-call overhead.
+
 Why wall-clock ratios disagree (71× and 102× were measured that way, against 28× on a quiet machine): on a loaded
 machine a ~2 ms OpenSim call is preempted by other processes far more often than a ~0.1 ms CaFaXC call, so its
 wall time grows with the load (3.7× its cpu time at load average 10 here) while CaFaXC's stays at its cpu time.
@@ -241,6 +244,9 @@ def main(argv=None):
          f"{sbs.opensim('run') * ms:.3f} ms", ""),
         ("  CaFaXC simulate(), set-up memo cleared (validation, inputs, rest state, run, Result)",
          f"{sbs.cafaxc('run') * ms:.3f} ms", f"**ratio {ratio('run', 'run')}**; goal ≥ 50×"),
+        ("  CaFaXC outside its integration (set-up, rest state, Result: run − compiled entry)",
+         f"{(sbs.cafaxc('run') - sbs.cafaxc('core')) * ms:.3f} ms",
+         f"none of it: ratio {ratio('run', 'core')} (OpenSim's run over CaFaXC's compiled entry alone)"),
         ("  CaFaXC simulate() repeated, set-up memoised", f"{sbs.cafaxc('memoised') * ms:.3f} ms",
          f"ratio {ratio('run', 'memoised')} to the OpenSim run, {ratio('integrate', 'memoised')} to its integrate "
          "alone"),
