@@ -141,10 +141,25 @@ def erfcx(z):
 # function, a compare-and-select), not as ``overload`` functions: an overload is a compiled function of its own for
 # every argument type, which a cold first call compiles (benchmarks/bench_first_call.py).
 
+_CALL_TYPES = {}  # (typing context, fn, argument types) -> (fn's numba type, the call's signature)
+
+
+def _call_type(typing, fn, argtys):
+    """numba's type of ``fn`` and its signature for a call with argument types ``argtys`` in the typing context
+    ``typing``, asked of numba once per argument types: numba's typing of a call tries every template registered for
+    ``fn``, which typing and lowering the same ``exp``, ``max2`` or ``where`` at every use of it in a kernel would
+    otherwise repeat (a cold first call's cost: benchmarks/bench_first_call.py)."""
+    key = (typing, fn, tuple(argtys))
+    known = _CALL_TYPES.get(key)
+    if known is None:
+        fnty = typing.resolve_value_type(fn)
+        known = _CALL_TYPES[key] = (fnty, typing.resolve_function_type(fnty, tuple(argtys), {}))
+    return known
+
+
 def _lower_call(context, builder, fn, argtys, args):
     """numba's lowering of the call ``fn(*args)`` for argument types ``argtys``: (value, its type)."""
-    fnty = context.typing_context.resolve_value_type(fn)
-    sig = context.typing_context.resolve_function_type(fnty, tuple(argtys), {})
+    fnty, sig = _call_type(context.typing_context, fn, argtys)
     args = [context.cast(builder, v, t, s) for v, t, s in zip(args, argtys, sig.args)]
     return context.get_function(fnty, sig)(builder, args), sig.return_type
 
@@ -160,7 +175,7 @@ def _unary(fn, base):
     def typer(context):
         def typing(x):
             if isinstance(x, (types.Number, types.Boolean)):
-                return context.resolve_function_type(context.resolve_value_type(base), (x,), {}).return_type
+                return _call_type(context, base, (x,))[1].return_type
             return None
 
         return typing
@@ -211,8 +226,10 @@ def _where_typer(context):
 
 
 def _where_lower(context, builder, sig, args):
-    """``a if cond else b``."""
-    cond = context.is_true(builder, sig.args[0], args[0])
+    """``a if cond else b`` (the truth of a number as numba's ``bool``)."""
+    cond_type, cond = sig.args[0], args[0]
+    if cond_type != types.boolean:
+        cond, cond_type = _lower_call(context, builder, bool, (cond_type,), (cond,))
     a, b = (context.cast(builder, v, t, sig.return_type) for v, t in zip(args[1:], sig.args[1:]))
     return builder.select(cond, a, b)
 
@@ -284,7 +301,7 @@ def _ipow_typer(context):
             return None  # numba retries with the literal exponent
         if _unrolled(x, n):
             return x  # numba's float ** int is of the float's type
-        return context.resolve_function_type(operator.pow, (x, n), {}).return_type
+        return _call_type(context, operator.pow, (x, n))[1].return_type
 
     return typing
 

@@ -10,6 +10,7 @@ one can read.
 """
 from __future__ import annotations
 
+import gc
 import hashlib
 import importlib
 import importlib.util
@@ -20,6 +21,7 @@ import types
 from dataclasses import dataclass
 from pathlib import Path
 
+from numba.core import event
 from numba.core.caching import FunctionCache
 
 from ..validation import ParameterError
@@ -75,6 +77,32 @@ def compiled_function(module, name):
     if isinstance(dispatcher._cache, FunctionCache) and not isinstance(dispatcher._cache, _HealingCache):
         healing_cache(dispatcher)
     return dispatcher
+
+
+class _CollectorPaused(event.Listener):
+    """Python's cyclic garbage collector paused while numba compiles (the outermost ``numba:compile`` event, which
+    numba emits holding its compiler lock) and resumed after it, if it ran before: numba builds and drops many
+    objects per compiled function, and the collections they set off walk every object of the process (numba's,
+    SciPy's, the caller's), a tenth of a cold first call (benchmarks/bench_first_call.py). A compilation's cycles
+    are collected after it, as before."""
+
+    def __init__(self):
+        self.depth = 0
+        self.resume = False
+
+    def on_start(self, ev):
+        if self.depth == 0:
+            self.resume = gc.isenabled()
+            gc.disable()
+        self.depth += 1
+
+    def on_end(self, ev):
+        self.depth -= 1
+        if self.depth == 0 and self.resume:
+            gc.enable()
+
+
+event.register("numba:compile", _CollectorPaused())
 
 
 class SharedKernel:

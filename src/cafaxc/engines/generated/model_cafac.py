@@ -35,7 +35,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/segment.py': '398a76edbdbe882d',
     'models/catalog.py': 'caac419be6409e0d',
     'models/stages.py': '6b2761f3abebc1e8',
-    'ops.py': 'd2d0613e8d4c8262',
+    'ops.py': '3cf068a8490287a4',
 }
 BOUND = ()  # names the loader binds (values without a source form)
 ACTIVATION_EXPONENT = 0.3

@@ -37,7 +37,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/thelen.py': 'cadf0e9dc10a3ffe',
     'models/own_curves.py': '3054d561ef824729',
     'models/stages.py': '6b2761f3abebc1e8',
-    'ops.py': 'd2d0613e8d4c8262',
+    'ops.py': '3cf068a8490287a4',
 }
 BOUND = ()  # names the loader binds (values without a source form)
 ACTIVATION_EXPONENT = 0.3

@@ -35,7 +35,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'models/class_parameters.py': 'ad4c548b5e4f92b8',
     'models/millard.py': '5c595bd5437dbd44',
     'models/stages.py': '6b2761f3abebc1e8',
-    'ops.py': 'd2d0613e8d4c8262',
+    'ops.py': '3cf068a8490287a4',
 }
 BOUND = ()  # names the loader binds (values without a source form)
 AFL = 44

@@ -34,7 +34,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'models/class_parameters.py': 'ad4c548b5e4f92b8',
     'models/stages.py': '6b2761f3abebc1e8',
     'models/thelen.py': '8a07b47c121e3a28',
-    'ops.py': 'd2d0613e8d4c8262',
+    'ops.py': '3cf068a8490287a4',
 }
 BOUND = ()  # names the loader binds (values without a source form)
 AF = 42

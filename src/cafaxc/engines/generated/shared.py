@@ -35,7 +35,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/hill.py': '9235e731d0aed3e0',
     'equations/pennation.py': '31fead14f3417535',
     'models/stages.py': '6b2761f3abebc1e8',
-    'ops.py': 'd2d0613e8d4c8262',
+    'ops.py': '3cf068a8490287a4',
 }
 BOUND = ()  # names the loader binds (values without a source form)
 ACTIVE_HI = 2.0
