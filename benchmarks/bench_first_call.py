@@ -72,7 +72,10 @@ def _child(report):
     exec(CALL, {"cafaxc": cafaxc})
     w2, c2 = time.perf_counter(), time.process_time()
     print(f"import cafaxc: {w1 - w0:.2f} s wall, {c1 - c0:.2f} s cpu")
-    print(f"first call: {w2 - w_call:.2f} s wall, {c2 - c_call:.2f} s cpu")
+    print(f"first call: {w2 - w_call:.2f} s wall, {c2 - c_call:.2f} s cpu" + ("   (goal ≤ 3 s, empty cache)" if report
+                                                                            else ""))
+    print(f"import cafaxc → first result: {w2 - w0:.2f} s wall, {c2 - c0:.2f} s cpu"
+          + ("" if report else "   (goal ≤ 0.8 s, filled cache)"))
     if not report:
         return
     compiled_cpu = sum(own_fn.values())
