@@ -133,7 +133,7 @@ def test_bridge_starts_each_class_at_the_first_excitation(tmp_path):
         serial = cafaxc.simulate(name, params, e, mtu, t_out=t_out, initial="excitation")
         assert np.array_equal(serial.F_se, result.forces()[muscle])
         setup = prepare(name, params, e, mtu, t_out=t_out)
-        l_mt0, v_mt0 = setup.inputs[3][0, 0], setup.inputs[3][0, 1]  # the path's first piece at t = 0
+        l_mt0, v_mt0 = setup.inputs.mtu_coefficients[0, :2]  # the path's first piece at t = 0
         m = cafaxc.get_model(name)
         expected = m.muscle_class.rest_state(params, setup.p, l_mt0, v_mt0, u0, DEFAULT_SETTINGS)
         if m.muscle_class.compiled_rest is not None:

@@ -114,12 +114,12 @@ def test_batch_and_members_equal_serial_runs_bitwise(human):
 
 def test_constant_on_reads_the_piece_coefficients(human):
     step = prepare("cafaxc", human, cafaxc.PulseTrain(50.0), duration=0.1)
-    breaks, coef = step.inputs[0], step.inputs[1]
+    breaks, coef = step.inputs.u_breaks, step.inputs.u_coefficients
     for lo, hi in zip(step.segments[:-1], step.segments[1:]):
         constant, value = constant_on(breaks, coef, lo, hi)
         assert constant and value == float(step.excitation(0.5 * (lo + hi)))
     cubic = prepare("cafaxc", human, ([0.0, 0.05, 0.1], [0.2, 0.6, 0.3]), duration=0.1)
-    assert not constant_on(cubic.inputs[0], cubic.inputs[1], 0.0, 0.1)[0]
+    assert not constant_on(cubic.inputs.u_breaks, cubic.inputs.u_coefficients, 0.0, 0.1)[0]
     flat = cafaxc.Sampled((0.0, 0.02, 0.05, 0.08), (0.0, 0.5, 0.5, 0.1), kind="linear").piecewise(0.1)
     assert constant_on(flat.breaks, flat.coefficients, 0.02, 0.05) == (True, 0.5)  # the flat piece alone
     assert not constant_on(flat.breaks, flat.coefficients, 0.0, 0.05)[0]

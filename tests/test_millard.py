@@ -124,16 +124,16 @@ def _states():
 def test_rhs_numba_casadi_python_agree(params):
     from cafaxc.engines.casadi_engine import evaluate, symbolic_rhs
     from cafaxc.engines.compiled import entries
+    from cafaxc.engines.kernel_io import KernelInputs
     from cafaxc.settings import DEFAULT_SETTINGS
 
     model = cafaxc.get_model("millard2012")
     p = model.pack(params, cafaxc.ModelOptions(), DEFAULT_SETTINGS)
-    compiled = entries(model, False)[2]
+    compiled = entries(model, False).evaluate
     symbolic = symbolic_rhs(model, params)
     for x, u, l_mt, v_mt in _states():
         python = np.array(M.millard_rhs(np.array(x), p, u, l_mt, v_mt), float)
-        inp = (np.zeros(1), np.array([[u, 0.0, 0.0, 0.0]]), np.zeros(1), np.array([[l_mt, v_mt, 0.0, 0.0]]),
-               np.zeros(3))
+        inp = KernelInputs.constant(u, l_mt, v_mt)
         numba = compiled(0.0, np.array(x, float), p, inp)
         casadi = evaluate(symbolic, x, u, l_mt, v_mt)
         assert np.allclose(numba, python, rtol=1e-12, atol=1e-14)

@@ -98,17 +98,18 @@ def _random_state(model, rng):
 def test_numba_and_casadi_right_hand_sides_agree(human, name, options):
     from cafaxc.engines.casadi_engine import evaluate, symbolic_rhs
     from cafaxc.engines.compiled import entries
+    from cafaxc.engines.kernel_io import KernelInputs
     from cafaxc.models import layout
 
     model = cafaxc.get_model(name)
     f = symbolic_rhs(model, human, options)
-    numba_rhs = entries(model, False)[2]
+    numba_rhs = entries(model, False).evaluate
     p = layout.pack(human, options, model.q1_max(human), cafaxc.NumericalSettings())
     rng = np.random.default_rng(7)
     for _ in range(40):
         x = _random_state(model, rng)
         u, l_mt, v_mt = rng.uniform(0, 1), 0.328 + rng.uniform(-0.01, 0.01), rng.uniform(-0.5, 0.5)
-        inp = (np.zeros(1), np.array([[u, 0, 0, 0.0]]), np.zeros(1), np.array([[l_mt, v_mt, 0, 0.0]]), np.zeros(3))
+        inp = KernelInputs.constant(u, l_mt, v_mt)
         a = numba_rhs(0.0, x, p, inp)
         b = evaluate(f, x, u, l_mt, v_mt)
         assert np.all(np.abs(a - b) <= 1e-12 * np.maximum(np.abs(a), 1e-300) + 1e-300)

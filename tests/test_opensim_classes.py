@@ -100,16 +100,17 @@ def _random_state(params, rng):
 def test_numba_and_casadi_right_hand_sides_agree_at_random_states(name):
     from cafaxc.engines.casadi_engine import evaluate, symbolic_rhs
     from cafaxc.engines.compiled import entries
+    from cafaxc.engines.kernel_io import KernelInputs
 
     model = cafaxc.get_model(name)
-    numba_rhs = entries(model, False)[2]
+    numba_rhs = entries(model, False).evaluate
     rng = np.random.default_rng(16)
     for params in PARAMETER_SETS[name]:
         f = symbolic_rhs(model, params)
         p = model.pack(params, cafaxc.ModelOptions(), cafaxc.NumericalSettings())
         for _ in range(40):
             x, u, l_mt, v_mt = _random_state(params, rng)
-            inp = (np.zeros(1), np.array([[u, 0, 0, 0.0]]), np.zeros(1), np.array([[l_mt, v_mt, 0, 0.0]]), np.zeros(3))
+            inp = KernelInputs.constant(u, l_mt, v_mt)
             a = numba_rhs(0.0, x, p, inp)
             b = evaluate(f, x, u, l_mt, v_mt)
             python = np.array([float(v) for v in model.rhs(x, p, u, l_mt, v_mt)])

@@ -45,6 +45,7 @@ def test_elements_are_the_muscles_own_curves(name):
 def test_rhs_numba_casadi_python_agree():
     from cafaxc.engines.casadi_engine import evaluate, symbolic_rhs
     from cafaxc.engines.compiled import entries
+    from cafaxc.engines.kernel_io import KernelInputs
 
     params = _muscle()
     for name in ("cafaxc_own", "hill_own"):
@@ -53,9 +54,8 @@ def test_rhs_numba_casadi_python_agree():
         x0 = np.array(model.rest_state(params, p, 0.345, DEFAULT_SETTINGS), float)
         x = x0 * (1.0 + 0.01 * np.arange(x0.size))
         x[0] = 0.4
-        inp = (np.zeros(1), np.array([[0.7, 0.0, 0.0, 0.0]]), np.zeros(1), np.array([[0.345, -0.05, 0.0, 0.0]]),
-               np.zeros(3))
-        numba = entries(model, False)[2](0.0, x, p, inp)
+        inp = KernelInputs.constant(0.7, 0.345, -0.05)
+        numba = entries(model, False).evaluate(0.0, x, p, inp)
         python = np.array(model.rhs(x, p, 0.7, 0.345, -0.05), float)
         casadi = evaluate(symbolic_rhs(model, params), x, 0.7, 0.345, -0.05)
         assert np.allclose(numba, python, rtol=1e-12, atol=1e-14)
@@ -153,6 +153,7 @@ def layout_index(name):
 def test_analytic_rhs_numba_casadi_python_agree_and_tetanus(cls):
     from cafaxc.engines.casadi_engine import evaluate, symbolic_rhs
     from cafaxc.engines.compiled import entries
+    from cafaxc.engines.kernel_io import KernelInputs
 
     params = _analytic(cls)
     for name in ("cafaxc_own", "hill_own"):
@@ -161,9 +162,8 @@ def test_analytic_rhs_numba_casadi_python_agree_and_tetanus(cls):
         x0 = np.array(model.rest_state(params, p, L_MT, DEFAULT_SETTINGS), float)
         x = x0 * (1.0 + 0.01 * np.arange(x0.size))
         x[0] = 0.4
-        inp = (np.zeros(1), np.array([[0.7, 0.0, 0.0, 0.0]]), np.zeros(1), np.array([[L_MT, -0.05, 0.0, 0.0]]),
-               np.zeros(3))
-        numba = entries(model, False)[2](0.0, x, p, inp)
+        inp = KernelInputs.constant(0.7, L_MT, -0.05)
+        numba = entries(model, False).evaluate(0.0, x, p, inp)
         python = np.array(model.rhs(x, p, 0.7, L_MT, -0.05), float)
         casadi = evaluate(symbolic_rhs(model, params), x, 0.7, L_MT, -0.05)
         assert np.allclose(numba, python, rtol=1e-12, atol=1e-14)

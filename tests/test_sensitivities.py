@@ -10,6 +10,7 @@ import pytest
 import cafaxc
 from cafaxc.engines.casadi_engine import SENSITIVITY_PARAMETERS, sensitivity_values, symbolic_rhs
 from cafaxc.engines.compiled import entries
+from cafaxc.engines.kernel_io import KernelInputs
 from cafaxc.models import layout
 
 # (fibre length, MTU length, MTU velocity): tendon in the toe region, tendon linear with PE slack, tendon slack
@@ -19,8 +20,8 @@ ACTIVE = {"a": 0.5, "c": 0.6, "r": 0.4, "Q0": 0.1, "Q1": 0.05, "Q2": 0.03}
 
 def _numeric_rhs(model, params, options, x, u, l_mt, v_mt):
     p = layout.pack(params, options, model.q1_max(params), cafaxc.NumericalSettings())
-    inp = (np.zeros(1), np.array([[u, 0, 0, 0.0]]), np.zeros(1), np.array([[l_mt, v_mt, 0, 0.0]]), np.zeros(3))
-    return entries(model, False)[2](0.0, x, p, inp)
+    inp = KernelInputs.constant(u, l_mt, v_mt)
+    return entries(model, False).evaluate(0.0, x, p, inp)
 
 
 def _jacobian(f, n_states):

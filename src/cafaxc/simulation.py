@@ -9,6 +9,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from .engines.kernel_io import KernelInputs, RunTables
 from .engines.problem import EngineInput
 from .engines.status import IntegrationError, describe
 from .inputs import (Constant, FixedAngle, FunctionOfTime, LengthTrajectory, Piecewise, Sampled, Segment, Step,
@@ -231,7 +232,7 @@ def prepare(model, params, excitation, mtu=None, duration=0.3, dt=0.001, t_out=N
         seg_vec = np.zeros(3)
     if not allow_unphysical:
         check_start_length(p, l_mt_start, mtu.start_angle(p))
-    inputs = (u_pp.breaks, u_pp.coefficients, m_pp.breaks, m_pp.coefficients, seg_vec)
+    inputs = KernelInputs(u_pp.breaks, u_pp.coefficients, m_pp.breaks, m_pp.coefficients, seg_vec)
     packed = _memo(_pack, p, options, model, settings)
     if model.muscle_class is None:
         x0 = model.rest_state(p, packed, l_mt_start, settings)
@@ -392,10 +393,10 @@ def simulate(model="cafaxc", params="human-quadriceps", excitation=None, mtu=Non
     stats = np.zeros(3, np.int64)
     l_mt = np.empty(n_t) if setup.segment else setup.l_mt(None)  # the entry fills a moving segment's
     forces = np.empty((n_t, 3))
-    status, t, x = run(setup.x0, setup.t_out, setup.segments, setup.smooth, setup.p, setup.inputs, rtol, atol, h_max,
-                       max_steps, x_out, stats, (l_mt, forces))
-    if status != 0:
-        raise setup.failure(status, t, x)
+    end = run(setup.x0, setup.t_out, setup.segments, setup.smooth, setup.p, setup.inputs, rtol, atol, h_max,
+              max_steps, x_out, stats, RunTables(l_mt, forces))
+    if end.status != 0:
+        raise setup.failure(end.status, end.t, end.x)
     return setup.result(x_out, {"steps": int(stats[0]), "rejected": int(stats[1]), "rhs_evaluations": int(stats[2]),
                                 "engine": "numba-dopri5", "status": 0, "failure": ""}, l_mt=l_mt, forces=forces)
 
@@ -559,7 +560,7 @@ def simulate_batch(model="cafaxc", params="human-quadriceps", excitation=None, m
             for name, arr in columns.items():
                 ps[:, _DIRECT_FIELDS[name]] = arr
             x0s = np.tile(base.x0, (m, 1))
-            mtu_coefficients = np.tile(base.inputs[3], (m, 1, 1))  # one path shared by every member
+            mtu_coefficients = np.tile(base.inputs.mtu_coefficients, (m, 1, 1))  # one path shared by every member
             member_params = _VariedParams(base.params, columns)
             member_settings = [base.settings] * m
         else:
@@ -576,12 +577,12 @@ def simulate_batch(model="cafaxc", params="human-quadriceps", excitation=None, m
         if not setups:
             raise ParameterError("'param_sets' is empty")
         for s in setups:  # the MTU path's pieces and the restart times depend on the inputs, never on parameters
-            if not (np.array_equal(s.inputs[2], base.inputs[2]) and np.array_equal(s.segments, base.segments)
-                    and np.array_equal(s.smooth, base.smooth)):
+            if not (np.array_equal(s.inputs.mtu_breaks, base.inputs.mtu_breaks)
+                    and np.array_equal(s.segments, base.segments) and np.array_equal(s.smooth, base.smooth)):
                 raise ParameterError("simulate_batch members need the same MTU path breaks; loop simulate() instead")
         ps = np.array([s.p for s in setups])
         x0s = np.array([s.x0 for s in setups])
-        mtu_coefficients = np.array([s.inputs[3] for s in setups])
+        mtu_coefficients = np.array([s.inputs.mtu_coefficients for s in setups])
         member_params = [s.params for s in setups]
     from .engines.compiled import entries
 
@@ -590,13 +591,13 @@ def simulate_batch(model="cafaxc", params="human-quadriceps", excitation=None, m
     if base.segment:
         l_mt = np.empty((m, base.t_out.size))  # filled by the entry from each member's joint angle
     else:
-        shared = bool(np.all(mtu_coefficients == base.inputs[3]))  # every member on the base path
+        shared = bool(np.all(mtu_coefficients == base.inputs.mtu_coefficients))  # every member on the base path
         l_mt = np.tile(base.l_mt(None), (m, 1)) if shared else np.array(
             [Piecewise(base.mtu_length.breaks, c)(base.t_out) for c in mtu_coefficients])
     forces = np.empty((m, base.t_out.size, 3))  # filled by the entry for each member that succeeds
-    x_out, status, t_fail, stats = run(x0s, base.t_out, base.segments, base.smooth, ps, base.inputs,
-                                       np.ascontiguousarray(mtu_coefficients), rtol, atol, h_max, max_steps, l_mt,
-                                       forces)
+    out = run(x0s, base.t_out, base.segments, base.smooth, ps, base.inputs, np.ascontiguousarray(mtu_coefficients),
+              rtol, atol, h_max, max_steps, l_mt, forces)
+    x_out, status, t_fail, stats = out.states, out.status, out.t_fail, out.stats
     _blank_failures(x_out, status, t_fail, failures, base.model.name, lambda i: f"batch member {i}")
     failed = status != 0
     if base.model.muscle_class is not None and not base.segment:
@@ -721,10 +722,10 @@ def simulate_members(model="cafaxc", members=(), *, labels=None, duration=0.3, d
 
     segments, seg_off = _stack([s.segments for s in setups])
     smooth, _ = _stack([s.smooth for s in setups])
-    u_breaks, u_off = _stack([s.inputs[0] for s in setups])
-    u_coef, _ = _stack([s.inputs[1] for s in setups])
-    m_breaks, m_off = _stack([s.inputs[2] for s in setups])
-    m_coef, _ = _stack([s.inputs[3] for s in setups])
+    u_breaks, u_off = _stack([s.inputs.u_breaks for s in setups])
+    u_coef, _ = _stack([s.inputs.u_coefficients for s in setups])
+    m_breaks, m_off = _stack([s.inputs.mtu_breaks for s in setups])
+    m_coef, _ = _stack([s.inputs.mtu_coefficients for s in setups])
     run = entries(base.model, base.segment).batch_each
     ps = np.array([s.p for s in setups])
     # u and a prescribed l_MT of every member tabulated in one compiled pass; the integration entry fills each
@@ -736,10 +737,10 @@ def simulate_members(model="cafaxc", members=(), *, labels=None, duration=0.3, d
     if not base.segment:
         tabulate(m_breaks, m_coef, m_off, base.t_out, l_mt)
     forces = np.empty(u.shape + (3,))
-    x_out, status, t_fail, stats = run(np.array([s.x0 for s in setups]), base.t_out, segments, smooth, seg_off, ps,
-                                       u_breaks, u_coef, u_off, m_breaks, m_coef, m_off,
-                                       np.array([s.inputs[4] for s in setups]), rtol, atol, h_max, max_steps, l_mt,
-                                       forces)
+    out = run(np.array([s.x0 for s in setups]), base.t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off,
+              m_breaks, m_coef, m_off, np.array([s.inputs.segment for s in setups]), rtol, atol, h_max, max_steps,
+              l_mt, forces)
+    x_out, status, t_fail, stats = out.states, out.status, out.t_fail, out.stats
     _blank_failures(x_out, status, t_fail, failures, base.model.name, labels.__getitem__)
     failed = status != 0
     forces[failed] = np.nan

@@ -13,6 +13,7 @@ import ast
 import builtins
 import copy
 import importlib
+import inspect
 import re
 import types
 from pathlib import Path
@@ -90,7 +91,7 @@ class _ModuleText:
                 module, qualname = where
                 self.imports[name] = (f"from {module} import {qualname}" if qualname == name
                                       else f"from {module} import {qualname} as {name}")
-                if isinstance(value, types.FunctionType):
+                if isinstance(value, (types.FunctionType, type)):  # a function or a class (a named tuple)
                     self._note_file(value)
             elif self.bind_unknown:
                 self.bound[name] = value
@@ -100,8 +101,10 @@ class _ModuleText:
         self.alive.append(value)
         return name
 
-    def _note_file(self, fn):
-        path = Path(fn.__code__.co_filename).resolve()
+    def _note_file(self, value):
+        """Record the package file that defines ``value`` (a function, or a class the entries construct)."""
+        filename = value.__code__.co_filename if isinstance(value, types.FunctionType) else inspect.getfile(value)
+        path = Path(filename).resolve()
         if path.is_relative_to(PACKAGE):
             self.files.add(path)
 

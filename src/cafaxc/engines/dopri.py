@@ -17,6 +17,7 @@ import numpy as np
 from ..ops import borrowed, register_jitable
 from ..equations.activation import first_order_solution
 from ..models.layout import SWITCH_WIDTH
+from .kernel_io import RunEnd
 from .status import NOT_FINITE, OK, STEP_TOO_SMALL, TOO_MANY_STEPS
 
 _C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0])
@@ -189,7 +190,7 @@ def dopri5(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_
     integration restarts (new derivative, new initial step); with ``smooth[i]`` true the right-hand side is
     continuous there, so the last stage's derivative is reused and the step size the controller proposed before
     the step was shortened to end at the boundary carries over. ``smooth[0]`` is ignored (always a start).
-    Returns (status, t, x) with status OK or the failure code, the time and state where it stopped; on success
+    Returns a `RunEnd` (status OK or the failure code, the time and the state where it stopped); on success
     ``finish(x_out, p, out)`` runs first (an entry's own output work, such as the forces table, into ``out``).
     ``stats`` receives [accepted steps, rejected steps, rhs evaluations]; ``relax`` lists the first-order
     relaxation states whose steps are capped (see RELAX_STEP).
@@ -236,7 +237,7 @@ def dopri5(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return TOO_MANY_STEPS, t, x_own
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             h = min(h, _relaxation_step(k[0], p, relax, p[SWITCH_WIDTH] > 0.0, d))
             h_free = h  # the step before it is shortened to end at t_hi
@@ -244,7 +245,7 @@ def dopri5(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max(1.0, abs(t)):
-                return STEP_TOO_SMALL, t, x_own
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -314,9 +315,9 @@ def dopri5(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return NOT_FINITE, t, x_own
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max(0.2, 0.9 * en ** -0.25)
     finish(x_out, p, out)
-    return OK, t, x_own  # the owned array, never a borrowed one, leaves dopri5
+    return RunEnd(OK, t, x_own)  # the owned array, never a borrowed one, leaves dopri5

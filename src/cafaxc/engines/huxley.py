@@ -24,6 +24,7 @@ from ..models.layout import (
 from ..equations.pennation import pennation_tan2
 from ..models.stages import fibre_cosine, overlap, pe_force_newton, se_force_newton
 from .kernel_specs import eval_piece
+from .kernel_io import MarchEnd
 from .kernels import SharedKernel
 from .status import GRID_EXHAUSTED, NEWTON_FAILED, NOT_FINITE, OK
 
@@ -155,7 +156,8 @@ def _nonzero_range(n, lo, hi):
 
 
 def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_out):
-    """March the distribution; writes (a, Q0, Q1, Q2, ℓ_M, cycling, forced, v_M) at t_out into x_out. Returns (status, t, steps).
+    """March the distribution; writes (a, Q0, Q1, Q2, ℓ_M, cycling, forced, v_M) at t_out into x_out; returns a
+    `MarchEnd` (status, the time it stopped at, the steps taken).
 
     The last three columns are the g-pathway detachment fluxes below and beyond ξ = 1 (1/s per bridge,
     docs/energetics.md) and the fibre velocity (m/s) of the step ending at or after each output time.
@@ -165,7 +167,7 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
     a = a0
     l = l_m0
     lo, hi = _nonzero_range(n, 0, nbin - 1)
-    l_mt0, _ = eval_piece(inp[2], inp[3], segments[0], segments[0])
+    l_mt0, _ = eval_piece(inp.mtu_breaks, inp.mtu_coefficients, segments[0], segments[0])
     q0, q1, q2 = _moments(n, xi0, max(lo, 0), hi, 0.0, dxi)
     c0 = fibre_cosine(l, p)
     r0 = se_force_newton(l_mt0, l, p) - pe_force_newton(l, p) * c0 - p[F_MAX] * q1 / p[Q1_MAX] * c0
@@ -191,7 +193,7 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
             t = t_lo + step * h
             t_mid = t + 0.5 * h
             t_end = t_lo + (step + 1) * h if step < m - 1 else segments[seg + 1]
-            u, _ = eval_piece(inp[0], inp[1], t_mid, t_lo)
+            u, _ = eval_piece(inp.u_breaks, inp.u_coefficients, t_mid, t_lo)
             ubar = excitation_floor(u, p[U_MIN])
             tau = first_order_time_constant(ubar, a, p[TAU_ACT], p[TAU_DEACT], 0.0)  # exact update of §3.2
             if p[MAXIMAL] > 0.5:
@@ -200,8 +202,8 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
             else:
                 a_half = ubar + (a - ubar) * math.exp(-0.5 * h / tau)
                 a_new = ubar + (a - ubar) * math.exp(-h / tau)
-            l_mt_end, _ = eval_piece(inp[2], inp[3], t_end, t_lo)
-            l_mt_start, _ = eval_piece(inp[2], inp[3], t, t_lo)
+            l_mt_end, _ = eval_piece(inp.mtu_breaks, inp.mtu_coefficients, t_end, t_lo)
+            l_mt_start, _ = eval_piece(inp.mtu_breaks, inp.mtu_coefficients, t, t_lo)
             shift_a = (l - l_m0) * alpha
             if p[NO_TENDON] > 0.5:
                 passes = 1
@@ -213,7 +215,7 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
                 shift_b = (l_end - l_m0) * alpha
                 lo_p, hi_p = _active_range(xi0, dxi, shift_a, shift_b, lo, hi, nbin)
                 if lo_p < 0:
-                    return GRID_EXHAUSTED, t, steps
+                    return MarchEnd(GRID_EXHAUSTED, t, steps)
                 for i in range(lo_p, hi_p + 1):
                     n_work[i] = n[i]
                 fl = overlap(0.5 * (l + l_end), p)
@@ -223,7 +225,7 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
                     break
                 l_new, ok = _equilibrium_length(l_end, q0, q1, l_mt_end, r0, p)
                 if not ok or not math.isfinite(l_new):
-                    return NEWTON_FAILED, t, steps
+                    return MarchEnd(NEWTON_FAILED, t, steps)
                 # moments at the solved length: shift the distribution rigidly
                 dq = (l_new - l_end) * alpha
                 q2 = q2 + 2.0 * dq * q1 + dq * dq * q0
@@ -240,7 +242,7 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
             y[5], y[6] = _detachment_sums(n, xi0, lo_p, hi_p, (l - l_m0) * alpha, dxi, a, p)
             y[7] = v_prev
             if not (math.isfinite(q1) and math.isfinite(l)):
-                return NOT_FINITE, t_end, steps
+                return MarchEnd(NOT_FINITE, t_end, steps)
             while j < n_out and t_out[j] <= t_end:
                 w = (t_out[j] - t_prev) / (t_end - t_prev)
                 for c in range(8):
@@ -248,7 +250,7 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
                 j += 1
             t_prev = t_end
             y_prev[:] = y
-    return OK, segments[-1], steps
+    return MarchEnd(OK, segments[-1], steps)
 
 
 _compiled_integrate = SharedKernel("huxley_integrate")  # `huxley_integrate` compiled (cafaxc.engines.generated)
@@ -274,11 +276,11 @@ def run_huxley(setup, h_max, distribution=None):
     if n.shape != xi0.shape:
         raise ParameterError(f"initial distribution must have {xi0.size} bins, got {n.shape}")
     x_out = np.full((setup.t_out.size, 8), np.nan)
-    status, t, steps = _compiled_integrate(float(setup.x0[0]), n, float(setup.x0[-1]), xi0, dxi, setup.t_out,
-                                        setup.segments, setup.p, setup.inputs, float(h_max), x_out)
-    if status != OK:
-        raise setup.failure(status, t, x_out[~np.isnan(x_out[:, 0])][-1] if np.any(~np.isnan(x_out[:, 0])) else setup.x0)
-    return setup.result(np.ascontiguousarray(x_out[:, :5]), {"steps": int(steps), "engine": "huxley-characteristics",
+    end = _compiled_integrate(float(setup.x0[0]), n, float(setup.x0[-1]), xi0, dxi, setup.t_out, setup.segments,
+                              setup.p, setup.inputs, float(h_max), x_out)
+    if end.status != OK:
+        raise setup.failure(end.status, end.t, x_out[~np.isnan(x_out[:, 0])][-1] if np.any(~np.isnan(x_out[:, 0])) else setup.x0)
+    return setup.result(np.ascontiguousarray(x_out[:, :5]), {"steps": int(end.steps), "engine": "huxley-characteristics",
                                                           "step": h_max},
                         extra={"distribution": n, "xi": xi0 + (x_out[-1, 4] - setup.x0[-1]) / (setup.params.gamma * setup.params.l_opt),
                                "detachment_cycling": x_out[:, 5].copy(), "detachment_forced": x_out[:, 6].copy(),

@@ -14,6 +14,7 @@ from ..models.layout import L_MT0, MOMENT_ARM, SWITCH_WIDTH
 from ..models.stages import activation_segment, se_force_newton
 from .code_key import Uncacheable, code_key
 from .dopri import integrator
+from .kernel_io import BatchOutput, KernelInputs, RunTables
 from .kernels import Kernel
 
 
@@ -69,7 +70,7 @@ def _driven(index):
 
     def driven(t_lo, t_hi, x, p, inp):
         if p[SWITCH_WIDTH] == 0.0:
-            constant, u = constant_on(inp[0], inp[1], t_lo, t_hi)
+            constant, u = constant_on(inp.u_breaks, inp.u_coefficients, t_lo, t_hi)
             if constant:
                 target, tau = activation_segment(u, x[index], p)
                 return index, target, tau
@@ -89,8 +90,8 @@ def _prescribed_system(rhs, name):
     """System with the MTU length a known function of time (registered as ``system_<name>``)."""
 
     def system(t, t_lo, x, p, inp, out):
-        u, _ = eval_piece(inp[0], inp[1], t, t_lo)
-        l_mt, v_mt = eval_piece(inp[2], inp[3], t, t_lo)
+        u, _ = eval_piece(inp.u_breaks, inp.u_coefficients, t, t_lo)
+        l_mt, v_mt = eval_piece(inp.mtu_breaks, inp.mtu_coefficients, t, t_lo)
         d = rhs(x, p, u, l_mt, v_mt)
         for i in range(len(d)):
             out[i] = d[i]
@@ -109,8 +110,8 @@ def _segment_system(rhs, n_muscle, name):
     as ``segment_system_<name>``)."""
 
     def segment_system(t, t_lo, x, p, inp, out):
-        u, _ = eval_piece(inp[0], inp[1], t, t_lo)
-        seg = inp[4]
+        u, _ = eval_piece(inp.u_breaks, inp.u_coefficients, t, t_lo)
+        seg = inp.segment
         angle = x[n_muscle]
         omega = x[n_muscle + 1]
         l_mt = segment_mtu_length(angle, p[L_MT0], p[MOMENT_ARM])
@@ -185,7 +186,7 @@ def _segment_kernels(model, segment):
 
     # The single run's entry is the integrator itself, not a wrapper calling it (numba would otherwise also compile,
     # optimise and machine-code the integrator with the whole right-hand side as a function of its own). Its caller
-    # allocates the outputs: x_out (NaN), stats (zero) and out = (l_mt, forces), filled by `_finish` on success.
+    # allocates the outputs: x_out (NaN), stats (zero) and out = RunTables(l_mt, forces), filled by `_finish`.
     simulate = integrator(system, relax, driven, finish, "simulate")
     integrate_finish = register_jitable(integrator(system, relax, driven, finish, f"dopri5_finish_{tag}"))
 
@@ -204,12 +205,13 @@ def _segment_kernels(model, segment):
             for j in range(rows.shape[0]):
                 for k in range(rows.shape[1]):
                     rows[j, k] = np.nan
-            member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
-            st, t, x = integrate_finish(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max,
-                                        max_steps, rows, stats[i], (l_mt[i], forces[i]))
-            status[i] = st
-            t_fail[i] = t
-        return x_out, status, t_fail, stats
+            member_inp = KernelInputs(inp.u_breaks, inp.u_coefficients, inp.mtu_breaks, mtu_coefficients[i],
+                                      inp.segment)
+            end = integrate_finish(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps,
+                                   rows, stats[i], RunTables(l_mt[i], forces[i]))
+            status[i] = end.status
+            t_fail[i] = end.t
+        return BatchOutput(x_out, status, t_fail, stats)
 
     def batch_each(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off,
                    seg_vecs, rtol, atol, h_max, max_steps, l_mt, forces):
@@ -223,14 +225,14 @@ def _segment_kernels(model, segment):
         t_fail = np.zeros(m)
         stats = np.zeros((m, 3), np.int64)
         for i in numba.prange(m):
-            member_inp = (u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]],
-                          m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
+            member_inp = KernelInputs(u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]],
+                                      m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
             lo, hi = seg_off[i], seg_off[i + 1]
-            st, t, x = integrate_finish(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol,
-                                        atol, h_max, max_steps, x_out[i], stats[i], (l_mt[i], forces[i]))
-            status[i] = st
-            t_fail[i] = t
-        return x_out, status, t_fail, stats
+            end = integrate_finish(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol,
+                                   h_max, max_steps, x_out[i], stats[i], RunTables(l_mt[i], forces[i]))
+            status[i] = end.status
+            t_fail[i] = end.t
+        return BatchOutput(x_out, status, t_fail, stats)
 
     def evaluate(t, x, p, inp):
         out = np.empty(x.size)
@@ -245,7 +247,7 @@ def _segment_kernels(model, segment):
 
 
 def _finish(model, segment):
-    """After a successful run, with ``out = (l_mt, forces)``: a moving segment's ℓ_MT (m) at the output times (given
+    """After a successful run, with ``out`` a `RunTables`: a moving segment's ℓ_MT (m) at the output times (given
     for a prescribed path), then the forces table (n_t, 3) of F_se, F_pe, F_ce (N)."""
     key = (model_key(model), segment, "finish")
     if key not in _CALLBACKS:
@@ -253,7 +255,7 @@ def _finish(model, segment):
         n_muscle = model.n_states
 
         def finish(x_out, p, out):
-            l_mt, forces = out
+            l_mt, forces = out.l_mt, out.forces
             if segment:
                 for i in range(x_out.shape[0]):
                     l_mt[i] = segment_mtu_length(x_out[i, n_muscle], p[L_MT0], p[MOMENT_ARM])

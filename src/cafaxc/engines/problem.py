@@ -8,6 +8,7 @@ import numpy as np
 
 from ..equations.segment import segment_mtu_length
 from ..result import Result
+from .kernel_io import KernelInputs
 from .status import IntegrationError, describe
 
 
@@ -34,8 +35,8 @@ class EngineInput:
     smooth : numpy.ndarray of bool
         Per boundary in ``segments``: True where the right-hand side is continuous across it (an excitation kink),
         so the integrator ends a step there without restarting.
-    inputs : tuple
-        (excitation breaks, coefficients, MTU-length breaks, coefficients, segment vector) for compiled code.
+    inputs : cafaxc.engines.kernel_io.KernelInputs
+        The excitation's and the MTU path's pieces and the segment vector, as compiled code reads them.
     excitation : callable
         u(t) for tabulating ``Result.u``.
     mtu_length : callable
@@ -56,7 +57,7 @@ class EngineInput:
     t_out: np.ndarray
     segments: np.ndarray
     smooth: np.ndarray
-    inputs: tuple
+    inputs: KernelInputs
     excitation: object
     mtu_length: object
     segment: bool

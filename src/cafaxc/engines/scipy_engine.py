@@ -39,8 +39,8 @@ def run_scipy(setup, method="DOP853", rtol=1e-10, atol=1e-12, max_step=np.inf, f
         def f(t, y, t_lo=t_lo, t_left=t_left):
             out = np.empty(n)
             # a callable excitation replaces the polynomial input by its value at t (a one-piece constant)
-            local = inp if function is None else (np.zeros(1), np.array([[function(min(t, t_left)), 0.0, 0.0, 0.0]]),
-                                                  *inp[2:])
+            local = inp if function is None else inp._replace(
+                u_breaks=np.zeros(1), u_coefficients=np.array([[function(min(t, t_left)), 0.0, 0.0, 0.0]]))
             system(t, t_lo, y, p, local, out)
             return out
         rows = np.flatnonzero((t_out > t_lo) & (t_out <= t_hi))

@@ -7,6 +7,10 @@ docs/design.md §8 says how to read them.
 import numpy as _np
 import numba as _numba
 from cafaxc.ops import register_jitable as _register_jitable
+from cafaxc.engines.kernel_io import BatchOutput
+from cafaxc.engines.kernel_io import KernelInputs
+from cafaxc.engines.kernel_io import RunEnd
+from cafaxc.engines.kernel_io import RunTables
 from cafaxc.ops import borrowed
 from cafaxc.ops import empty
 from cafaxc.ops import erf
@@ -26,10 +30,11 @@ import numba
 import numpy as np
 
 SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated from
-    'engines/codegen.py': '35f76d23326870ec',
-    'engines/dopri.py': 'e0ef296ff108e312',
+    'engines/codegen.py': '28de142e31a9ed08',
+    'engines/dopri.py': 'db61a4d4bedbf45d',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
-    'engines/kernel_specs.py': 'fe08ce91a1bdd6da',
+    'engines/kernel_io.py': '16d2b8830e838651',
+    'engines/kernel_specs.py': 'd1f886e84e8dcc85',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/compatibility.py': '42ac115ccb4c64e7',
     'equations/crossbridge.py': '6115e80faab17eb3',
@@ -127,8 +132,8 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
         t_lo = t
         t_hi = segments[seg + 1]
         if p[SWITCH_WIDTH] == 0.0:
-            breaks__2 = inp[0]
-            coef__2 = inp[1]
+            breaks__2 = inp.u_breaks
+            coef__2 = inp.u_coefficients
             lo__3 = 0
             hi__3 = breaks__2.size
             right__3 = t_lo <= t_lo
@@ -209,7 +214,7 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__9 = k[0]
             blended__9 = p[SWITCH_WIDTH] > 0.0
@@ -233,7 +238,7 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -339,11 +344,11 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__23, forces__23 = out
+    l_mt__23, forces__23 = (out.l_mt, out.forces)
     if segment:
         for i__23 in range(x_out.shape[0]):
             angle__24 = x_out[i__23, n_muscle]
@@ -395,13 +400,13 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
 
 
 @_register_jitable
 def system_cafaxc_rhs(t, t_lo, x, p, inp, out):
-    breaks__1 = inp[0]
-    coef__1 = inp[1]
+    breaks__1 = inp.u_breaks
+    coef__1 = inp.u_coefficients
     lo__2 = 0
     hi__2 = breaks__1.size
     right__2 = t <= t_lo
@@ -417,8 +422,8 @@ def system_cafaxc_rhs(t, t_lo, x, p, inp, out):
     slope__1 = coef__1[k__1, 1] + s__1 * (2.0 * coef__1[k__1, 2] + 3.0 * s__1 * coef__1[k__1, 3])
     return__1 = (value__1, slope__1)
     u, _ = return__1
-    breaks__3 = inp[2]
-    coef__3 = inp[3]
+    breaks__3 = inp.mtu_breaks
+    coef__3 = inp.mtu_coefficients
     lo__4 = 0
     hi__4 = breaks__3.size
     right__4 = t <= t_lo
@@ -595,11 +600,11 @@ def batch_prescribed(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rt
         for j in range(rows.shape[0]):
             for k in range(rows.shape[1]):
                 rows[j, k] = np.nan
-        member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
-        st, t, x = dopri5_finish_cafaxc_prescribed(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        member_inp = KernelInputs(inp.u_breaks, inp.u_coefficients, inp.mtu_breaks, mtu_coefficients[i], inp.segment)
+        end = dopri5_finish_cafaxc_prescribed(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(x_out, status, t_fail, stats)
 
 
 @_register_jitable
@@ -625,8 +630,8 @@ def dopri5_finish_cafaxc_prescribed(x0, t_out, segments, smooth, p, inp, rtol, a
         t_lo = t
         t_hi = segments[seg + 1]
         if p[SWITCH_WIDTH] == 0.0:
-            breaks__2 = inp[0]
-            coef__2 = inp[1]
+            breaks__2 = inp.u_breaks
+            coef__2 = inp.u_coefficients
             lo__3 = 0
             hi__3 = breaks__2.size
             right__3 = t_lo <= t_lo
@@ -707,7 +712,7 @@ def dopri5_finish_cafaxc_prescribed(x0, t_out, segments, smooth, p, inp, rtol, a
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__9 = k[0]
             blended__9 = p[SWITCH_WIDTH] > 0.0
@@ -731,7 +736,7 @@ def dopri5_finish_cafaxc_prescribed(x0, t_out, segments, smooth, p, inp, rtol, a
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -837,11 +842,11 @@ def dopri5_finish_cafaxc_prescribed(x0, t_out, segments, smooth, p, inp, rtol, a
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__23, forces__23 = out
+    l_mt__23, forces__23 = (out.l_mt, out.forces)
     if segment:
         for i__23 in range(x_out.shape[0]):
             angle__24 = x_out[i__23, n_muscle]
@@ -893,7 +898,7 @@ def dopri5_finish_cafaxc_prescribed(x0, t_out, segments, smooth, p, inp, rtol, a
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -911,12 +916,12 @@ def batch_each_prescribed(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
-        member_inp = (u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
+        member_inp = KernelInputs(u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
         lo, hi = (seg_off[i], seg_off[i + 1])
-        st, t, x = dopri5_finish_cafaxc_prescribed(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        end = dopri5_finish_cafaxc_prescribed(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(x_out, status, t_fail, stats)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -942,8 +947,8 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
         t_lo = t
         t_hi = segments[seg + 1]
         if p[SWITCH_WIDTH] == 0.0:
-            breaks__2 = inp[0]
-            coef__2 = inp[1]
+            breaks__2 = inp.u_breaks
+            coef__2 = inp.u_coefficients
             lo__3 = 0
             hi__3 = breaks__2.size
             right__3 = t_lo <= t_lo
@@ -1024,7 +1029,7 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__9 = k[0]
             blended__9 = p[SWITCH_WIDTH] > 0.0
@@ -1048,7 +1053,7 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -1154,11 +1159,11 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__23, forces__23 = out
+    l_mt__23, forces__23 = (out.l_mt, out.forces)
     if segment_1:
         for i__23 in range(x_out.shape[0]):
             angle__24 = x_out[i__23, n_muscle]
@@ -1210,13 +1215,13 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
 
 
 @_register_jitable
 def segment_system_cafaxc_rhs(t, t_lo, x, p, inp, out):
-    breaks__1 = inp[0]
-    coef__1 = inp[1]
+    breaks__1 = inp.u_breaks
+    coef__1 = inp.u_coefficients
     lo__2 = 0
     hi__2 = breaks__1.size
     right__2 = t <= t_lo
@@ -1232,7 +1237,7 @@ def segment_system_cafaxc_rhs(t, t_lo, x, p, inp, out):
     slope__1 = coef__1[k__1, 1] + s__1 * (2.0 * coef__1[k__1, 2] + 3.0 * s__1 * coef__1[k__1, 3])
     return__1 = (value__1, slope__1)
     u, _ = return__1
-    seg = inp[4]
+    seg = inp.segment
     angle = x[n_muscle]
     omega = x[n_muscle + 1]
     l_mt0__3 = p[L_MT0]
@@ -1426,11 +1431,11 @@ def batch_segment(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol,
         for j in range(rows.shape[0]):
             for k in range(rows.shape[1]):
                 rows[j, k] = np.nan
-        member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
-        st, t, x = dopri5_finish_cafaxc_segment(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        member_inp = KernelInputs(inp.u_breaks, inp.u_coefficients, inp.mtu_breaks, mtu_coefficients[i], inp.segment)
+        end = dopri5_finish_cafaxc_segment(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(x_out, status, t_fail, stats)
 
 
 @_register_jitable
@@ -1456,8 +1461,8 @@ def dopri5_finish_cafaxc_segment(x0, t_out, segments, smooth, p, inp, rtol, atol
         t_lo = t
         t_hi = segments[seg + 1]
         if p[SWITCH_WIDTH] == 0.0:
-            breaks__2 = inp[0]
-            coef__2 = inp[1]
+            breaks__2 = inp.u_breaks
+            coef__2 = inp.u_coefficients
             lo__3 = 0
             hi__3 = breaks__2.size
             right__3 = t_lo <= t_lo
@@ -1538,7 +1543,7 @@ def dopri5_finish_cafaxc_segment(x0, t_out, segments, smooth, p, inp, rtol, atol
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__9 = k[0]
             blended__9 = p[SWITCH_WIDTH] > 0.0
@@ -1562,7 +1567,7 @@ def dopri5_finish_cafaxc_segment(x0, t_out, segments, smooth, p, inp, rtol, atol
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -1668,11 +1673,11 @@ def dopri5_finish_cafaxc_segment(x0, t_out, segments, smooth, p, inp, rtol, atol
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__23, forces__23 = out
+    l_mt__23, forces__23 = (out.l_mt, out.forces)
     if segment_1:
         for i__23 in range(x_out.shape[0]):
             angle__24 = x_out[i__23, n_muscle]
@@ -1724,7 +1729,7 @@ def dopri5_finish_cafaxc_segment(x0, t_out, segments, smooth, p, inp, rtol, atol
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -1742,12 +1747,12 @@ def batch_each_segment(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_co
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
-        member_inp = (u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
+        member_inp = KernelInputs(u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
         lo, hi = (seg_off[i], seg_off[i + 1])
-        st, t, x = dopri5_finish_cafaxc_segment(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        end = dopri5_finish_cafaxc_segment(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(x_out, status, t_fail, stats)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')

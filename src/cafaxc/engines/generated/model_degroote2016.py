@@ -7,6 +7,10 @@ docs/design.md §8 says how to read them.
 import numpy as _np
 import numba as _numba
 from cafaxc.ops import register_jitable as _register_jitable
+from cafaxc.engines.kernel_io import BatchOutput
+from cafaxc.engines.kernel_io import KernelInputs
+from cafaxc.engines.kernel_io import RunEnd
+from cafaxc.engines.kernel_io import RunTables
 from cafaxc.ops import borrowed
 from cafaxc.ops import empty
 from cafaxc.ops import exp
@@ -24,10 +28,11 @@ import numba
 import numpy as np
 
 SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated from
-    'engines/codegen.py': '35f76d23326870ec',
-    'engines/dopri.py': 'e0ef296ff108e312',
+    'engines/codegen.py': '28de142e31a9ed08',
+    'engines/dopri.py': 'db61a4d4bedbf45d',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
-    'engines/kernel_specs.py': 'fe08ce91a1bdd6da',
+    'engines/kernel_io.py': '16d2b8830e838651',
+    'engines/kernel_specs.py': 'd1f886e84e8dcc85',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/degroote.py': '12a41e18673773f2',
     'equations/elements.py': 'd7f065ff659bb4b2',
@@ -166,7 +171,7 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__3 = k[0]
             blended__3 = p[SWITCH_WIDTH] > 0.0
@@ -190,7 +195,7 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -296,11 +301,11 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__17, forces__17 = out
+    l_mt__17, forces__17 = (out.l_mt, out.forces)
     if segment:
         for i__17 in range(x_out.shape[0]):
             angle__18 = x_out[i__17, n_muscle]
@@ -349,13 +354,13 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
         return__20 = return__21
         f__19 = return__20
         forces__17[i__19, 0], forces__17[i__19, 1], forces__17[i__19, 2] = (f__19[0], f__19[1], f__19[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
 
 
 @_register_jitable
 def system_degroote_rhs(t, t_lo, x, p, inp, out):
-    breaks__1 = inp[0]
-    coef__1 = inp[1]
+    breaks__1 = inp.u_breaks
+    coef__1 = inp.u_coefficients
     lo__2 = 0
     hi__2 = breaks__1.size
     right__2 = t <= t_lo
@@ -371,8 +376,8 @@ def system_degroote_rhs(t, t_lo, x, p, inp, out):
     slope__1 = coef__1[k__1, 1] + s__1 * (2.0 * coef__1[k__1, 2] + 3.0 * s__1 * coef__1[k__1, 3])
     return__1 = (value__1, slope__1)
     u, _ = return__1
-    breaks__3 = inp[2]
-    coef__3 = inp[3]
+    breaks__3 = inp.mtu_breaks
+    coef__3 = inp.mtu_coefficients
     lo__4 = 0
     hi__4 = breaks__3.size
     right__4 = t <= t_lo
@@ -443,11 +448,11 @@ def batch_prescribed(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rt
         for j in range(rows.shape[0]):
             for k in range(rows.shape[1]):
                 rows[j, k] = np.nan
-        member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
-        st, t, x = dopri5_finish_degroote2016_prescribed(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        member_inp = KernelInputs(inp.u_breaks, inp.u_coefficients, inp.mtu_breaks, mtu_coefficients[i], inp.segment)
+        end = dopri5_finish_degroote2016_prescribed(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(x_out, status, t_fail, stats)
 
 
 @_register_jitable
@@ -512,7 +517,7 @@ def dopri5_finish_degroote2016_prescribed(x0, t_out, segments, smooth, p, inp, r
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__3 = k[0]
             blended__3 = p[SWITCH_WIDTH] > 0.0
@@ -536,7 +541,7 @@ def dopri5_finish_degroote2016_prescribed(x0, t_out, segments, smooth, p, inp, r
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -642,11 +647,11 @@ def dopri5_finish_degroote2016_prescribed(x0, t_out, segments, smooth, p, inp, r
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__17, forces__17 = out
+    l_mt__17, forces__17 = (out.l_mt, out.forces)
     if segment:
         for i__17 in range(x_out.shape[0]):
             angle__18 = x_out[i__17, n_muscle]
@@ -695,7 +700,7 @@ def dopri5_finish_degroote2016_prescribed(x0, t_out, segments, smooth, p, inp, r
         return__20 = return__21
         f__19 = return__20
         forces__17[i__19, 0], forces__17[i__19, 1], forces__17[i__19, 2] = (f__19[0], f__19[1], f__19[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -713,12 +718,12 @@ def batch_each_prescribed(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
-        member_inp = (u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
+        member_inp = KernelInputs(u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
         lo, hi = (seg_off[i], seg_off[i + 1])
-        st, t, x = dopri5_finish_degroote2016_prescribed(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        end = dopri5_finish_degroote2016_prescribed(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(x_out, status, t_fail, stats)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -783,7 +788,7 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__3 = k[0]
             blended__3 = p[SWITCH_WIDTH] > 0.0
@@ -807,7 +812,7 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -913,11 +918,11 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__17, forces__17 = out
+    l_mt__17, forces__17 = (out.l_mt, out.forces)
     if segment_1:
         for i__17 in range(x_out.shape[0]):
             angle__18 = x_out[i__17, n_muscle]
@@ -966,13 +971,13 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
         return__20 = return__21
         f__19 = return__20
         forces__17[i__19, 0], forces__17[i__19, 1], forces__17[i__19, 2] = (f__19[0], f__19[1], f__19[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
 
 
 @_register_jitable
 def segment_system_degroote_rhs(t, t_lo, x, p, inp, out):
-    breaks__1 = inp[0]
-    coef__1 = inp[1]
+    breaks__1 = inp.u_breaks
+    coef__1 = inp.u_coefficients
     lo__2 = 0
     hi__2 = breaks__1.size
     right__2 = t <= t_lo
@@ -988,7 +993,7 @@ def segment_system_degroote_rhs(t, t_lo, x, p, inp, out):
     slope__1 = coef__1[k__1, 1] + s__1 * (2.0 * coef__1[k__1, 2] + 3.0 * s__1 * coef__1[k__1, 3])
     return__1 = (value__1, slope__1)
     u, _ = return__1
-    seg = inp[4]
+    seg = inp.segment
     angle = x[n_muscle]
     omega = x[n_muscle + 1]
     l_mt0__3 = p[L_MT0]
@@ -1076,11 +1081,11 @@ def batch_segment(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol,
         for j in range(rows.shape[0]):
             for k in range(rows.shape[1]):
                 rows[j, k] = np.nan
-        member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
-        st, t, x = dopri5_finish_degroote2016_segment(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        member_inp = KernelInputs(inp.u_breaks, inp.u_coefficients, inp.mtu_breaks, mtu_coefficients[i], inp.segment)
+        end = dopri5_finish_degroote2016_segment(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(x_out, status, t_fail, stats)
 
 
 @_register_jitable
@@ -1145,7 +1150,7 @@ def dopri5_finish_degroote2016_segment(x0, t_out, segments, smooth, p, inp, rtol
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__3 = k[0]
             blended__3 = p[SWITCH_WIDTH] > 0.0
@@ -1169,7 +1174,7 @@ def dopri5_finish_degroote2016_segment(x0, t_out, segments, smooth, p, inp, rtol
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -1275,11 +1280,11 @@ def dopri5_finish_degroote2016_segment(x0, t_out, segments, smooth, p, inp, rtol
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__17, forces__17 = out
+    l_mt__17, forces__17 = (out.l_mt, out.forces)
     if segment_1:
         for i__17 in range(x_out.shape[0]):
             angle__18 = x_out[i__17, n_muscle]
@@ -1328,7 +1333,7 @@ def dopri5_finish_degroote2016_segment(x0, t_out, segments, smooth, p, inp, rtol
         return__20 = return__21
         f__19 = return__20
         forces__17[i__19, 0], forces__17[i__19, 1], forces__17[i__19, 2] = (f__19[0], f__19[1], f__19[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -1346,12 +1351,12 @@ def batch_each_segment(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_co
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
-        member_inp = (u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
+        member_inp = KernelInputs(u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
         lo, hi = (seg_off[i], seg_off[i + 1])
-        st, t, x = dopri5_finish_degroote2016_segment(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        end = dopri5_finish_degroote2016_segment(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(x_out, status, t_fail, stats)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')

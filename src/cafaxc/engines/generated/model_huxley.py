@@ -17,9 +17,9 @@ from cafaxc.ops import sqrt
 from cafaxc.ops import where
 
 SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated from
-    'engines/codegen.py': '35f76d23326870ec',
+    'engines/codegen.py': '28de142e31a9ed08',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
-    'engines/kernel_specs.py': 'fe08ce91a1bdd6da',
+    'engines/kernel_specs.py': 'd1f886e84e8dcc85',
     'equations/elements.py': 'd7f065ff659bb4b2',
     'equations/pennation.py': '31fead14f3417535',
     'models/catalog.py': 'caac419be6409e0d',

@@ -7,6 +7,7 @@ docs/design.md §8 says how to read them.
 import numpy as _np
 import numba as _numba
 from cafaxc.ops import register_jitable as _register_jitable
+from cafaxc.engines.kernel_io import MarchEnd
 from cafaxc.ops import empty
 from cafaxc.ops import erf
 from cafaxc.ops import exp
@@ -23,11 +24,12 @@ import math
 import numpy as np
 
 SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated from
-    'engines/codegen.py': '35f76d23326870ec',
+    'engines/codegen.py': '28de142e31a9ed08',
     'engines/energy_tables.py': '453d75bb5efbc4fb',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
-    'engines/huxley.py': 'd0191f49135b70d5',
-    'engines/kernel_specs.py': 'fe08ce91a1bdd6da',
+    'engines/huxley.py': '4d98cee021d1457b',
+    'engines/kernel_io.py': '16d2b8830e838651',
+    'engines/kernel_specs.py': 'd1f886e84e8dcc85',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/crossbridge.py': '6115e80faab17eb3',
     'equations/elements.py': 'd7f065ff659bb4b2',
@@ -107,8 +109,8 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
         hi__1 -= 1
     return__1 = (lo__1, hi__1)
     lo, hi = return__1
-    breaks__2 = inp[2]
-    coef__2 = inp[3]
+    breaks__2 = inp.mtu_breaks
+    coef__2 = inp.mtu_coefficients
     t__2 = segments[0]
     t_lo__2 = segments[0]
     lo__3 = 0
@@ -219,8 +221,8 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
             t = t_lo + step * h
             t_mid = t + 0.5 * h
             t_end = t_lo + (step + 1) * h if step < m - 1 else segments[seg + 1]
-            breaks__23 = inp[0]
-            coef__23 = inp[1]
+            breaks__23 = inp.u_breaks
+            coef__23 = inp.u_coefficients
             lo__24 = 0
             hi__24 = breaks__23.size
             right__24 = t_mid <= t_lo
@@ -253,8 +255,8 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
             else:
                 a_half = ubar + (a - ubar) * math.exp(-0.5 * h / tau)
                 a_new = ubar + (a - ubar) * math.exp(-h / tau)
-            breaks__27 = inp[2]
-            coef__27 = inp[3]
+            breaks__27 = inp.mtu_breaks
+            coef__27 = inp.mtu_coefficients
             lo__28 = 0
             hi__28 = breaks__27.size
             right__28 = t_end <= t_lo
@@ -270,8 +272,8 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
             slope__27 = coef__27[k__27, 1] + s__27 * (2.0 * coef__27[k__27, 2] + 3.0 * s__27 * coef__27[k__27, 3])
             return__27 = (value__27, slope__27)
             l_mt_end, _ = return__27
-            breaks__29 = inp[2]
-            coef__29 = inp[3]
+            breaks__29 = inp.mtu_breaks
+            coef__29 = inp.mtu_coefficients
             lo__30 = 0
             hi__30 = breaks__29.size
             right__30 = t <= t_lo
@@ -309,7 +311,7 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
                         return__31 = (lo_w__31, hi_w__31)
                 lo_p, hi_p = return__31
                 if lo_p < 0:
-                    return (GRID_EXHAUSTED, t, steps)
+                    return MarchEnd(GRID_EXHAUSTED, t, steps)
                 for i in range(lo_p, hi_p + 1):
                     n_work[i] = n[i]
                 l_m__32 = 0.5 * (l + l_end)
@@ -376,7 +378,7 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
                     break
                 l_new, ok = _equilibrium_length(l_end, q0, q1, l_mt_end, r0, p)
                 if not ok or not math.isfinite(l_new):
-                    return (NEWTON_FAILED, t, steps)
+                    return MarchEnd(NEWTON_FAILED, t, steps)
                 dq = (l_new - l_end) * alpha
                 q2 = q2 + 2.0 * dq * q1 + dq * dq * q0
                 q1 = q1 + dq * q0
@@ -423,7 +425,7 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
             y[5], y[6] = return__42
             y[7] = v_prev
             if not (math.isfinite(q1) and math.isfinite(l)):
-                return (NOT_FINITE, t_end, steps)
+                return MarchEnd(NOT_FINITE, t_end, steps)
             while j < n_out and t_out[j] <= t_end:
                 w = (t_out[j] - t_prev) / (t_end - t_prev)
                 for c in range(8):
@@ -431,7 +433,7 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
                 j += 1
             t_prev = t_end
             y_prev[:] = y
-    return (OK, segments[-1], steps)
+    return MarchEnd(OK, segments[-1], steps)
 
 
 @_register_jitable
