@@ -117,6 +117,16 @@ def where(cond, a, b):
 
 
 @register_jitable
+def is_set(flag):
+    """Whether the option flag ``flag`` (a slot of the parameter vector: 1.0 set, 0.0 not) is set: ``flag > 0.5``.
+
+    The one reading of every option switch (`cafaxc.models.layout`, docs/design.md §8): a bool in Python and in
+    compiled code, a 0/1 expression on a CasADi symbol (for `where`), so one compiled kernel serves every option.
+    """
+    return flag > 0.5
+
+
+@register_jitable
 def _erfcx_asymptotic(z):
     z2 = 2.0 * z * z
     return (1.0 - 1.0 / z2 + 3.0 / z2**2 - 15.0 / z2**3 + 105.0 / z2**4 - 945.0 / z2**5) / (

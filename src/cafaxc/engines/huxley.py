@@ -11,7 +11,7 @@ k_T + k_P + k_CE; a predictor–corrector pass makes the bin paths consistent wi
 import math
 
 import numpy as np
-from ..ops import register_jitable
+from ..ops import is_set, register_jitable
 
 from ..equations.activation import excitation_floor, first_order_time_constant
 from ..equations.crossbridge import attachment_rate, detachment_rate, rate_scale
@@ -196,7 +196,7 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
             u, _ = eval_piece(inp.u_breaks, inp.u_coefficients, t_mid, t_lo)
             ubar = excitation_floor(u, p[U_MIN])
             tau = first_order_time_constant(ubar, a, p[TAU_ACT], p[TAU_DEACT], 0.0)  # exact update of §3.2
-            if p[MAXIMAL] > 0.5:
+            if is_set(p[MAXIMAL]):
                 a_half = a
                 a_new = a
             else:
@@ -205,7 +205,7 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
             l_mt_end, _ = eval_piece(inp.mtu_breaks, inp.mtu_coefficients, t_end, t_lo)
             l_mt_start, _ = eval_piece(inp.mtu_breaks, inp.mtu_coefficients, t, t_lo)
             shift_a = (l - l_m0) * alpha
-            if p[NO_TENDON] > 0.5:
+            if is_set(p[NO_TENDON]):
                 passes = 1
                 l_end = l + (l_mt_end - l_mt_start)
             else:
@@ -221,7 +221,7 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
                 fl = overlap(0.5 * (l + l_end), p)
                 _update_bins(n_work, xi0, lo_p, hi_p, shift_a, shift_b, h, a_half, fl, p)
                 q0, q1, q2 = _moments(n_work, xi0, lo_p, hi_p, shift_b, dxi)
-                if p[NO_TENDON] > 0.5:
+                if is_set(p[NO_TENDON]):
                     break
                 l_new, ok = _equilibrium_length(l_end, q0, q1, l_mt_end, r0, p)
                 if not ok or not math.isfinite(l_new):

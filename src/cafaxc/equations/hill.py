@@ -1,7 +1,7 @@
 """Hill-type force–velocity relation (docs/model.md §4.1)."""
 from ..ops import register_jitable
 
-from ..ops import fmax, fmin, where
+from ..ops import fmax, fmin, is_set, where
 
 ACTIVATION_EXPONENT = 0.3  # A_a = A a^-0.3 (§4.1, §16 B20)
 ECCENTRIC_GUARD = 1e-3  # §16 B1: y is capped at F_i F_asy (1 − guard)
@@ -11,13 +11,13 @@ ECCENTRIC_GUARD = 1e-3  # §16 B1: y is capped at F_i F_asy (1 − guard)
 def hill_velocity(a, force, f_iso, v_max, curvature, asymptote, slope_factor, guarded):
     """Normalised CE velocity ṽ (ℓ_opt/s, + lengthening) at activation a and CE force F/F_max (§4.1).
 
-    ``guarded`` (≠ 0, a number) caps y = F/a just below the eccentric asymptote F_i F_asy (§16 B1) so the
-    eccentric branch never turns negative; 0 keeps the reference formula. F_i = 0 gives ṽ = 0 (§16 B2).
+    ``guarded`` (an option flag, `cafaxc.ops.is_set`: 1.0 or 0.0) caps y = F/a just below the eccentric asymptote
+    F_i F_asy (§16 B1) so the eccentric branch never turns negative; 0.0 keeps the reference formula. F_i = 0 gives ṽ = 0 (§16 B2).
     """
     a = fmax(a, 1e-12)  # a >= u_min > 0 in every protocol; keeps a**-0.3 finite at u_min = 0
     curv_a = curvature * a ** (-ACTIVATION_EXPONENT)
     y_raw = force / a
-    y = fmin(y_raw, f_iso * asymptote * (1.0 - ECCENTRIC_GUARD)) if guarded != 0.0 else y_raw
+    y = fmin(y_raw, f_iso * asymptote * (1.0 - ECCENTRIC_GUARD)) if is_set(guarded) else y_raw
     vc = v_max * curvature * (y - f_iso) / (y + curv_a)
     safe_iso = where(f_iso > 0.0, f_iso, 1.0)
     ce = v_max * curvature * safe_iso**2 * (asymptote - 1.0) ** 2 / (slope_factor * (safe_iso + curv_a))

@@ -29,7 +29,7 @@ from ..equations.degroote import (
     degroote_active_force_length, degroote_activation_rate, degroote_fibre_velocity, degroote_force_velocity,
     degroote_passive_force_length, degroote_tendon_force, degroote_tendon_length, tendon_shape,
 )
-from ..ops import fmax, register_jitable, sqrt, where
+from ..ops import fmax, is_set, register_jitable, sqrt, where
 from ..parameters import ParameterError
 from . import layout
 from .class_parameters import ClassParameters, activation_fibre_model
@@ -103,7 +103,7 @@ def degroote_fibre(l_state, l_mt, p):
     """(fibre length (m), cos α, normalised tendon length): the state, or the rigid tendon's geometry."""
     h = p[PENNATION_H]
     along_rigid = l_mt - p[SE_SLACK]
-    l_m = where(p[RIGID] > 0.5, sqrt(along_rigid * along_rigid + h * h), l_state)
+    l_m = where(is_set(p[RIGID]), sqrt(along_rigid * along_rigid + h * h), l_state)
     along = sqrt(fmax(l_m * l_m - h * h, 0.0))  # a trial state below the width: cos α = 0, finite velocity
     return l_m, along / l_m, (l_mt - along) / p[SE_SLACK]
 
@@ -122,7 +122,7 @@ def degroote_velocity(a, l_state, l_mt, v_mt, p):
     f_v = (degroote_tendon_force(l_t, p[K_T]) / cos_a - degroote_passive(lam, p)) / (
         a * degroote_active_force_length(lam, p[WIDTH_SCALE]))
     v = degroote_fibre_velocity(f_v) * p[V_MAX] * p[L_OPT]
-    return where(p[RIGID] > 0.5, v_mt * cos_a, v)
+    return where(is_set(p[RIGID]), v_mt * cos_a, v)
 
 
 @register_jitable
@@ -130,7 +130,7 @@ def degroote_rhs(x, p, u, l_mt, v_mt):
     """(ȧ, dℓ_M/dt) of DeGrooteFregly2016Muscle."""
     a, l_m = x[0], x[1]
     rate = degroote_activation_rate(u, a, p[TAU_ACT], p[TAU_DEACT], p[SMOOTHING])
-    return where(p[MAXIMAL] > 0.5, 0.0, rate), degroote_velocity(a, l_m, l_mt, v_mt, p)
+    return where(is_set(p[MAXIMAL]), 0.0, rate), degroote_velocity(a, l_m, l_mt, v_mt, p)
 
 
 @register_jitable
@@ -144,7 +144,7 @@ def degroote_velocity_forces(x, p, l_mt, v_mt):
     v_n = v_mt * cos_a / (p[V_MAX] * p[L_OPT])
     rigid = (x[0] * degroote_active_force_length(lam, p[WIDTH_SCALE]) * degroote_force_velocity(v_n) + f_pe
              + p[DAMPING] * v_n) * cos_a
-    f_t = where(p[RIGID] > 0.5, rigid, degroote_tendon_force(l_t, p[K_T]))
+    f_t = where(is_set(p[RIGID]), rigid, degroote_tendon_force(l_t, p[K_T]))
     return p[F_MAX] * f_t, p[F_MAX] * f_pe, p[F_MAX] * (f_t / cos_a - f_pe)
 
 
@@ -157,7 +157,7 @@ def degroote_forces(x, p, l_mt):
 
 def uses_velocity(p):
     """True for a rigid tendon, whose force depends on the path's velocity."""
-    return p[RIGID] > 0.5
+    return is_set(p[RIGID])
 
 
 # ---- rest state (computeInitialFiberEquilibrium) ------------------------------------------------------------

@@ -37,6 +37,9 @@ SETTING_SLOTS = {"u_min": U_MIN}  # slots holding a NumericalSettings field as i
 # would evaluate exp(σ) at every call, since numba cannot hoist a read of p past the integrator's stores)
 DERIVED_SLOTS = (SE_SHAPE, GAMMA, Q1_MAX, L_MT0, PENNATION_H, SE_EXP_SHAPE)
 OPTION_SLOTS = (FIXED_OVERLAP, FIXED_OVERLAP_VALUE, NO_TENDON, MAXIMAL, HILL_GUARD, SWITCH_WIDTH, PE_WIDTH)
+# The option switches among them: 1.0 set, 0.0 not, read as `cafaxc.ops.is_set` (p[MAXIMAL]) by every stage. They
+# are numbers of the vector, not compile-time constants, so that one compiled kernel serves every option.
+FLAG_SLOTS = (FIXED_OVERLAP, NO_TENDON, MAXIMAL, HILL_GUARD)
 
 
 def pack(params, options, q1_max, settings):

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..equations.bezier import block_size, curve_point, curve_value, power_coefficients
-from ..ops import fabs, fmax, fmin, register_jitable, sqrt, where
+from ..ops import fabs, fmax, fmin, is_set, register_jitable, sqrt, where
 from ..parameters import ParameterError
 from . import layout
 from .catalog import Model, register_model
@@ -326,7 +326,7 @@ def millard_activation_rate(u, a, p):
     u_c = fmin(fmax(u, p[A_MIN]), 1.0)
     a_c = fmin(fmax(a, p[A_MIN]), 1.0)
     tau = where(u_c > a_c, p[TAU_ACT] * (0.5 + 1.5 * a_c), p[TAU_DEACT] / (0.5 + 1.5 * a_c))
-    return where(p[MAXIMAL] > 0.5, 0.0, (u_c - a_c) / tau)
+    return where(is_set(p[MAXIMAL]), 0.0, (u_c - a_c) / tau)
 
 
 @register_jitable
@@ -342,7 +342,7 @@ def millard_fibre_length(l_state, l_mt, p):
     along = l_mt - p[SE_SLACK]
     h = p[PENNATION_H]
     rigid = fmax(sqrt(h * h + along * along), p[L_MIN])
-    return where(p[RIGID] > 0.5, rigid, fmax(l_state, p[L_MIN]))
+    return where(is_set(p[RIGID]), rigid, fmax(l_state, p[L_MIN]))
 
 
 @register_jitable
@@ -363,7 +363,7 @@ def millard_velocity(a, l_state, l_mt, v_mt, p):
     f_l, _ = curve_value(p, AFL, 5, l_n)
     f_pe, _ = curve_value(p, FPE, 2, l_n)
     target = f_t / cos_a - f_pe
-    if p[DAMPED] > 0.5:
+    if is_set(p[DAMPED]):
         v_n, _, _ = curve_point(p, FV, 4, a_c * f_l, p[DAMPING], target)
     else:
         v_n, _ = curve_value(p, FV_INV, 4, target / (a_c * f_l))
@@ -372,7 +372,7 @@ def millard_velocity(a, l_state, l_mt, v_mt, p):
     v = where(shortening_at_minimum > 0.5, 0.0, v)
     slack = l_mt - l_m * cos_a < p[SE_SLACK] - 1e-14  # a rigid tendon buckles: the fibre does not move
     rigid = where(slack, 0.0, v_mt * cos_a)
-    return where(p[RIGID] > 0.5, rigid, v)
+    return where(is_set(p[RIGID]), rigid, v)
 
 
 @register_jitable
@@ -391,7 +391,7 @@ def millard_velocity_forces(x, p, l_mt, v_mt):
     l_m = millard_fibre_length(x[1], l_mt, p)
     f_t, cos_a = millard_tendon_force(l_m, l_mt, p)
     f_pe, _ = curve_value(p, FPE, 2, l_m / p[L_OPT])
-    if p[RIGID] > 0.5:  # a parameter (a number in CasADi too): the compliant tendon skips the fibre's velocity
+    if is_set(p[RIGID]):  # a parameter (a number in CasADi too): the compliant tendon skips the fibre's velocity
         f_l, _ = curve_value(p, AFL, 5, l_m / p[L_OPT])
         a_c = fmin(fmax(x[0], p[A_MIN]), 1.0)
         v_n = millard_velocity(x[0], x[1], l_mt, v_mt, p) / (p[V_MAX] * p[L_OPT])
@@ -409,7 +409,7 @@ def millard_forces(x, p, l_mt):
 
 def uses_velocity(p):
     """A rigid tendon's forces depend on the MTU velocity."""
-    return p[RIGID] > 0.5
+    return is_set(p[RIGID])
 
 
 # ---- rest state (computeInitialFiberEquilibrium) ------------------------------------------------------------
@@ -448,7 +448,7 @@ def millard_rest(p, l_mt, v_mt, u, out):
     h = p[PENNATION_H]
     slack = where(along > 0.0, fmax(sqrt(h * h + along * along), p[L_MIN]), p[L_MIN])
     l_m = slack
-    if p[RIGID] < 0.5:
+    if not is_set(p[RIGID]):
         l_m = millard_equilibrium_root(slack, p[L_MIN], a, l_mt, v_mt, p)
     out[0] = a
     out[1] = l_m

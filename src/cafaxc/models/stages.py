@@ -11,19 +11,21 @@ from ..equations.crossbridge import dm_kinetics, dm_moment_rates, rate_scale
 from ..equations.elements import force_length, pe_force, pe_stiffness, se_force_given_exp, se_stiffness_given_exp
 from ..equations.hill import hill_velocity
 from ..equations.pennation import pennation_cosine, pennation_tan2
-from ..ops import fmax, where
+from ..ops import fmax, is_set, where
 from .layout import (
-    F1, F_MAX, FL_WIDTH, G1, G2, G3, GAMMA, HILL_ASYMPTOTE, HILL_CURVATURE, HILL_GUARD, HILL_SLOPE, L_OPT,
-    MAXIMAL, MU, NO_TENDON, FIXED_OVERLAP, FIXED_OVERLAP_VALUE, PE_MAX, PE_SLACK, PE_WIDTH, PENNATION_H, Q1_MAX, SE_EXP_SHAPE, SE_SHAPE, SE_SLACK, SE_STIFFNESS,
-    SE_TOE_FORCE, SE_TOE_STRAIN, SWITCH_WIDTH, TAU_ACT, TAU_DEACT, TAU_DEF, TAU_FAC, U_MIN, V_MAX,
+    F1, F_MAX, FIXED_OVERLAP, FIXED_OVERLAP_VALUE, FL_WIDTH, G1, G2, G3, GAMMA, HILL_ASYMPTOTE, HILL_CURVATURE,
+    HILL_GUARD, HILL_SLOPE, L_OPT, MAXIMAL, MU, NO_TENDON, PE_MAX, PE_SLACK, PE_WIDTH, PENNATION_H, Q1_MAX,
+    SE_EXP_SHAPE, SE_SHAPE, SE_SLACK, SE_STIFFNESS, SE_TOE_FORCE, SE_TOE_STRAIN, SWITCH_WIDTH, TAU_ACT, TAU_DEACT,
+    TAU_DEF, TAU_FAC, U_MIN, V_MAX,
 )
 
 
 @register_jitable
 def activation_stage(u, a, p):
     """ȧ (or ċ) from excitation u (§3.2); zero under maximal stimulation."""
-    rate = first_order_rate(excitation_floor(u, p[U_MIN]), a, p[TAU_ACT], p[TAU_DEACT], p[SWITCH_WIDTH])
-    return where(p[MAXIMAL] > 0.5, 0.0, rate)
+    u_min, tau_act, tau_deact, width, maximal = p[U_MIN], p[TAU_ACT], p[TAU_DEACT], p[SWITCH_WIDTH], p[MAXIMAL]
+    rate = first_order_rate(excitation_floor(u, u_min), a, tau_act, tau_deact, width)
+    return where(is_set(maximal), 0.0, rate)
 
 
 @register_jitable
@@ -34,8 +36,9 @@ def activation_segment(u, a0, p):
     else τ_deact), so that `cafaxc.equations.activation.first_order_solution` is the exact state there; under
     maximal stimulation the target is ``a0`` itself (the state does not move). Only without the smooth τ switch.
     """
-    target = where(p[MAXIMAL] > 0.5, a0, excitation_floor(u, p[U_MIN]))
-    return target, where(target > a0, p[TAU_ACT], p[TAU_DEACT])
+    maximal, u_min, tau_act, tau_deact = p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT]
+    target = where(is_set(maximal), a0, excitation_floor(u, u_min))
+    return target, where(target > a0, tau_act, tau_deact)
 
 
 @register_jitable
@@ -47,7 +50,7 @@ def facilitation_stage(c, r, p):
 @register_jitable
 def overlap(l_m, p):
     """f_L(ℓ_M), or the constant ``ModelOptions.fixed_overlap`` when one is set (§2.1, §16 B21)."""
-    return where(p[FIXED_OVERLAP] > 0.5, p[FIXED_OVERLAP_VALUE], force_length(l_m, p[L_OPT], p[FL_WIDTH]))
+    return where(is_set(p[FIXED_OVERLAP]), p[FIXED_OVERLAP_VALUE], force_length(l_m, p[L_OPT], p[FL_WIDTH]))
 
 
 @register_jitable
@@ -65,9 +68,10 @@ def tendon_strain(l_mt, l_m, p):
 @register_jitable
 def se_force_newton(l_mt, l_m, p):
     """F_T in N (§2.3)."""
+    f_max, toe_strain, toe_force, stiffness, shape, exp_shape = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE],
+                                                                  p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
     eps = tendon_strain(l_mt, l_m, p)
-    return p[F_MAX] * se_force_given_exp(eps, p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE],
-                                         p[SE_EXP_SHAPE])
+    return f_max * se_force_given_exp(eps, toe_strain, toe_force, stiffness, shape, exp_shape)
 
 
 @register_jitable
@@ -85,21 +89,26 @@ def hill_ce_force(l_mt, l_m, p):
 @register_jitable
 def hill_contraction(a, l_m, l_mt, p):
     """dℓ_M/dt of the Hill-type model (§4.2)."""
-    force = hill_ce_force(l_mt, l_m, p) / p[F_MAX]
-    v = hill_velocity(a, force, overlap(l_m, p), p[V_MAX], p[HILL_CURVATURE], p[HILL_ASYMPTOTE],
-                      p[HILL_SLOPE], p[HILL_GUARD])
-    return v * p[L_OPT]
+    f_max, l_opt, v_max, guarded = p[F_MAX], p[L_OPT], p[V_MAX], p[HILL_GUARD]
+    curvature, asymptote, slope = p[HILL_CURVATURE], p[HILL_ASYMPTOTE], p[HILL_SLOPE]
+    force = hill_ce_force(l_mt, l_m, p) / f_max
+    v = hill_velocity(a, force, overlap(l_m, p), v_max, curvature, asymptote, slope, guarded)
+    return v * l_opt
 
 
 @register_jitable
 def dm_elements(l_m, l_mt, p):
     """(f_L, k_SE, k_PE, f_PE, cos α) at the fibre: overlap, tendon and PE stiffness (F_max per ℓ_opt), PE force
     (F_max) and the pennation cosine, as `dm_contraction_given` takes them."""
+    f_max, l_opt, se_slack = p[F_MAX], p[L_OPT], p[SE_SLACK]
+    toe_strain, toe_force, stiffness, shape, exp_shape = (p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS],
+                                                          p[SE_SHAPE], p[SE_EXP_SHAPE])
+    pe_slack, pe_max, pe_width = p[PE_SLACK], p[PE_MAX], p[PE_WIDTH]
     f_l = overlap(l_m, p)
-    k_se = se_stiffness_given_exp(tendon_strain(l_mt, l_m, p), p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS],
-                                  p[SE_SHAPE], p[SE_EXP_SHAPE]) * p[L_OPT] / p[SE_SLACK]
-    k_pe = pe_stiffness(l_m, p[L_OPT], p[F_MAX], p[PE_SLACK], p[PE_MAX], p[PE_WIDTH]) * p[L_OPT] / p[F_MAX]
-    f_pe = pe_force_newton(l_m, p) / p[F_MAX]
+    k_se = se_stiffness_given_exp(tendon_strain(l_mt, l_m, p), toe_strain, toe_force, stiffness, shape,
+                                  exp_shape) * l_opt / se_slack
+    k_pe = pe_stiffness(l_m, l_opt, f_max, pe_slack, pe_max, pe_width) * l_opt / f_max
+    f_pe = pe_force_newton(l_m, p) / f_max
     return f_l, k_se, k_pe, f_pe, fibre_cosine(l_m, p)
 
 
@@ -115,12 +124,14 @@ def dm_compatibility(rho, q0, q1, q2, l_m, v_mt, f_l, k_se, k_pe, f_pe, cos_a, p
     """(ψ0, ψ1, ψ2, numerator, stiffness) of the DM stage given the elements at the fibre (as
     `dm_contraction_given`): the velocity-independent moment rates (§7.1) and the terms of the compatible velocity
     ṽ_M = numerator / stiffness (§8, `cafaxc.equations.compatibility.compatibility_terms`)."""
-    s = rate_scale(rho, p[MU])
-    psi0, psi1, psi2 = dm_kinetics(q0, q1, q2, rho * f_l, s * p[F1], s * p[G1], s * p[G2], s * p[G3])
-    v_mt_n = v_mt / p[L_OPT]
-    fibre_force = q1 / p[Q1_MAX] + f_pe
-    k_geom = fibre_force * pennation_tan2(cos_a) * p[L_OPT] / l_m
-    numerator, stiffness = compatibility_terms(k_se, k_pe, q0, psi1, p[Q1_MAX], p[GAMMA], v_mt_n, cos_a, k_geom)
+    mu, f1, g1, g2, g3 = p[MU], p[F1], p[G1], p[G2], p[G3]
+    l_opt, q1_max, gamma = p[L_OPT], p[Q1_MAX], p[GAMMA]
+    s = rate_scale(rho, mu)
+    psi0, psi1, psi2 = dm_kinetics(q0, q1, q2, rho * f_l, s * f1, s * g1, s * g2, s * g3)
+    v_mt_n = v_mt / l_opt
+    fibre_force = q1 / q1_max + f_pe
+    k_geom = fibre_force * pennation_tan2(cos_a) * l_opt / l_m
+    numerator, stiffness = compatibility_terms(k_se, k_pe, q0, psi1, q1_max, gamma, v_mt_n, cos_a, k_geom)
     return psi0, psi1, psi2, numerator, stiffness
 
 
@@ -128,12 +139,13 @@ def dm_compatibility(rho, q0, q1, q2, l_m, v_mt, f_l, k_se, k_pe, f_pe, cos_a, p
 def dm_contraction_given(rho, q0, q1, q2, l_m, v_mt, f_l, k_se, k_pe, f_pe, cos_a, p):
     """`dm_contraction` given the elements at the fibre: overlap f_L, tendon stiffness k_SE and PE stiffness
     k_PE (both in F_max per ℓ_opt), PE force f_PE (in F_max) and cos α (a muscle's own curves supply them)."""
+    l_opt, gamma, no_tendon = p[L_OPT], p[GAMMA], p[NO_TENDON]
     psi0, psi1, psi2, numerator, stiffness = dm_compatibility(rho, q0, q1, q2, l_m, v_mt, f_l, k_se, k_pe, f_pe,
                                                               cos_a, p)
     v_n = numerator / stiffness
-    v_n = where(p[NO_TENDON] > 0.5, v_mt / p[L_OPT], v_n)  # §8 no-tendon variant, with v_M = v_MT (§16 B6)
-    dq0, dq1, dq2 = dm_moment_rates(psi0, psi1, psi2, q0, q1, v_n / p[GAMMA])
-    return dq0, dq1, dq2, v_n * p[L_OPT]
+    v_n = where(is_set(no_tendon), v_mt / l_opt, v_n)  # §8 no-tendon variant, with v_M = v_MT (§16 B6)
+    dq0, dq1, dq2 = dm_moment_rates(psi0, psi1, psi2, q0, q1, v_n / gamma)
+    return dq0, dq1, dq2, v_n * l_opt
 
 
 @register_jitable
@@ -143,12 +155,13 @@ def dm_contraction_implicit(rho, q0, q1, q2, l_m, l_mt, v_mt, v_n, p):
     numerator (F_max/s; ṽ_M − ṽ_MT without a tendon), zero exactly where `dm_contraction` gives the same ṽ_M.
     The implicit form of the joint solve: no division by the stiffness, which vanishes for an inactive fibre
     (Q0 → 0) on a slack tendon below its PE slack length."""
+    l_opt, gamma, no_tendon = p[L_OPT], p[GAMMA], p[NO_TENDON]
     f_l, k_se, k_pe, f_pe, cos_a = dm_elements(l_m, l_mt, p)
     psi0, psi1, psi2, numerator, stiffness = dm_compatibility(rho, q0, q1, q2, l_m, v_mt, f_l, k_se, k_pe, f_pe,
                                                               cos_a, p)
-    residual = where(p[NO_TENDON] > 0.5, v_n - v_mt / p[L_OPT], stiffness * v_n - numerator)
-    dq0, dq1, dq2 = dm_moment_rates(psi0, psi1, psi2, q0, q1, v_n / p[GAMMA])
-    return dq0, dq1, dq2, v_n * p[L_OPT], residual
+    residual = where(is_set(no_tendon), v_n - v_mt / l_opt, stiffness * v_n - numerator)
+    dq0, dq1, dq2 = dm_moment_rates(psi0, psi1, psi2, q0, q1, v_n / gamma)
+    return dq0, dq1, dq2, v_n * l_opt, residual
 
 
 @register_jitable

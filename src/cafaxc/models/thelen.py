@@ -25,7 +25,7 @@ from ..equations.thelen import (
     thelen_active_force_length, thelen_active_force_length_slope, thelen_activation_rate, thelen_fibre_velocity, thelen_passive_force_length,
     thelen_passive_stiffness, thelen_tendon_force, thelen_tendon_stiffness,
 )
-from ..ops import fmax, fmin, register_jitable, sqrt, where
+from ..ops import fmax, fmin, is_set, register_jitable, sqrt, where
 from ..parameters import ParameterError
 from . import layout
 from .class_parameters import ClassParameters, activation_fibre_model, descending_root
@@ -135,7 +135,7 @@ def thelen_rhs(x, p, u, l_mt, v_mt):
     """(ȧ, dℓ_M/dt) of Thelen2003Muscle."""
     a, l_m = x[0], x[1]
     rate = thelen_activation_rate(u, a, p[TAU_ACT], p[TAU_DEACT], p[A_MIN])
-    return where(p[MAXIMAL] > 0.5, 0.0, rate), thelen_velocity(a, l_m, l_mt, p)
+    return where(is_set(p[MAXIMAL]), 0.0, rate), thelen_velocity(a, l_m, l_mt, p)
 
 
 @register_jitable

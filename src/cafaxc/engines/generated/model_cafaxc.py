@@ -42,8 +42,8 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
     'models/catalog.py': 'caac419be6409e0d',
-    'models/stages.py': '6b2761f3abebc1e8',
-    'ops.py': 'd2d0613e8d4c8262',
+    'models/stages.py': 'd4e161e53e10d27b',
+    'ops.py': '6f4de9b859904c48',
 }
 BOUND = ()  # names the loader binds (values without a source form)
 F1 = 17
@@ -164,11 +164,11 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -364,39 +364,34 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
         l_mt__26 = l_mt__23[i__25]
         l_m__27 = x__26[_CX_L]
         q1__27 = x__26[_CX_Q1]
+        f_max__28, toe_strain__28, toe_force__28, stiffness__28, shape__28, exp_shape__28 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
         height__31 = p__25[PENNATION_H]
         s__31 = height__31 / l_m__27
         return__31 = sqrt(fmax(1.0 - s__31 * s__31, MIN_COSINE * MIN_COSINE))
         return__30 = return__31
         return__29 = (l_mt__26 - l_m__27 * return__30 - p__25[SE_SLACK]) / p__25[SE_SLACK]
         eps__28 = return__29
-        value__32 = p__25[F_MAX]
-        toe_strain__33 = p__25[SE_TOE_STRAIN]
-        toe_force__33 = p__25[SE_TOE_FORCE]
-        stiffness__33 = p__25[SE_STIFFNESS]
-        shape__33 = p__25[SE_SHAPE]
-        exp_shape__33 = p__25[SE_EXP_SHAPE]
-        toe__33 = toe_force__33 / (exp_shape__33 - 1.0) * (exp(shape__33 * fmin(eps__28, toe_strain__33) / toe_strain__33) - 1.0)
-        linear__33 = toe_force__33 + stiffness__33 * (eps__28 - toe_strain__33)
-        return__33 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__33, toe__33, linear__33))
-        return__28 = value__32 * return__33
-        l_opt__35 = p__25[L_OPT]
-        f_max__35 = p__25[F_MAX]
-        slack__35 = p__25[PE_SLACK]
-        max_length__35 = p__25[PE_MAX]
-        width__35 = p__25[PE_WIDTH]
-        return__36 = f_max__35 / ipow((max_length__35 - slack__35) * l_opt__35, 2)
-        k0__35 = return__36
-        d__35 = l_m__27 - slack__35 * l_opt__35
-        if width__35 > 0.0:
-            w__35 = width__35 * l_opt__35
-            ds__35 = 0.5 * (d__35 + sqrt(d__35 * d__35 + w__35 * w__35))
-            return__35 = k0__35 * ds__35 * ds__35
+        toe__32 = toe_force__28 / (exp_shape__28 - 1.0) * (exp(shape__28 * fmin(eps__28, toe_strain__28) / toe_strain__28) - 1.0)
+        linear__32 = toe_force__28 + stiffness__28 * (eps__28 - toe_strain__28)
+        return__32 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__28, toe__32, linear__32))
+        return__28 = f_max__28 * return__32
+        l_opt__34 = p__25[L_OPT]
+        f_max__34 = p__25[F_MAX]
+        slack__34 = p__25[PE_SLACK]
+        max_length__34 = p__25[PE_MAX]
+        width__34 = p__25[PE_WIDTH]
+        return__35 = f_max__34 / ipow((max_length__34 - slack__34) * l_opt__34, 2)
+        k0__34 = return__35
+        d__34 = l_m__27 - slack__34 * l_opt__34
+        if width__34 > 0.0:
+            w__34 = width__34 * l_opt__34
+            ds__34 = 0.5 * (d__34 + sqrt(d__34 * d__34 + w__34 * w__34))
+            return__34 = k0__34 * ds__34 * ds__34
         else:
-            return__35 = where(d__35 > 0.0, k0__35 * d__35 * d__35, 0.0)
-        return__34 = return__35
-        return__37 = p__25[F_MAX] * q1__27 / p__25[Q1_MAX]
-        return__27 = (return__28, return__34, return__37)
+            return__34 = where(d__34 > 0.0, k0__34 * d__34 * d__34, 0.0)
+        return__33 = return__34
+        return__36 = p__25[F_MAX] * q1__27 / p__25[Q1_MAX]
+        return__27 = (return__28, return__33, return__36)
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -440,42 +435,36 @@ def system_cafaxc_rhs(t, t_lo, x, p, inp, out):
     return__3 = (value__3, slope__3)
     l_mt, v_mt = return__3
     c__5, r__5, q0__5, q1__5, q2__5, l_m__5 = (x[_CX_C], x[_CX_R], x[_CX_Q0], x[_CX_Q1], x[_CX_Q2], x[_CX_L])
-    value__9 = p[FIXED_OVERLAP] > 0.5
+    f_max__7, l_opt__7, se_slack__7 = (p[F_MAX], p[L_OPT], p[SE_SLACK])
+    toe_strain__7, toe_force__7, stiffness__7, shape__7, exp_shape__7 = (p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    pe_slack__7, pe_max__7, pe_width__7 = (p[PE_SLACK], p[PE_MAX], p[PE_WIDTH])
+    flag__9 = p[FIXED_OVERLAP]
+    return__9 = flag__9 > 0.5
     value__10 = p[FIXED_OVERLAP_VALUE]
     l_opt__11 = p[L_OPT]
     width__11 = p[FL_WIDTH]
     lam__11 = l_m__5 / l_opt__11
     return__11 = where(fabs(lam__11 - 1.0) <= width__11, 1.0 - ipow(lam__11 - 1.0, 2) / ipow(width__11, 2), 0.0)
-    return__8 = where(value__9, value__10, return__11)
+    return__8 = where(return__9, value__10, return__11)
     f_l__7 = return__8
     height__14 = p[PENNATION_H]
     s__14 = height__14 / l_m__5
     return__14 = sqrt(fmax(1.0 - s__14 * s__14, MIN_COSINE * MIN_COSINE))
     return__13 = return__14
     return__12 = (l_mt - l_m__5 * return__13 - p[SE_SLACK]) / p[SE_SLACK]
-    toe_strain__15 = p[SE_TOE_STRAIN]
-    toe_force__15 = p[SE_TOE_FORCE]
-    stiffness__15 = p[SE_STIFFNESS]
-    shape__15 = p[SE_SHAPE]
-    exp_shape__15 = p[SE_EXP_SHAPE]
-    toe__15 = shape__15 / toe_strain__15 * toe_force__15 / (exp_shape__15 - 1.0) * exp(shape__15 * fmin(return__12, toe_strain__15) / toe_strain__15)
-    return__15 = where(return__12 < toe_strain__15, toe__15, stiffness__15)
-    k_se__7 = return__15 * p[L_OPT] / p[SE_SLACK]
-    l_opt__16 = p[L_OPT]
-    f_max__16 = p[F_MAX]
-    slack__16 = p[PE_SLACK]
-    max_length__16 = p[PE_MAX]
-    width__16 = p[PE_WIDTH]
-    return__17 = f_max__16 / ipow((max_length__16 - slack__16) * l_opt__16, 2)
+    toe__15 = shape__7 / toe_strain__7 * toe_force__7 / (exp_shape__7 - 1.0) * exp(shape__7 * fmin(return__12, toe_strain__7) / toe_strain__7)
+    return__15 = where(return__12 < toe_strain__7, toe__15, stiffness__7)
+    k_se__7 = return__15 * l_opt__7 / se_slack__7
+    return__17 = f_max__7 / ipow((pe_max__7 - pe_slack__7) * l_opt__7, 2)
     k0__16 = return__17
-    d__16 = l_m__5 - slack__16 * l_opt__16
-    if width__16 > 0.0:
-        w__16 = width__16 * l_opt__16
+    d__16 = l_m__5 - pe_slack__7 * l_opt__7
+    if pe_width__7 > 0.0:
+        w__16 = pe_width__7 * l_opt__7
         r__16 = sqrt(d__16 * d__16 + w__16 * w__16)
         return__16 = k0__16 * (d__16 + r__16) * 0.5 * (1.0 + d__16 / r__16)
     else:
         return__16 = where(d__16 > 0.0, 2.0 * k0__16 * d__16, 0.0)
-    k_pe__7 = return__16 * p[L_OPT] / p[F_MAX]
+    k_pe__7 = return__16 * l_opt__7 / f_max__7
     l_opt__19 = p[L_OPT]
     f_max__19 = p[F_MAX]
     slack__19 = p[PE_SLACK]
@@ -491,21 +480,23 @@ def system_cafaxc_rhs(t, t_lo, x, p, inp, out):
     else:
         return__19 = where(d__19 > 0.0, k0__19 * d__19 * d__19, 0.0)
     return__18 = return__19
-    f_pe__7 = return__18 / p[F_MAX]
+    f_pe__7 = return__18 / f_max__7
     height__22 = p[PENNATION_H]
     s__22 = height__22 / l_m__5
     return__22 = sqrt(fmax(1.0 - s__22 * s__22, MIN_COSINE * MIN_COSINE))
     return__21 = return__22
     return__7 = (f_l__7, k_se__7, k_pe__7, f_pe__7, return__21)
     f_l__6, k_se__6, k_pe__6, f_pe__6, cos_a__6 = return__7
-    mu__25 = p[MU]
-    return__25 = mu__25 + r__5 * (1.0 - mu__25)
+    l_opt__23, gamma__23, no_tendon__23 = (p[L_OPT], p[GAMMA], p[NO_TENDON])
+    mu__24, f1__24, g1__24, g2__24, g3__24 = (p[MU], p[F1], p[G1], p[G2], p[G3])
+    l_opt__24, q1_max__24, gamma__24 = (p[L_OPT], p[Q1_MAX], p[GAMMA])
+    return__25 = mu__24 + r__5 * (1.0 - mu__24)
     s__24 = return__25
     available__26 = r__5 * f_l__6
-    f1__26 = s__24 * p[F1]
-    g1__26 = s__24 * p[G1]
-    g2__26 = s__24 * p[G2]
-    g3__26 = s__24 * p[G3]
+    f1__26 = s__24 * f1__24
+    g1__26 = s__24 * g1__24
+    g2__26 = s__24 * g2__24
+    g3__26 = s__24 * g3__24
     q0c__27 = fmax(q0__5, Q0_FLOOR)
     p__27 = q1__5 / q0c__27
     q__27 = sqrt(fmax(q2__5 / q0c__27 - p__27 * p__27, VARIANCE_FLOOR))
@@ -538,51 +529,48 @@ def system_cafaxc_rhs(t, t_lo, x, p, inp, out):
     phi0__26, phi1__26, phi2__26 = return__27
     return__26 = (available__26 * f1__26 / 2.0 - phi0__26, available__26 * f1__26 / 3.0 - phi1__26, available__26 * f1__26 / 4.0 - phi2__26)
     psi0__24, psi1__24, psi2__24 = return__26
-    v_mt_n__24 = v_mt / p[L_OPT]
-    fibre_force__24 = q1__5 / p[Q1_MAX] + f_pe__6
+    v_mt_n__24 = v_mt / l_opt__24
+    fibre_force__24 = q1__5 / q1_max__24 + f_pe__6
     return__30 = (1.0 - cos_a__6 * cos_a__6) / (cos_a__6 * cos_a__6)
-    k_geom__24 = fibre_force__24 * return__30 * p[L_OPT] / l_m__5
-    q1_max__31 = p[Q1_MAX]
-    gamma__31 = p[GAMMA]
-    k_ce__31 = q0__5 / (q1_max__31 * gamma__31)
-    return__31 = (k_se__6 * v_mt_n__24 / cos_a__6 - psi1__24 / q1_max__31, k_se__6 / (cos_a__6 * cos_a__6) + k_pe__6 + k_ce__31 + k_geom__24)
+    k_geom__24 = fibre_force__24 * return__30 * l_opt__24 / l_m__5
+    k_ce__31 = q0__5 / (q1_max__24 * gamma__24)
+    return__31 = (k_se__6 * v_mt_n__24 / cos_a__6 - psi1__24 / q1_max__24, k_se__6 / (cos_a__6 * cos_a__6) + k_pe__6 + k_ce__31 + k_geom__24)
     numerator__24, stiffness__24 = return__31
     return__24 = (psi0__24, psi1__24, psi2__24, numerator__24, stiffness__24)
     psi0__23, psi1__23, psi2__23, numerator__23, stiffness__23 = return__24
     v_n__23 = numerator__23 / stiffness__23
-    v_n__23 = where(p[NO_TENDON] > 0.5, v_mt / p[L_OPT], v_n__23)
-    w__32 = v_n__23 / p[GAMMA]
-    return__32 = (psi0__23, psi1__23 + w__32 * q0__5, psi2__23 + 2.0 * w__32 * q1__5)
-    dq0__23, dq1__23, dq2__23 = return__32
-    return__23 = (dq0__23, dq1__23, dq2__23, v_n__23 * p[L_OPT])
+    return__32 = no_tendon__23 > 0.5
+    v_n__23 = where(return__32, v_mt / l_opt__23, v_n__23)
+    w__33 = v_n__23 / gamma__23
+    return__33 = (psi0__23, psi1__23 + w__33 * q0__5, psi2__23 + 2.0 * w__33 * q1__5)
+    dq0__23, dq1__23, dq2__23 = return__33
+    return__23 = (dq0__23, dq1__23, dq2__23, v_n__23 * l_opt__23)
     return__6 = return__23
     dq0__5, dq1__5, dq2__5, dl__5 = return__6
-    u_min__34 = p[U_MIN]
-    return__34 = fmax(u, u_min__34)
-    tau_rise__35 = p[TAU_ACT]
-    tau_fall__35 = p[TAU_DEACT]
-    switch_width__35 = p[SWITCH_WIDTH]
-    value__36 = return__34 - c__5
-    diff__37 = return__34 - c__5
-    if switch_width__35 > 0.0:
-        return__37 = tau_fall__35 + (tau_rise__35 - tau_fall__35) * 0.5 * (1.0 + tanh(diff__37 / switch_width__35))
+    u_min__34, tau_act__34, tau_deact__34, width__34, maximal__34 = (p[U_MIN], p[TAU_ACT], p[TAU_DEACT], p[SWITCH_WIDTH], p[MAXIMAL])
+    return__35 = fmax(u, u_min__34)
+    value__37 = return__35 - c__5
+    diff__38 = return__35 - c__5
+    if width__34 > 0.0:
+        return__38 = tau_deact__34 + (tau_act__34 - tau_deact__34) * 0.5 * (1.0 + tanh(diff__38 / width__34))
     else:
-        return__37 = where(diff__37 > 0.0, tau_rise__35, tau_fall__35)
-    return__35 = value__36 / return__37
-    rate__33 = return__35
-    return__33 = where(p[MAXIMAL] > 0.5, 0.0, rate__33)
-    tau_rise__39 = p[TAU_FAC]
-    tau_fall__39 = p[TAU_DEF]
-    switch_width__39 = p[SWITCH_WIDTH]
-    value__40 = c__5 - r__5
-    diff__41 = c__5 - r__5
-    if switch_width__39 > 0.0:
-        return__41 = tau_fall__39 + (tau_rise__39 - tau_fall__39) * 0.5 * (1.0 + tanh(diff__41 / switch_width__39))
+        return__38 = where(diff__38 > 0.0, tau_act__34, tau_deact__34)
+    return__36 = value__37 / return__38
+    rate__34 = return__36
+    return__39 = maximal__34 > 0.5
+    return__34 = where(return__39, 0.0, rate__34)
+    tau_rise__41 = p[TAU_FAC]
+    tau_fall__41 = p[TAU_DEF]
+    switch_width__41 = p[SWITCH_WIDTH]
+    value__42 = c__5 - r__5
+    diff__43 = c__5 - r__5
+    if switch_width__41 > 0.0:
+        return__43 = tau_fall__41 + (tau_rise__41 - tau_fall__41) * 0.5 * (1.0 + tanh(diff__43 / switch_width__41))
     else:
-        return__41 = where(diff__41 > 0.0, tau_rise__39, tau_fall__39)
-    return__39 = value__40 / return__41
-    return__38 = return__39
-    return__5 = (return__33, return__38, dq0__5, dq1__5, dq2__5, dl__5)
+        return__43 = where(diff__43 > 0.0, tau_rise__41, tau_fall__41)
+    return__41 = value__42 / return__43
+    return__40 = return__41
+    return__5 = (return__34, return__40, dq0__5, dq1__5, dq2__5, dl__5)
     d = return__5
     for i in range(len(d)):
         out[i] = d[i]
@@ -662,11 +650,11 @@ def dopri5_finish_cafaxc_prescribed(x0, t_out, segments, smooth, p, inp, rtol, a
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -862,39 +850,34 @@ def dopri5_finish_cafaxc_prescribed(x0, t_out, segments, smooth, p, inp, rtol, a
         l_mt__26 = l_mt__23[i__25]
         l_m__27 = x__26[_CX_L]
         q1__27 = x__26[_CX_Q1]
+        f_max__28, toe_strain__28, toe_force__28, stiffness__28, shape__28, exp_shape__28 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
         height__31 = p__25[PENNATION_H]
         s__31 = height__31 / l_m__27
         return__31 = sqrt(fmax(1.0 - s__31 * s__31, MIN_COSINE * MIN_COSINE))
         return__30 = return__31
         return__29 = (l_mt__26 - l_m__27 * return__30 - p__25[SE_SLACK]) / p__25[SE_SLACK]
         eps__28 = return__29
-        value__32 = p__25[F_MAX]
-        toe_strain__33 = p__25[SE_TOE_STRAIN]
-        toe_force__33 = p__25[SE_TOE_FORCE]
-        stiffness__33 = p__25[SE_STIFFNESS]
-        shape__33 = p__25[SE_SHAPE]
-        exp_shape__33 = p__25[SE_EXP_SHAPE]
-        toe__33 = toe_force__33 / (exp_shape__33 - 1.0) * (exp(shape__33 * fmin(eps__28, toe_strain__33) / toe_strain__33) - 1.0)
-        linear__33 = toe_force__33 + stiffness__33 * (eps__28 - toe_strain__33)
-        return__33 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__33, toe__33, linear__33))
-        return__28 = value__32 * return__33
-        l_opt__35 = p__25[L_OPT]
-        f_max__35 = p__25[F_MAX]
-        slack__35 = p__25[PE_SLACK]
-        max_length__35 = p__25[PE_MAX]
-        width__35 = p__25[PE_WIDTH]
-        return__36 = f_max__35 / ipow((max_length__35 - slack__35) * l_opt__35, 2)
-        k0__35 = return__36
-        d__35 = l_m__27 - slack__35 * l_opt__35
-        if width__35 > 0.0:
-            w__35 = width__35 * l_opt__35
-            ds__35 = 0.5 * (d__35 + sqrt(d__35 * d__35 + w__35 * w__35))
-            return__35 = k0__35 * ds__35 * ds__35
+        toe__32 = toe_force__28 / (exp_shape__28 - 1.0) * (exp(shape__28 * fmin(eps__28, toe_strain__28) / toe_strain__28) - 1.0)
+        linear__32 = toe_force__28 + stiffness__28 * (eps__28 - toe_strain__28)
+        return__32 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__28, toe__32, linear__32))
+        return__28 = f_max__28 * return__32
+        l_opt__34 = p__25[L_OPT]
+        f_max__34 = p__25[F_MAX]
+        slack__34 = p__25[PE_SLACK]
+        max_length__34 = p__25[PE_MAX]
+        width__34 = p__25[PE_WIDTH]
+        return__35 = f_max__34 / ipow((max_length__34 - slack__34) * l_opt__34, 2)
+        k0__34 = return__35
+        d__34 = l_m__27 - slack__34 * l_opt__34
+        if width__34 > 0.0:
+            w__34 = width__34 * l_opt__34
+            ds__34 = 0.5 * (d__34 + sqrt(d__34 * d__34 + w__34 * w__34))
+            return__34 = k0__34 * ds__34 * ds__34
         else:
-            return__35 = where(d__35 > 0.0, k0__35 * d__35 * d__35, 0.0)
-        return__34 = return__35
-        return__37 = p__25[F_MAX] * q1__27 / p__25[Q1_MAX]
-        return__27 = (return__28, return__34, return__37)
+            return__34 = where(d__34 > 0.0, k0__34 * d__34 * d__34, 0.0)
+        return__33 = return__34
+        return__36 = p__25[F_MAX] * q1__27 / p__25[Q1_MAX]
+        return__27 = (return__28, return__33, return__36)
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -979,11 +962,11 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -1179,39 +1162,34 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
         l_mt__26 = l_mt__23[i__25]
         l_m__27 = x__26[_CX_L]
         q1__27 = x__26[_CX_Q1]
+        f_max__28, toe_strain__28, toe_force__28, stiffness__28, shape__28, exp_shape__28 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
         height__31 = p__25[PENNATION_H]
         s__31 = height__31 / l_m__27
         return__31 = sqrt(fmax(1.0 - s__31 * s__31, MIN_COSINE * MIN_COSINE))
         return__30 = return__31
         return__29 = (l_mt__26 - l_m__27 * return__30 - p__25[SE_SLACK]) / p__25[SE_SLACK]
         eps__28 = return__29
-        value__32 = p__25[F_MAX]
-        toe_strain__33 = p__25[SE_TOE_STRAIN]
-        toe_force__33 = p__25[SE_TOE_FORCE]
-        stiffness__33 = p__25[SE_STIFFNESS]
-        shape__33 = p__25[SE_SHAPE]
-        exp_shape__33 = p__25[SE_EXP_SHAPE]
-        toe__33 = toe_force__33 / (exp_shape__33 - 1.0) * (exp(shape__33 * fmin(eps__28, toe_strain__33) / toe_strain__33) - 1.0)
-        linear__33 = toe_force__33 + stiffness__33 * (eps__28 - toe_strain__33)
-        return__33 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__33, toe__33, linear__33))
-        return__28 = value__32 * return__33
-        l_opt__35 = p__25[L_OPT]
-        f_max__35 = p__25[F_MAX]
-        slack__35 = p__25[PE_SLACK]
-        max_length__35 = p__25[PE_MAX]
-        width__35 = p__25[PE_WIDTH]
-        return__36 = f_max__35 / ipow((max_length__35 - slack__35) * l_opt__35, 2)
-        k0__35 = return__36
-        d__35 = l_m__27 - slack__35 * l_opt__35
-        if width__35 > 0.0:
-            w__35 = width__35 * l_opt__35
-            ds__35 = 0.5 * (d__35 + sqrt(d__35 * d__35 + w__35 * w__35))
-            return__35 = k0__35 * ds__35 * ds__35
+        toe__32 = toe_force__28 / (exp_shape__28 - 1.0) * (exp(shape__28 * fmin(eps__28, toe_strain__28) / toe_strain__28) - 1.0)
+        linear__32 = toe_force__28 + stiffness__28 * (eps__28 - toe_strain__28)
+        return__32 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__28, toe__32, linear__32))
+        return__28 = f_max__28 * return__32
+        l_opt__34 = p__25[L_OPT]
+        f_max__34 = p__25[F_MAX]
+        slack__34 = p__25[PE_SLACK]
+        max_length__34 = p__25[PE_MAX]
+        width__34 = p__25[PE_WIDTH]
+        return__35 = f_max__34 / ipow((max_length__34 - slack__34) * l_opt__34, 2)
+        k0__34 = return__35
+        d__34 = l_m__27 - slack__34 * l_opt__34
+        if width__34 > 0.0:
+            w__34 = width__34 * l_opt__34
+            ds__34 = 0.5 * (d__34 + sqrt(d__34 * d__34 + w__34 * w__34))
+            return__34 = k0__34 * ds__34 * ds__34
         else:
-            return__35 = where(d__35 > 0.0, k0__35 * d__35 * d__35, 0.0)
-        return__34 = return__35
-        return__37 = p__25[F_MAX] * q1__27 / p__25[Q1_MAX]
-        return__27 = (return__28, return__34, return__37)
+            return__34 = where(d__34 > 0.0, k0__34 * d__34 * d__34, 0.0)
+        return__33 = return__34
+        return__36 = p__25[F_MAX] * q1__27 / p__25[Q1_MAX]
+        return__27 = (return__28, return__33, return__36)
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -1246,42 +1224,36 @@ def segment_system_cafaxc_rhs(t, t_lo, x, p, inp, out):
     l_mt = return__3
     v_mt = p[MOMENT_ARM] * omega
     c__4, r__4, q0__4, q1__4, q2__4, l_m__4 = (x[_CX_C], x[_CX_R], x[_CX_Q0], x[_CX_Q1], x[_CX_Q2], x[_CX_L])
-    value__8 = p[FIXED_OVERLAP] > 0.5
+    f_max__6, l_opt__6, se_slack__6 = (p[F_MAX], p[L_OPT], p[SE_SLACK])
+    toe_strain__6, toe_force__6, stiffness__6, shape__6, exp_shape__6 = (p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    pe_slack__6, pe_max__6, pe_width__6 = (p[PE_SLACK], p[PE_MAX], p[PE_WIDTH])
+    flag__8 = p[FIXED_OVERLAP]
+    return__8 = flag__8 > 0.5
     value__9 = p[FIXED_OVERLAP_VALUE]
     l_opt__10 = p[L_OPT]
     width__10 = p[FL_WIDTH]
     lam__10 = l_m__4 / l_opt__10
     return__10 = where(fabs(lam__10 - 1.0) <= width__10, 1.0 - ipow(lam__10 - 1.0, 2) / ipow(width__10, 2), 0.0)
-    return__7 = where(value__8, value__9, return__10)
+    return__7 = where(return__8, value__9, return__10)
     f_l__6 = return__7
     height__13 = p[PENNATION_H]
     s__13 = height__13 / l_m__4
     return__13 = sqrt(fmax(1.0 - s__13 * s__13, MIN_COSINE * MIN_COSINE))
     return__12 = return__13
     return__11 = (l_mt - l_m__4 * return__12 - p[SE_SLACK]) / p[SE_SLACK]
-    toe_strain__14 = p[SE_TOE_STRAIN]
-    toe_force__14 = p[SE_TOE_FORCE]
-    stiffness__14 = p[SE_STIFFNESS]
-    shape__14 = p[SE_SHAPE]
-    exp_shape__14 = p[SE_EXP_SHAPE]
-    toe__14 = shape__14 / toe_strain__14 * toe_force__14 / (exp_shape__14 - 1.0) * exp(shape__14 * fmin(return__11, toe_strain__14) / toe_strain__14)
-    return__14 = where(return__11 < toe_strain__14, toe__14, stiffness__14)
-    k_se__6 = return__14 * p[L_OPT] / p[SE_SLACK]
-    l_opt__15 = p[L_OPT]
-    f_max__15 = p[F_MAX]
-    slack__15 = p[PE_SLACK]
-    max_length__15 = p[PE_MAX]
-    width__15 = p[PE_WIDTH]
-    return__16 = f_max__15 / ipow((max_length__15 - slack__15) * l_opt__15, 2)
+    toe__14 = shape__6 / toe_strain__6 * toe_force__6 / (exp_shape__6 - 1.0) * exp(shape__6 * fmin(return__11, toe_strain__6) / toe_strain__6)
+    return__14 = where(return__11 < toe_strain__6, toe__14, stiffness__6)
+    k_se__6 = return__14 * l_opt__6 / se_slack__6
+    return__16 = f_max__6 / ipow((pe_max__6 - pe_slack__6) * l_opt__6, 2)
     k0__15 = return__16
-    d__15 = l_m__4 - slack__15 * l_opt__15
-    if width__15 > 0.0:
-        w__15 = width__15 * l_opt__15
+    d__15 = l_m__4 - pe_slack__6 * l_opt__6
+    if pe_width__6 > 0.0:
+        w__15 = pe_width__6 * l_opt__6
         r__15 = sqrt(d__15 * d__15 + w__15 * w__15)
         return__15 = k0__15 * (d__15 + r__15) * 0.5 * (1.0 + d__15 / r__15)
     else:
         return__15 = where(d__15 > 0.0, 2.0 * k0__15 * d__15, 0.0)
-    k_pe__6 = return__15 * p[L_OPT] / p[F_MAX]
+    k_pe__6 = return__15 * l_opt__6 / f_max__6
     l_opt__18 = p[L_OPT]
     f_max__18 = p[F_MAX]
     slack__18 = p[PE_SLACK]
@@ -1297,21 +1269,23 @@ def segment_system_cafaxc_rhs(t, t_lo, x, p, inp, out):
     else:
         return__18 = where(d__18 > 0.0, k0__18 * d__18 * d__18, 0.0)
     return__17 = return__18
-    f_pe__6 = return__17 / p[F_MAX]
+    f_pe__6 = return__17 / f_max__6
     height__21 = p[PENNATION_H]
     s__21 = height__21 / l_m__4
     return__21 = sqrt(fmax(1.0 - s__21 * s__21, MIN_COSINE * MIN_COSINE))
     return__20 = return__21
     return__6 = (f_l__6, k_se__6, k_pe__6, f_pe__6, return__20)
     f_l__5, k_se__5, k_pe__5, f_pe__5, cos_a__5 = return__6
-    mu__24 = p[MU]
-    return__24 = mu__24 + r__4 * (1.0 - mu__24)
+    l_opt__22, gamma__22, no_tendon__22 = (p[L_OPT], p[GAMMA], p[NO_TENDON])
+    mu__23, f1__23, g1__23, g2__23, g3__23 = (p[MU], p[F1], p[G1], p[G2], p[G3])
+    l_opt__23, q1_max__23, gamma__23 = (p[L_OPT], p[Q1_MAX], p[GAMMA])
+    return__24 = mu__23 + r__4 * (1.0 - mu__23)
     s__23 = return__24
     available__25 = r__4 * f_l__5
-    f1__25 = s__23 * p[F1]
-    g1__25 = s__23 * p[G1]
-    g2__25 = s__23 * p[G2]
-    g3__25 = s__23 * p[G3]
+    f1__25 = s__23 * f1__23
+    g1__25 = s__23 * g1__23
+    g2__25 = s__23 * g2__23
+    g3__25 = s__23 * g3__23
     q0c__26 = fmax(q0__4, Q0_FLOOR)
     p__26 = q1__4 / q0c__26
     q__26 = sqrt(fmax(q2__4 / q0c__26 - p__26 * p__26, VARIANCE_FLOOR))
@@ -1344,79 +1318,71 @@ def segment_system_cafaxc_rhs(t, t_lo, x, p, inp, out):
     phi0__25, phi1__25, phi2__25 = return__26
     return__25 = (available__25 * f1__25 / 2.0 - phi0__25, available__25 * f1__25 / 3.0 - phi1__25, available__25 * f1__25 / 4.0 - phi2__25)
     psi0__23, psi1__23, psi2__23 = return__25
-    v_mt_n__23 = v_mt / p[L_OPT]
-    fibre_force__23 = q1__4 / p[Q1_MAX] + f_pe__5
+    v_mt_n__23 = v_mt / l_opt__23
+    fibre_force__23 = q1__4 / q1_max__23 + f_pe__5
     return__29 = (1.0 - cos_a__5 * cos_a__5) / (cos_a__5 * cos_a__5)
-    k_geom__23 = fibre_force__23 * return__29 * p[L_OPT] / l_m__4
-    q1_max__30 = p[Q1_MAX]
-    gamma__30 = p[GAMMA]
-    k_ce__30 = q0__4 / (q1_max__30 * gamma__30)
-    return__30 = (k_se__5 * v_mt_n__23 / cos_a__5 - psi1__23 / q1_max__30, k_se__5 / (cos_a__5 * cos_a__5) + k_pe__5 + k_ce__30 + k_geom__23)
+    k_geom__23 = fibre_force__23 * return__29 * l_opt__23 / l_m__4
+    k_ce__30 = q0__4 / (q1_max__23 * gamma__23)
+    return__30 = (k_se__5 * v_mt_n__23 / cos_a__5 - psi1__23 / q1_max__23, k_se__5 / (cos_a__5 * cos_a__5) + k_pe__5 + k_ce__30 + k_geom__23)
     numerator__23, stiffness__23 = return__30
     return__23 = (psi0__23, psi1__23, psi2__23, numerator__23, stiffness__23)
     psi0__22, psi1__22, psi2__22, numerator__22, stiffness__22 = return__23
     v_n__22 = numerator__22 / stiffness__22
-    v_n__22 = where(p[NO_TENDON] > 0.5, v_mt / p[L_OPT], v_n__22)
-    w__31 = v_n__22 / p[GAMMA]
-    return__31 = (psi0__22, psi1__22 + w__31 * q0__4, psi2__22 + 2.0 * w__31 * q1__4)
-    dq0__22, dq1__22, dq2__22 = return__31
-    return__22 = (dq0__22, dq1__22, dq2__22, v_n__22 * p[L_OPT])
+    return__31 = no_tendon__22 > 0.5
+    v_n__22 = where(return__31, v_mt / l_opt__22, v_n__22)
+    w__32 = v_n__22 / gamma__22
+    return__32 = (psi0__22, psi1__22 + w__32 * q0__4, psi2__22 + 2.0 * w__32 * q1__4)
+    dq0__22, dq1__22, dq2__22 = return__32
+    return__22 = (dq0__22, dq1__22, dq2__22, v_n__22 * l_opt__22)
     return__5 = return__22
     dq0__4, dq1__4, dq2__4, dl__4 = return__5
-    u_min__33 = p[U_MIN]
-    return__33 = fmax(u, u_min__33)
-    tau_rise__34 = p[TAU_ACT]
-    tau_fall__34 = p[TAU_DEACT]
-    switch_width__34 = p[SWITCH_WIDTH]
-    value__35 = return__33 - c__4
-    diff__36 = return__33 - c__4
-    if switch_width__34 > 0.0:
-        return__36 = tau_fall__34 + (tau_rise__34 - tau_fall__34) * 0.5 * (1.0 + tanh(diff__36 / switch_width__34))
+    u_min__33, tau_act__33, tau_deact__33, width__33, maximal__33 = (p[U_MIN], p[TAU_ACT], p[TAU_DEACT], p[SWITCH_WIDTH], p[MAXIMAL])
+    return__34 = fmax(u, u_min__33)
+    value__36 = return__34 - c__4
+    diff__37 = return__34 - c__4
+    if width__33 > 0.0:
+        return__37 = tau_deact__33 + (tau_act__33 - tau_deact__33) * 0.5 * (1.0 + tanh(diff__37 / width__33))
     else:
-        return__36 = where(diff__36 > 0.0, tau_rise__34, tau_fall__34)
-    return__34 = value__35 / return__36
-    rate__32 = return__34
-    return__32 = where(p[MAXIMAL] > 0.5, 0.0, rate__32)
-    tau_rise__38 = p[TAU_FAC]
-    tau_fall__38 = p[TAU_DEF]
-    switch_width__38 = p[SWITCH_WIDTH]
-    value__39 = c__4 - r__4
-    diff__40 = c__4 - r__4
-    if switch_width__38 > 0.0:
-        return__40 = tau_fall__38 + (tau_rise__38 - tau_fall__38) * 0.5 * (1.0 + tanh(diff__40 / switch_width__38))
+        return__37 = where(diff__37 > 0.0, tau_act__33, tau_deact__33)
+    return__35 = value__36 / return__37
+    rate__33 = return__35
+    return__38 = maximal__33 > 0.5
+    return__33 = where(return__38, 0.0, rate__33)
+    tau_rise__40 = p[TAU_FAC]
+    tau_fall__40 = p[TAU_DEF]
+    switch_width__40 = p[SWITCH_WIDTH]
+    value__41 = c__4 - r__4
+    diff__42 = c__4 - r__4
+    if switch_width__40 > 0.0:
+        return__42 = tau_fall__40 + (tau_rise__40 - tau_fall__40) * 0.5 * (1.0 + tanh(diff__42 / switch_width__40))
     else:
-        return__40 = where(diff__40 > 0.0, tau_rise__38, tau_fall__38)
-    return__38 = value__39 / return__40
-    return__37 = return__38
-    return__4 = (return__32, return__37, dq0__4, dq1__4, dq2__4, dl__4)
+        return__42 = where(diff__42 > 0.0, tau_rise__40, tau_fall__40)
+    return__40 = value__41 / return__42
+    return__39 = return__40
+    return__4 = (return__33, return__39, dq0__4, dq1__4, dq2__4, dl__4)
     d = return__4
     for i in range(len(d)):
         out[i] = d[i]
-    l_m__41 = x[n_muscle - 1]
-    height__44 = p[PENNATION_H]
-    s__44 = height__44 / l_m__41
-    return__44 = sqrt(fmax(1.0 - s__44 * s__44, MIN_COSINE * MIN_COSINE))
-    return__43 = return__44
-    return__42 = (l_mt - l_m__41 * return__43 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__41 = return__42
-    value__45 = p[F_MAX]
-    toe_strain__46 = p[SE_TOE_STRAIN]
-    toe_force__46 = p[SE_TOE_FORCE]
-    stiffness__46 = p[SE_STIFFNESS]
-    shape__46 = p[SE_SHAPE]
-    exp_shape__46 = p[SE_EXP_SHAPE]
-    toe__46 = toe_force__46 / (exp_shape__46 - 1.0) * (exp(shape__46 * fmin(eps__41, toe_strain__46) / toe_strain__46) - 1.0)
-    linear__46 = toe_force__46 + stiffness__46 * (eps__41 - toe_strain__46)
-    return__46 = where(eps__41 <= 0.0, 0.0, where(eps__41 < toe_strain__46, toe__46, linear__46))
-    return__41 = value__45 * return__46
-    f_se = return__41
+    l_m__43 = x[n_muscle - 1]
+    f_max__43, toe_strain__43, toe_force__43, stiffness__43, shape__43, exp_shape__43 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__46 = p[PENNATION_H]
+    s__46 = height__46 / l_m__43
+    return__46 = sqrt(fmax(1.0 - s__46 * s__46, MIN_COSINE * MIN_COSINE))
+    return__45 = return__46
+    return__44 = (l_mt - l_m__43 * return__45 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__43 = return__44
+    toe__47 = toe_force__43 / (exp_shape__43 - 1.0) * (exp(shape__43 * fmin(eps__43, toe_strain__43) / toe_strain__43) - 1.0)
+    linear__47 = toe_force__43 + stiffness__43 * (eps__43 - toe_strain__43)
+    return__47 = where(eps__43 <= 0.0, 0.0, where(eps__43 < toe_strain__43, toe__47, linear__47))
+    return__43 = f_max__43 * return__47
+    f_se = return__43
     out[n_muscle] = omega
-    moment_arm__47 = p[MOMENT_ARM]
-    inertia__47 = seg[0]
-    gravity_moment__47 = seg[1]
-    hang_angle__47 = seg[2]
-    return__47 = (-moment_arm__47 * f_se + gravity_moment__47 * sin(hang_angle__47 - angle)) / inertia__47
-    out[n_muscle + 1] = return__47
+    moment_arm__48 = p[MOMENT_ARM]
+    inertia__48 = seg[0]
+    gravity_moment__48 = seg[1]
+    hang_angle__48 = seg[2]
+    return__48 = (-moment_arm__48 * f_se + gravity_moment__48 * sin(hang_angle__48 - angle)) / inertia__48
+    out[n_muscle + 1] = return__48
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
@@ -1493,11 +1459,11 @@ def dopri5_finish_cafaxc_segment(x0, t_out, segments, smooth, p, inp, rtol, atol
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -1693,39 +1659,34 @@ def dopri5_finish_cafaxc_segment(x0, t_out, segments, smooth, p, inp, rtol, atol
         l_mt__26 = l_mt__23[i__25]
         l_m__27 = x__26[_CX_L]
         q1__27 = x__26[_CX_Q1]
+        f_max__28, toe_strain__28, toe_force__28, stiffness__28, shape__28, exp_shape__28 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
         height__31 = p__25[PENNATION_H]
         s__31 = height__31 / l_m__27
         return__31 = sqrt(fmax(1.0 - s__31 * s__31, MIN_COSINE * MIN_COSINE))
         return__30 = return__31
         return__29 = (l_mt__26 - l_m__27 * return__30 - p__25[SE_SLACK]) / p__25[SE_SLACK]
         eps__28 = return__29
-        value__32 = p__25[F_MAX]
-        toe_strain__33 = p__25[SE_TOE_STRAIN]
-        toe_force__33 = p__25[SE_TOE_FORCE]
-        stiffness__33 = p__25[SE_STIFFNESS]
-        shape__33 = p__25[SE_SHAPE]
-        exp_shape__33 = p__25[SE_EXP_SHAPE]
-        toe__33 = toe_force__33 / (exp_shape__33 - 1.0) * (exp(shape__33 * fmin(eps__28, toe_strain__33) / toe_strain__33) - 1.0)
-        linear__33 = toe_force__33 + stiffness__33 * (eps__28 - toe_strain__33)
-        return__33 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__33, toe__33, linear__33))
-        return__28 = value__32 * return__33
-        l_opt__35 = p__25[L_OPT]
-        f_max__35 = p__25[F_MAX]
-        slack__35 = p__25[PE_SLACK]
-        max_length__35 = p__25[PE_MAX]
-        width__35 = p__25[PE_WIDTH]
-        return__36 = f_max__35 / ipow((max_length__35 - slack__35) * l_opt__35, 2)
-        k0__35 = return__36
-        d__35 = l_m__27 - slack__35 * l_opt__35
-        if width__35 > 0.0:
-            w__35 = width__35 * l_opt__35
-            ds__35 = 0.5 * (d__35 + sqrt(d__35 * d__35 + w__35 * w__35))
-            return__35 = k0__35 * ds__35 * ds__35
+        toe__32 = toe_force__28 / (exp_shape__28 - 1.0) * (exp(shape__28 * fmin(eps__28, toe_strain__28) / toe_strain__28) - 1.0)
+        linear__32 = toe_force__28 + stiffness__28 * (eps__28 - toe_strain__28)
+        return__32 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__28, toe__32, linear__32))
+        return__28 = f_max__28 * return__32
+        l_opt__34 = p__25[L_OPT]
+        f_max__34 = p__25[F_MAX]
+        slack__34 = p__25[PE_SLACK]
+        max_length__34 = p__25[PE_MAX]
+        width__34 = p__25[PE_WIDTH]
+        return__35 = f_max__34 / ipow((max_length__34 - slack__34) * l_opt__34, 2)
+        k0__34 = return__35
+        d__34 = l_m__27 - slack__34 * l_opt__34
+        if width__34 > 0.0:
+            w__34 = width__34 * l_opt__34
+            ds__34 = 0.5 * (d__34 + sqrt(d__34 * d__34 + w__34 * w__34))
+            return__34 = k0__34 * ds__34 * ds__34
         else:
-            return__35 = where(d__35 > 0.0, k0__35 * d__35 * d__35, 0.0)
-        return__34 = return__35
-        return__37 = p__25[F_MAX] * q1__27 / p__25[Q1_MAX]
-        return__27 = (return__28, return__34, return__37)
+            return__34 = where(d__34 > 0.0, k0__34 * d__34 * d__34, 0.0)
+        return__33 = return__34
+        return__36 = p__25[F_MAX] * q1__27 / p__25[Q1_MAX]
+        return__27 = (return__28, return__33, return__36)
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -1766,39 +1727,34 @@ def forces_table(x_out, p, l_mt):
         l_mt__2 = l_mt[i__1]
         l_m__3 = x__2[_CX_L]
         q1__3 = x__2[_CX_Q1]
+        f_max__4, toe_strain__4, toe_force__4, stiffness__4, shape__4, exp_shape__4 = (p__1[F_MAX], p__1[SE_TOE_STRAIN], p__1[SE_TOE_FORCE], p__1[SE_STIFFNESS], p__1[SE_SHAPE], p__1[SE_EXP_SHAPE])
         height__7 = p__1[PENNATION_H]
         s__7 = height__7 / l_m__3
         return__7 = sqrt(fmax(1.0 - s__7 * s__7, MIN_COSINE * MIN_COSINE))
         return__6 = return__7
         return__5 = (l_mt__2 - l_m__3 * return__6 - p__1[SE_SLACK]) / p__1[SE_SLACK]
         eps__4 = return__5
-        value__8 = p__1[F_MAX]
-        toe_strain__9 = p__1[SE_TOE_STRAIN]
-        toe_force__9 = p__1[SE_TOE_FORCE]
-        stiffness__9 = p__1[SE_STIFFNESS]
-        shape__9 = p__1[SE_SHAPE]
-        exp_shape__9 = p__1[SE_EXP_SHAPE]
-        toe__9 = toe_force__9 / (exp_shape__9 - 1.0) * (exp(shape__9 * fmin(eps__4, toe_strain__9) / toe_strain__9) - 1.0)
-        linear__9 = toe_force__9 + stiffness__9 * (eps__4 - toe_strain__9)
-        return__9 = where(eps__4 <= 0.0, 0.0, where(eps__4 < toe_strain__9, toe__9, linear__9))
-        return__4 = value__8 * return__9
-        l_opt__11 = p__1[L_OPT]
-        f_max__11 = p__1[F_MAX]
-        slack__11 = p__1[PE_SLACK]
-        max_length__11 = p__1[PE_MAX]
-        width__11 = p__1[PE_WIDTH]
-        return__12 = f_max__11 / ipow((max_length__11 - slack__11) * l_opt__11, 2)
-        k0__11 = return__12
-        d__11 = l_m__3 - slack__11 * l_opt__11
-        if width__11 > 0.0:
-            w__11 = width__11 * l_opt__11
-            ds__11 = 0.5 * (d__11 + sqrt(d__11 * d__11 + w__11 * w__11))
-            return__11 = k0__11 * ds__11 * ds__11
+        toe__8 = toe_force__4 / (exp_shape__4 - 1.0) * (exp(shape__4 * fmin(eps__4, toe_strain__4) / toe_strain__4) - 1.0)
+        linear__8 = toe_force__4 + stiffness__4 * (eps__4 - toe_strain__4)
+        return__8 = where(eps__4 <= 0.0, 0.0, where(eps__4 < toe_strain__4, toe__8, linear__8))
+        return__4 = f_max__4 * return__8
+        l_opt__10 = p__1[L_OPT]
+        f_max__10 = p__1[F_MAX]
+        slack__10 = p__1[PE_SLACK]
+        max_length__10 = p__1[PE_MAX]
+        width__10 = p__1[PE_WIDTH]
+        return__11 = f_max__10 / ipow((max_length__10 - slack__10) * l_opt__10, 2)
+        k0__10 = return__11
+        d__10 = l_m__3 - slack__10 * l_opt__10
+        if width__10 > 0.0:
+            w__10 = width__10 * l_opt__10
+            ds__10 = 0.5 * (d__10 + sqrt(d__10 * d__10 + w__10 * w__10))
+            return__10 = k0__10 * ds__10 * ds__10
         else:
-            return__11 = where(d__11 > 0.0, k0__11 * d__11 * d__11, 0.0)
-        return__10 = return__11
-        return__13 = p__1[F_MAX] * q1__3 / p__1[Q1_MAX]
-        return__3 = (return__4, return__10, return__13)
+            return__10 = where(d__10 > 0.0, k0__10 * d__10 * d__10, 0.0)
+        return__9 = return__10
+        return__12 = p__1[F_MAX] * q1__3 / p__1[Q1_MAX]
+        return__3 = (return__4, return__9, return__12)
         return__2 = return__3
         f__1 = return__2
         out[i__1, 0], out[i__1, 1], out[i__1, 2] = (f__1[0], f__1[1], f__1[2])

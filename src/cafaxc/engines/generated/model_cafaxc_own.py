@@ -44,8 +44,8 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'cadf0e9dc10a3ffe',
     'models/own_curves.py': '3054d561ef824729',
-    'models/stages.py': '6b2761f3abebc1e8',
-    'ops.py': 'd2d0613e8d4c8262',
+    'models/stages.py': 'd4e161e53e10d27b',
+    'ops.py': '6f4de9b859904c48',
 }
 BOUND = ()  # names the loader binds (values without a source form)
 ACTIVE_SHAPE = 38
@@ -191,11 +191,11 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -633,14 +633,16 @@ def system_own_cafaxc_rhs(t, t_lo, x, p, inp, out):
     return__6 = (f_l__6, f_pe__6, k_pe__6, f_t__6, k_t__6, cos_a__6)
     f_l__5, f_pe__5, k_pe__5, f_t__5, k_t__5, cos_a__5 = return__6
     k_se__5 = k_t__5 * p[L_OPT] / p[SE_SLACK]
-    mu__29 = p[MU]
-    return__29 = mu__29 + r__5 * (1.0 - mu__29)
+    l_opt__27, gamma__27, no_tendon__27 = (p[L_OPT], p[GAMMA], p[NO_TENDON])
+    mu__28, f1__28, g1__28, g2__28, g3__28 = (p[MU], p[F1], p[G1], p[G2], p[G3])
+    l_opt__28, q1_max__28, gamma__28 = (p[L_OPT], p[Q1_MAX], p[GAMMA])
+    return__29 = mu__28 + r__5 * (1.0 - mu__28)
     s__28 = return__29
     available__30 = r__5 * f_l__5
-    f1__30 = s__28 * p[F1]
-    g1__30 = s__28 * p[G1]
-    g2__30 = s__28 * p[G2]
-    g3__30 = s__28 * p[G3]
+    f1__30 = s__28 * f1__28
+    g1__30 = s__28 * g1__28
+    g2__30 = s__28 * g2__28
+    g3__30 = s__28 * g3__28
     q0c__31 = fmax(q0__5, Q0_FLOOR)
     p__31 = q1__5 / q0c__31
     q__31 = sqrt(fmax(q2__5 / q0c__31 - p__31 * p__31, VARIANCE_FLOOR))
@@ -673,50 +675,47 @@ def system_own_cafaxc_rhs(t, t_lo, x, p, inp, out):
     phi0__30, phi1__30, phi2__30 = return__31
     return__30 = (available__30 * f1__30 / 2.0 - phi0__30, available__30 * f1__30 / 3.0 - phi1__30, available__30 * f1__30 / 4.0 - phi2__30)
     psi0__28, psi1__28, psi2__28 = return__30
-    v_mt_n__28 = v_mt / p[L_OPT]
-    fibre_force__28 = q1__5 / p[Q1_MAX] + f_pe__5
+    v_mt_n__28 = v_mt / l_opt__28
+    fibre_force__28 = q1__5 / q1_max__28 + f_pe__5
     return__34 = (1.0 - cos_a__5 * cos_a__5) / (cos_a__5 * cos_a__5)
-    k_geom__28 = fibre_force__28 * return__34 * p[L_OPT] / l_m__5
-    q1_max__35 = p[Q1_MAX]
-    gamma__35 = p[GAMMA]
-    k_ce__35 = q0__5 / (q1_max__35 * gamma__35)
-    return__35 = (k_se__5 * v_mt_n__28 / cos_a__5 - psi1__28 / q1_max__35, k_se__5 / (cos_a__5 * cos_a__5) + k_pe__5 + k_ce__35 + k_geom__28)
+    k_geom__28 = fibre_force__28 * return__34 * l_opt__28 / l_m__5
+    k_ce__35 = q0__5 / (q1_max__28 * gamma__28)
+    return__35 = (k_se__5 * v_mt_n__28 / cos_a__5 - psi1__28 / q1_max__28, k_se__5 / (cos_a__5 * cos_a__5) + k_pe__5 + k_ce__35 + k_geom__28)
     numerator__28, stiffness__28 = return__35
     return__28 = (psi0__28, psi1__28, psi2__28, numerator__28, stiffness__28)
     psi0__27, psi1__27, psi2__27, numerator__27, stiffness__27 = return__28
     v_n__27 = numerator__27 / stiffness__27
-    v_n__27 = where(p[NO_TENDON] > 0.5, v_mt / p[L_OPT], v_n__27)
-    w__36 = v_n__27 / p[GAMMA]
-    return__36 = (psi0__27, psi1__27 + w__36 * q0__5, psi2__27 + 2.0 * w__36 * q1__5)
-    dq0__27, dq1__27, dq2__27 = return__36
-    return__27 = (dq0__27, dq1__27, dq2__27, v_n__27 * p[L_OPT])
+    return__36 = no_tendon__27 > 0.5
+    v_n__27 = where(return__36, v_mt / l_opt__27, v_n__27)
+    w__37 = v_n__27 / gamma__27
+    return__37 = (psi0__27, psi1__27 + w__37 * q0__5, psi2__27 + 2.0 * w__37 * q1__5)
+    dq0__27, dq1__27, dq2__27 = return__37
+    return__27 = (dq0__27, dq1__27, dq2__27, v_n__27 * l_opt__27)
     dq0__5, dq1__5, dq2__5, dl__5 = return__27
-    u_min__38 = p[U_MIN]
-    return__38 = fmax(u, u_min__38)
-    tau_rise__39 = p[TAU_ACT]
-    tau_fall__39 = p[TAU_DEACT]
-    switch_width__39 = p[SWITCH_WIDTH]
-    value__40 = return__38 - c__5
-    diff__41 = return__38 - c__5
-    if switch_width__39 > 0.0:
-        return__41 = tau_fall__39 + (tau_rise__39 - tau_fall__39) * 0.5 * (1.0 + tanh(diff__41 / switch_width__39))
+    u_min__38, tau_act__38, tau_deact__38, width__38, maximal__38 = (p[U_MIN], p[TAU_ACT], p[TAU_DEACT], p[SWITCH_WIDTH], p[MAXIMAL])
+    return__39 = fmax(u, u_min__38)
+    value__41 = return__39 - c__5
+    diff__42 = return__39 - c__5
+    if width__38 > 0.0:
+        return__42 = tau_deact__38 + (tau_act__38 - tau_deact__38) * 0.5 * (1.0 + tanh(diff__42 / width__38))
     else:
-        return__41 = where(diff__41 > 0.0, tau_rise__39, tau_fall__39)
-    return__39 = value__40 / return__41
-    rate__37 = return__39
-    return__37 = where(p[MAXIMAL] > 0.5, 0.0, rate__37)
-    tau_rise__43 = p[TAU_FAC]
-    tau_fall__43 = p[TAU_DEF]
-    switch_width__43 = p[SWITCH_WIDTH]
-    value__44 = c__5 - r__5
-    diff__45 = c__5 - r__5
-    if switch_width__43 > 0.0:
-        return__45 = tau_fall__43 + (tau_rise__43 - tau_fall__43) * 0.5 * (1.0 + tanh(diff__45 / switch_width__43))
+        return__42 = where(diff__42 > 0.0, tau_act__38, tau_deact__38)
+    return__40 = value__41 / return__42
+    rate__38 = return__40
+    return__43 = maximal__38 > 0.5
+    return__38 = where(return__43, 0.0, rate__38)
+    tau_rise__45 = p[TAU_FAC]
+    tau_fall__45 = p[TAU_DEF]
+    switch_width__45 = p[SWITCH_WIDTH]
+    value__46 = c__5 - r__5
+    diff__47 = c__5 - r__5
+    if switch_width__45 > 0.0:
+        return__47 = tau_fall__45 + (tau_rise__45 - tau_fall__45) * 0.5 * (1.0 + tanh(diff__47 / switch_width__45))
     else:
-        return__45 = where(diff__45 > 0.0, tau_rise__43, tau_fall__43)
-    return__43 = value__44 / return__45
-    return__42 = return__43
-    return__5 = (return__37, return__42, dq0__5, dq1__5, dq2__5, dl__5)
+        return__47 = where(diff__47 > 0.0, tau_rise__45, tau_fall__45)
+    return__45 = value__46 / return__47
+    return__44 = return__45
+    return__5 = (return__38, return__44, dq0__5, dq1__5, dq2__5, dl__5)
     d = return__5
     for i in range(len(d)):
         out[i] = d[i]
@@ -796,11 +795,11 @@ def dopri5_finish_cafaxc_own_prescribed(x0, t_out, segments, smooth, p, inp, rto
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -1153,11 +1152,11 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -1586,14 +1585,16 @@ def segment_system_own_cafaxc_rhs(t, t_lo, x, p, inp, out):
     return__5 = (f_l__5, f_pe__5, k_pe__5, f_t__5, k_t__5, cos_a__5)
     f_l__4, f_pe__4, k_pe__4, f_t__4, k_t__4, cos_a__4 = return__5
     k_se__4 = k_t__4 * p[L_OPT] / p[SE_SLACK]
-    mu__28 = p[MU]
-    return__28 = mu__28 + r__4 * (1.0 - mu__28)
+    l_opt__26, gamma__26, no_tendon__26 = (p[L_OPT], p[GAMMA], p[NO_TENDON])
+    mu__27, f1__27, g1__27, g2__27, g3__27 = (p[MU], p[F1], p[G1], p[G2], p[G3])
+    l_opt__27, q1_max__27, gamma__27 = (p[L_OPT], p[Q1_MAX], p[GAMMA])
+    return__28 = mu__27 + r__4 * (1.0 - mu__27)
     s__27 = return__28
     available__29 = r__4 * f_l__4
-    f1__29 = s__27 * p[F1]
-    g1__29 = s__27 * p[G1]
-    g2__29 = s__27 * p[G2]
-    g3__29 = s__27 * p[G3]
+    f1__29 = s__27 * f1__27
+    g1__29 = s__27 * g1__27
+    g2__29 = s__27 * g2__27
+    g3__29 = s__27 * g3__27
     q0c__30 = fmax(q0__4, Q0_FLOOR)
     p__30 = q1__4 / q0c__30
     q__30 = sqrt(fmax(q2__4 / q0c__30 - p__30 * p__30, VARIANCE_FLOOR))
@@ -1626,78 +1627,70 @@ def segment_system_own_cafaxc_rhs(t, t_lo, x, p, inp, out):
     phi0__29, phi1__29, phi2__29 = return__30
     return__29 = (available__29 * f1__29 / 2.0 - phi0__29, available__29 * f1__29 / 3.0 - phi1__29, available__29 * f1__29 / 4.0 - phi2__29)
     psi0__27, psi1__27, psi2__27 = return__29
-    v_mt_n__27 = v_mt / p[L_OPT]
-    fibre_force__27 = q1__4 / p[Q1_MAX] + f_pe__4
+    v_mt_n__27 = v_mt / l_opt__27
+    fibre_force__27 = q1__4 / q1_max__27 + f_pe__4
     return__33 = (1.0 - cos_a__4 * cos_a__4) / (cos_a__4 * cos_a__4)
-    k_geom__27 = fibre_force__27 * return__33 * p[L_OPT] / l_m__4
-    q1_max__34 = p[Q1_MAX]
-    gamma__34 = p[GAMMA]
-    k_ce__34 = q0__4 / (q1_max__34 * gamma__34)
-    return__34 = (k_se__4 * v_mt_n__27 / cos_a__4 - psi1__27 / q1_max__34, k_se__4 / (cos_a__4 * cos_a__4) + k_pe__4 + k_ce__34 + k_geom__27)
+    k_geom__27 = fibre_force__27 * return__33 * l_opt__27 / l_m__4
+    k_ce__34 = q0__4 / (q1_max__27 * gamma__27)
+    return__34 = (k_se__4 * v_mt_n__27 / cos_a__4 - psi1__27 / q1_max__27, k_se__4 / (cos_a__4 * cos_a__4) + k_pe__4 + k_ce__34 + k_geom__27)
     numerator__27, stiffness__27 = return__34
     return__27 = (psi0__27, psi1__27, psi2__27, numerator__27, stiffness__27)
     psi0__26, psi1__26, psi2__26, numerator__26, stiffness__26 = return__27
     v_n__26 = numerator__26 / stiffness__26
-    v_n__26 = where(p[NO_TENDON] > 0.5, v_mt / p[L_OPT], v_n__26)
-    w__35 = v_n__26 / p[GAMMA]
-    return__35 = (psi0__26, psi1__26 + w__35 * q0__4, psi2__26 + 2.0 * w__35 * q1__4)
-    dq0__26, dq1__26, dq2__26 = return__35
-    return__26 = (dq0__26, dq1__26, dq2__26, v_n__26 * p[L_OPT])
+    return__35 = no_tendon__26 > 0.5
+    v_n__26 = where(return__35, v_mt / l_opt__26, v_n__26)
+    w__36 = v_n__26 / gamma__26
+    return__36 = (psi0__26, psi1__26 + w__36 * q0__4, psi2__26 + 2.0 * w__36 * q1__4)
+    dq0__26, dq1__26, dq2__26 = return__36
+    return__26 = (dq0__26, dq1__26, dq2__26, v_n__26 * l_opt__26)
     dq0__4, dq1__4, dq2__4, dl__4 = return__26
-    u_min__37 = p[U_MIN]
-    return__37 = fmax(u, u_min__37)
-    tau_rise__38 = p[TAU_ACT]
-    tau_fall__38 = p[TAU_DEACT]
-    switch_width__38 = p[SWITCH_WIDTH]
-    value__39 = return__37 - c__4
-    diff__40 = return__37 - c__4
-    if switch_width__38 > 0.0:
-        return__40 = tau_fall__38 + (tau_rise__38 - tau_fall__38) * 0.5 * (1.0 + tanh(diff__40 / switch_width__38))
+    u_min__37, tau_act__37, tau_deact__37, width__37, maximal__37 = (p[U_MIN], p[TAU_ACT], p[TAU_DEACT], p[SWITCH_WIDTH], p[MAXIMAL])
+    return__38 = fmax(u, u_min__37)
+    value__40 = return__38 - c__4
+    diff__41 = return__38 - c__4
+    if width__37 > 0.0:
+        return__41 = tau_deact__37 + (tau_act__37 - tau_deact__37) * 0.5 * (1.0 + tanh(diff__41 / width__37))
     else:
-        return__40 = where(diff__40 > 0.0, tau_rise__38, tau_fall__38)
-    return__38 = value__39 / return__40
-    rate__36 = return__38
-    return__36 = where(p[MAXIMAL] > 0.5, 0.0, rate__36)
-    tau_rise__42 = p[TAU_FAC]
-    tau_fall__42 = p[TAU_DEF]
-    switch_width__42 = p[SWITCH_WIDTH]
-    value__43 = c__4 - r__4
-    diff__44 = c__4 - r__4
-    if switch_width__42 > 0.0:
-        return__44 = tau_fall__42 + (tau_rise__42 - tau_fall__42) * 0.5 * (1.0 + tanh(diff__44 / switch_width__42))
+        return__41 = where(diff__41 > 0.0, tau_act__37, tau_deact__37)
+    return__39 = value__40 / return__41
+    rate__37 = return__39
+    return__42 = maximal__37 > 0.5
+    return__37 = where(return__42, 0.0, rate__37)
+    tau_rise__44 = p[TAU_FAC]
+    tau_fall__44 = p[TAU_DEF]
+    switch_width__44 = p[SWITCH_WIDTH]
+    value__45 = c__4 - r__4
+    diff__46 = c__4 - r__4
+    if switch_width__44 > 0.0:
+        return__46 = tau_fall__44 + (tau_rise__44 - tau_fall__44) * 0.5 * (1.0 + tanh(diff__46 / switch_width__44))
     else:
-        return__44 = where(diff__44 > 0.0, tau_rise__42, tau_fall__42)
-    return__42 = value__43 / return__44
-    return__41 = return__42
-    return__4 = (return__36, return__41, dq0__4, dq1__4, dq2__4, dl__4)
+        return__46 = where(diff__46 > 0.0, tau_rise__44, tau_fall__44)
+    return__44 = value__45 / return__46
+    return__43 = return__44
+    return__4 = (return__37, return__43, dq0__4, dq1__4, dq2__4, dl__4)
     d = return__4
     for i in range(len(d)):
         out[i] = d[i]
-    l_m__45 = x[n_muscle - 1]
-    height__48 = p[PENNATION_H]
-    s__48 = height__48 / l_m__45
-    return__48 = sqrt(fmax(1.0 - s__48 * s__48, MIN_COSINE * MIN_COSINE))
-    return__47 = return__48
-    return__46 = (l_mt - l_m__45 * return__47 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__45 = return__46
-    value__49 = p[F_MAX]
-    toe_strain__50 = p[SE_TOE_STRAIN]
-    toe_force__50 = p[SE_TOE_FORCE]
-    stiffness__50 = p[SE_STIFFNESS]
-    shape__50 = p[SE_SHAPE]
-    exp_shape__50 = p[SE_EXP_SHAPE]
-    toe__50 = toe_force__50 / (exp_shape__50 - 1.0) * (exp(shape__50 * fmin(eps__45, toe_strain__50) / toe_strain__50) - 1.0)
-    linear__50 = toe_force__50 + stiffness__50 * (eps__45 - toe_strain__50)
-    return__50 = where(eps__45 <= 0.0, 0.0, where(eps__45 < toe_strain__50, toe__50, linear__50))
-    return__45 = value__49 * return__50
-    f_se = return__45
+    l_m__47 = x[n_muscle - 1]
+    f_max__47, toe_strain__47, toe_force__47, stiffness__47, shape__47, exp_shape__47 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__50 = p[PENNATION_H]
+    s__50 = height__50 / l_m__47
+    return__50 = sqrt(fmax(1.0 - s__50 * s__50, MIN_COSINE * MIN_COSINE))
+    return__49 = return__50
+    return__48 = (l_mt - l_m__47 * return__49 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__47 = return__48
+    toe__51 = toe_force__47 / (exp_shape__47 - 1.0) * (exp(shape__47 * fmin(eps__47, toe_strain__47) / toe_strain__47) - 1.0)
+    linear__51 = toe_force__47 + stiffness__47 * (eps__47 - toe_strain__47)
+    return__51 = where(eps__47 <= 0.0, 0.0, where(eps__47 < toe_strain__47, toe__51, linear__51))
+    return__47 = f_max__47 * return__51
+    f_se = return__47
     out[n_muscle] = omega
-    moment_arm__51 = p[MOMENT_ARM]
-    inertia__51 = seg[0]
-    gravity_moment__51 = seg[1]
-    hang_angle__51 = seg[2]
-    return__51 = (-moment_arm__51 * f_se + gravity_moment__51 * sin(hang_angle__51 - angle)) / inertia__51
-    out[n_muscle + 1] = return__51
+    moment_arm__52 = p[MOMENT_ARM]
+    inertia__52 = seg[0]
+    gravity_moment__52 = seg[1]
+    hang_angle__52 = seg[2]
+    return__52 = (-moment_arm__52 * f_se + gravity_moment__52 * sin(hang_angle__52 - angle)) / inertia__52
+    out[n_muscle + 1] = return__52
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
@@ -1774,11 +1767,11 @@ def dopri5_finish_cafaxc_own_segment(x0, t_out, segments, smooth, p, inp, rtol, 
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:

@@ -35,12 +35,12 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'engines/kernel_specs.py': 'd1f886e84e8dcc85',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/elements.py': 'd7f065ff659bb4b2',
-    'equations/hill.py': '9235e731d0aed3e0',
+    'equations/hill.py': '6534e3476e839335',
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
     'models/catalog.py': 'caac419be6409e0d',
-    'models/stages.py': '6b2761f3abebc1e8',
-    'ops.py': 'd2d0613e8d4c8262',
+    'models/stages.py': 'd4e161e53e10d27b',
+    'ops.py': '6f4de9b859904c48',
 }
 BOUND = ()  # names the loader binds (values without a source form)
 ACTIVATION_EXPONENT = 0.3
@@ -151,11 +151,11 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -350,75 +350,65 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
         x__26 = x_out__25[i__25]
         l_mt__26 = l_mt__23[i__25]
         l_m__27 = x__26[_HILL_L]
+        f_max__28, toe_strain__28, toe_force__28, stiffness__28, shape__28, exp_shape__28 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
         height__31 = p__25[PENNATION_H]
         s__31 = height__31 / l_m__27
         return__31 = sqrt(fmax(1.0 - s__31 * s__31, MIN_COSINE * MIN_COSINE))
         return__30 = return__31
         return__29 = (l_mt__26 - l_m__27 * return__30 - p__25[SE_SLACK]) / p__25[SE_SLACK]
         eps__28 = return__29
-        value__32 = p__25[F_MAX]
-        toe_strain__33 = p__25[SE_TOE_STRAIN]
-        toe_force__33 = p__25[SE_TOE_FORCE]
-        stiffness__33 = p__25[SE_STIFFNESS]
-        shape__33 = p__25[SE_SHAPE]
-        exp_shape__33 = p__25[SE_EXP_SHAPE]
-        toe__33 = toe_force__33 / (exp_shape__33 - 1.0) * (exp(shape__33 * fmin(eps__28, toe_strain__33) / toe_strain__33) - 1.0)
-        linear__33 = toe_force__33 + stiffness__33 * (eps__28 - toe_strain__33)
-        return__33 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__33, toe__33, linear__33))
-        return__28 = value__32 * return__33
-        l_opt__35 = p__25[L_OPT]
-        f_max__35 = p__25[F_MAX]
-        slack__35 = p__25[PE_SLACK]
-        max_length__35 = p__25[PE_MAX]
-        width__35 = p__25[PE_WIDTH]
-        return__36 = f_max__35 / ipow((max_length__35 - slack__35) * l_opt__35, 2)
-        k0__35 = return__36
-        d__35 = l_m__27 - slack__35 * l_opt__35
-        if width__35 > 0.0:
-            w__35 = width__35 * l_opt__35
-            ds__35 = 0.5 * (d__35 + sqrt(d__35 * d__35 + w__35 * w__35))
-            return__35 = k0__35 * ds__35 * ds__35
+        toe__32 = toe_force__28 / (exp_shape__28 - 1.0) * (exp(shape__28 * fmin(eps__28, toe_strain__28) / toe_strain__28) - 1.0)
+        linear__32 = toe_force__28 + stiffness__28 * (eps__28 - toe_strain__28)
+        return__32 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__28, toe__32, linear__32))
+        return__28 = f_max__28 * return__32
+        l_opt__34 = p__25[L_OPT]
+        f_max__34 = p__25[F_MAX]
+        slack__34 = p__25[PE_SLACK]
+        max_length__34 = p__25[PE_MAX]
+        width__34 = p__25[PE_WIDTH]
+        return__35 = f_max__34 / ipow((max_length__34 - slack__34) * l_opt__34, 2)
+        k0__34 = return__35
+        d__34 = l_m__27 - slack__34 * l_opt__34
+        if width__34 > 0.0:
+            w__34 = width__34 * l_opt__34
+            ds__34 = 0.5 * (d__34 + sqrt(d__34 * d__34 + w__34 * w__34))
+            return__34 = k0__34 * ds__34 * ds__34
         else:
-            return__35 = where(d__35 > 0.0, k0__35 * d__35 * d__35, 0.0)
-        return__34 = return__35
-        height__41 = p__25[PENNATION_H]
-        s__41 = height__41 / l_m__27
-        return__41 = sqrt(fmax(1.0 - s__41 * s__41, MIN_COSINE * MIN_COSINE))
-        return__40 = return__41
-        return__39 = (l_mt__26 - l_m__27 * return__40 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__38 = return__39
-        value__42 = p__25[F_MAX]
-        toe_strain__43 = p__25[SE_TOE_STRAIN]
-        toe_force__43 = p__25[SE_TOE_FORCE]
-        stiffness__43 = p__25[SE_STIFFNESS]
-        shape__43 = p__25[SE_SHAPE]
-        exp_shape__43 = p__25[SE_EXP_SHAPE]
-        toe__43 = toe_force__43 / (exp_shape__43 - 1.0) * (exp(shape__43 * fmin(eps__38, toe_strain__43) / toe_strain__43) - 1.0)
-        linear__43 = toe_force__43 + stiffness__43 * (eps__38 - toe_strain__43)
-        return__43 = where(eps__38 <= 0.0, 0.0, where(eps__38 < toe_strain__43, toe__43, linear__43))
-        return__38 = value__42 * return__43
-        height__45 = p__25[PENNATION_H]
-        s__45 = height__45 / l_m__27
-        return__45 = sqrt(fmax(1.0 - s__45 * s__45, MIN_COSINE * MIN_COSINE))
-        return__44 = return__45
-        value__46 = return__38 / return__44
-        l_opt__48 = p__25[L_OPT]
-        f_max__48 = p__25[F_MAX]
-        slack__48 = p__25[PE_SLACK]
-        max_length__48 = p__25[PE_MAX]
-        width__48 = p__25[PE_WIDTH]
-        return__49 = f_max__48 / ipow((max_length__48 - slack__48) * l_opt__48, 2)
-        k0__48 = return__49
-        d__48 = l_m__27 - slack__48 * l_opt__48
-        if width__48 > 0.0:
-            w__48 = width__48 * l_opt__48
-            ds__48 = 0.5 * (d__48 + sqrt(d__48 * d__48 + w__48 * w__48))
-            return__48 = k0__48 * ds__48 * ds__48
+            return__34 = where(d__34 > 0.0, k0__34 * d__34 * d__34, 0.0)
+        return__33 = return__34
+        f_max__37, toe_strain__37, toe_force__37, stiffness__37, shape__37, exp_shape__37 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__40 = p__25[PENNATION_H]
+        s__40 = height__40 / l_m__27
+        return__40 = sqrt(fmax(1.0 - s__40 * s__40, MIN_COSINE * MIN_COSINE))
+        return__39 = return__40
+        return__38 = (l_mt__26 - l_m__27 * return__39 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__37 = return__38
+        toe__41 = toe_force__37 / (exp_shape__37 - 1.0) * (exp(shape__37 * fmin(eps__37, toe_strain__37) / toe_strain__37) - 1.0)
+        linear__41 = toe_force__37 + stiffness__37 * (eps__37 - toe_strain__37)
+        return__41 = where(eps__37 <= 0.0, 0.0, where(eps__37 < toe_strain__37, toe__41, linear__41))
+        return__37 = f_max__37 * return__41
+        height__43 = p__25[PENNATION_H]
+        s__43 = height__43 / l_m__27
+        return__43 = sqrt(fmax(1.0 - s__43 * s__43, MIN_COSINE * MIN_COSINE))
+        return__42 = return__43
+        value__44 = return__37 / return__42
+        l_opt__46 = p__25[L_OPT]
+        f_max__46 = p__25[F_MAX]
+        slack__46 = p__25[PE_SLACK]
+        max_length__46 = p__25[PE_MAX]
+        width__46 = p__25[PE_WIDTH]
+        return__47 = f_max__46 / ipow((max_length__46 - slack__46) * l_opt__46, 2)
+        k0__46 = return__47
+        d__46 = l_m__27 - slack__46 * l_opt__46
+        if width__46 > 0.0:
+            w__46 = width__46 * l_opt__46
+            ds__46 = 0.5 * (d__46 + sqrt(d__46 * d__46 + w__46 * w__46))
+            return__46 = k0__46 * ds__46 * ds__46
         else:
-            return__48 = where(d__48 > 0.0, k0__48 * d__48 * d__48, 0.0)
-        return__47 = return__48
-        return__37 = fmax(value__46 - return__47, 0.0)
-        return__27 = (return__28, return__34, return__37)
+            return__46 = where(d__46 > 0.0, k0__46 * d__46 * d__46, 0.0)
+        return__45 = return__46
+        return__36 = fmax(value__44 - return__45, 0.0)
+        return__27 = (return__28, return__33, return__36)
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -462,41 +452,36 @@ def system_hill_rhs(t, t_lo, x, p, inp, out):
     return__3 = (value__3, slope__3)
     l_mt, v_mt = return__3
     a__5, l_m__5 = (x[_HILL_A], x[_HILL_L])
-    u_min__7 = p[U_MIN]
-    return__7 = fmax(u, u_min__7)
-    tau_rise__8 = p[TAU_ACT]
-    tau_fall__8 = p[TAU_DEACT]
-    switch_width__8 = p[SWITCH_WIDTH]
+    u_min__6, tau_act__6, tau_deact__6, width__6, maximal__6 = (p[U_MIN], p[TAU_ACT], p[TAU_DEACT], p[SWITCH_WIDTH], p[MAXIMAL])
+    return__7 = fmax(u, u_min__6)
     value__9 = return__7 - a__5
     diff__10 = return__7 - a__5
-    if switch_width__8 > 0.0:
-        return__10 = tau_fall__8 + (tau_rise__8 - tau_fall__8) * 0.5 * (1.0 + tanh(diff__10 / switch_width__8))
+    if width__6 > 0.0:
+        return__10 = tau_deact__6 + (tau_act__6 - tau_deact__6) * 0.5 * (1.0 + tanh(diff__10 / width__6))
     else:
-        return__10 = where(diff__10 > 0.0, tau_rise__8, tau_fall__8)
+        return__10 = where(diff__10 > 0.0, tau_act__6, tau_deact__6)
     return__8 = value__9 / return__10
     rate__6 = return__8
-    return__6 = where(p[MAXIMAL] > 0.5, 0.0, rate__6)
-    height__16 = p[PENNATION_H]
-    s__16 = height__16 / l_m__5
-    return__16 = sqrt(fmax(1.0 - s__16 * s__16, MIN_COSINE * MIN_COSINE))
-    return__15 = return__16
-    return__14 = (l_mt - l_m__5 * return__15 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__13 = return__14
-    value__17 = p[F_MAX]
-    toe_strain__18 = p[SE_TOE_STRAIN]
-    toe_force__18 = p[SE_TOE_FORCE]
-    stiffness__18 = p[SE_STIFFNESS]
-    shape__18 = p[SE_SHAPE]
-    exp_shape__18 = p[SE_EXP_SHAPE]
-    toe__18 = toe_force__18 / (exp_shape__18 - 1.0) * (exp(shape__18 * fmin(eps__13, toe_strain__18) / toe_strain__18) - 1.0)
-    linear__18 = toe_force__18 + stiffness__18 * (eps__13 - toe_strain__18)
-    return__18 = where(eps__13 <= 0.0, 0.0, where(eps__13 < toe_strain__18, toe__18, linear__18))
-    return__13 = value__17 * return__18
+    return__11 = maximal__6 > 0.5
+    return__6 = where(return__11, 0.0, rate__6)
+    f_max__12, l_opt__12, v_max__12, guarded__12 = (p[F_MAX], p[L_OPT], p[V_MAX], p[HILL_GUARD])
+    curvature__12, asymptote__12, slope__12 = (p[HILL_CURVATURE], p[HILL_ASYMPTOTE], p[HILL_SLOPE])
+    f_max__14, toe_strain__14, toe_force__14, stiffness__14, shape__14, exp_shape__14 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__17 = p[PENNATION_H]
+    s__17 = height__17 / l_m__5
+    return__17 = sqrt(fmax(1.0 - s__17 * s__17, MIN_COSINE * MIN_COSINE))
+    return__16 = return__17
+    return__15 = (l_mt - l_m__5 * return__16 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__14 = return__15
+    toe__18 = toe_force__14 / (exp_shape__14 - 1.0) * (exp(shape__14 * fmin(eps__14, toe_strain__14) / toe_strain__14) - 1.0)
+    linear__18 = toe_force__14 + stiffness__14 * (eps__14 - toe_strain__14)
+    return__18 = where(eps__14 <= 0.0, 0.0, where(eps__14 < toe_strain__14, toe__18, linear__18))
+    return__14 = f_max__14 * return__18
     height__20 = p[PENNATION_H]
     s__20 = height__20 / l_m__5
     return__20 = sqrt(fmax(1.0 - s__20 * s__20, MIN_COSINE * MIN_COSINE))
     return__19 = return__20
-    value__21 = return__13 / return__19
+    value__21 = return__14 / return__19
     l_opt__23 = p[L_OPT]
     f_max__23 = p[F_MAX]
     slack__23 = p[PE_SLACK]
@@ -512,35 +497,35 @@ def system_hill_rhs(t, t_lo, x, p, inp, out):
     else:
         return__23 = where(d__23 > 0.0, k0__23 * d__23 * d__23, 0.0)
     return__22 = return__23
-    return__12 = fmax(value__21 - return__22, 0.0)
-    force__11 = return__12 / p[F_MAX]
-    value__26 = p[FIXED_OVERLAP] > 0.5
+    return__13 = fmax(value__21 - return__22, 0.0)
+    force__12 = return__13 / f_max__12
+    flag__26 = p[FIXED_OVERLAP]
+    return__26 = flag__26 > 0.5
     value__27 = p[FIXED_OVERLAP_VALUE]
     l_opt__28 = p[L_OPT]
     width__28 = p[FL_WIDTH]
     lam__28 = l_m__5 / l_opt__28
     return__28 = where(fabs(lam__28 - 1.0) <= width__28, 1.0 - ipow(lam__28 - 1.0, 2) / ipow(width__28, 2), 0.0)
-    return__25 = where(value__26, value__27, return__28)
+    return__25 = where(return__26, value__27, return__28)
     a__29 = a__5
-    v_max__29 = p[V_MAX]
-    curvature__29 = p[HILL_CURVATURE]
-    asymptote__29 = p[HILL_ASYMPTOTE]
-    slope_factor__29 = p[HILL_SLOPE]
-    guarded__29 = p[HILL_GUARD]
     a__29 = fmax(a__29, 1e-12)
-    curv_a__29 = curvature__29 * a__29 ** (-ACTIVATION_EXPONENT)
-    y_raw__29 = force__11 / a__29
-    y__29 = fmin(y_raw__29, return__25 * asymptote__29 * (1.0 - ECCENTRIC_GUARD)) if guarded__29 != 0.0 else y_raw__29
-    vc__29 = v_max__29 * curvature__29 * (y__29 - return__25) / (y__29 + curv_a__29)
+    curv_a__29 = curvature__12 * a__29 ** (-ACTIVATION_EXPONENT)
+    y_raw__29 = force__12 / a__29
+    return__30 = guarded__12 > 0.5
+    if return__30:
+        y__29 = fmin(y_raw__29, return__25 * asymptote__12 * (1.0 - ECCENTRIC_GUARD))
+    else:
+        y__29 = y_raw__29
+    vc__29 = v_max__12 * curvature__12 * (y__29 - return__25) / (y__29 + curv_a__29)
     safe_iso__29 = where(return__25 > 0.0, return__25, 1.0)
-    ce__29 = v_max__29 * curvature__29 * ipow(safe_iso__29, 2) * ipow(asymptote__29 - 1.0, 2) / (slope_factor__29 * (safe_iso__29 + curv_a__29))
-    gap__29 = safe_iso__29 * asymptote__29 - y__29
-    ecc__29 = ce__29 * (1.0 / where(gap__29 != 0.0, gap__29, 1e-300) - 1.0 / (safe_iso__29 * (asymptote__29 - 1.0)))
+    ce__29 = v_max__12 * curvature__12 * ipow(safe_iso__29, 2) * ipow(asymptote__12 - 1.0, 2) / (slope__12 * (safe_iso__29 + curv_a__29))
+    gap__29 = safe_iso__29 * asymptote__12 - y__29
+    ecc__29 = ce__29 * (1.0 / where(gap__29 != 0.0, gap__29, 1e-300) - 1.0 / (safe_iso__29 * (asymptote__12 - 1.0)))
     v__29 = where(vc__29 < 0.0, vc__29, where(y__29 == return__25, 0.0, ecc__29))
     return__29 = where(return__25 > 0.0, v__29, 0.0)
-    v__11 = return__29
-    return__11 = v__11 * p[L_OPT]
-    return__5 = (return__6, return__11)
+    v__12 = return__29
+    return__12 = v__12 * l_opt__12
+    return__5 = (return__6, return__12)
     d = return__5
     for i in range(len(d)):
         out[i] = d[i]
@@ -620,11 +605,11 @@ def dopri5_finish_hill_prescribed(x0, t_out, segments, smooth, p, inp, rtol, ato
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -819,75 +804,65 @@ def dopri5_finish_hill_prescribed(x0, t_out, segments, smooth, p, inp, rtol, ato
         x__26 = x_out__25[i__25]
         l_mt__26 = l_mt__23[i__25]
         l_m__27 = x__26[_HILL_L]
+        f_max__28, toe_strain__28, toe_force__28, stiffness__28, shape__28, exp_shape__28 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
         height__31 = p__25[PENNATION_H]
         s__31 = height__31 / l_m__27
         return__31 = sqrt(fmax(1.0 - s__31 * s__31, MIN_COSINE * MIN_COSINE))
         return__30 = return__31
         return__29 = (l_mt__26 - l_m__27 * return__30 - p__25[SE_SLACK]) / p__25[SE_SLACK]
         eps__28 = return__29
-        value__32 = p__25[F_MAX]
-        toe_strain__33 = p__25[SE_TOE_STRAIN]
-        toe_force__33 = p__25[SE_TOE_FORCE]
-        stiffness__33 = p__25[SE_STIFFNESS]
-        shape__33 = p__25[SE_SHAPE]
-        exp_shape__33 = p__25[SE_EXP_SHAPE]
-        toe__33 = toe_force__33 / (exp_shape__33 - 1.0) * (exp(shape__33 * fmin(eps__28, toe_strain__33) / toe_strain__33) - 1.0)
-        linear__33 = toe_force__33 + stiffness__33 * (eps__28 - toe_strain__33)
-        return__33 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__33, toe__33, linear__33))
-        return__28 = value__32 * return__33
-        l_opt__35 = p__25[L_OPT]
-        f_max__35 = p__25[F_MAX]
-        slack__35 = p__25[PE_SLACK]
-        max_length__35 = p__25[PE_MAX]
-        width__35 = p__25[PE_WIDTH]
-        return__36 = f_max__35 / ipow((max_length__35 - slack__35) * l_opt__35, 2)
-        k0__35 = return__36
-        d__35 = l_m__27 - slack__35 * l_opt__35
-        if width__35 > 0.0:
-            w__35 = width__35 * l_opt__35
-            ds__35 = 0.5 * (d__35 + sqrt(d__35 * d__35 + w__35 * w__35))
-            return__35 = k0__35 * ds__35 * ds__35
+        toe__32 = toe_force__28 / (exp_shape__28 - 1.0) * (exp(shape__28 * fmin(eps__28, toe_strain__28) / toe_strain__28) - 1.0)
+        linear__32 = toe_force__28 + stiffness__28 * (eps__28 - toe_strain__28)
+        return__32 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__28, toe__32, linear__32))
+        return__28 = f_max__28 * return__32
+        l_opt__34 = p__25[L_OPT]
+        f_max__34 = p__25[F_MAX]
+        slack__34 = p__25[PE_SLACK]
+        max_length__34 = p__25[PE_MAX]
+        width__34 = p__25[PE_WIDTH]
+        return__35 = f_max__34 / ipow((max_length__34 - slack__34) * l_opt__34, 2)
+        k0__34 = return__35
+        d__34 = l_m__27 - slack__34 * l_opt__34
+        if width__34 > 0.0:
+            w__34 = width__34 * l_opt__34
+            ds__34 = 0.5 * (d__34 + sqrt(d__34 * d__34 + w__34 * w__34))
+            return__34 = k0__34 * ds__34 * ds__34
         else:
-            return__35 = where(d__35 > 0.0, k0__35 * d__35 * d__35, 0.0)
-        return__34 = return__35
-        height__41 = p__25[PENNATION_H]
-        s__41 = height__41 / l_m__27
-        return__41 = sqrt(fmax(1.0 - s__41 * s__41, MIN_COSINE * MIN_COSINE))
-        return__40 = return__41
-        return__39 = (l_mt__26 - l_m__27 * return__40 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__38 = return__39
-        value__42 = p__25[F_MAX]
-        toe_strain__43 = p__25[SE_TOE_STRAIN]
-        toe_force__43 = p__25[SE_TOE_FORCE]
-        stiffness__43 = p__25[SE_STIFFNESS]
-        shape__43 = p__25[SE_SHAPE]
-        exp_shape__43 = p__25[SE_EXP_SHAPE]
-        toe__43 = toe_force__43 / (exp_shape__43 - 1.0) * (exp(shape__43 * fmin(eps__38, toe_strain__43) / toe_strain__43) - 1.0)
-        linear__43 = toe_force__43 + stiffness__43 * (eps__38 - toe_strain__43)
-        return__43 = where(eps__38 <= 0.0, 0.0, where(eps__38 < toe_strain__43, toe__43, linear__43))
-        return__38 = value__42 * return__43
-        height__45 = p__25[PENNATION_H]
-        s__45 = height__45 / l_m__27
-        return__45 = sqrt(fmax(1.0 - s__45 * s__45, MIN_COSINE * MIN_COSINE))
-        return__44 = return__45
-        value__46 = return__38 / return__44
-        l_opt__48 = p__25[L_OPT]
-        f_max__48 = p__25[F_MAX]
-        slack__48 = p__25[PE_SLACK]
-        max_length__48 = p__25[PE_MAX]
-        width__48 = p__25[PE_WIDTH]
-        return__49 = f_max__48 / ipow((max_length__48 - slack__48) * l_opt__48, 2)
-        k0__48 = return__49
-        d__48 = l_m__27 - slack__48 * l_opt__48
-        if width__48 > 0.0:
-            w__48 = width__48 * l_opt__48
-            ds__48 = 0.5 * (d__48 + sqrt(d__48 * d__48 + w__48 * w__48))
-            return__48 = k0__48 * ds__48 * ds__48
+            return__34 = where(d__34 > 0.0, k0__34 * d__34 * d__34, 0.0)
+        return__33 = return__34
+        f_max__37, toe_strain__37, toe_force__37, stiffness__37, shape__37, exp_shape__37 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__40 = p__25[PENNATION_H]
+        s__40 = height__40 / l_m__27
+        return__40 = sqrt(fmax(1.0 - s__40 * s__40, MIN_COSINE * MIN_COSINE))
+        return__39 = return__40
+        return__38 = (l_mt__26 - l_m__27 * return__39 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__37 = return__38
+        toe__41 = toe_force__37 / (exp_shape__37 - 1.0) * (exp(shape__37 * fmin(eps__37, toe_strain__37) / toe_strain__37) - 1.0)
+        linear__41 = toe_force__37 + stiffness__37 * (eps__37 - toe_strain__37)
+        return__41 = where(eps__37 <= 0.0, 0.0, where(eps__37 < toe_strain__37, toe__41, linear__41))
+        return__37 = f_max__37 * return__41
+        height__43 = p__25[PENNATION_H]
+        s__43 = height__43 / l_m__27
+        return__43 = sqrt(fmax(1.0 - s__43 * s__43, MIN_COSINE * MIN_COSINE))
+        return__42 = return__43
+        value__44 = return__37 / return__42
+        l_opt__46 = p__25[L_OPT]
+        f_max__46 = p__25[F_MAX]
+        slack__46 = p__25[PE_SLACK]
+        max_length__46 = p__25[PE_MAX]
+        width__46 = p__25[PE_WIDTH]
+        return__47 = f_max__46 / ipow((max_length__46 - slack__46) * l_opt__46, 2)
+        k0__46 = return__47
+        d__46 = l_m__27 - slack__46 * l_opt__46
+        if width__46 > 0.0:
+            w__46 = width__46 * l_opt__46
+            ds__46 = 0.5 * (d__46 + sqrt(d__46 * d__46 + w__46 * w__46))
+            return__46 = k0__46 * ds__46 * ds__46
         else:
-            return__48 = where(d__48 > 0.0, k0__48 * d__48 * d__48, 0.0)
-        return__47 = return__48
-        return__37 = fmax(value__46 - return__47, 0.0)
-        return__27 = (return__28, return__34, return__37)
+            return__46 = where(d__46 > 0.0, k0__46 * d__46 * d__46, 0.0)
+        return__45 = return__46
+        return__36 = fmax(value__44 - return__45, 0.0)
+        return__27 = (return__28, return__33, return__36)
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -972,11 +947,11 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -1171,75 +1146,65 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
         x__26 = x_out__25[i__25]
         l_mt__26 = l_mt__23[i__25]
         l_m__27 = x__26[_HILL_L]
+        f_max__28, toe_strain__28, toe_force__28, stiffness__28, shape__28, exp_shape__28 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
         height__31 = p__25[PENNATION_H]
         s__31 = height__31 / l_m__27
         return__31 = sqrt(fmax(1.0 - s__31 * s__31, MIN_COSINE * MIN_COSINE))
         return__30 = return__31
         return__29 = (l_mt__26 - l_m__27 * return__30 - p__25[SE_SLACK]) / p__25[SE_SLACK]
         eps__28 = return__29
-        value__32 = p__25[F_MAX]
-        toe_strain__33 = p__25[SE_TOE_STRAIN]
-        toe_force__33 = p__25[SE_TOE_FORCE]
-        stiffness__33 = p__25[SE_STIFFNESS]
-        shape__33 = p__25[SE_SHAPE]
-        exp_shape__33 = p__25[SE_EXP_SHAPE]
-        toe__33 = toe_force__33 / (exp_shape__33 - 1.0) * (exp(shape__33 * fmin(eps__28, toe_strain__33) / toe_strain__33) - 1.0)
-        linear__33 = toe_force__33 + stiffness__33 * (eps__28 - toe_strain__33)
-        return__33 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__33, toe__33, linear__33))
-        return__28 = value__32 * return__33
-        l_opt__35 = p__25[L_OPT]
-        f_max__35 = p__25[F_MAX]
-        slack__35 = p__25[PE_SLACK]
-        max_length__35 = p__25[PE_MAX]
-        width__35 = p__25[PE_WIDTH]
-        return__36 = f_max__35 / ipow((max_length__35 - slack__35) * l_opt__35, 2)
-        k0__35 = return__36
-        d__35 = l_m__27 - slack__35 * l_opt__35
-        if width__35 > 0.0:
-            w__35 = width__35 * l_opt__35
-            ds__35 = 0.5 * (d__35 + sqrt(d__35 * d__35 + w__35 * w__35))
-            return__35 = k0__35 * ds__35 * ds__35
+        toe__32 = toe_force__28 / (exp_shape__28 - 1.0) * (exp(shape__28 * fmin(eps__28, toe_strain__28) / toe_strain__28) - 1.0)
+        linear__32 = toe_force__28 + stiffness__28 * (eps__28 - toe_strain__28)
+        return__32 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__28, toe__32, linear__32))
+        return__28 = f_max__28 * return__32
+        l_opt__34 = p__25[L_OPT]
+        f_max__34 = p__25[F_MAX]
+        slack__34 = p__25[PE_SLACK]
+        max_length__34 = p__25[PE_MAX]
+        width__34 = p__25[PE_WIDTH]
+        return__35 = f_max__34 / ipow((max_length__34 - slack__34) * l_opt__34, 2)
+        k0__34 = return__35
+        d__34 = l_m__27 - slack__34 * l_opt__34
+        if width__34 > 0.0:
+            w__34 = width__34 * l_opt__34
+            ds__34 = 0.5 * (d__34 + sqrt(d__34 * d__34 + w__34 * w__34))
+            return__34 = k0__34 * ds__34 * ds__34
         else:
-            return__35 = where(d__35 > 0.0, k0__35 * d__35 * d__35, 0.0)
-        return__34 = return__35
-        height__41 = p__25[PENNATION_H]
-        s__41 = height__41 / l_m__27
-        return__41 = sqrt(fmax(1.0 - s__41 * s__41, MIN_COSINE * MIN_COSINE))
-        return__40 = return__41
-        return__39 = (l_mt__26 - l_m__27 * return__40 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__38 = return__39
-        value__42 = p__25[F_MAX]
-        toe_strain__43 = p__25[SE_TOE_STRAIN]
-        toe_force__43 = p__25[SE_TOE_FORCE]
-        stiffness__43 = p__25[SE_STIFFNESS]
-        shape__43 = p__25[SE_SHAPE]
-        exp_shape__43 = p__25[SE_EXP_SHAPE]
-        toe__43 = toe_force__43 / (exp_shape__43 - 1.0) * (exp(shape__43 * fmin(eps__38, toe_strain__43) / toe_strain__43) - 1.0)
-        linear__43 = toe_force__43 + stiffness__43 * (eps__38 - toe_strain__43)
-        return__43 = where(eps__38 <= 0.0, 0.0, where(eps__38 < toe_strain__43, toe__43, linear__43))
-        return__38 = value__42 * return__43
-        height__45 = p__25[PENNATION_H]
-        s__45 = height__45 / l_m__27
-        return__45 = sqrt(fmax(1.0 - s__45 * s__45, MIN_COSINE * MIN_COSINE))
-        return__44 = return__45
-        value__46 = return__38 / return__44
-        l_opt__48 = p__25[L_OPT]
-        f_max__48 = p__25[F_MAX]
-        slack__48 = p__25[PE_SLACK]
-        max_length__48 = p__25[PE_MAX]
-        width__48 = p__25[PE_WIDTH]
-        return__49 = f_max__48 / ipow((max_length__48 - slack__48) * l_opt__48, 2)
-        k0__48 = return__49
-        d__48 = l_m__27 - slack__48 * l_opt__48
-        if width__48 > 0.0:
-            w__48 = width__48 * l_opt__48
-            ds__48 = 0.5 * (d__48 + sqrt(d__48 * d__48 + w__48 * w__48))
-            return__48 = k0__48 * ds__48 * ds__48
+            return__34 = where(d__34 > 0.0, k0__34 * d__34 * d__34, 0.0)
+        return__33 = return__34
+        f_max__37, toe_strain__37, toe_force__37, stiffness__37, shape__37, exp_shape__37 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__40 = p__25[PENNATION_H]
+        s__40 = height__40 / l_m__27
+        return__40 = sqrt(fmax(1.0 - s__40 * s__40, MIN_COSINE * MIN_COSINE))
+        return__39 = return__40
+        return__38 = (l_mt__26 - l_m__27 * return__39 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__37 = return__38
+        toe__41 = toe_force__37 / (exp_shape__37 - 1.0) * (exp(shape__37 * fmin(eps__37, toe_strain__37) / toe_strain__37) - 1.0)
+        linear__41 = toe_force__37 + stiffness__37 * (eps__37 - toe_strain__37)
+        return__41 = where(eps__37 <= 0.0, 0.0, where(eps__37 < toe_strain__37, toe__41, linear__41))
+        return__37 = f_max__37 * return__41
+        height__43 = p__25[PENNATION_H]
+        s__43 = height__43 / l_m__27
+        return__43 = sqrt(fmax(1.0 - s__43 * s__43, MIN_COSINE * MIN_COSINE))
+        return__42 = return__43
+        value__44 = return__37 / return__42
+        l_opt__46 = p__25[L_OPT]
+        f_max__46 = p__25[F_MAX]
+        slack__46 = p__25[PE_SLACK]
+        max_length__46 = p__25[PE_MAX]
+        width__46 = p__25[PE_WIDTH]
+        return__47 = f_max__46 / ipow((max_length__46 - slack__46) * l_opt__46, 2)
+        k0__46 = return__47
+        d__46 = l_m__27 - slack__46 * l_opt__46
+        if width__46 > 0.0:
+            w__46 = width__46 * l_opt__46
+            ds__46 = 0.5 * (d__46 + sqrt(d__46 * d__46 + w__46 * w__46))
+            return__46 = k0__46 * ds__46 * ds__46
         else:
-            return__48 = where(d__48 > 0.0, k0__48 * d__48 * d__48, 0.0)
-        return__47 = return__48
-        return__37 = fmax(value__46 - return__47, 0.0)
-        return__27 = (return__28, return__34, return__37)
+            return__46 = where(d__46 > 0.0, k0__46 * d__46 * d__46, 0.0)
+        return__45 = return__46
+        return__36 = fmax(value__44 - return__45, 0.0)
+        return__27 = (return__28, return__33, return__36)
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -1274,41 +1239,36 @@ def segment_system_hill_rhs(t, t_lo, x, p, inp, out):
     l_mt = return__3
     v_mt = p[MOMENT_ARM] * omega
     a__4, l_m__4 = (x[_HILL_A], x[_HILL_L])
-    u_min__6 = p[U_MIN]
-    return__6 = fmax(u, u_min__6)
-    tau_rise__7 = p[TAU_ACT]
-    tau_fall__7 = p[TAU_DEACT]
-    switch_width__7 = p[SWITCH_WIDTH]
+    u_min__5, tau_act__5, tau_deact__5, width__5, maximal__5 = (p[U_MIN], p[TAU_ACT], p[TAU_DEACT], p[SWITCH_WIDTH], p[MAXIMAL])
+    return__6 = fmax(u, u_min__5)
     value__8 = return__6 - a__4
     diff__9 = return__6 - a__4
-    if switch_width__7 > 0.0:
-        return__9 = tau_fall__7 + (tau_rise__7 - tau_fall__7) * 0.5 * (1.0 + tanh(diff__9 / switch_width__7))
+    if width__5 > 0.0:
+        return__9 = tau_deact__5 + (tau_act__5 - tau_deact__5) * 0.5 * (1.0 + tanh(diff__9 / width__5))
     else:
-        return__9 = where(diff__9 > 0.0, tau_rise__7, tau_fall__7)
+        return__9 = where(diff__9 > 0.0, tau_act__5, tau_deact__5)
     return__7 = value__8 / return__9
     rate__5 = return__7
-    return__5 = where(p[MAXIMAL] > 0.5, 0.0, rate__5)
-    height__15 = p[PENNATION_H]
-    s__15 = height__15 / l_m__4
-    return__15 = sqrt(fmax(1.0 - s__15 * s__15, MIN_COSINE * MIN_COSINE))
-    return__14 = return__15
-    return__13 = (l_mt - l_m__4 * return__14 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__12 = return__13
-    value__16 = p[F_MAX]
-    toe_strain__17 = p[SE_TOE_STRAIN]
-    toe_force__17 = p[SE_TOE_FORCE]
-    stiffness__17 = p[SE_STIFFNESS]
-    shape__17 = p[SE_SHAPE]
-    exp_shape__17 = p[SE_EXP_SHAPE]
-    toe__17 = toe_force__17 / (exp_shape__17 - 1.0) * (exp(shape__17 * fmin(eps__12, toe_strain__17) / toe_strain__17) - 1.0)
-    linear__17 = toe_force__17 + stiffness__17 * (eps__12 - toe_strain__17)
-    return__17 = where(eps__12 <= 0.0, 0.0, where(eps__12 < toe_strain__17, toe__17, linear__17))
-    return__12 = value__16 * return__17
+    return__10 = maximal__5 > 0.5
+    return__5 = where(return__10, 0.0, rate__5)
+    f_max__11, l_opt__11, v_max__11, guarded__11 = (p[F_MAX], p[L_OPT], p[V_MAX], p[HILL_GUARD])
+    curvature__11, asymptote__11, slope__11 = (p[HILL_CURVATURE], p[HILL_ASYMPTOTE], p[HILL_SLOPE])
+    f_max__13, toe_strain__13, toe_force__13, stiffness__13, shape__13, exp_shape__13 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__16 = p[PENNATION_H]
+    s__16 = height__16 / l_m__4
+    return__16 = sqrt(fmax(1.0 - s__16 * s__16, MIN_COSINE * MIN_COSINE))
+    return__15 = return__16
+    return__14 = (l_mt - l_m__4 * return__15 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__13 = return__14
+    toe__17 = toe_force__13 / (exp_shape__13 - 1.0) * (exp(shape__13 * fmin(eps__13, toe_strain__13) / toe_strain__13) - 1.0)
+    linear__17 = toe_force__13 + stiffness__13 * (eps__13 - toe_strain__13)
+    return__17 = where(eps__13 <= 0.0, 0.0, where(eps__13 < toe_strain__13, toe__17, linear__17))
+    return__13 = f_max__13 * return__17
     height__19 = p[PENNATION_H]
     s__19 = height__19 / l_m__4
     return__19 = sqrt(fmax(1.0 - s__19 * s__19, MIN_COSINE * MIN_COSINE))
     return__18 = return__19
-    value__20 = return__12 / return__18
+    value__20 = return__13 / return__18
     l_opt__22 = p[L_OPT]
     f_max__22 = p[F_MAX]
     slack__22 = p[PE_SLACK]
@@ -1324,56 +1284,51 @@ def segment_system_hill_rhs(t, t_lo, x, p, inp, out):
     else:
         return__22 = where(d__22 > 0.0, k0__22 * d__22 * d__22, 0.0)
     return__21 = return__22
-    return__11 = fmax(value__20 - return__21, 0.0)
-    force__10 = return__11 / p[F_MAX]
-    value__25 = p[FIXED_OVERLAP] > 0.5
+    return__12 = fmax(value__20 - return__21, 0.0)
+    force__11 = return__12 / f_max__11
+    flag__25 = p[FIXED_OVERLAP]
+    return__25 = flag__25 > 0.5
     value__26 = p[FIXED_OVERLAP_VALUE]
     l_opt__27 = p[L_OPT]
     width__27 = p[FL_WIDTH]
     lam__27 = l_m__4 / l_opt__27
     return__27 = where(fabs(lam__27 - 1.0) <= width__27, 1.0 - ipow(lam__27 - 1.0, 2) / ipow(width__27, 2), 0.0)
-    return__24 = where(value__25, value__26, return__27)
+    return__24 = where(return__25, value__26, return__27)
     a__28 = a__4
-    v_max__28 = p[V_MAX]
-    curvature__28 = p[HILL_CURVATURE]
-    asymptote__28 = p[HILL_ASYMPTOTE]
-    slope_factor__28 = p[HILL_SLOPE]
-    guarded__28 = p[HILL_GUARD]
     a__28 = fmax(a__28, 1e-12)
-    curv_a__28 = curvature__28 * a__28 ** (-ACTIVATION_EXPONENT)
-    y_raw__28 = force__10 / a__28
-    y__28 = fmin(y_raw__28, return__24 * asymptote__28 * (1.0 - ECCENTRIC_GUARD)) if guarded__28 != 0.0 else y_raw__28
-    vc__28 = v_max__28 * curvature__28 * (y__28 - return__24) / (y__28 + curv_a__28)
+    curv_a__28 = curvature__11 * a__28 ** (-ACTIVATION_EXPONENT)
+    y_raw__28 = force__11 / a__28
+    return__29 = guarded__11 > 0.5
+    if return__29:
+        y__28 = fmin(y_raw__28, return__24 * asymptote__11 * (1.0 - ECCENTRIC_GUARD))
+    else:
+        y__28 = y_raw__28
+    vc__28 = v_max__11 * curvature__11 * (y__28 - return__24) / (y__28 + curv_a__28)
     safe_iso__28 = where(return__24 > 0.0, return__24, 1.0)
-    ce__28 = v_max__28 * curvature__28 * ipow(safe_iso__28, 2) * ipow(asymptote__28 - 1.0, 2) / (slope_factor__28 * (safe_iso__28 + curv_a__28))
-    gap__28 = safe_iso__28 * asymptote__28 - y__28
-    ecc__28 = ce__28 * (1.0 / where(gap__28 != 0.0, gap__28, 1e-300) - 1.0 / (safe_iso__28 * (asymptote__28 - 1.0)))
+    ce__28 = v_max__11 * curvature__11 * ipow(safe_iso__28, 2) * ipow(asymptote__11 - 1.0, 2) / (slope__11 * (safe_iso__28 + curv_a__28))
+    gap__28 = safe_iso__28 * asymptote__11 - y__28
+    ecc__28 = ce__28 * (1.0 / where(gap__28 != 0.0, gap__28, 1e-300) - 1.0 / (safe_iso__28 * (asymptote__11 - 1.0)))
     v__28 = where(vc__28 < 0.0, vc__28, where(y__28 == return__24, 0.0, ecc__28))
     return__28 = where(return__24 > 0.0, v__28, 0.0)
-    v__10 = return__28
-    return__10 = v__10 * p[L_OPT]
-    return__4 = (return__5, return__10)
+    v__11 = return__28
+    return__11 = v__11 * l_opt__11
+    return__4 = (return__5, return__11)
     d = return__4
     for i in range(len(d)):
         out[i] = d[i]
-    l_m__29 = x[n_muscle - 1]
-    height__32 = p[PENNATION_H]
-    s__32 = height__32 / l_m__29
-    return__32 = sqrt(fmax(1.0 - s__32 * s__32, MIN_COSINE * MIN_COSINE))
-    return__31 = return__32
-    return__30 = (l_mt - l_m__29 * return__31 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__29 = return__30
-    value__33 = p[F_MAX]
-    toe_strain__34 = p[SE_TOE_STRAIN]
-    toe_force__34 = p[SE_TOE_FORCE]
-    stiffness__34 = p[SE_STIFFNESS]
-    shape__34 = p[SE_SHAPE]
-    exp_shape__34 = p[SE_EXP_SHAPE]
-    toe__34 = toe_force__34 / (exp_shape__34 - 1.0) * (exp(shape__34 * fmin(eps__29, toe_strain__34) / toe_strain__34) - 1.0)
-    linear__34 = toe_force__34 + stiffness__34 * (eps__29 - toe_strain__34)
-    return__34 = where(eps__29 <= 0.0, 0.0, where(eps__29 < toe_strain__34, toe__34, linear__34))
-    return__29 = value__33 * return__34
-    f_se = return__29
+    l_m__30 = x[n_muscle - 1]
+    f_max__30, toe_strain__30, toe_force__30, stiffness__30, shape__30, exp_shape__30 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__33 = p[PENNATION_H]
+    s__33 = height__33 / l_m__30
+    return__33 = sqrt(fmax(1.0 - s__33 * s__33, MIN_COSINE * MIN_COSINE))
+    return__32 = return__33
+    return__31 = (l_mt - l_m__30 * return__32 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__30 = return__31
+    toe__34 = toe_force__30 / (exp_shape__30 - 1.0) * (exp(shape__30 * fmin(eps__30, toe_strain__30) / toe_strain__30) - 1.0)
+    linear__34 = toe_force__30 + stiffness__30 * (eps__30 - toe_strain__30)
+    return__34 = where(eps__30 <= 0.0, 0.0, where(eps__30 < toe_strain__30, toe__34, linear__34))
+    return__30 = f_max__30 * return__34
+    f_se = return__30
     out[n_muscle] = omega
     moment_arm__35 = p[MOMENT_ARM]
     inertia__35 = seg[0]
@@ -1457,11 +1412,11 @@ def dopri5_finish_hill_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, 
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -1656,75 +1611,65 @@ def dopri5_finish_hill_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, 
         x__26 = x_out__25[i__25]
         l_mt__26 = l_mt__23[i__25]
         l_m__27 = x__26[_HILL_L]
+        f_max__28, toe_strain__28, toe_force__28, stiffness__28, shape__28, exp_shape__28 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
         height__31 = p__25[PENNATION_H]
         s__31 = height__31 / l_m__27
         return__31 = sqrt(fmax(1.0 - s__31 * s__31, MIN_COSINE * MIN_COSINE))
         return__30 = return__31
         return__29 = (l_mt__26 - l_m__27 * return__30 - p__25[SE_SLACK]) / p__25[SE_SLACK]
         eps__28 = return__29
-        value__32 = p__25[F_MAX]
-        toe_strain__33 = p__25[SE_TOE_STRAIN]
-        toe_force__33 = p__25[SE_TOE_FORCE]
-        stiffness__33 = p__25[SE_STIFFNESS]
-        shape__33 = p__25[SE_SHAPE]
-        exp_shape__33 = p__25[SE_EXP_SHAPE]
-        toe__33 = toe_force__33 / (exp_shape__33 - 1.0) * (exp(shape__33 * fmin(eps__28, toe_strain__33) / toe_strain__33) - 1.0)
-        linear__33 = toe_force__33 + stiffness__33 * (eps__28 - toe_strain__33)
-        return__33 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__33, toe__33, linear__33))
-        return__28 = value__32 * return__33
-        l_opt__35 = p__25[L_OPT]
-        f_max__35 = p__25[F_MAX]
-        slack__35 = p__25[PE_SLACK]
-        max_length__35 = p__25[PE_MAX]
-        width__35 = p__25[PE_WIDTH]
-        return__36 = f_max__35 / ipow((max_length__35 - slack__35) * l_opt__35, 2)
-        k0__35 = return__36
-        d__35 = l_m__27 - slack__35 * l_opt__35
-        if width__35 > 0.0:
-            w__35 = width__35 * l_opt__35
-            ds__35 = 0.5 * (d__35 + sqrt(d__35 * d__35 + w__35 * w__35))
-            return__35 = k0__35 * ds__35 * ds__35
+        toe__32 = toe_force__28 / (exp_shape__28 - 1.0) * (exp(shape__28 * fmin(eps__28, toe_strain__28) / toe_strain__28) - 1.0)
+        linear__32 = toe_force__28 + stiffness__28 * (eps__28 - toe_strain__28)
+        return__32 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__28, toe__32, linear__32))
+        return__28 = f_max__28 * return__32
+        l_opt__34 = p__25[L_OPT]
+        f_max__34 = p__25[F_MAX]
+        slack__34 = p__25[PE_SLACK]
+        max_length__34 = p__25[PE_MAX]
+        width__34 = p__25[PE_WIDTH]
+        return__35 = f_max__34 / ipow((max_length__34 - slack__34) * l_opt__34, 2)
+        k0__34 = return__35
+        d__34 = l_m__27 - slack__34 * l_opt__34
+        if width__34 > 0.0:
+            w__34 = width__34 * l_opt__34
+            ds__34 = 0.5 * (d__34 + sqrt(d__34 * d__34 + w__34 * w__34))
+            return__34 = k0__34 * ds__34 * ds__34
         else:
-            return__35 = where(d__35 > 0.0, k0__35 * d__35 * d__35, 0.0)
-        return__34 = return__35
-        height__41 = p__25[PENNATION_H]
-        s__41 = height__41 / l_m__27
-        return__41 = sqrt(fmax(1.0 - s__41 * s__41, MIN_COSINE * MIN_COSINE))
-        return__40 = return__41
-        return__39 = (l_mt__26 - l_m__27 * return__40 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__38 = return__39
-        value__42 = p__25[F_MAX]
-        toe_strain__43 = p__25[SE_TOE_STRAIN]
-        toe_force__43 = p__25[SE_TOE_FORCE]
-        stiffness__43 = p__25[SE_STIFFNESS]
-        shape__43 = p__25[SE_SHAPE]
-        exp_shape__43 = p__25[SE_EXP_SHAPE]
-        toe__43 = toe_force__43 / (exp_shape__43 - 1.0) * (exp(shape__43 * fmin(eps__38, toe_strain__43) / toe_strain__43) - 1.0)
-        linear__43 = toe_force__43 + stiffness__43 * (eps__38 - toe_strain__43)
-        return__43 = where(eps__38 <= 0.0, 0.0, where(eps__38 < toe_strain__43, toe__43, linear__43))
-        return__38 = value__42 * return__43
-        height__45 = p__25[PENNATION_H]
-        s__45 = height__45 / l_m__27
-        return__45 = sqrt(fmax(1.0 - s__45 * s__45, MIN_COSINE * MIN_COSINE))
-        return__44 = return__45
-        value__46 = return__38 / return__44
-        l_opt__48 = p__25[L_OPT]
-        f_max__48 = p__25[F_MAX]
-        slack__48 = p__25[PE_SLACK]
-        max_length__48 = p__25[PE_MAX]
-        width__48 = p__25[PE_WIDTH]
-        return__49 = f_max__48 / ipow((max_length__48 - slack__48) * l_opt__48, 2)
-        k0__48 = return__49
-        d__48 = l_m__27 - slack__48 * l_opt__48
-        if width__48 > 0.0:
-            w__48 = width__48 * l_opt__48
-            ds__48 = 0.5 * (d__48 + sqrt(d__48 * d__48 + w__48 * w__48))
-            return__48 = k0__48 * ds__48 * ds__48
+            return__34 = where(d__34 > 0.0, k0__34 * d__34 * d__34, 0.0)
+        return__33 = return__34
+        f_max__37, toe_strain__37, toe_force__37, stiffness__37, shape__37, exp_shape__37 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__40 = p__25[PENNATION_H]
+        s__40 = height__40 / l_m__27
+        return__40 = sqrt(fmax(1.0 - s__40 * s__40, MIN_COSINE * MIN_COSINE))
+        return__39 = return__40
+        return__38 = (l_mt__26 - l_m__27 * return__39 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__37 = return__38
+        toe__41 = toe_force__37 / (exp_shape__37 - 1.0) * (exp(shape__37 * fmin(eps__37, toe_strain__37) / toe_strain__37) - 1.0)
+        linear__41 = toe_force__37 + stiffness__37 * (eps__37 - toe_strain__37)
+        return__41 = where(eps__37 <= 0.0, 0.0, where(eps__37 < toe_strain__37, toe__41, linear__41))
+        return__37 = f_max__37 * return__41
+        height__43 = p__25[PENNATION_H]
+        s__43 = height__43 / l_m__27
+        return__43 = sqrt(fmax(1.0 - s__43 * s__43, MIN_COSINE * MIN_COSINE))
+        return__42 = return__43
+        value__44 = return__37 / return__42
+        l_opt__46 = p__25[L_OPT]
+        f_max__46 = p__25[F_MAX]
+        slack__46 = p__25[PE_SLACK]
+        max_length__46 = p__25[PE_MAX]
+        width__46 = p__25[PE_WIDTH]
+        return__47 = f_max__46 / ipow((max_length__46 - slack__46) * l_opt__46, 2)
+        k0__46 = return__47
+        d__46 = l_m__27 - slack__46 * l_opt__46
+        if width__46 > 0.0:
+            w__46 = width__46 * l_opt__46
+            ds__46 = 0.5 * (d__46 + sqrt(d__46 * d__46 + w__46 * w__46))
+            return__46 = k0__46 * ds__46 * ds__46
         else:
-            return__48 = where(d__48 > 0.0, k0__48 * d__48 * d__48, 0.0)
-        return__47 = return__48
-        return__37 = fmax(value__46 - return__47, 0.0)
-        return__27 = (return__28, return__34, return__37)
+            return__46 = where(d__46 > 0.0, k0__46 * d__46 * d__46, 0.0)
+        return__45 = return__46
+        return__36 = fmax(value__44 - return__45, 0.0)
+        return__27 = (return__28, return__33, return__36)
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -1764,75 +1709,65 @@ def forces_table(x_out, p, l_mt):
         x__2 = x_out__1[i__1]
         l_mt__2 = l_mt[i__1]
         l_m__3 = x__2[_HILL_L]
+        f_max__4, toe_strain__4, toe_force__4, stiffness__4, shape__4, exp_shape__4 = (p__1[F_MAX], p__1[SE_TOE_STRAIN], p__1[SE_TOE_FORCE], p__1[SE_STIFFNESS], p__1[SE_SHAPE], p__1[SE_EXP_SHAPE])
         height__7 = p__1[PENNATION_H]
         s__7 = height__7 / l_m__3
         return__7 = sqrt(fmax(1.0 - s__7 * s__7, MIN_COSINE * MIN_COSINE))
         return__6 = return__7
         return__5 = (l_mt__2 - l_m__3 * return__6 - p__1[SE_SLACK]) / p__1[SE_SLACK]
         eps__4 = return__5
-        value__8 = p__1[F_MAX]
-        toe_strain__9 = p__1[SE_TOE_STRAIN]
-        toe_force__9 = p__1[SE_TOE_FORCE]
-        stiffness__9 = p__1[SE_STIFFNESS]
-        shape__9 = p__1[SE_SHAPE]
-        exp_shape__9 = p__1[SE_EXP_SHAPE]
-        toe__9 = toe_force__9 / (exp_shape__9 - 1.0) * (exp(shape__9 * fmin(eps__4, toe_strain__9) / toe_strain__9) - 1.0)
-        linear__9 = toe_force__9 + stiffness__9 * (eps__4 - toe_strain__9)
-        return__9 = where(eps__4 <= 0.0, 0.0, where(eps__4 < toe_strain__9, toe__9, linear__9))
-        return__4 = value__8 * return__9
-        l_opt__11 = p__1[L_OPT]
-        f_max__11 = p__1[F_MAX]
-        slack__11 = p__1[PE_SLACK]
-        max_length__11 = p__1[PE_MAX]
-        width__11 = p__1[PE_WIDTH]
-        return__12 = f_max__11 / ipow((max_length__11 - slack__11) * l_opt__11, 2)
-        k0__11 = return__12
-        d__11 = l_m__3 - slack__11 * l_opt__11
-        if width__11 > 0.0:
-            w__11 = width__11 * l_opt__11
-            ds__11 = 0.5 * (d__11 + sqrt(d__11 * d__11 + w__11 * w__11))
-            return__11 = k0__11 * ds__11 * ds__11
+        toe__8 = toe_force__4 / (exp_shape__4 - 1.0) * (exp(shape__4 * fmin(eps__4, toe_strain__4) / toe_strain__4) - 1.0)
+        linear__8 = toe_force__4 + stiffness__4 * (eps__4 - toe_strain__4)
+        return__8 = where(eps__4 <= 0.0, 0.0, where(eps__4 < toe_strain__4, toe__8, linear__8))
+        return__4 = f_max__4 * return__8
+        l_opt__10 = p__1[L_OPT]
+        f_max__10 = p__1[F_MAX]
+        slack__10 = p__1[PE_SLACK]
+        max_length__10 = p__1[PE_MAX]
+        width__10 = p__1[PE_WIDTH]
+        return__11 = f_max__10 / ipow((max_length__10 - slack__10) * l_opt__10, 2)
+        k0__10 = return__11
+        d__10 = l_m__3 - slack__10 * l_opt__10
+        if width__10 > 0.0:
+            w__10 = width__10 * l_opt__10
+            ds__10 = 0.5 * (d__10 + sqrt(d__10 * d__10 + w__10 * w__10))
+            return__10 = k0__10 * ds__10 * ds__10
         else:
-            return__11 = where(d__11 > 0.0, k0__11 * d__11 * d__11, 0.0)
-        return__10 = return__11
-        height__17 = p__1[PENNATION_H]
-        s__17 = height__17 / l_m__3
-        return__17 = sqrt(fmax(1.0 - s__17 * s__17, MIN_COSINE * MIN_COSINE))
-        return__16 = return__17
-        return__15 = (l_mt__2 - l_m__3 * return__16 - p__1[SE_SLACK]) / p__1[SE_SLACK]
-        eps__14 = return__15
-        value__18 = p__1[F_MAX]
-        toe_strain__19 = p__1[SE_TOE_STRAIN]
-        toe_force__19 = p__1[SE_TOE_FORCE]
-        stiffness__19 = p__1[SE_STIFFNESS]
-        shape__19 = p__1[SE_SHAPE]
-        exp_shape__19 = p__1[SE_EXP_SHAPE]
-        toe__19 = toe_force__19 / (exp_shape__19 - 1.0) * (exp(shape__19 * fmin(eps__14, toe_strain__19) / toe_strain__19) - 1.0)
-        linear__19 = toe_force__19 + stiffness__19 * (eps__14 - toe_strain__19)
-        return__19 = where(eps__14 <= 0.0, 0.0, where(eps__14 < toe_strain__19, toe__19, linear__19))
-        return__14 = value__18 * return__19
-        height__21 = p__1[PENNATION_H]
-        s__21 = height__21 / l_m__3
-        return__21 = sqrt(fmax(1.0 - s__21 * s__21, MIN_COSINE * MIN_COSINE))
-        return__20 = return__21
-        value__22 = return__14 / return__20
-        l_opt__24 = p__1[L_OPT]
-        f_max__24 = p__1[F_MAX]
-        slack__24 = p__1[PE_SLACK]
-        max_length__24 = p__1[PE_MAX]
-        width__24 = p__1[PE_WIDTH]
-        return__25 = f_max__24 / ipow((max_length__24 - slack__24) * l_opt__24, 2)
-        k0__24 = return__25
-        d__24 = l_m__3 - slack__24 * l_opt__24
-        if width__24 > 0.0:
-            w__24 = width__24 * l_opt__24
-            ds__24 = 0.5 * (d__24 + sqrt(d__24 * d__24 + w__24 * w__24))
-            return__24 = k0__24 * ds__24 * ds__24
+            return__10 = where(d__10 > 0.0, k0__10 * d__10 * d__10, 0.0)
+        return__9 = return__10
+        f_max__13, toe_strain__13, toe_force__13, stiffness__13, shape__13, exp_shape__13 = (p__1[F_MAX], p__1[SE_TOE_STRAIN], p__1[SE_TOE_FORCE], p__1[SE_STIFFNESS], p__1[SE_SHAPE], p__1[SE_EXP_SHAPE])
+        height__16 = p__1[PENNATION_H]
+        s__16 = height__16 / l_m__3
+        return__16 = sqrt(fmax(1.0 - s__16 * s__16, MIN_COSINE * MIN_COSINE))
+        return__15 = return__16
+        return__14 = (l_mt__2 - l_m__3 * return__15 - p__1[SE_SLACK]) / p__1[SE_SLACK]
+        eps__13 = return__14
+        toe__17 = toe_force__13 / (exp_shape__13 - 1.0) * (exp(shape__13 * fmin(eps__13, toe_strain__13) / toe_strain__13) - 1.0)
+        linear__17 = toe_force__13 + stiffness__13 * (eps__13 - toe_strain__13)
+        return__17 = where(eps__13 <= 0.0, 0.0, where(eps__13 < toe_strain__13, toe__17, linear__17))
+        return__13 = f_max__13 * return__17
+        height__19 = p__1[PENNATION_H]
+        s__19 = height__19 / l_m__3
+        return__19 = sqrt(fmax(1.0 - s__19 * s__19, MIN_COSINE * MIN_COSINE))
+        return__18 = return__19
+        value__20 = return__13 / return__18
+        l_opt__22 = p__1[L_OPT]
+        f_max__22 = p__1[F_MAX]
+        slack__22 = p__1[PE_SLACK]
+        max_length__22 = p__1[PE_MAX]
+        width__22 = p__1[PE_WIDTH]
+        return__23 = f_max__22 / ipow((max_length__22 - slack__22) * l_opt__22, 2)
+        k0__22 = return__23
+        d__22 = l_m__3 - slack__22 * l_opt__22
+        if width__22 > 0.0:
+            w__22 = width__22 * l_opt__22
+            ds__22 = 0.5 * (d__22 + sqrt(d__22 * d__22 + w__22 * w__22))
+            return__22 = k0__22 * ds__22 * ds__22
         else:
-            return__24 = where(d__24 > 0.0, k0__24 * d__24 * d__24, 0.0)
-        return__23 = return__24
-        return__13 = fmax(value__22 - return__23, 0.0)
-        return__3 = (return__4, return__10, return__13)
+            return__22 = where(d__22 > 0.0, k0__22 * d__22 * d__22, 0.0)
+        return__21 = return__22
+        return__12 = fmax(value__20 - return__21, 0.0)
+        return__3 = (return__4, return__9, return__12)
         return__2 = return__3
         f__1 = return__2
         out[i__1, 0], out[i__1, 1], out[i__1, 2] = (f__1[0], f__1[1], f__1[2])

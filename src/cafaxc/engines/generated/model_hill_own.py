@@ -36,13 +36,13 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/bezier.py': '14ebdd2e79caa5e5',
     'equations/degroote.py': '12a41e18673773f2',
     'equations/elements.py': 'd7f065ff659bb4b2',
-    'equations/hill.py': '9235e731d0aed3e0',
+    'equations/hill.py': '6534e3476e839335',
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'cadf0e9dc10a3ffe',
     'models/own_curves.py': '3054d561ef824729',
-    'models/stages.py': '6b2761f3abebc1e8',
-    'ops.py': 'd2d0613e8d4c8262',
+    'models/stages.py': 'd4e161e53e10d27b',
+    'ops.py': '6f4de9b859904c48',
 }
 BOUND = ()  # names the loader binds (values without a source form)
 ACTIVATION_EXPONENT = 0.3
@@ -178,11 +178,11 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -625,7 +625,11 @@ def system_own_hill_rhs(t, t_lo, x, p, inp, out):
     a__27 = fmax(a__27, 1e-12)
     curv_a__27 = curvature__27 * a__27 ** (-ACTIVATION_EXPONENT)
     y_raw__27 = force__5 / a__27
-    y__27 = fmin(y_raw__27, f_l__5 * asymptote__27 * (1.0 - ECCENTRIC_GUARD)) if guarded__27 != 0.0 else y_raw__27
+    return__28 = guarded__27 > 0.5
+    if return__28:
+        y__27 = fmin(y_raw__27, f_l__5 * asymptote__27 * (1.0 - ECCENTRIC_GUARD))
+    else:
+        y__27 = y_raw__27
     vc__27 = v_max__27 * curvature__27 * (y__27 - f_l__5) / (y__27 + curv_a__27)
     safe_iso__27 = where(f_l__5 > 0.0, f_l__5, 1.0)
     ce__27 = v_max__27 * curvature__27 * ipow(safe_iso__27, 2) * ipow(asymptote__27 - 1.0, 2) / (slope_factor__27 * (safe_iso__27 + curv_a__27))
@@ -634,21 +638,19 @@ def system_own_hill_rhs(t, t_lo, x, p, inp, out):
     v__27 = where(vc__27 < 0.0, vc__27, where(y__27 == f_l__5, 0.0, ecc__27))
     return__27 = where(f_l__5 > 0.0, v__27, 0.0)
     v__5 = return__27
-    u_min__29 = p[U_MIN]
-    return__29 = fmax(u, u_min__29)
-    tau_rise__30 = p[TAU_ACT]
-    tau_fall__30 = p[TAU_DEACT]
-    switch_width__30 = p[SWITCH_WIDTH]
-    value__31 = return__29 - a__5
-    diff__32 = return__29 - a__5
-    if switch_width__30 > 0.0:
-        return__32 = tau_fall__30 + (tau_rise__30 - tau_fall__30) * 0.5 * (1.0 + tanh(diff__32 / switch_width__30))
+    u_min__29, tau_act__29, tau_deact__29, width__29, maximal__29 = (p[U_MIN], p[TAU_ACT], p[TAU_DEACT], p[SWITCH_WIDTH], p[MAXIMAL])
+    return__30 = fmax(u, u_min__29)
+    value__32 = return__30 - a__5
+    diff__33 = return__30 - a__5
+    if width__29 > 0.0:
+        return__33 = tau_deact__29 + (tau_act__29 - tau_deact__29) * 0.5 * (1.0 + tanh(diff__33 / width__29))
     else:
-        return__32 = where(diff__32 > 0.0, tau_rise__30, tau_fall__30)
-    return__30 = value__31 / return__32
-    rate__28 = return__30
-    return__28 = where(p[MAXIMAL] > 0.5, 0.0, rate__28)
-    return__5 = (return__28, v__5 * p[L_OPT])
+        return__33 = where(diff__33 > 0.0, tau_act__29, tau_deact__29)
+    return__31 = value__32 / return__33
+    rate__29 = return__31
+    return__34 = maximal__29 > 0.5
+    return__29 = where(return__34, 0.0, rate__29)
+    return__5 = (return__29, v__5 * p[L_OPT])
     d = return__5
     for i in range(len(d)):
         out[i] = d[i]
@@ -728,11 +730,11 @@ def dopri5_finish_hill_own_prescribed(x0, t_out, segments, smooth, p, inp, rtol,
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -1081,11 +1083,11 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -1519,7 +1521,11 @@ def segment_system_own_hill_rhs(t, t_lo, x, p, inp, out):
     a__26 = fmax(a__26, 1e-12)
     curv_a__26 = curvature__26 * a__26 ** (-ACTIVATION_EXPONENT)
     y_raw__26 = force__4 / a__26
-    y__26 = fmin(y_raw__26, f_l__4 * asymptote__26 * (1.0 - ECCENTRIC_GUARD)) if guarded__26 != 0.0 else y_raw__26
+    return__27 = guarded__26 > 0.5
+    if return__27:
+        y__26 = fmin(y_raw__26, f_l__4 * asymptote__26 * (1.0 - ECCENTRIC_GUARD))
+    else:
+        y__26 = y_raw__26
     vc__26 = v_max__26 * curvature__26 * (y__26 - f_l__4) / (y__26 + curv_a__26)
     safe_iso__26 = where(f_l__4 > 0.0, f_l__4, 1.0)
     ce__26 = v_max__26 * curvature__26 * ipow(safe_iso__26, 2) * ipow(asymptote__26 - 1.0, 2) / (slope_factor__26 * (safe_iso__26 + curv_a__26))
@@ -1528,49 +1534,42 @@ def segment_system_own_hill_rhs(t, t_lo, x, p, inp, out):
     v__26 = where(vc__26 < 0.0, vc__26, where(y__26 == f_l__4, 0.0, ecc__26))
     return__26 = where(f_l__4 > 0.0, v__26, 0.0)
     v__4 = return__26
-    u_min__28 = p[U_MIN]
-    return__28 = fmax(u, u_min__28)
-    tau_rise__29 = p[TAU_ACT]
-    tau_fall__29 = p[TAU_DEACT]
-    switch_width__29 = p[SWITCH_WIDTH]
-    value__30 = return__28 - a__4
-    diff__31 = return__28 - a__4
-    if switch_width__29 > 0.0:
-        return__31 = tau_fall__29 + (tau_rise__29 - tau_fall__29) * 0.5 * (1.0 + tanh(diff__31 / switch_width__29))
+    u_min__28, tau_act__28, tau_deact__28, width__28, maximal__28 = (p[U_MIN], p[TAU_ACT], p[TAU_DEACT], p[SWITCH_WIDTH], p[MAXIMAL])
+    return__29 = fmax(u, u_min__28)
+    value__31 = return__29 - a__4
+    diff__32 = return__29 - a__4
+    if width__28 > 0.0:
+        return__32 = tau_deact__28 + (tau_act__28 - tau_deact__28) * 0.5 * (1.0 + tanh(diff__32 / width__28))
     else:
-        return__31 = where(diff__31 > 0.0, tau_rise__29, tau_fall__29)
-    return__29 = value__30 / return__31
-    rate__27 = return__29
-    return__27 = where(p[MAXIMAL] > 0.5, 0.0, rate__27)
-    return__4 = (return__27, v__4 * p[L_OPT])
+        return__32 = where(diff__32 > 0.0, tau_act__28, tau_deact__28)
+    return__30 = value__31 / return__32
+    rate__28 = return__30
+    return__33 = maximal__28 > 0.5
+    return__28 = where(return__33, 0.0, rate__28)
+    return__4 = (return__28, v__4 * p[L_OPT])
     d = return__4
     for i in range(len(d)):
         out[i] = d[i]
-    l_m__32 = x[n_muscle - 1]
-    height__35 = p[PENNATION_H]
-    s__35 = height__35 / l_m__32
-    return__35 = sqrt(fmax(1.0 - s__35 * s__35, MIN_COSINE * MIN_COSINE))
-    return__34 = return__35
-    return__33 = (l_mt - l_m__32 * return__34 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__32 = return__33
-    value__36 = p[F_MAX]
-    toe_strain__37 = p[SE_TOE_STRAIN]
-    toe_force__37 = p[SE_TOE_FORCE]
-    stiffness__37 = p[SE_STIFFNESS]
-    shape__37 = p[SE_SHAPE]
-    exp_shape__37 = p[SE_EXP_SHAPE]
-    toe__37 = toe_force__37 / (exp_shape__37 - 1.0) * (exp(shape__37 * fmin(eps__32, toe_strain__37) / toe_strain__37) - 1.0)
-    linear__37 = toe_force__37 + stiffness__37 * (eps__32 - toe_strain__37)
-    return__37 = where(eps__32 <= 0.0, 0.0, where(eps__32 < toe_strain__37, toe__37, linear__37))
-    return__32 = value__36 * return__37
-    f_se = return__32
+    l_m__34 = x[n_muscle - 1]
+    f_max__34, toe_strain__34, toe_force__34, stiffness__34, shape__34, exp_shape__34 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__37 = p[PENNATION_H]
+    s__37 = height__37 / l_m__34
+    return__37 = sqrt(fmax(1.0 - s__37 * s__37, MIN_COSINE * MIN_COSINE))
+    return__36 = return__37
+    return__35 = (l_mt - l_m__34 * return__36 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__34 = return__35
+    toe__38 = toe_force__34 / (exp_shape__34 - 1.0) * (exp(shape__34 * fmin(eps__34, toe_strain__34) / toe_strain__34) - 1.0)
+    linear__38 = toe_force__34 + stiffness__34 * (eps__34 - toe_strain__34)
+    return__38 = where(eps__34 <= 0.0, 0.0, where(eps__34 < toe_strain__34, toe__38, linear__38))
+    return__34 = f_max__34 * return__38
+    f_se = return__34
     out[n_muscle] = omega
-    moment_arm__38 = p[MOMENT_ARM]
-    inertia__38 = seg[0]
-    gravity_moment__38 = seg[1]
-    hang_angle__38 = seg[2]
-    return__38 = (-moment_arm__38 * f_se + gravity_moment__38 * sin(hang_angle__38 - angle)) / inertia__38
-    out[n_muscle + 1] = return__38
+    moment_arm__39 = p[MOMENT_ARM]
+    inertia__39 = seg[0]
+    gravity_moment__39 = seg[1]
+    hang_angle__39 = seg[2]
+    return__39 = (-moment_arm__39 * f_se + gravity_moment__39 * sin(hang_angle__39 - angle)) / inertia__39
+    out[n_muscle + 1] = return__39
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
@@ -1647,11 +1646,11 @@ def dopri5_finish_hill_own_segment(x0, t_out, segments, smooth, p, inp, rtol, at
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:

@@ -23,8 +23,8 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/elements.py': 'd7f065ff659bb4b2',
     'equations/pennation.py': '31fead14f3417535',
     'models/catalog.py': 'caac419be6409e0d',
-    'models/stages.py': '6b2761f3abebc1e8',
-    'ops.py': 'd2d0613e8d4c8262',
+    'models/stages.py': 'd4e161e53e10d27b',
+    'ops.py': '6f4de9b859904c48',
 }
 BOUND = ()  # names the loader binds (values without a source form)
 F_MAX = 0
@@ -56,39 +56,34 @@ def forces_table(x_out, p, l_mt):
         l_mt__2 = l_mt[i__1]
         l_m__3 = x__2[_DM_L]
         q1__3 = x__2[_DM_Q1]
+        f_max__4, toe_strain__4, toe_force__4, stiffness__4, shape__4, exp_shape__4 = (p__1[F_MAX], p__1[SE_TOE_STRAIN], p__1[SE_TOE_FORCE], p__1[SE_STIFFNESS], p__1[SE_SHAPE], p__1[SE_EXP_SHAPE])
         height__7 = p__1[PENNATION_H]
         s__7 = height__7 / l_m__3
         return__7 = sqrt(fmax(1.0 - s__7 * s__7, MIN_COSINE * MIN_COSINE))
         return__6 = return__7
         return__5 = (l_mt__2 - l_m__3 * return__6 - p__1[SE_SLACK]) / p__1[SE_SLACK]
         eps__4 = return__5
-        value__8 = p__1[F_MAX]
-        toe_strain__9 = p__1[SE_TOE_STRAIN]
-        toe_force__9 = p__1[SE_TOE_FORCE]
-        stiffness__9 = p__1[SE_STIFFNESS]
-        shape__9 = p__1[SE_SHAPE]
-        exp_shape__9 = p__1[SE_EXP_SHAPE]
-        toe__9 = toe_force__9 / (exp_shape__9 - 1.0) * (exp(shape__9 * fmin(eps__4, toe_strain__9) / toe_strain__9) - 1.0)
-        linear__9 = toe_force__9 + stiffness__9 * (eps__4 - toe_strain__9)
-        return__9 = where(eps__4 <= 0.0, 0.0, where(eps__4 < toe_strain__9, toe__9, linear__9))
-        return__4 = value__8 * return__9
-        l_opt__11 = p__1[L_OPT]
-        f_max__11 = p__1[F_MAX]
-        slack__11 = p__1[PE_SLACK]
-        max_length__11 = p__1[PE_MAX]
-        width__11 = p__1[PE_WIDTH]
-        return__12 = f_max__11 / ipow((max_length__11 - slack__11) * l_opt__11, 2)
-        k0__11 = return__12
-        d__11 = l_m__3 - slack__11 * l_opt__11
-        if width__11 > 0.0:
-            w__11 = width__11 * l_opt__11
-            ds__11 = 0.5 * (d__11 + sqrt(d__11 * d__11 + w__11 * w__11))
-            return__11 = k0__11 * ds__11 * ds__11
+        toe__8 = toe_force__4 / (exp_shape__4 - 1.0) * (exp(shape__4 * fmin(eps__4, toe_strain__4) / toe_strain__4) - 1.0)
+        linear__8 = toe_force__4 + stiffness__4 * (eps__4 - toe_strain__4)
+        return__8 = where(eps__4 <= 0.0, 0.0, where(eps__4 < toe_strain__4, toe__8, linear__8))
+        return__4 = f_max__4 * return__8
+        l_opt__10 = p__1[L_OPT]
+        f_max__10 = p__1[F_MAX]
+        slack__10 = p__1[PE_SLACK]
+        max_length__10 = p__1[PE_MAX]
+        width__10 = p__1[PE_WIDTH]
+        return__11 = f_max__10 / ipow((max_length__10 - slack__10) * l_opt__10, 2)
+        k0__10 = return__11
+        d__10 = l_m__3 - slack__10 * l_opt__10
+        if width__10 > 0.0:
+            w__10 = width__10 * l_opt__10
+            ds__10 = 0.5 * (d__10 + sqrt(d__10 * d__10 + w__10 * w__10))
+            return__10 = k0__10 * ds__10 * ds__10
         else:
-            return__11 = where(d__11 > 0.0, k0__11 * d__11 * d__11, 0.0)
-        return__10 = return__11
-        return__13 = p__1[F_MAX] * q1__3 / p__1[Q1_MAX]
-        return__3 = (return__4, return__10, return__13)
+            return__10 = where(d__10 > 0.0, k0__10 * d__10 * d__10, 0.0)
+        return__9 = return__10
+        return__12 = p__1[F_MAX] * q1__3 / p__1[Q1_MAX]
+        return__3 = (return__4, return__9, return__12)
         return__2 = return__3
         f__1 = return__2
         out[i__1, 0], out[i__1, 1], out[i__1, 2] = (f__1[0], f__1[1], f__1[2])

@@ -38,9 +38,9 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
     'models/class_parameters.py': 'ad4c548b5e4f92b8',
-    'models/millard.py': '5c595bd5437dbd44',
-    'models/stages.py': '6b2761f3abebc1e8',
-    'ops.py': 'd2d0613e8d4c8262',
+    'models/millard.py': '9e17e7360f250d6c',
+    'models/stages.py': 'd4e161e53e10d27b',
+    'ops.py': '6f4de9b859904c48',
 }
 BOUND = ()  # names the loader binds (values without a source form)
 AFL = 44
@@ -309,47 +309,57 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
         along__22 = l_mt__20 - p__19[SE_SLACK]
         h__22 = p__19[PENNATION_H]
         rigid__22 = fmax(sqrt(h__22 * h__22 + along__22 * along__22), p__19[L_MIN])
-        return__22 = where(p__19[RIGID] > 0.5, rigid__22, fmax(l_state__22, p__19[L_MIN]))
+        flag__23 = p__19[RIGID]
+        return__23 = flag__23 > 0.5
+        return__22 = where(return__23, rigid__22, fmax(l_state__22, p__19[L_MIN]))
         l_m__21 = return__22
-        s__24 = p__19[PENNATION_H] / l_m__21
-        return__24 = sqrt(1.0 - s__24 * s__24)
-        cos_a__23 = return__24
-        f_t__23, ___23 = curve_value(p__19, TFL, 2, (l_mt__20 - l_m__21 * cos_a__23) / p__19[SE_SLACK])
-        return__23 = (f_t__23, cos_a__23)
-        f_t__21, cos_a__21 = return__23
+        s__25 = p__19[PENNATION_H] / l_m__21
+        return__25 = sqrt(1.0 - s__25 * s__25)
+        cos_a__24 = return__25
+        f_t__24, ___24 = curve_value(p__19, TFL, 2, (l_mt__20 - l_m__21 * cos_a__24) / p__19[SE_SLACK])
+        return__24 = (f_t__24, cos_a__24)
+        f_t__21, cos_a__21 = return__24
         f_pe__21, ___21 = curve_value(p__19, FPE, 2, l_m__21 / p__19[L_OPT])
-        if p__19[RIGID] > 0.5:
+        flag__26 = p__19[RIGID]
+        return__26 = flag__26 > 0.5
+        if return__26:
             f_l__21, ___21 = curve_value(p__19, AFL, 5, l_m__21 / p__19[L_OPT])
             a_c__21 = fmin(fmax(x__20[0], p__19[A_MIN]), 1.0)
-            a__25 = x__20[0]
-            l_state__25 = x__20[1]
-            along__26 = l_mt__20 - p__19[SE_SLACK]
-            h__26 = p__19[PENNATION_H]
-            rigid__26 = fmax(sqrt(h__26 * h__26 + along__26 * along__26), p__19[L_MIN])
-            return__26 = where(p__19[RIGID] > 0.5, rigid__26, fmax(l_state__25, p__19[L_MIN]))
-            l_m__25 = return__26
-            l_n__25 = l_m__25 / p__19[L_OPT]
-            a_c__25 = fmin(fmax(a__25, p__19[A_MIN]), 1.0)
-            s__28 = p__19[PENNATION_H] / l_m__25
-            return__28 = sqrt(1.0 - s__28 * s__28)
-            cos_a__27 = return__28
-            f_t__27, ___27 = curve_value(p__19, TFL, 2, (l_mt__20 - l_m__25 * cos_a__27) / p__19[SE_SLACK])
-            return__27 = (f_t__27, cos_a__27)
-            f_t__25, cos_a__25 = return__27
-            f_l__25, ___25 = curve_value(p__19, AFL, 5, l_n__25)
-            f_pe__25, ___25 = curve_value(p__19, FPE, 2, l_n__25)
-            target__25 = f_t__25 / cos_a__25 - f_pe__25
-            if p__19[DAMPED] > 0.5:
-                v_n__25, ___25, ___25 = curve_point(p__19, FV, 4, a_c__25 * f_l__25, p__19[DAMPING], target__25)
+            a__27 = x__20[0]
+            l_state__27 = x__20[1]
+            along__28 = l_mt__20 - p__19[SE_SLACK]
+            h__28 = p__19[PENNATION_H]
+            rigid__28 = fmax(sqrt(h__28 * h__28 + along__28 * along__28), p__19[L_MIN])
+            flag__29 = p__19[RIGID]
+            return__29 = flag__29 > 0.5
+            return__28 = where(return__29, rigid__28, fmax(l_state__27, p__19[L_MIN]))
+            l_m__27 = return__28
+            l_n__27 = l_m__27 / p__19[L_OPT]
+            a_c__27 = fmin(fmax(a__27, p__19[A_MIN]), 1.0)
+            s__31 = p__19[PENNATION_H] / l_m__27
+            return__31 = sqrt(1.0 - s__31 * s__31)
+            cos_a__30 = return__31
+            f_t__30, ___30 = curve_value(p__19, TFL, 2, (l_mt__20 - l_m__27 * cos_a__30) / p__19[SE_SLACK])
+            return__30 = (f_t__30, cos_a__30)
+            f_t__27, cos_a__27 = return__30
+            f_l__27, ___27 = curve_value(p__19, AFL, 5, l_n__27)
+            f_pe__27, ___27 = curve_value(p__19, FPE, 2, l_n__27)
+            target__27 = f_t__27 / cos_a__27 - f_pe__27
+            flag__32 = p__19[DAMPED]
+            return__32 = flag__32 > 0.5
+            if return__32:
+                v_n__27, ___27, ___27 = curve_point(p__19, FV, 4, a_c__27 * f_l__27, p__19[DAMPING], target__27)
             else:
-                v_n__25, ___25 = curve_value(p__19, FV_INV, 4, target__25 / (a_c__25 * f_l__25))
-            v__25 = v_n__25 * p__19[V_MAX] * p__19[L_OPT]
-            shortening_at_minimum__25 = where(l_state__25 <= p__19[L_MIN], where(v__25 <= 0.0, 1.0, 0.0), 0.0)
-            v__25 = where(shortening_at_minimum__25 > 0.5, 0.0, v__25)
-            slack__25 = l_mt__20 - l_m__25 * cos_a__25 < p__19[SE_SLACK] - 1e-14
-            rigid__25 = where(slack__25, 0.0, 0.0 * cos_a__25)
-            return__25 = where(p__19[RIGID] > 0.5, rigid__25, v__25)
-            v_n__21 = return__25 / (p__19[V_MAX] * p__19[L_OPT])
+                v_n__27, ___27 = curve_value(p__19, FV_INV, 4, target__27 / (a_c__27 * f_l__27))
+            v__27 = v_n__27 * p__19[V_MAX] * p__19[L_OPT]
+            shortening_at_minimum__27 = where(l_state__27 <= p__19[L_MIN], where(v__27 <= 0.0, 1.0, 0.0), 0.0)
+            v__27 = where(shortening_at_minimum__27 > 0.5, 0.0, v__27)
+            slack__27 = l_mt__20 - l_m__27 * cos_a__27 < p__19[SE_SLACK] - 1e-14
+            rigid__27 = where(slack__27, 0.0, 0.0 * cos_a__27)
+            flag__33 = p__19[RIGID]
+            return__33 = flag__33 > 0.5
+            return__27 = where(return__33, rigid__27, v__27)
+            v_n__21 = return__27 / (p__19[V_MAX] * p__19[L_OPT])
             f_v__21, ___21 = curve_value(p__19, FV, 4, v_n__21)
             f_t__21 = fmax(a_c__21 * f_l__21 * f_v__21 + f_pe__21 + p__19[DAMPING] * v_n__21, 0.0) * cos_a__21
         return__21 = (p__19[F_MAX] * f_t__21, p__19[F_MAX] * f_pe__21, p__19[F_MAX] * (f_t__21 / cos_a__21 - f_pe__21))
@@ -521,34 +531,42 @@ def system_millard_rhs(t, t_lo, x, p, inp, out):
     u_c__6 = fmin(fmax(u, p[A_MIN]), 1.0)
     a_c__6 = fmin(fmax(a__5, p[A_MIN]), 1.0)
     tau__6 = where(u_c__6 > a_c__6, p[TAU_ACT] * (0.5 + 1.5 * a_c__6), p[TAU_DEACT] / (0.5 + 1.5 * a_c__6))
-    return__6 = where(p[MAXIMAL] > 0.5, 0.0, (u_c__6 - a_c__6) / tau__6)
-    along__8 = l_mt - p[SE_SLACK]
-    h__8 = p[PENNATION_H]
-    rigid__8 = fmax(sqrt(h__8 * h__8 + along__8 * along__8), p[L_MIN])
-    return__8 = where(p[RIGID] > 0.5, rigid__8, fmax(l_m__5, p[L_MIN]))
-    l_m__7 = return__8
-    l_n__7 = l_m__7 / p[L_OPT]
-    a_c__7 = fmin(fmax(a__5, p[A_MIN]), 1.0)
-    s__10 = p[PENNATION_H] / l_m__7
-    return__10 = sqrt(1.0 - s__10 * s__10)
-    cos_a__9 = return__10
-    f_t__9, ___9 = curve_value(p, TFL, 2, (l_mt - l_m__7 * cos_a__9) / p[SE_SLACK])
-    return__9 = (f_t__9, cos_a__9)
-    f_t__7, cos_a__7 = return__9
-    f_l__7, ___7 = curve_value(p, AFL, 5, l_n__7)
-    f_pe__7, ___7 = curve_value(p, FPE, 2, l_n__7)
-    target__7 = f_t__7 / cos_a__7 - f_pe__7
-    if p[DAMPED] > 0.5:
-        v_n__7, ___7, ___7 = curve_point(p, FV, 4, a_c__7 * f_l__7, p[DAMPING], target__7)
+    flag__7 = p[MAXIMAL]
+    return__7 = flag__7 > 0.5
+    return__6 = where(return__7, 0.0, (u_c__6 - a_c__6) / tau__6)
+    along__9 = l_mt - p[SE_SLACK]
+    h__9 = p[PENNATION_H]
+    rigid__9 = fmax(sqrt(h__9 * h__9 + along__9 * along__9), p[L_MIN])
+    flag__10 = p[RIGID]
+    return__10 = flag__10 > 0.5
+    return__9 = where(return__10, rigid__9, fmax(l_m__5, p[L_MIN]))
+    l_m__8 = return__9
+    l_n__8 = l_m__8 / p[L_OPT]
+    a_c__8 = fmin(fmax(a__5, p[A_MIN]), 1.0)
+    s__12 = p[PENNATION_H] / l_m__8
+    return__12 = sqrt(1.0 - s__12 * s__12)
+    cos_a__11 = return__12
+    f_t__11, ___11 = curve_value(p, TFL, 2, (l_mt - l_m__8 * cos_a__11) / p[SE_SLACK])
+    return__11 = (f_t__11, cos_a__11)
+    f_t__8, cos_a__8 = return__11
+    f_l__8, ___8 = curve_value(p, AFL, 5, l_n__8)
+    f_pe__8, ___8 = curve_value(p, FPE, 2, l_n__8)
+    target__8 = f_t__8 / cos_a__8 - f_pe__8
+    flag__13 = p[DAMPED]
+    return__13 = flag__13 > 0.5
+    if return__13:
+        v_n__8, ___8, ___8 = curve_point(p, FV, 4, a_c__8 * f_l__8, p[DAMPING], target__8)
     else:
-        v_n__7, ___7 = curve_value(p, FV_INV, 4, target__7 / (a_c__7 * f_l__7))
-    v__7 = v_n__7 * p[V_MAX] * p[L_OPT]
-    shortening_at_minimum__7 = where(l_m__5 <= p[L_MIN], where(v__7 <= 0.0, 1.0, 0.0), 0.0)
-    v__7 = where(shortening_at_minimum__7 > 0.5, 0.0, v__7)
-    slack__7 = l_mt - l_m__7 * cos_a__7 < p[SE_SLACK] - 1e-14
-    rigid__7 = where(slack__7, 0.0, v_mt * cos_a__7)
-    return__7 = where(p[RIGID] > 0.5, rigid__7, v__7)
-    return__5 = (return__6, return__7)
+        v_n__8, ___8 = curve_value(p, FV_INV, 4, target__8 / (a_c__8 * f_l__8))
+    v__8 = v_n__8 * p[V_MAX] * p[L_OPT]
+    shortening_at_minimum__8 = where(l_m__5 <= p[L_MIN], where(v__8 <= 0.0, 1.0, 0.0), 0.0)
+    v__8 = where(shortening_at_minimum__8 > 0.5, 0.0, v__8)
+    slack__8 = l_mt - l_m__8 * cos_a__8 < p[SE_SLACK] - 1e-14
+    rigid__8 = where(slack__8, 0.0, v_mt * cos_a__8)
+    flag__14 = p[RIGID]
+    return__14 = flag__14 > 0.5
+    return__8 = where(return__14, rigid__8, v__8)
+    return__5 = (return__6, return__8)
     d = return__5
     for i in range(len(d)):
         out[i] = d[i]
@@ -787,47 +805,57 @@ def dopri5_finish_millard2012_prescribed(x0, t_out, segments, smooth, p, inp, rt
         along__22 = l_mt__20 - p__19[SE_SLACK]
         h__22 = p__19[PENNATION_H]
         rigid__22 = fmax(sqrt(h__22 * h__22 + along__22 * along__22), p__19[L_MIN])
-        return__22 = where(p__19[RIGID] > 0.5, rigid__22, fmax(l_state__22, p__19[L_MIN]))
+        flag__23 = p__19[RIGID]
+        return__23 = flag__23 > 0.5
+        return__22 = where(return__23, rigid__22, fmax(l_state__22, p__19[L_MIN]))
         l_m__21 = return__22
-        s__24 = p__19[PENNATION_H] / l_m__21
-        return__24 = sqrt(1.0 - s__24 * s__24)
-        cos_a__23 = return__24
-        f_t__23, ___23 = curve_value(p__19, TFL, 2, (l_mt__20 - l_m__21 * cos_a__23) / p__19[SE_SLACK])
-        return__23 = (f_t__23, cos_a__23)
-        f_t__21, cos_a__21 = return__23
+        s__25 = p__19[PENNATION_H] / l_m__21
+        return__25 = sqrt(1.0 - s__25 * s__25)
+        cos_a__24 = return__25
+        f_t__24, ___24 = curve_value(p__19, TFL, 2, (l_mt__20 - l_m__21 * cos_a__24) / p__19[SE_SLACK])
+        return__24 = (f_t__24, cos_a__24)
+        f_t__21, cos_a__21 = return__24
         f_pe__21, ___21 = curve_value(p__19, FPE, 2, l_m__21 / p__19[L_OPT])
-        if p__19[RIGID] > 0.5:
+        flag__26 = p__19[RIGID]
+        return__26 = flag__26 > 0.5
+        if return__26:
             f_l__21, ___21 = curve_value(p__19, AFL, 5, l_m__21 / p__19[L_OPT])
             a_c__21 = fmin(fmax(x__20[0], p__19[A_MIN]), 1.0)
-            a__25 = x__20[0]
-            l_state__25 = x__20[1]
-            along__26 = l_mt__20 - p__19[SE_SLACK]
-            h__26 = p__19[PENNATION_H]
-            rigid__26 = fmax(sqrt(h__26 * h__26 + along__26 * along__26), p__19[L_MIN])
-            return__26 = where(p__19[RIGID] > 0.5, rigid__26, fmax(l_state__25, p__19[L_MIN]))
-            l_m__25 = return__26
-            l_n__25 = l_m__25 / p__19[L_OPT]
-            a_c__25 = fmin(fmax(a__25, p__19[A_MIN]), 1.0)
-            s__28 = p__19[PENNATION_H] / l_m__25
-            return__28 = sqrt(1.0 - s__28 * s__28)
-            cos_a__27 = return__28
-            f_t__27, ___27 = curve_value(p__19, TFL, 2, (l_mt__20 - l_m__25 * cos_a__27) / p__19[SE_SLACK])
-            return__27 = (f_t__27, cos_a__27)
-            f_t__25, cos_a__25 = return__27
-            f_l__25, ___25 = curve_value(p__19, AFL, 5, l_n__25)
-            f_pe__25, ___25 = curve_value(p__19, FPE, 2, l_n__25)
-            target__25 = f_t__25 / cos_a__25 - f_pe__25
-            if p__19[DAMPED] > 0.5:
-                v_n__25, ___25, ___25 = curve_point(p__19, FV, 4, a_c__25 * f_l__25, p__19[DAMPING], target__25)
+            a__27 = x__20[0]
+            l_state__27 = x__20[1]
+            along__28 = l_mt__20 - p__19[SE_SLACK]
+            h__28 = p__19[PENNATION_H]
+            rigid__28 = fmax(sqrt(h__28 * h__28 + along__28 * along__28), p__19[L_MIN])
+            flag__29 = p__19[RIGID]
+            return__29 = flag__29 > 0.5
+            return__28 = where(return__29, rigid__28, fmax(l_state__27, p__19[L_MIN]))
+            l_m__27 = return__28
+            l_n__27 = l_m__27 / p__19[L_OPT]
+            a_c__27 = fmin(fmax(a__27, p__19[A_MIN]), 1.0)
+            s__31 = p__19[PENNATION_H] / l_m__27
+            return__31 = sqrt(1.0 - s__31 * s__31)
+            cos_a__30 = return__31
+            f_t__30, ___30 = curve_value(p__19, TFL, 2, (l_mt__20 - l_m__27 * cos_a__30) / p__19[SE_SLACK])
+            return__30 = (f_t__30, cos_a__30)
+            f_t__27, cos_a__27 = return__30
+            f_l__27, ___27 = curve_value(p__19, AFL, 5, l_n__27)
+            f_pe__27, ___27 = curve_value(p__19, FPE, 2, l_n__27)
+            target__27 = f_t__27 / cos_a__27 - f_pe__27
+            flag__32 = p__19[DAMPED]
+            return__32 = flag__32 > 0.5
+            if return__32:
+                v_n__27, ___27, ___27 = curve_point(p__19, FV, 4, a_c__27 * f_l__27, p__19[DAMPING], target__27)
             else:
-                v_n__25, ___25 = curve_value(p__19, FV_INV, 4, target__25 / (a_c__25 * f_l__25))
-            v__25 = v_n__25 * p__19[V_MAX] * p__19[L_OPT]
-            shortening_at_minimum__25 = where(l_state__25 <= p__19[L_MIN], where(v__25 <= 0.0, 1.0, 0.0), 0.0)
-            v__25 = where(shortening_at_minimum__25 > 0.5, 0.0, v__25)
-            slack__25 = l_mt__20 - l_m__25 * cos_a__25 < p__19[SE_SLACK] - 1e-14
-            rigid__25 = where(slack__25, 0.0, 0.0 * cos_a__25)
-            return__25 = where(p__19[RIGID] > 0.5, rigid__25, v__25)
-            v_n__21 = return__25 / (p__19[V_MAX] * p__19[L_OPT])
+                v_n__27, ___27 = curve_value(p__19, FV_INV, 4, target__27 / (a_c__27 * f_l__27))
+            v__27 = v_n__27 * p__19[V_MAX] * p__19[L_OPT]
+            shortening_at_minimum__27 = where(l_state__27 <= p__19[L_MIN], where(v__27 <= 0.0, 1.0, 0.0), 0.0)
+            v__27 = where(shortening_at_minimum__27 > 0.5, 0.0, v__27)
+            slack__27 = l_mt__20 - l_m__27 * cos_a__27 < p__19[SE_SLACK] - 1e-14
+            rigid__27 = where(slack__27, 0.0, 0.0 * cos_a__27)
+            flag__33 = p__19[RIGID]
+            return__33 = flag__33 > 0.5
+            return__27 = where(return__33, rigid__27, v__27)
+            v_n__21 = return__27 / (p__19[V_MAX] * p__19[L_OPT])
             f_v__21, ___21 = curve_value(p__19, FV, 4, v_n__21)
             f_t__21 = fmax(a_c__21 * f_l__21 * f_v__21 + f_pe__21 + p__19[DAMPING] * v_n__21, 0.0) * cos_a__21
         return__21 = (p__19[F_MAX] * f_t__21, p__19[F_MAX] * f_pe__21, p__19[F_MAX] * (f_t__21 / cos_a__21 - f_pe__21))
@@ -1074,47 +1102,57 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
         along__22 = l_mt__20 - p__19[SE_SLACK]
         h__22 = p__19[PENNATION_H]
         rigid__22 = fmax(sqrt(h__22 * h__22 + along__22 * along__22), p__19[L_MIN])
-        return__22 = where(p__19[RIGID] > 0.5, rigid__22, fmax(l_state__22, p__19[L_MIN]))
+        flag__23 = p__19[RIGID]
+        return__23 = flag__23 > 0.5
+        return__22 = where(return__23, rigid__22, fmax(l_state__22, p__19[L_MIN]))
         l_m__21 = return__22
-        s__24 = p__19[PENNATION_H] / l_m__21
-        return__24 = sqrt(1.0 - s__24 * s__24)
-        cos_a__23 = return__24
-        f_t__23, ___23 = curve_value_1(p__19, TFL, 2, (l_mt__20 - l_m__21 * cos_a__23) / p__19[SE_SLACK])
-        return__23 = (f_t__23, cos_a__23)
-        f_t__21, cos_a__21 = return__23
+        s__25 = p__19[PENNATION_H] / l_m__21
+        return__25 = sqrt(1.0 - s__25 * s__25)
+        cos_a__24 = return__25
+        f_t__24, ___24 = curve_value_1(p__19, TFL, 2, (l_mt__20 - l_m__21 * cos_a__24) / p__19[SE_SLACK])
+        return__24 = (f_t__24, cos_a__24)
+        f_t__21, cos_a__21 = return__24
         f_pe__21, ___21 = curve_value_1(p__19, FPE, 2, l_m__21 / p__19[L_OPT])
-        if p__19[RIGID] > 0.5:
+        flag__26 = p__19[RIGID]
+        return__26 = flag__26 > 0.5
+        if return__26:
             f_l__21, ___21 = curve_value_1(p__19, AFL, 5, l_m__21 / p__19[L_OPT])
             a_c__21 = fmin(fmax(x__20[0], p__19[A_MIN]), 1.0)
-            a__25 = x__20[0]
-            l_state__25 = x__20[1]
-            along__26 = l_mt__20 - p__19[SE_SLACK]
-            h__26 = p__19[PENNATION_H]
-            rigid__26 = fmax(sqrt(h__26 * h__26 + along__26 * along__26), p__19[L_MIN])
-            return__26 = where(p__19[RIGID] > 0.5, rigid__26, fmax(l_state__25, p__19[L_MIN]))
-            l_m__25 = return__26
-            l_n__25 = l_m__25 / p__19[L_OPT]
-            a_c__25 = fmin(fmax(a__25, p__19[A_MIN]), 1.0)
-            s__28 = p__19[PENNATION_H] / l_m__25
-            return__28 = sqrt(1.0 - s__28 * s__28)
-            cos_a__27 = return__28
-            f_t__27, ___27 = curve_value_1(p__19, TFL, 2, (l_mt__20 - l_m__25 * cos_a__27) / p__19[SE_SLACK])
-            return__27 = (f_t__27, cos_a__27)
-            f_t__25, cos_a__25 = return__27
-            f_l__25, ___25 = curve_value_1(p__19, AFL, 5, l_n__25)
-            f_pe__25, ___25 = curve_value_1(p__19, FPE, 2, l_n__25)
-            target__25 = f_t__25 / cos_a__25 - f_pe__25
-            if p__19[DAMPED] > 0.5:
-                v_n__25, ___25, ___25 = curve_point_1(p__19, FV, 4, a_c__25 * f_l__25, p__19[DAMPING], target__25)
+            a__27 = x__20[0]
+            l_state__27 = x__20[1]
+            along__28 = l_mt__20 - p__19[SE_SLACK]
+            h__28 = p__19[PENNATION_H]
+            rigid__28 = fmax(sqrt(h__28 * h__28 + along__28 * along__28), p__19[L_MIN])
+            flag__29 = p__19[RIGID]
+            return__29 = flag__29 > 0.5
+            return__28 = where(return__29, rigid__28, fmax(l_state__27, p__19[L_MIN]))
+            l_m__27 = return__28
+            l_n__27 = l_m__27 / p__19[L_OPT]
+            a_c__27 = fmin(fmax(a__27, p__19[A_MIN]), 1.0)
+            s__31 = p__19[PENNATION_H] / l_m__27
+            return__31 = sqrt(1.0 - s__31 * s__31)
+            cos_a__30 = return__31
+            f_t__30, ___30 = curve_value_1(p__19, TFL, 2, (l_mt__20 - l_m__27 * cos_a__30) / p__19[SE_SLACK])
+            return__30 = (f_t__30, cos_a__30)
+            f_t__27, cos_a__27 = return__30
+            f_l__27, ___27 = curve_value_1(p__19, AFL, 5, l_n__27)
+            f_pe__27, ___27 = curve_value_1(p__19, FPE, 2, l_n__27)
+            target__27 = f_t__27 / cos_a__27 - f_pe__27
+            flag__32 = p__19[DAMPED]
+            return__32 = flag__32 > 0.5
+            if return__32:
+                v_n__27, ___27, ___27 = curve_point_1(p__19, FV, 4, a_c__27 * f_l__27, p__19[DAMPING], target__27)
             else:
-                v_n__25, ___25 = curve_value_1(p__19, FV_INV, 4, target__25 / (a_c__25 * f_l__25))
-            v__25 = v_n__25 * p__19[V_MAX] * p__19[L_OPT]
-            shortening_at_minimum__25 = where(l_state__25 <= p__19[L_MIN], where(v__25 <= 0.0, 1.0, 0.0), 0.0)
-            v__25 = where(shortening_at_minimum__25 > 0.5, 0.0, v__25)
-            slack__25 = l_mt__20 - l_m__25 * cos_a__25 < p__19[SE_SLACK] - 1e-14
-            rigid__25 = where(slack__25, 0.0, 0.0 * cos_a__25)
-            return__25 = where(p__19[RIGID] > 0.5, rigid__25, v__25)
-            v_n__21 = return__25 / (p__19[V_MAX] * p__19[L_OPT])
+                v_n__27, ___27 = curve_value_1(p__19, FV_INV, 4, target__27 / (a_c__27 * f_l__27))
+            v__27 = v_n__27 * p__19[V_MAX] * p__19[L_OPT]
+            shortening_at_minimum__27 = where(l_state__27 <= p__19[L_MIN], where(v__27 <= 0.0, 1.0, 0.0), 0.0)
+            v__27 = where(shortening_at_minimum__27 > 0.5, 0.0, v__27)
+            slack__27 = l_mt__20 - l_m__27 * cos_a__27 < p__19[SE_SLACK] - 1e-14
+            rigid__27 = where(slack__27, 0.0, 0.0 * cos_a__27)
+            flag__33 = p__19[RIGID]
+            return__33 = flag__33 > 0.5
+            return__27 = where(return__33, rigid__27, v__27)
+            v_n__21 = return__27 / (p__19[V_MAX] * p__19[L_OPT])
             f_v__21, ___21 = curve_value_1(p__19, FV, 4, v_n__21)
             f_t__21 = fmax(a_c__21 * f_l__21 * f_v__21 + f_pe__21 + p__19[DAMPING] * v_n__21, 0.0) * cos_a__21
         return__21 = (p__19[F_MAX] * f_t__21, p__19[F_MAX] * f_pe__21, p__19[F_MAX] * (f_t__21 / cos_a__21 - f_pe__21))
@@ -1277,62 +1315,65 @@ def segment_system_millard_rhs(t, t_lo, x, p, inp, out):
     u_c__5 = fmin(fmax(u, p[A_MIN]), 1.0)
     a_c__5 = fmin(fmax(a__4, p[A_MIN]), 1.0)
     tau__5 = where(u_c__5 > a_c__5, p[TAU_ACT] * (0.5 + 1.5 * a_c__5), p[TAU_DEACT] / (0.5 + 1.5 * a_c__5))
-    return__5 = where(p[MAXIMAL] > 0.5, 0.0, (u_c__5 - a_c__5) / tau__5)
-    along__7 = l_mt - p[SE_SLACK]
-    h__7 = p[PENNATION_H]
-    rigid__7 = fmax(sqrt(h__7 * h__7 + along__7 * along__7), p[L_MIN])
-    return__7 = where(p[RIGID] > 0.5, rigid__7, fmax(l_m__4, p[L_MIN]))
-    l_m__6 = return__7
-    l_n__6 = l_m__6 / p[L_OPT]
-    a_c__6 = fmin(fmax(a__4, p[A_MIN]), 1.0)
-    s__9 = p[PENNATION_H] / l_m__6
-    return__9 = sqrt(1.0 - s__9 * s__9)
-    cos_a__8 = return__9
-    f_t__8, ___8 = curve_value_1(p, TFL, 2, (l_mt - l_m__6 * cos_a__8) / p[SE_SLACK])
-    return__8 = (f_t__8, cos_a__8)
-    f_t__6, cos_a__6 = return__8
-    f_l__6, ___6 = curve_value_1(p, AFL, 5, l_n__6)
-    f_pe__6, ___6 = curve_value_1(p, FPE, 2, l_n__6)
-    target__6 = f_t__6 / cos_a__6 - f_pe__6
-    if p[DAMPED] > 0.5:
-        v_n__6, ___6, ___6 = curve_point_1(p, FV, 4, a_c__6 * f_l__6, p[DAMPING], target__6)
+    flag__6 = p[MAXIMAL]
+    return__6 = flag__6 > 0.5
+    return__5 = where(return__6, 0.0, (u_c__5 - a_c__5) / tau__5)
+    along__8 = l_mt - p[SE_SLACK]
+    h__8 = p[PENNATION_H]
+    rigid__8 = fmax(sqrt(h__8 * h__8 + along__8 * along__8), p[L_MIN])
+    flag__9 = p[RIGID]
+    return__9 = flag__9 > 0.5
+    return__8 = where(return__9, rigid__8, fmax(l_m__4, p[L_MIN]))
+    l_m__7 = return__8
+    l_n__7 = l_m__7 / p[L_OPT]
+    a_c__7 = fmin(fmax(a__4, p[A_MIN]), 1.0)
+    s__11 = p[PENNATION_H] / l_m__7
+    return__11 = sqrt(1.0 - s__11 * s__11)
+    cos_a__10 = return__11
+    f_t__10, ___10 = curve_value_1(p, TFL, 2, (l_mt - l_m__7 * cos_a__10) / p[SE_SLACK])
+    return__10 = (f_t__10, cos_a__10)
+    f_t__7, cos_a__7 = return__10
+    f_l__7, ___7 = curve_value_1(p, AFL, 5, l_n__7)
+    f_pe__7, ___7 = curve_value_1(p, FPE, 2, l_n__7)
+    target__7 = f_t__7 / cos_a__7 - f_pe__7
+    flag__12 = p[DAMPED]
+    return__12 = flag__12 > 0.5
+    if return__12:
+        v_n__7, ___7, ___7 = curve_point_1(p, FV, 4, a_c__7 * f_l__7, p[DAMPING], target__7)
     else:
-        v_n__6, ___6 = curve_value_1(p, FV_INV, 4, target__6 / (a_c__6 * f_l__6))
-    v__6 = v_n__6 * p[V_MAX] * p[L_OPT]
-    shortening_at_minimum__6 = where(l_m__4 <= p[L_MIN], where(v__6 <= 0.0, 1.0, 0.0), 0.0)
-    v__6 = where(shortening_at_minimum__6 > 0.5, 0.0, v__6)
-    slack__6 = l_mt - l_m__6 * cos_a__6 < p[SE_SLACK] - 1e-14
-    rigid__6 = where(slack__6, 0.0, v_mt * cos_a__6)
-    return__6 = where(p[RIGID] > 0.5, rigid__6, v__6)
-    return__4 = (return__5, return__6)
+        v_n__7, ___7 = curve_value_1(p, FV_INV, 4, target__7 / (a_c__7 * f_l__7))
+    v__7 = v_n__7 * p[V_MAX] * p[L_OPT]
+    shortening_at_minimum__7 = where(l_m__4 <= p[L_MIN], where(v__7 <= 0.0, 1.0, 0.0), 0.0)
+    v__7 = where(shortening_at_minimum__7 > 0.5, 0.0, v__7)
+    slack__7 = l_mt - l_m__7 * cos_a__7 < p[SE_SLACK] - 1e-14
+    rigid__7 = where(slack__7, 0.0, v_mt * cos_a__7)
+    flag__13 = p[RIGID]
+    return__13 = flag__13 > 0.5
+    return__7 = where(return__13, rigid__7, v__7)
+    return__4 = (return__5, return__7)
     d = return__4
     for i in range(len(d)):
         out[i] = d[i]
-    l_m__10 = x[n_muscle - 1]
-    height__13 = p[PENNATION_H]
-    s__13 = height__13 / l_m__10
-    return__13 = sqrt(fmax(1.0 - s__13 * s__13, MIN_COSINE * MIN_COSINE))
-    return__12 = return__13
-    return__11 = (l_mt - l_m__10 * return__12 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__10 = return__11
-    value__14 = p[F_MAX]
-    toe_strain__15 = p[SE_TOE_STRAIN]
-    toe_force__15 = p[SE_TOE_FORCE]
-    stiffness__15 = p[SE_STIFFNESS]
-    shape__15 = p[SE_SHAPE]
-    exp_shape__15 = p[SE_EXP_SHAPE]
-    toe__15 = toe_force__15 / (exp_shape__15 - 1.0) * (exp(shape__15 * fmin(eps__10, toe_strain__15) / toe_strain__15) - 1.0)
-    linear__15 = toe_force__15 + stiffness__15 * (eps__10 - toe_strain__15)
-    return__15 = where(eps__10 <= 0.0, 0.0, where(eps__10 < toe_strain__15, toe__15, linear__15))
-    return__10 = value__14 * return__15
-    f_se = return__10
+    l_m__14 = x[n_muscle - 1]
+    f_max__14, toe_strain__14, toe_force__14, stiffness__14, shape__14, exp_shape__14 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__17 = p[PENNATION_H]
+    s__17 = height__17 / l_m__14
+    return__17 = sqrt(fmax(1.0 - s__17 * s__17, MIN_COSINE * MIN_COSINE))
+    return__16 = return__17
+    return__15 = (l_mt - l_m__14 * return__16 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__14 = return__15
+    toe__18 = toe_force__14 / (exp_shape__14 - 1.0) * (exp(shape__14 * fmin(eps__14, toe_strain__14) / toe_strain__14) - 1.0)
+    linear__18 = toe_force__14 + stiffness__14 * (eps__14 - toe_strain__14)
+    return__18 = where(eps__14 <= 0.0, 0.0, where(eps__14 < toe_strain__14, toe__18, linear__18))
+    return__14 = f_max__14 * return__18
+    f_se = return__14
     out[n_muscle] = omega
-    moment_arm__16 = p[MOMENT_ARM]
-    inertia__16 = seg[0]
-    gravity_moment__16 = seg[1]
-    hang_angle__16 = seg[2]
-    return__16 = (-moment_arm__16 * f_se + gravity_moment__16 * sin(hang_angle__16 - angle)) / inertia__16
-    out[n_muscle + 1] = return__16
+    moment_arm__19 = p[MOMENT_ARM]
+    inertia__19 = seg[0]
+    gravity_moment__19 = seg[1]
+    hang_angle__19 = seg[2]
+    return__19 = (-moment_arm__19 * f_se + gravity_moment__19 * sin(hang_angle__19 - angle)) / inertia__19
+    out[n_muscle + 1] = return__19
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
@@ -1568,47 +1609,57 @@ def dopri5_finish_millard2012_segment(x0, t_out, segments, smooth, p, inp, rtol,
         along__22 = l_mt__20 - p__19[SE_SLACK]
         h__22 = p__19[PENNATION_H]
         rigid__22 = fmax(sqrt(h__22 * h__22 + along__22 * along__22), p__19[L_MIN])
-        return__22 = where(p__19[RIGID] > 0.5, rigid__22, fmax(l_state__22, p__19[L_MIN]))
+        flag__23 = p__19[RIGID]
+        return__23 = flag__23 > 0.5
+        return__22 = where(return__23, rigid__22, fmax(l_state__22, p__19[L_MIN]))
         l_m__21 = return__22
-        s__24 = p__19[PENNATION_H] / l_m__21
-        return__24 = sqrt(1.0 - s__24 * s__24)
-        cos_a__23 = return__24
-        f_t__23, ___23 = curve_value_1(p__19, TFL, 2, (l_mt__20 - l_m__21 * cos_a__23) / p__19[SE_SLACK])
-        return__23 = (f_t__23, cos_a__23)
-        f_t__21, cos_a__21 = return__23
+        s__25 = p__19[PENNATION_H] / l_m__21
+        return__25 = sqrt(1.0 - s__25 * s__25)
+        cos_a__24 = return__25
+        f_t__24, ___24 = curve_value_1(p__19, TFL, 2, (l_mt__20 - l_m__21 * cos_a__24) / p__19[SE_SLACK])
+        return__24 = (f_t__24, cos_a__24)
+        f_t__21, cos_a__21 = return__24
         f_pe__21, ___21 = curve_value_1(p__19, FPE, 2, l_m__21 / p__19[L_OPT])
-        if p__19[RIGID] > 0.5:
+        flag__26 = p__19[RIGID]
+        return__26 = flag__26 > 0.5
+        if return__26:
             f_l__21, ___21 = curve_value_1(p__19, AFL, 5, l_m__21 / p__19[L_OPT])
             a_c__21 = fmin(fmax(x__20[0], p__19[A_MIN]), 1.0)
-            a__25 = x__20[0]
-            l_state__25 = x__20[1]
-            along__26 = l_mt__20 - p__19[SE_SLACK]
-            h__26 = p__19[PENNATION_H]
-            rigid__26 = fmax(sqrt(h__26 * h__26 + along__26 * along__26), p__19[L_MIN])
-            return__26 = where(p__19[RIGID] > 0.5, rigid__26, fmax(l_state__25, p__19[L_MIN]))
-            l_m__25 = return__26
-            l_n__25 = l_m__25 / p__19[L_OPT]
-            a_c__25 = fmin(fmax(a__25, p__19[A_MIN]), 1.0)
-            s__28 = p__19[PENNATION_H] / l_m__25
-            return__28 = sqrt(1.0 - s__28 * s__28)
-            cos_a__27 = return__28
-            f_t__27, ___27 = curve_value_1(p__19, TFL, 2, (l_mt__20 - l_m__25 * cos_a__27) / p__19[SE_SLACK])
-            return__27 = (f_t__27, cos_a__27)
-            f_t__25, cos_a__25 = return__27
-            f_l__25, ___25 = curve_value_1(p__19, AFL, 5, l_n__25)
-            f_pe__25, ___25 = curve_value_1(p__19, FPE, 2, l_n__25)
-            target__25 = f_t__25 / cos_a__25 - f_pe__25
-            if p__19[DAMPED] > 0.5:
-                v_n__25, ___25, ___25 = curve_point_1(p__19, FV, 4, a_c__25 * f_l__25, p__19[DAMPING], target__25)
+            a__27 = x__20[0]
+            l_state__27 = x__20[1]
+            along__28 = l_mt__20 - p__19[SE_SLACK]
+            h__28 = p__19[PENNATION_H]
+            rigid__28 = fmax(sqrt(h__28 * h__28 + along__28 * along__28), p__19[L_MIN])
+            flag__29 = p__19[RIGID]
+            return__29 = flag__29 > 0.5
+            return__28 = where(return__29, rigid__28, fmax(l_state__27, p__19[L_MIN]))
+            l_m__27 = return__28
+            l_n__27 = l_m__27 / p__19[L_OPT]
+            a_c__27 = fmin(fmax(a__27, p__19[A_MIN]), 1.0)
+            s__31 = p__19[PENNATION_H] / l_m__27
+            return__31 = sqrt(1.0 - s__31 * s__31)
+            cos_a__30 = return__31
+            f_t__30, ___30 = curve_value_1(p__19, TFL, 2, (l_mt__20 - l_m__27 * cos_a__30) / p__19[SE_SLACK])
+            return__30 = (f_t__30, cos_a__30)
+            f_t__27, cos_a__27 = return__30
+            f_l__27, ___27 = curve_value_1(p__19, AFL, 5, l_n__27)
+            f_pe__27, ___27 = curve_value_1(p__19, FPE, 2, l_n__27)
+            target__27 = f_t__27 / cos_a__27 - f_pe__27
+            flag__32 = p__19[DAMPED]
+            return__32 = flag__32 > 0.5
+            if return__32:
+                v_n__27, ___27, ___27 = curve_point_1(p__19, FV, 4, a_c__27 * f_l__27, p__19[DAMPING], target__27)
             else:
-                v_n__25, ___25 = curve_value_1(p__19, FV_INV, 4, target__25 / (a_c__25 * f_l__25))
-            v__25 = v_n__25 * p__19[V_MAX] * p__19[L_OPT]
-            shortening_at_minimum__25 = where(l_state__25 <= p__19[L_MIN], where(v__25 <= 0.0, 1.0, 0.0), 0.0)
-            v__25 = where(shortening_at_minimum__25 > 0.5, 0.0, v__25)
-            slack__25 = l_mt__20 - l_m__25 * cos_a__25 < p__19[SE_SLACK] - 1e-14
-            rigid__25 = where(slack__25, 0.0, 0.0 * cos_a__25)
-            return__25 = where(p__19[RIGID] > 0.5, rigid__25, v__25)
-            v_n__21 = return__25 / (p__19[V_MAX] * p__19[L_OPT])
+                v_n__27, ___27 = curve_value_1(p__19, FV_INV, 4, target__27 / (a_c__27 * f_l__27))
+            v__27 = v_n__27 * p__19[V_MAX] * p__19[L_OPT]
+            shortening_at_minimum__27 = where(l_state__27 <= p__19[L_MIN], where(v__27 <= 0.0, 1.0, 0.0), 0.0)
+            v__27 = where(shortening_at_minimum__27 > 0.5, 0.0, v__27)
+            slack__27 = l_mt__20 - l_m__27 * cos_a__27 < p__19[SE_SLACK] - 1e-14
+            rigid__27 = where(slack__27, 0.0, 0.0 * cos_a__27)
+            flag__33 = p__19[RIGID]
+            return__33 = flag__33 > 0.5
+            return__27 = where(return__33, rigid__27, v__27)
+            v_n__21 = return__27 / (p__19[V_MAX] * p__19[L_OPT])
             f_v__21, ___21 = curve_value_1(p__19, FV, 4, v_n__21)
             f_t__21 = fmax(a_c__21 * f_l__21 * f_v__21 + f_pe__21 + p__19[DAMPING] * v_n__21, 0.0) * cos_a__21
         return__21 = (p__19[F_MAX] * f_t__21, p__19[F_MAX] * f_pe__21, p__19[F_MAX] * (f_t__21 / cos_a__21 - f_pe__21))
@@ -1654,47 +1705,57 @@ def forces_table(x_out, p, l_mt):
         along__4 = l_mt__2 - p__1[SE_SLACK]
         h__4 = p__1[PENNATION_H]
         rigid__4 = fmax(sqrt(h__4 * h__4 + along__4 * along__4), p__1[L_MIN])
-        return__4 = where(p__1[RIGID] > 0.5, rigid__4, fmax(l_state__4, p__1[L_MIN]))
+        flag__5 = p__1[RIGID]
+        return__5 = flag__5 > 0.5
+        return__4 = where(return__5, rigid__4, fmax(l_state__4, p__1[L_MIN]))
         l_m__3 = return__4
-        s__6 = p__1[PENNATION_H] / l_m__3
-        return__6 = sqrt(1.0 - s__6 * s__6)
-        cos_a__5 = return__6
-        f_t__5, ___5 = curve_value_2(p__1, TFL, 2, (l_mt__2 - l_m__3 * cos_a__5) / p__1[SE_SLACK])
-        return__5 = (f_t__5, cos_a__5)
-        f_t__3, cos_a__3 = return__5
+        s__7 = p__1[PENNATION_H] / l_m__3
+        return__7 = sqrt(1.0 - s__7 * s__7)
+        cos_a__6 = return__7
+        f_t__6, ___6 = curve_value_2(p__1, TFL, 2, (l_mt__2 - l_m__3 * cos_a__6) / p__1[SE_SLACK])
+        return__6 = (f_t__6, cos_a__6)
+        f_t__3, cos_a__3 = return__6
         f_pe__3, ___3 = curve_value_2(p__1, FPE, 2, l_m__3 / p__1[L_OPT])
-        if p__1[RIGID] > 0.5:
+        flag__8 = p__1[RIGID]
+        return__8 = flag__8 > 0.5
+        if return__8:
             f_l__3, ___3 = curve_value_2(p__1, AFL, 5, l_m__3 / p__1[L_OPT])
             a_c__3 = fmin(fmax(x__2[0], p__1[A_MIN]), 1.0)
-            a__7 = x__2[0]
-            l_state__7 = x__2[1]
-            along__8 = l_mt__2 - p__1[SE_SLACK]
-            h__8 = p__1[PENNATION_H]
-            rigid__8 = fmax(sqrt(h__8 * h__8 + along__8 * along__8), p__1[L_MIN])
-            return__8 = where(p__1[RIGID] > 0.5, rigid__8, fmax(l_state__7, p__1[L_MIN]))
-            l_m__7 = return__8
-            l_n__7 = l_m__7 / p__1[L_OPT]
-            a_c__7 = fmin(fmax(a__7, p__1[A_MIN]), 1.0)
-            s__10 = p__1[PENNATION_H] / l_m__7
-            return__10 = sqrt(1.0 - s__10 * s__10)
-            cos_a__9 = return__10
-            f_t__9, ___9 = curve_value_2(p__1, TFL, 2, (l_mt__2 - l_m__7 * cos_a__9) / p__1[SE_SLACK])
-            return__9 = (f_t__9, cos_a__9)
-            f_t__7, cos_a__7 = return__9
-            f_l__7, ___7 = curve_value_2(p__1, AFL, 5, l_n__7)
-            f_pe__7, ___7 = curve_value_2(p__1, FPE, 2, l_n__7)
-            target__7 = f_t__7 / cos_a__7 - f_pe__7
-            if p__1[DAMPED] > 0.5:
-                v_n__7, ___7, ___7 = curve_point_2(p__1, FV, 4, a_c__7 * f_l__7, p__1[DAMPING], target__7)
+            a__9 = x__2[0]
+            l_state__9 = x__2[1]
+            along__10 = l_mt__2 - p__1[SE_SLACK]
+            h__10 = p__1[PENNATION_H]
+            rigid__10 = fmax(sqrt(h__10 * h__10 + along__10 * along__10), p__1[L_MIN])
+            flag__11 = p__1[RIGID]
+            return__11 = flag__11 > 0.5
+            return__10 = where(return__11, rigid__10, fmax(l_state__9, p__1[L_MIN]))
+            l_m__9 = return__10
+            l_n__9 = l_m__9 / p__1[L_OPT]
+            a_c__9 = fmin(fmax(a__9, p__1[A_MIN]), 1.0)
+            s__13 = p__1[PENNATION_H] / l_m__9
+            return__13 = sqrt(1.0 - s__13 * s__13)
+            cos_a__12 = return__13
+            f_t__12, ___12 = curve_value_2(p__1, TFL, 2, (l_mt__2 - l_m__9 * cos_a__12) / p__1[SE_SLACK])
+            return__12 = (f_t__12, cos_a__12)
+            f_t__9, cos_a__9 = return__12
+            f_l__9, ___9 = curve_value_2(p__1, AFL, 5, l_n__9)
+            f_pe__9, ___9 = curve_value_2(p__1, FPE, 2, l_n__9)
+            target__9 = f_t__9 / cos_a__9 - f_pe__9
+            flag__14 = p__1[DAMPED]
+            return__14 = flag__14 > 0.5
+            if return__14:
+                v_n__9, ___9, ___9 = curve_point_2(p__1, FV, 4, a_c__9 * f_l__9, p__1[DAMPING], target__9)
             else:
-                v_n__7, ___7 = curve_value_2(p__1, FV_INV, 4, target__7 / (a_c__7 * f_l__7))
-            v__7 = v_n__7 * p__1[V_MAX] * p__1[L_OPT]
-            shortening_at_minimum__7 = where(l_state__7 <= p__1[L_MIN], where(v__7 <= 0.0, 1.0, 0.0), 0.0)
-            v__7 = where(shortening_at_minimum__7 > 0.5, 0.0, v__7)
-            slack__7 = l_mt__2 - l_m__7 * cos_a__7 < p__1[SE_SLACK] - 1e-14
-            rigid__7 = where(slack__7, 0.0, 0.0 * cos_a__7)
-            return__7 = where(p__1[RIGID] > 0.5, rigid__7, v__7)
-            v_n__3 = return__7 / (p__1[V_MAX] * p__1[L_OPT])
+                v_n__9, ___9 = curve_value_2(p__1, FV_INV, 4, target__9 / (a_c__9 * f_l__9))
+            v__9 = v_n__9 * p__1[V_MAX] * p__1[L_OPT]
+            shortening_at_minimum__9 = where(l_state__9 <= p__1[L_MIN], where(v__9 <= 0.0, 1.0, 0.0), 0.0)
+            v__9 = where(shortening_at_minimum__9 > 0.5, 0.0, v__9)
+            slack__9 = l_mt__2 - l_m__9 * cos_a__9 < p__1[SE_SLACK] - 1e-14
+            rigid__9 = where(slack__9, 0.0, 0.0 * cos_a__9)
+            flag__15 = p__1[RIGID]
+            return__15 = flag__15 > 0.5
+            return__9 = where(return__15, rigid__9, v__9)
+            v_n__3 = return__9 / (p__1[V_MAX] * p__1[L_OPT])
             f_v__3, ___3 = curve_value_2(p__1, FV, 4, v_n__3)
             f_t__3 = fmax(a_c__3 * f_l__3 * f_v__3 + f_pe__3 + p__1[DAMPING] * v_n__3, 0.0) * cos_a__3
         return__3 = (p__1[F_MAX] * f_t__3, p__1[F_MAX] * f_pe__3, p__1[F_MAX] * (f_t__3 / cos_a__3 - f_pe__3))
@@ -1837,47 +1898,57 @@ def velocity_forces_table(x_out, p, l_mt, v_mt):
         along__2 = l_mt__1 - p[SE_SLACK]
         h__2 = p[PENNATION_H]
         rigid__2 = fmax(sqrt(h__2 * h__2 + along__2 * along__2), p[L_MIN])
-        return__2 = where(p[RIGID] > 0.5, rigid__2, fmax(l_state__2, p[L_MIN]))
+        flag__3 = p[RIGID]
+        return__3 = flag__3 > 0.5
+        return__2 = where(return__3, rigid__2, fmax(l_state__2, p[L_MIN]))
         l_m__1 = return__2
-        s__4 = p[PENNATION_H] / l_m__1
-        return__4 = sqrt(1.0 - s__4 * s__4)
-        cos_a__3 = return__4
-        f_t__3, ___3 = curve_value_2(p, TFL, 2, (l_mt__1 - l_m__1 * cos_a__3) / p[SE_SLACK])
-        return__3 = (f_t__3, cos_a__3)
-        f_t__1, cos_a__1 = return__3
+        s__5 = p[PENNATION_H] / l_m__1
+        return__5 = sqrt(1.0 - s__5 * s__5)
+        cos_a__4 = return__5
+        f_t__4, ___4 = curve_value_2(p, TFL, 2, (l_mt__1 - l_m__1 * cos_a__4) / p[SE_SLACK])
+        return__4 = (f_t__4, cos_a__4)
+        f_t__1, cos_a__1 = return__4
         f_pe__1, ___1 = curve_value_2(p, FPE, 2, l_m__1 / p[L_OPT])
-        if p[RIGID] > 0.5:
+        flag__6 = p[RIGID]
+        return__6 = flag__6 > 0.5
+        if return__6:
             f_l__1, ___1 = curve_value_2(p, AFL, 5, l_m__1 / p[L_OPT])
             a_c__1 = fmin(fmax(x__1[0], p[A_MIN]), 1.0)
-            a__5 = x__1[0]
-            l_state__5 = x__1[1]
-            along__6 = l_mt__1 - p[SE_SLACK]
-            h__6 = p[PENNATION_H]
-            rigid__6 = fmax(sqrt(h__6 * h__6 + along__6 * along__6), p[L_MIN])
-            return__6 = where(p[RIGID] > 0.5, rigid__6, fmax(l_state__5, p[L_MIN]))
-            l_m__5 = return__6
-            l_n__5 = l_m__5 / p[L_OPT]
-            a_c__5 = fmin(fmax(a__5, p[A_MIN]), 1.0)
-            s__8 = p[PENNATION_H] / l_m__5
-            return__8 = sqrt(1.0 - s__8 * s__8)
-            cos_a__7 = return__8
-            f_t__7, ___7 = curve_value_2(p, TFL, 2, (l_mt__1 - l_m__5 * cos_a__7) / p[SE_SLACK])
-            return__7 = (f_t__7, cos_a__7)
-            f_t__5, cos_a__5 = return__7
-            f_l__5, ___5 = curve_value_2(p, AFL, 5, l_n__5)
-            f_pe__5, ___5 = curve_value_2(p, FPE, 2, l_n__5)
-            target__5 = f_t__5 / cos_a__5 - f_pe__5
-            if p[DAMPED] > 0.5:
-                v_n__5, ___5, ___5 = curve_point_2(p, FV, 4, a_c__5 * f_l__5, p[DAMPING], target__5)
+            a__7 = x__1[0]
+            l_state__7 = x__1[1]
+            along__8 = l_mt__1 - p[SE_SLACK]
+            h__8 = p[PENNATION_H]
+            rigid__8 = fmax(sqrt(h__8 * h__8 + along__8 * along__8), p[L_MIN])
+            flag__9 = p[RIGID]
+            return__9 = flag__9 > 0.5
+            return__8 = where(return__9, rigid__8, fmax(l_state__7, p[L_MIN]))
+            l_m__7 = return__8
+            l_n__7 = l_m__7 / p[L_OPT]
+            a_c__7 = fmin(fmax(a__7, p[A_MIN]), 1.0)
+            s__11 = p[PENNATION_H] / l_m__7
+            return__11 = sqrt(1.0 - s__11 * s__11)
+            cos_a__10 = return__11
+            f_t__10, ___10 = curve_value_2(p, TFL, 2, (l_mt__1 - l_m__7 * cos_a__10) / p[SE_SLACK])
+            return__10 = (f_t__10, cos_a__10)
+            f_t__7, cos_a__7 = return__10
+            f_l__7, ___7 = curve_value_2(p, AFL, 5, l_n__7)
+            f_pe__7, ___7 = curve_value_2(p, FPE, 2, l_n__7)
+            target__7 = f_t__7 / cos_a__7 - f_pe__7
+            flag__12 = p[DAMPED]
+            return__12 = flag__12 > 0.5
+            if return__12:
+                v_n__7, ___7, ___7 = curve_point_2(p, FV, 4, a_c__7 * f_l__7, p[DAMPING], target__7)
             else:
-                v_n__5, ___5 = curve_value_2(p, FV_INV, 4, target__5 / (a_c__5 * f_l__5))
-            v__5 = v_n__5 * p[V_MAX] * p[L_OPT]
-            shortening_at_minimum__5 = where(l_state__5 <= p[L_MIN], where(v__5 <= 0.0, 1.0, 0.0), 0.0)
-            v__5 = where(shortening_at_minimum__5 > 0.5, 0.0, v__5)
-            slack__5 = l_mt__1 - l_m__5 * cos_a__5 < p[SE_SLACK] - 1e-14
-            rigid__5 = where(slack__5, 0.0, v_mt__1 * cos_a__5)
-            return__5 = where(p[RIGID] > 0.5, rigid__5, v__5)
-            v_n__1 = return__5 / (p[V_MAX] * p[L_OPT])
+                v_n__7, ___7 = curve_value_2(p, FV_INV, 4, target__7 / (a_c__7 * f_l__7))
+            v__7 = v_n__7 * p[V_MAX] * p[L_OPT]
+            shortening_at_minimum__7 = where(l_state__7 <= p[L_MIN], where(v__7 <= 0.0, 1.0, 0.0), 0.0)
+            v__7 = where(shortening_at_minimum__7 > 0.5, 0.0, v__7)
+            slack__7 = l_mt__1 - l_m__7 * cos_a__7 < p[SE_SLACK] - 1e-14
+            rigid__7 = where(slack__7, 0.0, v_mt__1 * cos_a__7)
+            flag__13 = p[RIGID]
+            return__13 = flag__13 > 0.5
+            return__7 = where(return__13, rigid__7, v__7)
+            v_n__1 = return__7 / (p[V_MAX] * p[L_OPT])
             f_v__1, ___1 = curve_value_2(p, FV, 4, v_n__1)
             f_t__1 = fmax(a_c__1 * f_l__1 * f_v__1 + f_pe__1 + p[DAMPING] * v_n__1, 0.0) * cos_a__1
         return__1 = (p[F_MAX] * f_t__1, p[F_MAX] * f_pe__1, p[F_MAX] * (f_t__1 / cos_a__1 - f_pe__1))
@@ -1894,35 +1965,37 @@ def rest_state(p, l_mt, v_mt, u):
     h__1 = p[PENNATION_H]
     slack__1 = where(along__1 > 0.0, fmax(sqrt(h__1 * h__1 + along__1 * along__1), p[L_MIN]), p[L_MIN])
     l_m__1 = slack__1
-    if p[RIGID] < 0.5:
-        bottom__2 = p[L_MIN]
-        l_m__2 = slack__1
+    flag__2 = p[RIGID]
+    return__2 = flag__2 > 0.5
+    if not return__2:
+        bottom__3 = p[L_MIN]
+        l_m__3 = slack__1
         if millard_equilibrium_residual(slack__1, a__1, l_mt, v_mt, p) > 0.0:
-            l_m__2 = bottom__2
-            lo__2 = bottom__2
-            hi__2 = slack__1
-            found__2 = False
+            l_m__3 = bottom__3
+            lo__3 = bottom__3
+            hi__3 = slack__1
+            found__3 = False
             if whole_range_first:
-                found__2 = millard_equilibrium_residual(bottom__2, a__1, l_mt, v_mt, p) <= 0.0
-            if not found__2:
-                step__2 = (slack__1 - bottom__2) / steps
-                for k__2 in range(steps):
-                    lo__2 = slack__1 - (k__2 + 1) * step__2
-                    if millard_equilibrium_residual(lo__2, a__1, l_mt, v_mt, p) <= 0.0:
-                        found__2 = True
+                found__3 = millard_equilibrium_residual(bottom__3, a__1, l_mt, v_mt, p) <= 0.0
+            if not found__3:
+                step__3 = (slack__1 - bottom__3) / steps
+                for k__3 in range(steps):
+                    lo__3 = slack__1 - (k__3 + 1) * step__3
+                    if millard_equilibrium_residual(lo__3, a__1, l_mt, v_mt, p) <= 0.0:
+                        found__3 = True
                         break
-                    hi__2 = lo__2
-            if found__2:
-                for ___2 in range(200):
-                    mid__2 = 0.5 * (lo__2 + hi__2)
-                    if mid__2 <= lo__2 or mid__2 >= hi__2 or hi__2 - lo__2 <= 1e-15 * hi__2:
+                    hi__3 = lo__3
+            if found__3:
+                for ___3 in range(200):
+                    mid__3 = 0.5 * (lo__3 + hi__3)
+                    if mid__3 <= lo__3 or mid__3 >= hi__3 or hi__3 - lo__3 <= 1e-15 * hi__3:
                         break
-                    if millard_equilibrium_residual(mid__2, a__1, l_mt, v_mt, p) > 0.0:
-                        hi__2 = mid__2
+                    if millard_equilibrium_residual(mid__3, a__1, l_mt, v_mt, p) > 0.0:
+                        hi__3 = mid__3
                     else:
-                        lo__2 = mid__2
-                l_m__2 = 0.5 * (lo__2 + hi__2)
-        l_m__1 = l_m__2
+                        lo__3 = mid__3
+                l_m__3 = 0.5 * (lo__3 + hi__3)
+        l_m__1 = l_m__3
     out[0] = a__1
     out[1] = l_m__1
     return out

@@ -37,9 +37,9 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'cadf0e9dc10a3ffe',
     'models/class_parameters.py': 'ad4c548b5e4f92b8',
-    'models/stages.py': '6b2761f3abebc1e8',
-    'models/thelen.py': '8a07b47c121e3a28',
-    'ops.py': 'd2d0613e8d4c8262',
+    'models/stages.py': 'd4e161e53e10d27b',
+    'models/thelen.py': '5ef5c207c6112ab5',
+    'ops.py': '6f4de9b859904c48',
 }
 BOUND = ()  # names the loader binds (values without a source form)
 AF = 42
@@ -374,46 +374,48 @@ def system_thelen_rhs(t, t_lo, x, p, inp, out):
     tau__6 = where(u > a_c__6, tau_act__6 * factor__6, tau_deact__6 / factor__6)
     return__6 = (u - a_c__6) / tau__6
     rate__5 = return__6
-    value__7 = where(p[MAXIMAL] > 0.5, 0.0, rate__5)
-    l_m__9 = fmax(l_m__5, p[L_MIN])
-    s__9 = p[PENNATION_H] / l_m__9
-    cos_a__9 = sqrt(1.0 - s__9 * s__9)
-    return__9 = (l_m__9, cos_a__9, (l_mt - l_m__9 * cos_a__9 - p[SE_SLACK]) / p[SE_SLACK])
-    l_m__8, cos_a__8, strain__8 = return__9
-    lam__8 = l_m__8 / p[L_OPT]
-    max_tendon_strain__10 = p[MAX_TENDON_STRAIN]
-    e3__11 = exp(TENDON_TOE_SHAPE)
-    return__11 = 99.0 * max_tendon_strain__10 * e3__11 / (166.0 * e3__11 - 67.0)
-    toe_strain__10 = return__11
-    toe__10 = TENDON_TOE_FORCE / (exp(TENDON_TOE_SHAPE) - 1.0) * (exp(TENDON_TOE_SHAPE * fmin(strain__8, toe_strain__10) / toe_strain__10) - 1.0)
-    linear__10 = TENDON_TOE_FORCE + (1.0 - TENDON_TOE_FORCE) / (max_tendon_strain__10 - toe_strain__10) * (strain__8 - toe_strain__10)
-    return__10 = where(strain__8 > toe_strain__10, linear__10, where(strain__8 > 0.0, toe__10, 0.0))
-    value__12 = return__10 / cos_a__8
-    max_muscle_strain__13 = p[MAX_MUSCLE_STRAIN]
-    k_shape_passive__13 = p[K_PASSIVE]
-    value__13 = (exp(k_shape_passive__13 * (fmax(lam__8, 1.0) - 1.0) / max_muscle_strain__13) - 1.0) / (exp(k_shape_passive__13) - 1.0)
-    return__13 = where(lam__8 > 1.0, value__13, 0.0)
-    force__8 = value__12 - return__13
-    a_c__8 = fmin(fmax(a__5, p[A_MIN]), 1.0)
-    k_shape_active__14 = p[K_ACTIVE]
-    return__14 = exp(-(lam__8 - 1.0) * (lam__8 - 1.0) / k_shape_active__14)
-    af__15 = p[AF]
-    flen__15 = p[FLEN]
-    threshold__15 = p[FV_THRESHOLD]
-    afl__15 = a_c__8 * return__14
-    eccentric_end__15 = threshold__15 * flen__15 * afl__15
-    fm0__15 = where(force__8 <= 0.0, 0.0, fmin(force__8, eccentric_end__15))
-    shortening__15 = fm0__15 <= afl__15
-    b__15 = where(shortening__15, afl__15 + fm0__15 / af__15, (2.0 + 2.0 / af__15) * (afl__15 * flen__15 - fm0__15) / (flen__15 - 1.0))
-    db__15 = where(shortening__15, 1.0 / af__15, -(2.0 + 2.0 / af__15) / (flen__15 - 1.0))
-    scale__15 = 0.25 + 0.75 * a_c__8
-    v0__15 = scale__15 * (fm0__15 - afl__15) / b__15
-    slope__15 = scale__15 / b__15 - scale__15 * (fm0__15 - afl__15) * db__15 / (b__15 * b__15)
-    return__15 = v0__15 + slope__15 * (force__8 - fm0__15)
-    v_n__8 = return__15
-    v__8 = v_n__8 * p[V_MAX] * p[L_OPT]
-    return__8 = where(l_m__5 <= p[L_MIN], fmax(v__8, 0.0), v__8)
-    return__5 = (value__7, return__8)
+    flag__7 = p[MAXIMAL]
+    return__7 = flag__7 > 0.5
+    value__8 = where(return__7, 0.0, rate__5)
+    l_m__10 = fmax(l_m__5, p[L_MIN])
+    s__10 = p[PENNATION_H] / l_m__10
+    cos_a__10 = sqrt(1.0 - s__10 * s__10)
+    return__10 = (l_m__10, cos_a__10, (l_mt - l_m__10 * cos_a__10 - p[SE_SLACK]) / p[SE_SLACK])
+    l_m__9, cos_a__9, strain__9 = return__10
+    lam__9 = l_m__9 / p[L_OPT]
+    max_tendon_strain__11 = p[MAX_TENDON_STRAIN]
+    e3__12 = exp(TENDON_TOE_SHAPE)
+    return__12 = 99.0 * max_tendon_strain__11 * e3__12 / (166.0 * e3__12 - 67.0)
+    toe_strain__11 = return__12
+    toe__11 = TENDON_TOE_FORCE / (exp(TENDON_TOE_SHAPE) - 1.0) * (exp(TENDON_TOE_SHAPE * fmin(strain__9, toe_strain__11) / toe_strain__11) - 1.0)
+    linear__11 = TENDON_TOE_FORCE + (1.0 - TENDON_TOE_FORCE) / (max_tendon_strain__11 - toe_strain__11) * (strain__9 - toe_strain__11)
+    return__11 = where(strain__9 > toe_strain__11, linear__11, where(strain__9 > 0.0, toe__11, 0.0))
+    value__13 = return__11 / cos_a__9
+    max_muscle_strain__14 = p[MAX_MUSCLE_STRAIN]
+    k_shape_passive__14 = p[K_PASSIVE]
+    value__14 = (exp(k_shape_passive__14 * (fmax(lam__9, 1.0) - 1.0) / max_muscle_strain__14) - 1.0) / (exp(k_shape_passive__14) - 1.0)
+    return__14 = where(lam__9 > 1.0, value__14, 0.0)
+    force__9 = value__13 - return__14
+    a_c__9 = fmin(fmax(a__5, p[A_MIN]), 1.0)
+    k_shape_active__15 = p[K_ACTIVE]
+    return__15 = exp(-(lam__9 - 1.0) * (lam__9 - 1.0) / k_shape_active__15)
+    af__16 = p[AF]
+    flen__16 = p[FLEN]
+    threshold__16 = p[FV_THRESHOLD]
+    afl__16 = a_c__9 * return__15
+    eccentric_end__16 = threshold__16 * flen__16 * afl__16
+    fm0__16 = where(force__9 <= 0.0, 0.0, fmin(force__9, eccentric_end__16))
+    shortening__16 = fm0__16 <= afl__16
+    b__16 = where(shortening__16, afl__16 + fm0__16 / af__16, (2.0 + 2.0 / af__16) * (afl__16 * flen__16 - fm0__16) / (flen__16 - 1.0))
+    db__16 = where(shortening__16, 1.0 / af__16, -(2.0 + 2.0 / af__16) / (flen__16 - 1.0))
+    scale__16 = 0.25 + 0.75 * a_c__9
+    v0__16 = scale__16 * (fm0__16 - afl__16) / b__16
+    slope__16 = scale__16 / b__16 - scale__16 * (fm0__16 - afl__16) * db__16 / (b__16 * b__16)
+    return__16 = v0__16 + slope__16 * (force__9 - fm0__16)
+    v_n__9 = return__16
+    v__9 = v_n__9 * p[V_MAX] * p[L_OPT]
+    return__9 = where(l_m__5 <= p[L_MIN], fmax(v__9, 0.0), v__9)
+    return__5 = (value__8, return__9)
     d = return__5
     for i in range(len(d)):
         out[i] = d[i]
@@ -969,67 +971,64 @@ def segment_system_thelen_rhs(t, t_lo, x, p, inp, out):
     tau__5 = where(u > a_c__5, tau_act__5 * factor__5, tau_deact__5 / factor__5)
     return__5 = (u - a_c__5) / tau__5
     rate__4 = return__5
-    value__6 = where(p[MAXIMAL] > 0.5, 0.0, rate__4)
-    l_m__8 = fmax(l_m__4, p[L_MIN])
-    s__8 = p[PENNATION_H] / l_m__8
-    cos_a__8 = sqrt(1.0 - s__8 * s__8)
-    return__8 = (l_m__8, cos_a__8, (l_mt - l_m__8 * cos_a__8 - p[SE_SLACK]) / p[SE_SLACK])
-    l_m__7, cos_a__7, strain__7 = return__8
-    lam__7 = l_m__7 / p[L_OPT]
-    max_tendon_strain__9 = p[MAX_TENDON_STRAIN]
-    e3__10 = exp(TENDON_TOE_SHAPE)
-    return__10 = 99.0 * max_tendon_strain__9 * e3__10 / (166.0 * e3__10 - 67.0)
-    toe_strain__9 = return__10
-    toe__9 = TENDON_TOE_FORCE / (exp(TENDON_TOE_SHAPE) - 1.0) * (exp(TENDON_TOE_SHAPE * fmin(strain__7, toe_strain__9) / toe_strain__9) - 1.0)
-    linear__9 = TENDON_TOE_FORCE + (1.0 - TENDON_TOE_FORCE) / (max_tendon_strain__9 - toe_strain__9) * (strain__7 - toe_strain__9)
-    return__9 = where(strain__7 > toe_strain__9, linear__9, where(strain__7 > 0.0, toe__9, 0.0))
-    value__11 = return__9 / cos_a__7
-    max_muscle_strain__12 = p[MAX_MUSCLE_STRAIN]
-    k_shape_passive__12 = p[K_PASSIVE]
-    value__12 = (exp(k_shape_passive__12 * (fmax(lam__7, 1.0) - 1.0) / max_muscle_strain__12) - 1.0) / (exp(k_shape_passive__12) - 1.0)
-    return__12 = where(lam__7 > 1.0, value__12, 0.0)
-    force__7 = value__11 - return__12
-    a_c__7 = fmin(fmax(a__4, p[A_MIN]), 1.0)
-    k_shape_active__13 = p[K_ACTIVE]
-    return__13 = exp(-(lam__7 - 1.0) * (lam__7 - 1.0) / k_shape_active__13)
-    af__14 = p[AF]
-    flen__14 = p[FLEN]
-    threshold__14 = p[FV_THRESHOLD]
-    afl__14 = a_c__7 * return__13
-    eccentric_end__14 = threshold__14 * flen__14 * afl__14
-    fm0__14 = where(force__7 <= 0.0, 0.0, fmin(force__7, eccentric_end__14))
-    shortening__14 = fm0__14 <= afl__14
-    b__14 = where(shortening__14, afl__14 + fm0__14 / af__14, (2.0 + 2.0 / af__14) * (afl__14 * flen__14 - fm0__14) / (flen__14 - 1.0))
-    db__14 = where(shortening__14, 1.0 / af__14, -(2.0 + 2.0 / af__14) / (flen__14 - 1.0))
-    scale__14 = 0.25 + 0.75 * a_c__7
-    v0__14 = scale__14 * (fm0__14 - afl__14) / b__14
-    slope__14 = scale__14 / b__14 - scale__14 * (fm0__14 - afl__14) * db__14 / (b__14 * b__14)
-    return__14 = v0__14 + slope__14 * (force__7 - fm0__14)
-    v_n__7 = return__14
-    v__7 = v_n__7 * p[V_MAX] * p[L_OPT]
-    return__7 = where(l_m__4 <= p[L_MIN], fmax(v__7, 0.0), v__7)
-    return__4 = (value__6, return__7)
+    flag__6 = p[MAXIMAL]
+    return__6 = flag__6 > 0.5
+    value__7 = where(return__6, 0.0, rate__4)
+    l_m__9 = fmax(l_m__4, p[L_MIN])
+    s__9 = p[PENNATION_H] / l_m__9
+    cos_a__9 = sqrt(1.0 - s__9 * s__9)
+    return__9 = (l_m__9, cos_a__9, (l_mt - l_m__9 * cos_a__9 - p[SE_SLACK]) / p[SE_SLACK])
+    l_m__8, cos_a__8, strain__8 = return__9
+    lam__8 = l_m__8 / p[L_OPT]
+    max_tendon_strain__10 = p[MAX_TENDON_STRAIN]
+    e3__11 = exp(TENDON_TOE_SHAPE)
+    return__11 = 99.0 * max_tendon_strain__10 * e3__11 / (166.0 * e3__11 - 67.0)
+    toe_strain__10 = return__11
+    toe__10 = TENDON_TOE_FORCE / (exp(TENDON_TOE_SHAPE) - 1.0) * (exp(TENDON_TOE_SHAPE * fmin(strain__8, toe_strain__10) / toe_strain__10) - 1.0)
+    linear__10 = TENDON_TOE_FORCE + (1.0 - TENDON_TOE_FORCE) / (max_tendon_strain__10 - toe_strain__10) * (strain__8 - toe_strain__10)
+    return__10 = where(strain__8 > toe_strain__10, linear__10, where(strain__8 > 0.0, toe__10, 0.0))
+    value__12 = return__10 / cos_a__8
+    max_muscle_strain__13 = p[MAX_MUSCLE_STRAIN]
+    k_shape_passive__13 = p[K_PASSIVE]
+    value__13 = (exp(k_shape_passive__13 * (fmax(lam__8, 1.0) - 1.0) / max_muscle_strain__13) - 1.0) / (exp(k_shape_passive__13) - 1.0)
+    return__13 = where(lam__8 > 1.0, value__13, 0.0)
+    force__8 = value__12 - return__13
+    a_c__8 = fmin(fmax(a__4, p[A_MIN]), 1.0)
+    k_shape_active__14 = p[K_ACTIVE]
+    return__14 = exp(-(lam__8 - 1.0) * (lam__8 - 1.0) / k_shape_active__14)
+    af__15 = p[AF]
+    flen__15 = p[FLEN]
+    threshold__15 = p[FV_THRESHOLD]
+    afl__15 = a_c__8 * return__14
+    eccentric_end__15 = threshold__15 * flen__15 * afl__15
+    fm0__15 = where(force__8 <= 0.0, 0.0, fmin(force__8, eccentric_end__15))
+    shortening__15 = fm0__15 <= afl__15
+    b__15 = where(shortening__15, afl__15 + fm0__15 / af__15, (2.0 + 2.0 / af__15) * (afl__15 * flen__15 - fm0__15) / (flen__15 - 1.0))
+    db__15 = where(shortening__15, 1.0 / af__15, -(2.0 + 2.0 / af__15) / (flen__15 - 1.0))
+    scale__15 = 0.25 + 0.75 * a_c__8
+    v0__15 = scale__15 * (fm0__15 - afl__15) / b__15
+    slope__15 = scale__15 / b__15 - scale__15 * (fm0__15 - afl__15) * db__15 / (b__15 * b__15)
+    return__15 = v0__15 + slope__15 * (force__8 - fm0__15)
+    v_n__8 = return__15
+    v__8 = v_n__8 * p[V_MAX] * p[L_OPT]
+    return__8 = where(l_m__4 <= p[L_MIN], fmax(v__8, 0.0), v__8)
+    return__4 = (value__7, return__8)
     d = return__4
     for i in range(len(d)):
         out[i] = d[i]
-    l_m__15 = x[n_muscle - 1]
-    height__18 = p[PENNATION_H]
-    s__18 = height__18 / l_m__15
-    return__18 = sqrt(fmax(1.0 - s__18 * s__18, MIN_COSINE * MIN_COSINE))
-    return__17 = return__18
-    return__16 = (l_mt - l_m__15 * return__17 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__15 = return__16
-    value__19 = p[F_MAX]
-    toe_strain__20 = p[SE_TOE_STRAIN]
-    toe_force__20 = p[SE_TOE_FORCE]
-    stiffness__20 = p[SE_STIFFNESS]
-    shape__20 = p[SE_SHAPE]
-    exp_shape__20 = p[SE_EXP_SHAPE]
-    toe__20 = toe_force__20 / (exp_shape__20 - 1.0) * (exp(shape__20 * fmin(eps__15, toe_strain__20) / toe_strain__20) - 1.0)
-    linear__20 = toe_force__20 + stiffness__20 * (eps__15 - toe_strain__20)
-    return__20 = where(eps__15 <= 0.0, 0.0, where(eps__15 < toe_strain__20, toe__20, linear__20))
-    return__15 = value__19 * return__20
-    f_se = return__15
+    l_m__16 = x[n_muscle - 1]
+    f_max__16, toe_strain__16, toe_force__16, stiffness__16, shape__16, exp_shape__16 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__19 = p[PENNATION_H]
+    s__19 = height__19 / l_m__16
+    return__19 = sqrt(fmax(1.0 - s__19 * s__19, MIN_COSINE * MIN_COSINE))
+    return__18 = return__19
+    return__17 = (l_mt - l_m__16 * return__18 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__16 = return__17
+    toe__20 = toe_force__16 / (exp_shape__16 - 1.0) * (exp(shape__16 * fmin(eps__16, toe_strain__16) / toe_strain__16) - 1.0)
+    linear__20 = toe_force__16 + stiffness__16 * (eps__16 - toe_strain__16)
+    return__20 = where(eps__16 <= 0.0, 0.0, where(eps__16 < toe_strain__16, toe__20, linear__20))
+    return__16 = f_max__16 * return__20
+    f_se = return__16
     out[n_muscle] = omega
     moment_arm__21 = p[MOMENT_ARM]
     inertia__21 = seg[0]

@@ -27,17 +27,17 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'engines/codegen.py': '28de142e31a9ed08',
     'engines/energy_tables.py': '453d75bb5efbc4fb',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
-    'engines/huxley.py': '4d98cee021d1457b',
+    'engines/huxley.py': '1271cc4d84b459d1',
     'engines/kernel_io.py': '16d2b8830e838651',
     'engines/kernel_specs.py': 'd1f886e84e8dcc85',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/crossbridge.py': '6115e80faab17eb3',
     'equations/elements.py': 'd7f065ff659bb4b2',
     'equations/energetics.py': 'c06448fe62324294',
-    'equations/hill.py': '9235e731d0aed3e0',
+    'equations/hill.py': '6534e3476e839335',
     'equations/pennation.py': '31fead14f3417535',
-    'models/stages.py': '6b2761f3abebc1e8',
-    'ops.py': 'd2d0613e8d4c8262',
+    'models/stages.py': 'd4e161e53e10d27b',
+    'ops.py': '6f4de9b859904c48',
 }
 BOUND = ()  # names the loader binds (values without a source form)
 ACTIVE_HI = 2.0
@@ -144,66 +144,61 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
     return__6 = sqrt(fmax(1.0 - s__6 * s__6, MIN_COSINE * MIN_COSINE))
     return__5 = return__6
     c0 = return__5
+    f_max__7, toe_strain__7, toe_force__7, stiffness__7, shape__7, exp_shape__7 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
     height__10 = p[PENNATION_H]
     s__10 = height__10 / l
     return__10 = sqrt(fmax(1.0 - s__10 * s__10, MIN_COSINE * MIN_COSINE))
     return__9 = return__10
     return__8 = (l_mt0 - l * return__9 - p[SE_SLACK]) / p[SE_SLACK]
     eps__7 = return__8
-    value__11 = p[F_MAX]
-    toe_strain__12 = p[SE_TOE_STRAIN]
-    toe_force__12 = p[SE_TOE_FORCE]
-    stiffness__12 = p[SE_STIFFNESS]
-    shape__12 = p[SE_SHAPE]
-    exp_shape__12 = p[SE_EXP_SHAPE]
-    toe__12 = toe_force__12 / (exp_shape__12 - 1.0) * (exp(shape__12 * fmin(eps__7, toe_strain__12) / toe_strain__12) - 1.0)
-    linear__12 = toe_force__12 + stiffness__12 * (eps__7 - toe_strain__12)
-    return__12 = where(eps__7 <= 0.0, 0.0, where(eps__7 < toe_strain__12, toe__12, linear__12))
-    return__7 = value__11 * return__12
-    l_opt__14 = p[L_OPT]
-    f_max__14 = p[F_MAX]
-    slack__14 = p[PE_SLACK]
-    max_length__14 = p[PE_MAX]
-    width__14 = p[PE_WIDTH]
-    return__15 = f_max__14 / ipow((max_length__14 - slack__14) * l_opt__14, 2)
-    k0__14 = return__15
-    d__14 = l - slack__14 * l_opt__14
-    if width__14 > 0.0:
-        w__14 = width__14 * l_opt__14
-        ds__14 = 0.5 * (d__14 + sqrt(d__14 * d__14 + w__14 * w__14))
-        return__14 = k0__14 * ds__14 * ds__14
+    toe__11 = toe_force__7 / (exp_shape__7 - 1.0) * (exp(shape__7 * fmin(eps__7, toe_strain__7) / toe_strain__7) - 1.0)
+    linear__11 = toe_force__7 + stiffness__7 * (eps__7 - toe_strain__7)
+    return__11 = where(eps__7 <= 0.0, 0.0, where(eps__7 < toe_strain__7, toe__11, linear__11))
+    return__7 = f_max__7 * return__11
+    l_opt__13 = p[L_OPT]
+    f_max__13 = p[F_MAX]
+    slack__13 = p[PE_SLACK]
+    max_length__13 = p[PE_MAX]
+    width__13 = p[PE_WIDTH]
+    return__14 = f_max__13 / ipow((max_length__13 - slack__13) * l_opt__13, 2)
+    k0__13 = return__14
+    d__13 = l - slack__13 * l_opt__13
+    if width__13 > 0.0:
+        w__13 = width__13 * l_opt__13
+        ds__13 = 0.5 * (d__13 + sqrt(d__13 * d__13 + w__13 * w__13))
+        return__13 = k0__13 * ds__13 * ds__13
     else:
-        return__14 = where(d__14 > 0.0, k0__14 * d__14 * d__14, 0.0)
-    return__13 = return__14
-    r0 = return__7 - return__13 * c0 - p[F_MAX] * q1 / p[Q1_MAX] * c0
+        return__13 = where(d__13 > 0.0, k0__13 * d__13 * d__13, 0.0)
+    return__12 = return__13
+    r0 = return__7 - return__12 * c0 - p[F_MAX] * q1 / p[Q1_MAX] * c0
     j = 0
     n_out = t_out.size
     t_prev = segments[0]
-    lo__16 = max2(lo, 0)
-    mu__17 = p[MU]
-    return__17 = mu__17 + a * (1.0 - mu__17)
-    s__16 = return__17
-    g1__16, g2__16, g3__16 = (s__16 * p[G1], s__16 * p[G2], s__16 * p[G3])
-    cycling__16 = 0.0
-    forced__16 = 0.0
-    for i__16 in range(lo__16, hi + 1):
-        xi__18 = xi0[i__16] + 0.0
-        n__18 = n[i__16]
-        lo__18 = xi__18 - 0.5 * dxi
-        hi__18 = xi__18 + 0.5 * dxi
-        mid__18 = fmax(fmin(1.0, hi__18), lo__18)
-        return__19 = where(mid__18 < 0.0, g2__16 * mid__18, where(mid__18 < 1.0, 0.5 * g1__16 * mid__18 * mid__18, 0.5 * g1__16 * mid__18 * mid__18 + 0.5 * g3__16 * (mid__18 - 1.0) * (mid__18 - 1.0)))
-        return__20 = where(lo__18 < 0.0, g2__16 * lo__18, where(lo__18 < 1.0, 0.5 * g1__16 * lo__18 * lo__18, 0.5 * g1__16 * lo__18 * lo__18 + 0.5 * g3__16 * (lo__18 - 1.0) * (lo__18 - 1.0)))
-        cycling__18 = return__19 - return__20
-        return__21 = where(hi__18 < 0.0, g2__16 * hi__18, where(hi__18 < 1.0, 0.5 * g1__16 * hi__18 * hi__18, 0.5 * g1__16 * hi__18 * hi__18 + 0.5 * g3__16 * (hi__18 - 1.0) * (hi__18 - 1.0)))
-        return__22 = where(mid__18 < 0.0, g2__16 * mid__18, where(mid__18 < 1.0, 0.5 * g1__16 * mid__18 * mid__18, 0.5 * g1__16 * mid__18 * mid__18 + 0.5 * g3__16 * (mid__18 - 1.0) * (mid__18 - 1.0)))
-        forced__18 = return__21 - return__22
-        return__18 = (cycling__18 * n__18, forced__18 * n__18)
-        c__16, f__16 = return__18
-        cycling__16 += c__16
-        forced__16 += f__16
-    return__16 = (cycling__16, forced__16)
-    cyc0, forced0 = return__16
+    lo__15 = max2(lo, 0)
+    mu__16 = p[MU]
+    return__16 = mu__16 + a * (1.0 - mu__16)
+    s__15 = return__16
+    g1__15, g2__15, g3__15 = (s__15 * p[G1], s__15 * p[G2], s__15 * p[G3])
+    cycling__15 = 0.0
+    forced__15 = 0.0
+    for i__15 in range(lo__15, hi + 1):
+        xi__17 = xi0[i__15] + 0.0
+        n__17 = n[i__15]
+        lo__17 = xi__17 - 0.5 * dxi
+        hi__17 = xi__17 + 0.5 * dxi
+        mid__17 = fmax(fmin(1.0, hi__17), lo__17)
+        return__18 = where(mid__17 < 0.0, g2__15 * mid__17, where(mid__17 < 1.0, 0.5 * g1__15 * mid__17 * mid__17, 0.5 * g1__15 * mid__17 * mid__17 + 0.5 * g3__15 * (mid__17 - 1.0) * (mid__17 - 1.0)))
+        return__19 = where(lo__17 < 0.0, g2__15 * lo__17, where(lo__17 < 1.0, 0.5 * g1__15 * lo__17 * lo__17, 0.5 * g1__15 * lo__17 * lo__17 + 0.5 * g3__15 * (lo__17 - 1.0) * (lo__17 - 1.0)))
+        cycling__17 = return__18 - return__19
+        return__20 = where(hi__17 < 0.0, g2__15 * hi__17, where(hi__17 < 1.0, 0.5 * g1__15 * hi__17 * hi__17, 0.5 * g1__15 * hi__17 * hi__17 + 0.5 * g3__15 * (hi__17 - 1.0) * (hi__17 - 1.0)))
+        return__21 = where(mid__17 < 0.0, g2__15 * mid__17, where(mid__17 < 1.0, 0.5 * g1__15 * mid__17 * mid__17, 0.5 * g1__15 * mid__17 * mid__17 + 0.5 * g3__15 * (mid__17 - 1.0) * (mid__17 - 1.0)))
+        forced__17 = return__20 - return__21
+        return__17 = (cycling__17 * n__17, forced__17 * n__17)
+        c__15, f__15 = return__17
+        cycling__15 += c__15
+        forced__15 += f__15
+    return__15 = (cycling__15, forced__15)
+    cyc0, forced0 = return__15
     y_prev = np.array([a, q0, q1, q2, l, cyc0, forced0, 0.0])
     y = empty(8)
     while j < n_out and t_out[j] <= t_prev:
@@ -221,35 +216,37 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
             t = t_lo + step * h
             t_mid = t + 0.5 * h
             t_end = t_lo + (step + 1) * h if step < m - 1 else segments[seg + 1]
-            breaks__23 = inp.u_breaks
-            coef__23 = inp.u_coefficients
-            lo__24 = 0
-            hi__24 = breaks__23.size
-            right__24 = t_mid <= t_lo
-            while hi__24 - lo__24 > 1:
-                mid__24 = (lo__24 + hi__24) // 2
-                if breaks__23[mid__24] < t_mid or (right__24 and breaks__23[mid__24] == t_mid):
-                    lo__24 = mid__24
+            breaks__22 = inp.u_breaks
+            coef__22 = inp.u_coefficients
+            lo__23 = 0
+            hi__23 = breaks__22.size
+            right__23 = t_mid <= t_lo
+            while hi__23 - lo__23 > 1:
+                mid__23 = (lo__23 + hi__23) // 2
+                if breaks__22[mid__23] < t_mid or (right__23 and breaks__22[mid__23] == t_mid):
+                    lo__23 = mid__23
                 else:
-                    hi__24 = mid__24
-            k__23 = lo__24
-            s__23 = t_mid - breaks__23[k__23]
-            value__23 = coef__23[k__23, 0] + s__23 * (coef__23[k__23, 1] + s__23 * (coef__23[k__23, 2] + s__23 * coef__23[k__23, 3]))
-            slope__23 = coef__23[k__23, 1] + s__23 * (2.0 * coef__23[k__23, 2] + 3.0 * s__23 * coef__23[k__23, 3])
-            return__23 = (value__23, slope__23)
-            u, _ = return__23
-            u_min__25 = p[U_MIN]
-            return__25 = fmax(u, u_min__25)
-            ubar = return__25
-            tau_rise__26 = p[TAU_ACT]
-            tau_fall__26 = p[TAU_DEACT]
-            diff__26 = ubar - a
+                    hi__23 = mid__23
+            k__22 = lo__23
+            s__22 = t_mid - breaks__22[k__22]
+            value__22 = coef__22[k__22, 0] + s__22 * (coef__22[k__22, 1] + s__22 * (coef__22[k__22, 2] + s__22 * coef__22[k__22, 3]))
+            slope__22 = coef__22[k__22, 1] + s__22 * (2.0 * coef__22[k__22, 2] + 3.0 * s__22 * coef__22[k__22, 3])
+            return__22 = (value__22, slope__22)
+            u, _ = return__22
+            u_min__24 = p[U_MIN]
+            return__24 = fmax(u, u_min__24)
+            ubar = return__24
+            tau_rise__25 = p[TAU_ACT]
+            tau_fall__25 = p[TAU_DEACT]
+            diff__25 = ubar - a
             if 0.0 > 0.0:
-                return__26 = tau_fall__26 + (tau_rise__26 - tau_fall__26) * 0.5 * (1.0 + tanh(diff__26 / 0.0))
+                return__25 = tau_fall__25 + (tau_rise__25 - tau_fall__25) * 0.5 * (1.0 + tanh(diff__25 / 0.0))
             else:
-                return__26 = where(diff__26 > 0.0, tau_rise__26, tau_fall__26)
-            tau = return__26
-            if p[MAXIMAL] > 0.5:
+                return__25 = where(diff__25 > 0.0, tau_rise__25, tau_fall__25)
+            tau = return__25
+            flag__26 = p[MAXIMAL]
+            return__26 = flag__26 > 0.5
+            if return__26:
                 a_half = a
                 a_new = a
             else:
@@ -290,7 +287,9 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
             return__29 = (value__29, slope__29)
             l_mt_start, _ = return__29
             shift_a = (l - l_m0) * alpha
-            if p[NO_TENDON] > 0.5:
+            flag__31 = p[NO_TENDON]
+            return__31 = flag__31 > 0.5
+            if return__31:
                 passes = 1
                 l_end = l + (l_mt_end - l_mt_start)
             else:
@@ -298,83 +297,86 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
                 l_end = l + h * v_prev
             for it in range(passes):
                 shift_b = (l_end - l_m0) * alpha
-                lo_w__31 = int(math.floor((ACTIVE_LO - max2(shift_a, shift_b) - xi0[0]) / dxi))
-                hi_w__31 = int(math.ceil((ACTIVE_HI - min2(shift_a, shift_b) - xi0[0]) / dxi))
-                if lo_w__31 < 0 or hi_w__31 > nbin - 1:
-                    return__31 = (-1, -1)
+                lo_w__32 = int(math.floor((ACTIVE_LO - max2(shift_a, shift_b) - xi0[0]) / dxi))
+                hi_w__32 = int(math.ceil((ACTIVE_HI - min2(shift_a, shift_b) - xi0[0]) / dxi))
+                if lo_w__32 < 0 or hi_w__32 > nbin - 1:
+                    return__32 = (-1, -1)
                 else:
-                    lo_w__31 = min2(max2(lo_w__31, 0), nbin - 1)
-                    hi_w__31 = min2(max2(hi_w__31, 0), nbin - 1)
+                    lo_w__32 = min2(max2(lo_w__32, 0), nbin - 1)
+                    hi_w__32 = min2(max2(hi_w__32, 0), nbin - 1)
                     if hi >= lo:
-                        return__31 = (min2(lo, lo_w__31), max2(hi, hi_w__31))
+                        return__32 = (min2(lo, lo_w__32), max2(hi, hi_w__32))
                     else:
-                        return__31 = (lo_w__31, hi_w__31)
-                lo_p, hi_p = return__31
+                        return__32 = (lo_w__32, hi_w__32)
+                lo_p, hi_p = return__32
                 if lo_p < 0:
                     return MarchEnd(GRID_EXHAUSTED, t, steps)
                 for i in range(lo_p, hi_p + 1):
                     n_work[i] = n[i]
-                l_m__32 = 0.5 * (l + l_end)
-                value__33 = p[FIXED_OVERLAP] > 0.5
-                value__34 = p[FIXED_OVERLAP_VALUE]
-                l_opt__35 = p[L_OPT]
-                width__35 = p[FL_WIDTH]
-                lam__35 = l_m__32 / l_opt__35
-                return__35 = where(fabs(lam__35 - 1.0) <= width__35, 1.0 - ipow(lam__35 - 1.0, 2) / ipow(width__35, 2), 0.0)
-                return__32 = where(value__33, value__34, return__35)
-                fl = return__32
-                mu__37 = p[MU]
-                return__37 = mu__37 + a_half * (1.0 - mu__37)
-                s__36 = return__37
-                f1__36, g1__36, g2__36, g3__36 = (s__36 * p[F1], s__36 * p[G1], s__36 * p[G2], s__36 * p[G3])
-                move__36 = shift_b - shift_a
-                for i__36 in range(lo_p, hi_p + 1):
-                    xa__36 = xi0[i__36] + shift_a
-                    c1__36 = 2.0
-                    c2__36 = 2.0
-                    if move__36 != 0.0:
-                        tz__36 = -xa__36 / move__36
-                        to__36 = (1.0 - xa__36) / move__36
-                        if 0.0 < tz__36 < 1.0:
-                            c1__36 = tz__36
-                        if 0.0 < to__36 < 1.0:
-                            if to__36 < c1__36:
-                                c2__36 = c1__36
-                                c1__36 = to__36
+                l_m__33 = 0.5 * (l + l_end)
+                flag__34 = p[FIXED_OVERLAP]
+                return__34 = flag__34 > 0.5
+                value__35 = p[FIXED_OVERLAP_VALUE]
+                l_opt__36 = p[L_OPT]
+                width__36 = p[FL_WIDTH]
+                lam__36 = l_m__33 / l_opt__36
+                return__36 = where(fabs(lam__36 - 1.0) <= width__36, 1.0 - ipow(lam__36 - 1.0, 2) / ipow(width__36, 2), 0.0)
+                return__33 = where(return__34, value__35, return__36)
+                fl = return__33
+                mu__38 = p[MU]
+                return__38 = mu__38 + a_half * (1.0 - mu__38)
+                s__37 = return__38
+                f1__37, g1__37, g2__37, g3__37 = (s__37 * p[F1], s__37 * p[G1], s__37 * p[G2], s__37 * p[G3])
+                move__37 = shift_b - shift_a
+                for i__37 in range(lo_p, hi_p + 1):
+                    xa__37 = xi0[i__37] + shift_a
+                    c1__37 = 2.0
+                    c2__37 = 2.0
+                    if move__37 != 0.0:
+                        tz__37 = -xa__37 / move__37
+                        to__37 = (1.0 - xa__37) / move__37
+                        if 0.0 < tz__37 < 1.0:
+                            c1__37 = tz__37
+                        if 0.0 < to__37 < 1.0:
+                            if to__37 < c1__37:
+                                c2__37 = c1__37
+                                c1__37 = to__37
                             else:
-                                c2__36 = to__36
-                    ni__36 = n_work[i__36]
-                    th0__36 = 0.0
-                    for piece__36 in range(3):
-                        th1__36 = c1__36 if piece__36 == 0 else c2__36 if piece__36 == 1 else 1.0
-                        if th1__36 > 1.0:
-                            th1__36 = 1.0
-                        if th1__36 > th0__36:
-                            xm__36 = xa__36 + move__36 * 0.5 * (th0__36 + th1__36)
-                            return__38 = where(xm__36 > 0.0, where(xm__36 <= 1.0, f1__36 * xm__36, 0.0), 0.0)
-                            fa__36 = return__38
-                            return__39 = where(xm__36 < 0.0, g2__36, where(xm__36 < 1.0, g1__36 * xm__36, g1__36 * xm__36 + g3__36 * (xm__36 - 1.0)))
-                            k__36 = fa__36 + return__39
-                            src__36 = a_half * fl * fa__36
-                            dts__36 = h * (th1__36 - th0__36)
-                            if k__36 > 0.0:
-                                nss__36 = src__36 / k__36
-                                ni__36 = nss__36 + (ni__36 - nss__36) * math.exp(-k__36 * dts__36)
+                                c2__37 = to__37
+                    ni__37 = n_work[i__37]
+                    th0__37 = 0.0
+                    for piece__37 in range(3):
+                        th1__37 = c1__37 if piece__37 == 0 else c2__37 if piece__37 == 1 else 1.0
+                        if th1__37 > 1.0:
+                            th1__37 = 1.0
+                        if th1__37 > th0__37:
+                            xm__37 = xa__37 + move__37 * 0.5 * (th0__37 + th1__37)
+                            return__39 = where(xm__37 > 0.0, where(xm__37 <= 1.0, f1__37 * xm__37, 0.0), 0.0)
+                            fa__37 = return__39
+                            return__40 = where(xm__37 < 0.0, g2__37, where(xm__37 < 1.0, g1__37 * xm__37, g1__37 * xm__37 + g3__37 * (xm__37 - 1.0)))
+                            k__37 = fa__37 + return__40
+                            src__37 = a_half * fl * fa__37
+                            dts__37 = h * (th1__37 - th0__37)
+                            if k__37 > 0.0:
+                                nss__37 = src__37 / k__37
+                                ni__37 = nss__37 + (ni__37 - nss__37) * math.exp(-k__37 * dts__37)
                             else:
-                                ni__36 += src__36 * dts__36
-                            th0__36 = th1__36
-                    n_work[i__36] = ni__36
-                q0__40 = 0.0
-                q1__40 = 0.0
-                q2__40 = 0.0
-                for i__40 in range(lo_p, hi_p + 1):
-                    xi__40 = xi0[i__40] + shift_b
-                    q0__40 += n_work[i__40]
-                    q1__40 += xi__40 * n_work[i__40]
-                    q2__40 += xi__40 * xi__40 * n_work[i__40]
-                return__40 = (q0__40 * dxi, q1__40 * dxi, q2__40 * dxi)
-                q0, q1, q2 = return__40
-                if p[NO_TENDON] > 0.5:
+                                ni__37 += src__37 * dts__37
+                            th0__37 = th1__37
+                    n_work[i__37] = ni__37
+                q0__41 = 0.0
+                q1__41 = 0.0
+                q2__41 = 0.0
+                for i__41 in range(lo_p, hi_p + 1):
+                    xi__41 = xi0[i__41] + shift_b
+                    q0__41 += n_work[i__41]
+                    q1__41 += xi__41 * n_work[i__41]
+                    q2__41 += xi__41 * xi__41 * n_work[i__41]
+                return__41 = (q0__41 * dxi, q1__41 * dxi, q2__41 * dxi)
+                q0, q1, q2 = return__41
+                flag__42 = p[NO_TENDON]
+                return__42 = flag__42 > 0.5
+                if return__42:
                     break
                 l_new, ok = _equilibrium_length(l_end, q0, q1, l_mt_end, r0, p)
                 if not ok or not math.isfinite(l_new):
@@ -385,44 +387,44 @@ def huxley_integrate(a0, n, l_m0, xi0, dxi, t_out, segments, p, inp, h_max, x_ou
                 l_end = l_new
             for i in range(lo_p, hi_p + 1):
                 n[i] = n_work[i]
-            lo__41 = lo_p
-            hi__41 = hi_p
-            while lo__41 <= hi__41 and abs(n[lo__41]) <= N_TINY:
-                lo__41 += 1
-            while hi__41 >= lo__41 and abs(n[hi__41]) <= N_TINY:
-                hi__41 -= 1
-            return__41 = (lo__41, hi__41)
-            lo, hi = return__41
+            lo__43 = lo_p
+            hi__43 = hi_p
+            while lo__43 <= hi__43 and abs(n[lo__43]) <= N_TINY:
+                lo__43 += 1
+            while hi__43 >= lo__43 and abs(n[hi__43]) <= N_TINY:
+                hi__43 -= 1
+            return__43 = (lo__43, hi__43)
+            lo, hi = return__43
             v_prev = (l_end - l) / h
             l = l_end
             a = a_new
             steps += 1
             y[0], y[1], y[2], y[3], y[4] = (a, q0, q1, q2, l)
-            shift__42 = (l - l_m0) * alpha
-            mu__43 = p[MU]
-            return__43 = mu__43 + a * (1.0 - mu__43)
-            s__42 = return__43
-            g1__42, g2__42, g3__42 = (s__42 * p[G1], s__42 * p[G2], s__42 * p[G3])
-            cycling__42 = 0.0
-            forced__42 = 0.0
-            for i__42 in range(lo_p, hi_p + 1):
-                xi__44 = xi0[i__42] + shift__42
-                n__44 = n[i__42]
-                lo__44 = xi__44 - 0.5 * dxi
-                hi__44 = xi__44 + 0.5 * dxi
-                mid__44 = fmax(fmin(1.0, hi__44), lo__44)
-                return__45 = where(mid__44 < 0.0, g2__42 * mid__44, where(mid__44 < 1.0, 0.5 * g1__42 * mid__44 * mid__44, 0.5 * g1__42 * mid__44 * mid__44 + 0.5 * g3__42 * (mid__44 - 1.0) * (mid__44 - 1.0)))
-                return__46 = where(lo__44 < 0.0, g2__42 * lo__44, where(lo__44 < 1.0, 0.5 * g1__42 * lo__44 * lo__44, 0.5 * g1__42 * lo__44 * lo__44 + 0.5 * g3__42 * (lo__44 - 1.0) * (lo__44 - 1.0)))
-                cycling__44 = return__45 - return__46
-                return__47 = where(hi__44 < 0.0, g2__42 * hi__44, where(hi__44 < 1.0, 0.5 * g1__42 * hi__44 * hi__44, 0.5 * g1__42 * hi__44 * hi__44 + 0.5 * g3__42 * (hi__44 - 1.0) * (hi__44 - 1.0)))
-                return__48 = where(mid__44 < 0.0, g2__42 * mid__44, where(mid__44 < 1.0, 0.5 * g1__42 * mid__44 * mid__44, 0.5 * g1__42 * mid__44 * mid__44 + 0.5 * g3__42 * (mid__44 - 1.0) * (mid__44 - 1.0)))
-                forced__44 = return__47 - return__48
-                return__44 = (cycling__44 * n__44, forced__44 * n__44)
-                c__42, f__42 = return__44
-                cycling__42 += c__42
-                forced__42 += f__42
-            return__42 = (cycling__42, forced__42)
-            y[5], y[6] = return__42
+            shift__44 = (l - l_m0) * alpha
+            mu__45 = p[MU]
+            return__45 = mu__45 + a * (1.0 - mu__45)
+            s__44 = return__45
+            g1__44, g2__44, g3__44 = (s__44 * p[G1], s__44 * p[G2], s__44 * p[G3])
+            cycling__44 = 0.0
+            forced__44 = 0.0
+            for i__44 in range(lo_p, hi_p + 1):
+                xi__46 = xi0[i__44] + shift__44
+                n__46 = n[i__44]
+                lo__46 = xi__46 - 0.5 * dxi
+                hi__46 = xi__46 + 0.5 * dxi
+                mid__46 = fmax(fmin(1.0, hi__46), lo__46)
+                return__47 = where(mid__46 < 0.0, g2__44 * mid__46, where(mid__46 < 1.0, 0.5 * g1__44 * mid__46 * mid__46, 0.5 * g1__44 * mid__46 * mid__46 + 0.5 * g3__44 * (mid__46 - 1.0) * (mid__46 - 1.0)))
+                return__48 = where(lo__46 < 0.0, g2__44 * lo__46, where(lo__46 < 1.0, 0.5 * g1__44 * lo__46 * lo__46, 0.5 * g1__44 * lo__46 * lo__46 + 0.5 * g3__44 * (lo__46 - 1.0) * (lo__46 - 1.0)))
+                cycling__46 = return__47 - return__48
+                return__49 = where(hi__46 < 0.0, g2__44 * hi__46, where(hi__46 < 1.0, 0.5 * g1__44 * hi__46 * hi__46, 0.5 * g1__44 * hi__46 * hi__46 + 0.5 * g3__44 * (hi__46 - 1.0) * (hi__46 - 1.0)))
+                return__50 = where(mid__46 < 0.0, g2__44 * mid__46, where(mid__46 < 1.0, 0.5 * g1__44 * mid__46 * mid__46, 0.5 * g1__44 * mid__46 * mid__46 + 0.5 * g3__44 * (mid__46 - 1.0) * (mid__46 - 1.0)))
+                forced__46 = return__49 - return__50
+                return__46 = (cycling__46 * n__46, forced__46 * n__46)
+                c__44, f__44 = return__46
+                cycling__44 += c__44
+                forced__44 += f__44
+            return__44 = (cycling__44, forced__44)
+            y[5], y[6] = return__44
             y[7] = v_prev
             if not (math.isfinite(q1) and math.isfinite(l)):
                 return MarchEnd(NOT_FINITE, t_end, steps)
@@ -464,53 +466,48 @@ def _equilibrium_length(l_guess, q0, q1_guess, l_mt, r0, p):
         return__3 = return__4
         f_pe = return__3
         f_ce = p[F_MAX] * q1 / p[Q1_MAX]
+        f_max__6, toe_strain__6, toe_force__6, stiffness__6, shape__6, exp_shape__6 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
         height__9 = p[PENNATION_H]
         s__9 = height__9 / l
         return__9 = sqrt(fmax(1.0 - s__9 * s__9, MIN_COSINE * MIN_COSINE))
         return__8 = return__9
         return__7 = (l_mt - l * return__8 - p[SE_SLACK]) / p[SE_SLACK]
         eps__6 = return__7
-        value__10 = p[F_MAX]
-        toe_strain__11 = p[SE_TOE_STRAIN]
-        toe_force__11 = p[SE_TOE_FORCE]
-        stiffness__11 = p[SE_STIFFNESS]
-        shape__11 = p[SE_SHAPE]
-        exp_shape__11 = p[SE_EXP_SHAPE]
-        toe__11 = toe_force__11 / (exp_shape__11 - 1.0) * (exp(shape__11 * fmin(eps__6, toe_strain__11) / toe_strain__11) - 1.0)
-        linear__11 = toe_force__11 + stiffness__11 * (eps__6 - toe_strain__11)
-        return__11 = where(eps__6 <= 0.0, 0.0, where(eps__6 < toe_strain__11, toe__11, linear__11))
-        return__6 = value__10 * return__11
+        toe__10 = toe_force__6 / (exp_shape__6 - 1.0) * (exp(shape__6 * fmin(eps__6, toe_strain__6) / toe_strain__6) - 1.0)
+        linear__10 = toe_force__6 + stiffness__6 * (eps__6 - toe_strain__6)
+        return__10 = where(eps__6 <= 0.0, 0.0, where(eps__6 < toe_strain__6, toe__10, linear__10))
+        return__6 = f_max__6 * return__10
         g = return__6 - f_pe * c - f_ce * c - r0
         eps = (l_mt - l * c - p[SE_SLACK]) / p[SE_SLACK]
         if eps <= 0.0:
             k_t = 0.0
         else:
-            value__12 = p[F_MAX]
-            toe_strain__13 = p[SE_TOE_STRAIN]
-            toe_force__13 = p[SE_TOE_FORCE]
-            stiffness__13 = p[SE_STIFFNESS]
-            shape__13 = p[SE_SHAPE]
-            exp_shape__14 = exp(shape__13)
-            toe__14 = shape__13 / toe_strain__13 * toe_force__13 / (exp_shape__14 - 1.0) * exp(shape__13 * fmin(eps, toe_strain__13) / toe_strain__13)
-            return__14 = where(eps < toe_strain__13, toe__14, stiffness__13)
-            return__13 = return__14
-            k_t = value__12 * return__13 / p[SE_SLACK]
-        l_opt__15 = p[L_OPT]
-        f_max__15 = p[F_MAX]
-        slack__15 = p[PE_SLACK]
-        max_length__15 = p[PE_MAX]
-        return__16 = f_max__15 / ipow((max_length__15 - slack__15) * l_opt__15, 2)
-        k0__15 = return__16
-        d__15 = l - slack__15 * l_opt__15
+            value__11 = p[F_MAX]
+            toe_strain__12 = p[SE_TOE_STRAIN]
+            toe_force__12 = p[SE_TOE_FORCE]
+            stiffness__12 = p[SE_STIFFNESS]
+            shape__12 = p[SE_SHAPE]
+            exp_shape__13 = exp(shape__12)
+            toe__13 = shape__12 / toe_strain__12 * toe_force__12 / (exp_shape__13 - 1.0) * exp(shape__12 * fmin(eps, toe_strain__12) / toe_strain__12)
+            return__13 = where(eps < toe_strain__12, toe__13, stiffness__12)
+            return__12 = return__13
+            k_t = value__11 * return__12 / p[SE_SLACK]
+        l_opt__14 = p[L_OPT]
+        f_max__14 = p[F_MAX]
+        slack__14 = p[PE_SLACK]
+        max_length__14 = p[PE_MAX]
+        return__15 = f_max__14 / ipow((max_length__14 - slack__14) * l_opt__14, 2)
+        k0__14 = return__15
+        d__14 = l - slack__14 * l_opt__14
         if 0.0 > 0.0:
-            w__15 = 0.0 * l_opt__15
-            r__15 = sqrt(d__15 * d__15 + w__15 * w__15)
-            return__15 = k0__15 * (d__15 + r__15) * 0.5 * (1.0 + d__15 / r__15)
+            w__14 = 0.0 * l_opt__14
+            r__14 = sqrt(d__14 * d__14 + w__14 * w__14)
+            return__14 = k0__14 * (d__14 + r__14) * 0.5 * (1.0 + d__14 / r__14)
         else:
-            return__15 = where(d__15 > 0.0, 2.0 * k0__15 * d__15, 0.0)
-        k_p = return__15
-        return__17 = (1.0 - c * c) / (c * c)
-        tan2 = return__17
+            return__14 = where(d__14 > 0.0, 2.0 * k0__14 * d__14, 0.0)
+        k_p = return__14
+        return__16 = (1.0 - c * c) / (c * c)
+        tan2 = return__16
         slope = k_t / c + k_p * c + p[F_MAX] * q0 * alpha / p[Q1_MAX] * c
         if tan2 > 0.0:
             slope += (f_pe + f_ce) * c * tan2 / l
