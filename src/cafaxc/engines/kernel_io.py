@@ -42,9 +42,9 @@ class RunEnd(NamedTuple):
 
 
 class BatchOutput(NamedTuple):
-    """What the batch entries return for m members (each member's forces go into the tables its caller passes)."""
+    """What the batch entries return for m members (each member's states and forces go into the tables its caller
+    passes: NaN rows where it failed)."""
 
-    states: np.ndarray  # (m, n_t, n_states): each member's state table (NaN where it failed)
     status: np.ndarray  # (m,) int: each member's `cafaxc.engines.status` code
     t_fail: np.ndarray  # (m,) s: where a failed member stopped
     stats: np.ndarray  # (m, 3) int: accepted steps, rejected steps, right-hand side evaluations

@@ -31,8 +31,8 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'engines/codegen.py': '28de142e31a9ed08',
     'engines/dopri.py': 'db61a4d4bedbf45d',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
-    'engines/kernel_io.py': '16d2b8830e838651',
-    'engines/kernel_specs.py': 'd1f886e84e8dcc85',
+    'engines/kernel_io.py': 'daeafedaad9a964f',
+    'engines/kernel_specs.py': '74fba935a1a86878',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/elements.py': 'd7f065ff659bb4b2',
     'equations/hill.py': '6534e3476e839335',
@@ -532,22 +532,19 @@ def system_hill_rhs(t, t_lo, x, p, inp, out):
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_prescribed(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_prescribed(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = empty((m, t_out.size, x0s.shape[1]))
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
         rows = x_out[i]
-        for j in range(rows.shape[0]):
-            for k in range(rows.shape[1]):
-                rows[j, k] = np.nan
+        fill_nan(rows)
         member_inp = KernelInputs(inp.u_breaks, inp.u_coefficients, inp.mtu_breaks, mtu_coefficients[i], inp.segment)
         end = dopri5_finish_hill_prescribed(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
         status[i] = end.status
         t_fail[i] = end.t
-    return BatchOutput(x_out, status, t_fail, stats)
+    return BatchOutput(status, t_fail, stats)
 
 
 @_register_jitable
@@ -869,6 +866,13 @@ def dopri5_finish_hill_prescribed(x0, t_out, segments, smooth, p, inp, rtol, ato
     return RunEnd(OK, t, x_own)
 
 
+@_register_jitable
+def fill_nan(rows):
+    for j in range(rows.shape[0]):
+        for k in range(rows.shape[1]):
+            rows[j, k] = np.nan
+
+
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
 def evaluate_prescribed(t, x, p, inp):
     out = empty(x.size)
@@ -877,19 +881,20 @@ def evaluate_prescribed(t, x, p, inp):
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_each_prescribed(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_each_prescribed(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = np.full((m, t_out.size, x0s.shape[1]), np.nan)
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
+        rows = x_out[i]
+        fill_nan(rows)
         member_inp = KernelInputs(u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
         lo, hi = (seg_off[i], seg_off[i + 1])
-        end = dopri5_finish_hill_prescribed(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], RunTables(l_mt[i], forces[i]))
+        end = dopri5_finish_hill_prescribed(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
         status[i] = end.status
         t_fail[i] = end.t
-    return BatchOutput(x_out, status, t_fail, stats)
+    return BatchOutput(status, t_fail, stats)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -1339,22 +1344,19 @@ def segment_system_hill_rhs(t, t_lo, x, p, inp, out):
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_segment(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_segment(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = empty((m, t_out.size, x0s.shape[1]))
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
         rows = x_out[i]
-        for j in range(rows.shape[0]):
-            for k in range(rows.shape[1]):
-                rows[j, k] = np.nan
+        fill_nan_1(rows)
         member_inp = KernelInputs(inp.u_breaks, inp.u_coefficients, inp.mtu_breaks, mtu_coefficients[i], inp.segment)
         end = dopri5_finish_hill_segment(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
         status[i] = end.status
         t_fail[i] = end.t
-    return BatchOutput(x_out, status, t_fail, stats)
+    return BatchOutput(status, t_fail, stats)
 
 
 @_register_jitable
@@ -1676,6 +1678,13 @@ def dopri5_finish_hill_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, 
     return RunEnd(OK, t, x_own)
 
 
+@_register_jitable
+def fill_nan_1(rows):
+    for j in range(rows.shape[0]):
+        for k in range(rows.shape[1]):
+            rows[j, k] = np.nan
+
+
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
 def evaluate_segment(t, x, p, inp):
     out = empty(x.size)
@@ -1684,19 +1693,20 @@ def evaluate_segment(t, x, p, inp):
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_each_segment(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_each_segment(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = np.full((m, t_out.size, x0s.shape[1]), np.nan)
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
+        rows = x_out[i]
+        fill_nan_1(rows)
         member_inp = KernelInputs(u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
         lo, hi = (seg_off[i], seg_off[i + 1])
-        end = dopri5_finish_hill_segment(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], RunTables(l_mt[i], forces[i]))
+        end = dopri5_finish_hill_segment(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
         status[i] = end.status
         t_fail[i] = end.t
-    return BatchOutput(x_out, status, t_fail, stats)
+    return BatchOutput(status, t_fail, stats)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
