@@ -22,7 +22,7 @@ _ENTRIES = {}  # (id(model), segment) -> (model, its Entries)
 class Entries(NamedTuple):
     """The compiled entries of one model on one MTU kind (`entries`): numba dispatchers of its kernel module."""
 
-    simulate: object  # (x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_out, stats, out)
+    simulate: object  # (x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max_steps, x_out, stats, out) -> RunEnd
     batch: object  # parameter sets on one excitation, each member its own MTU coefficients
     evaluate: object  # (t, x, p, inp) -> the state derivative
     batch_each: object  # members with their own excitation, MTU path and restart times
@@ -34,12 +34,14 @@ def entries(model, segment):
     The functions ``<kind>_prescribed`` or ``<kind>_segment`` of the model's kernel module (`model_module`: the
     committed module of a built-in, generated for a user model); numba compiles each at its first call.
 
-    ``simulate`` writes into arrays its caller allocates (see `cafaxc.simulation.simulate`) and returns
-    (status, t, x); the others allocate and return their outputs.
+    ``simulate`` writes into arrays its caller allocates (see `cafaxc.simulation.simulate`; ``inp`` a
+    `cafaxc.engines.kernel_io.KernelInputs`, ``out`` a `RunTables`) and returns a `RunEnd`; ``evaluate`` returns
+    the state derivative.
 
     ``batch`` runs parameter sets on one excitation (each member its own MTU coefficients); ``batch_each`` runs
     members with their own excitation, MTU path and restart times (stacked arrays with per-member offsets). Both
-    fill each successful member's forces (and a moving segment's ℓ_MT) into the arrays their caller passes.
+    fill each member's states (NaN if it fails) and each successful member's forces (and a moving segment's ℓ_MT)
+    into the arrays their caller passes, and return a `BatchOutput`.
     """
     key = (id(model), segment)
     known = _ENTRIES.get(key)

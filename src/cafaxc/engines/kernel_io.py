@@ -1,6 +1,6 @@
 """What the compiled entries take and give back, as named tuples (numba types them natively: docs/design.md §8).
 
-`KernelInputs` is the inputs tuple every system callback reads (`cafaxc.simulation.prepare` builds it), `RunTables`
+`KernelInputs` holds the inputs every system callback reads (`cafaxc.simulation.prepare` builds it), `RunTables`
 the tables an entry fills after a successful run, `RunEnd` what the integrator returns, `BatchOutput` what the
 batch entries return and `MarchEnd` what the Huxley march returns. Each is an ordinary tuple too (unpacking
 still works), but the engines read them by field name.

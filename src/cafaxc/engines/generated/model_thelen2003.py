@@ -29,7 +29,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'engines/codegen.py': '28de142e31a9ed08',
     'engines/dopri.py': 'db61a4d4bedbf45d',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
-    'engines/kernel_io.py': 'daeafedaad9a964f',
+    'engines/kernel_io.py': '62f226ac8d0d3090',
     'engines/kernel_specs.py': '74fba935a1a86878',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/elements.py': 'd7f065ff659bb4b2',

@@ -28,7 +28,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'engines/energy_tables.py': '453d75bb5efbc4fb',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
     'engines/huxley.py': '1271cc4d84b459d1',
-    'engines/kernel_io.py': 'daeafedaad9a964f',
+    'engines/kernel_io.py': '62f226ac8d0d3090',
     'engines/kernel_specs.py': '74fba935a1a86878',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/crossbridge.py': '6115e80faab17eb3',
