@@ -48,7 +48,7 @@ params = cafaxc.preset('human-quadriceps')
 params.q_hat, params.se_shape
 t.append(time.perf_counter())
 from cafaxc.engines.compiled import entries
-entries(cafaxc.get_model('cafaxc'), False)[0]
+entries(cafaxc.get_model('cafaxc'), False).simulate
 t.append(time.perf_counter())
 cafaxc.simulate('cafaxc', params, cafaxc.Step())
 t.append(time.perf_counter())

@@ -9,6 +9,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from .engines.kernel_io import KernelInputs, RunTables
 from .engines.problem import EngineInput
 from .engines.status import IntegrationError, describe
 from .inputs import (Constant, FixedAngle, FunctionOfTime, LengthTrajectory, Piecewise, Sampled, Segment, Step,
@@ -231,7 +232,7 @@ def prepare(model, params, excitation, mtu=None, duration=0.3, dt=0.001, t_out=N
         seg_vec = np.zeros(3)
     if not allow_unphysical:
         check_start_length(p, l_mt_start, mtu.start_angle(p))
-    inputs = (u_pp.breaks, u_pp.coefficients, m_pp.breaks, m_pp.coefficients, seg_vec)
+    inputs = KernelInputs(u_pp.breaks, u_pp.coefficients, m_pp.breaks, m_pp.coefficients, seg_vec)
     packed = _memo(_pack, p, options, model, settings)
     if model.muscle_class is None:
         x0 = model.rest_state(p, packed, l_mt_start, settings)
@@ -392,10 +393,10 @@ def simulate(model="cafaxc", params="human-quadriceps", excitation=None, mtu=Non
     stats = np.zeros(3, np.int64)
     l_mt = np.empty(n_t) if setup.segment else setup.l_mt(None)  # the entry fills a moving segment's
     forces = np.empty((n_t, 3))
-    status, t, x = run(setup.x0, setup.t_out, setup.segments, setup.smooth, setup.p, setup.inputs, rtol, atol, h_max,
-                       max_steps, x_out, stats, (l_mt, forces))
-    if status != 0:
-        raise setup.failure(status, t, x)
+    end = run(setup.x0, setup.t_out, setup.segments, setup.smooth, setup.p, setup.inputs, rtol, atol, h_max,
+              max_steps, x_out, stats, RunTables(l_mt, forces))
+    if end.status != 0:
+        raise setup.failure(end.status, end.t, end.x)
     return setup.result(x_out, {"steps": int(stats[0]), "rejected": int(stats[1]), "rhs_evaluations": int(stats[2]),
                                 "engine": "numba-dopri5", "status": 0, "failure": ""}, l_mt=l_mt, forces=forces)
 
@@ -564,7 +565,7 @@ def simulate_batch(model="cafaxc", params="human-quadriceps", excitation=None, m
             for name, arr in columns.items():
                 ps[:, _DIRECT_FIELDS[name]] = arr
             x0s = np.tile(base.x0, (m, 1))
-            mtu_coefficients = np.tile(base.inputs[3], (m, 1, 1))  # one path shared by every member
+            mtu_coefficients = np.tile(base.inputs.mtu_coefficients, (m, 1, 1))  # one path shared by every member
             member_params = _VariedParams(base.params, columns)
             member_settings = [base.settings] * m
         else:
@@ -581,12 +582,12 @@ def simulate_batch(model="cafaxc", params="human-quadriceps", excitation=None, m
         if not setups:
             raise ParameterError("'param_sets' is empty")
         for s in setups:  # the MTU path's pieces and the restart times depend on the inputs, never on parameters
-            if not (np.array_equal(s.inputs[2], base.inputs[2]) and np.array_equal(s.segments, base.segments)
-                    and np.array_equal(s.smooth, base.smooth)):
+            if not (np.array_equal(s.inputs.mtu_breaks, base.inputs.mtu_breaks)
+                    and np.array_equal(s.segments, base.segments) and np.array_equal(s.smooth, base.smooth)):
                 raise ParameterError("simulate_batch members need the same MTU path breaks; loop simulate() instead")
         ps = np.array([s.p for s in setups])
         x0s = np.array([s.x0 for s in setups])
-        mtu_coefficients = np.array([s.inputs[3] for s in setups])
+        mtu_coefficients = np.array([s.inputs.mtu_coefficients for s in setups])
         member_params = [s.params for s in setups]
     from .engines.compiled import entries
 
@@ -595,14 +596,14 @@ def simulate_batch(model="cafaxc", params="human-quadriceps", excitation=None, m
     # the tables the entry fills: each member's state rows (NaN if it fails), forces and, for a moving segment, l_MT
     x_out, forces, l_mt = _batch_tables(out, base, m)
     if not base.segment:
-        if bool(np.all(mtu_coefficients == base.inputs[3])):  # every member on the base path
+        if bool(np.all(mtu_coefficients == base.inputs.mtu_coefficients)):  # every member on the base path
             l_mt[:] = base.l_mt(None)
         else:
             for i, c in enumerate(mtu_coefficients):
                 l_mt[i] = Piecewise(base.mtu_length.breaks, c)(base.t_out)
-    status, t_fail, stats = run(x0s, base.t_out, base.segments, base.smooth, ps, base.inputs,
-                                np.ascontiguousarray(mtu_coefficients), rtol, atol, h_max, max_steps, x_out, l_mt,
-                                forces)
+    ends = run(x0s, base.t_out, base.segments, base.smooth, ps, base.inputs, np.ascontiguousarray(mtu_coefficients),
+               rtol, atol, h_max, max_steps, x_out, l_mt, forces)
+    status, t_fail, stats = ends.status, ends.t_fail, ends.stats
     _blank_failures(x_out, status, t_fail, failures, base.model.name, lambda i: f"batch member {i}")
     failed = status != 0
     if base.model.muscle_class is not None and not base.segment:
@@ -743,10 +744,10 @@ def simulate_members(model="cafaxc", members=(), *, labels=None, duration=0.3, d
 
     segments, seg_off = _stack([s.segments for s in setups])
     smooth, _ = _stack([s.smooth for s in setups])
-    u_breaks, u_off = _stack([s.inputs[0] for s in setups])
-    u_coef, _ = _stack([s.inputs[1] for s in setups])
-    m_breaks, m_off = _stack([s.inputs[2] for s in setups])
-    m_coef, _ = _stack([s.inputs[3] for s in setups])
+    u_breaks, u_off = _stack([s.inputs.u_breaks for s in setups])
+    u_coef, _ = _stack([s.inputs.u_coefficients for s in setups])
+    m_breaks, m_off = _stack([s.inputs.mtu_breaks for s in setups])
+    m_coef, _ = _stack([s.inputs.mtu_coefficients for s in setups])
     run = entries(base.model, base.segment).batch_each
     ps = np.array([s.p for s in setups])
     # u and a prescribed l_MT of every member tabulated in one compiled pass; the integration entry fills each
@@ -760,9 +761,9 @@ def simulate_members(model="cafaxc", members=(), *, labels=None, duration=0.3, d
     forces = np.empty(u.shape + (3,))
     x0s = np.array([s.x0 for s in setups])
     x_out = np.empty((len(setups), base.t_out.size, x0s.shape[1]))  # the entry fills each member's rows
-    status, t_fail, stats = run(x0s, base.t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks,
-                                m_coef, m_off, np.array([s.inputs[4] for s in setups]), rtol, atol, h_max, max_steps,
-                                x_out, l_mt, forces)
+    ends = run(x0s, base.t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off,
+               np.array([s.inputs.segment for s in setups]), rtol, atol, h_max, max_steps, x_out, l_mt, forces)
+    status, t_fail, stats = ends.status, ends.t_fail, ends.stats
     _blank_failures(x_out, status, t_fail, failures, base.model.name, labels.__getitem__)
     failed = status != 0
     forces[failed] = np.nan
