@@ -171,3 +171,35 @@ def test_an_interrupt_stops_the_worker_processes_of_a_running_pool(tmp_path):
             proc.kill()
     assert proc.returncode == 130 and "pool running" in out, err
     assert err.strip().splitlines()[-1] == "cafaxc: interrupted (Ctrl-C); a file being written was left as it was"
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=lambda s: s.name)
+def test_an_interrupt_during_ipopt_stops_the_solve(signum):
+    """CasADi catches an exception raised while IPOPT runs and ends the solve as a failure: Ctrl-C in the middle of
+    ``opensim solve`` returned 'User_Requested_Stop' (or 'NonIpopt_Exception_Thrown'), the joint solve went on to its
+    next barrier strategy, converged and the command exited 0. The interrupt must come out of the solve."""
+    import casadi as ca
+
+    from cafaxc.cli import Stopped, _stop_signals
+    from cafaxc.control.collocation import solve
+
+    opti = ca.Opti()
+    x = opti.variable(50)
+    opti.minimize(ca.sumsqr(100 * (x[1:] - x[:-1] ** 2)) + ca.sumsqr(1 - x[:-1]))  # Rosenbrock: many iterations
+    opti.set_initial(x, -1.2)
+    seen = []
+
+    def each_iteration(i):
+        seen.append(i)
+        if i == 3:
+            os.kill(os.getpid(), signum)
+
+    opti.callback(each_iteration)
+    before = signal.getsignal(signal.SIGINT)
+    with _stop_signals(), pytest.raises(KeyboardInterrupt) as caught:
+        solve(opti, 1000, 1e-10)
+    assert len(seen) == 4  # stopped at the iteration it was interrupted in
+    assert (type(caught.value) is Stopped and caught.value.signum == signum) if signum != signal.SIGINT else True
+    assert signal.getsignal(signal.SIGINT) is before  # the handlers are restored
+    opti.callback()  # without the interrupt the same problem solves
+    assert solve(opti, 1000, 1e-10)[1]

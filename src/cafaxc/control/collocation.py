@@ -5,7 +5,9 @@ with the smooth time-constant switch (§3.2, docs/design.md §2) so that gradien
 """
 from __future__ import annotations
 
+import contextlib
 import math
+import signal
 import threading
 import time
 from dataclasses import dataclass
@@ -71,6 +73,37 @@ def hermite_simpson(opti, f, X, U, h, scale=None, node_args=None, mid_args=None,
     return Xm
 
 
+@contextlib.contextmanager
+def _interrupts_kept():
+    """While IPOPT runs: the exceptions that the handlers of SIGINT, SIGTERM and SIGHUP raise (Ctrl-C, `timeout`),
+    kept in the yielded list. CasADi catches an exception raised inside IPOPT and ends the solve as a failure
+    (``NonIpopt_Exception_Thrown``), so without this an interrupted solve looked like one that had not converged.
+    Main thread only (elsewhere signals are not delivered); the handlers are restored after."""
+    kept = []
+    if threading.current_thread() is not threading.main_thread():
+        yield kept
+        return
+    previous = {}
+
+    def keep(signum, frame):
+        try:
+            previous[signum](signum, frame)
+        except BaseException as exc:
+            kept.append(exc)
+            raise
+
+    for name in ("SIGINT", "SIGTERM", "SIGHUP"):
+        number = getattr(signal, name, None)
+        handler = signal.getsignal(number) if number is not None else None
+        if callable(handler):  # a default action or an ignored signal stays as it is
+            previous[number] = signal.signal(number, keep)
+    try:
+        yield kept
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
+
+
 def solve(opti, max_iterations=3000, tolerance=1e-8, ipopt_options=None, verbose=False, expand=True):
     """IPOPT on an Opti problem; returns (solution or last iterate, success, status, iterations, seconds).
 
@@ -82,11 +115,13 @@ def solve(opti, max_iterations=3000, tolerance=1e-8, ipopt_options=None, verbose
              "max_cpu_time": 120.0, **(ipopt_options or {})}
     opti.solver("ipopt", {"expand": bool(expand), "print_time": False}, ipopt)
     start = time.perf_counter()
-    try:
-        with _IPOPT_LOCK:
+    with _IPOPT_LOCK, _interrupts_kept() as interrupts:
+        try:
             sol, success = opti.solve(), True
-    except RuntimeError:  # the last iterate is used even if the solver fails (§11.8)
-        sol, success = opti.debug, False
+        except RuntimeError:  # the last iterate is used even if the solver fails (§11.8)
+            sol, success = opti.debug, False
+    if interrupts:  # CasADi turned Ctrl-C (or SIGTERM) into a failed solve: stop, never go on to another attempt
+        raise interrupts[0]
     stats = opti.stats()
     return sol, success, str(stats.get("return_status")), int(stats.get("iter_count", -1)), time.perf_counter() - start
 
