@@ -261,6 +261,22 @@ def test_bad_storage_files(tmp_path):
         read_storage(p)
 
 
+def test_a_storage_file_cut_at_a_line_break_is_refused(tmp_path):
+    # cut mid-row a file is refused by its short last row; cut at a line break only the header's nRows can tell
+    # (OpenSim's own readers take the shorter table without a word)
+    t = np.linspace(0.0, 1.0, 11)
+    whole = write_storage(tmp_path / "whole.sto", t, {"a": np.sin(t)})
+    lines = whole.read_text().splitlines(keepends=True)
+    cut = tmp_path / "cut.sto"
+    cut.write_text("".join(lines[:-4]))
+    with pytest.raises(DataError, match=r"'.*cut.sto' holds 7 data rows, fewer than the nRows=11 of its header"):
+        read_storage(cut)
+    assert read_storage(whole).time.size == 11
+    longer = tmp_path / "longer.sto"  # more rows than declared (a file appended to): read as it is
+    longer.write_text("".join(lines) + "1.1\t0.5\n")
+    assert read_storage(longer).time.size == 12
+
+
 def _opensim_python():
     """A Python that can import opensim (the extra), or None."""
     try:

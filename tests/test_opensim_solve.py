@@ -233,3 +233,54 @@ def test_the_right_leg_in_early_stance_converges_without_the_state_floors():
     assert np.all(np.abs(s.balance_residual()) <= 1e-6 * rms)
     fractions = s.reserve_fraction()
     assert fractions["hip_flexion_r"] < 0.07 and fractions["knee_angle_r"] < 0.07 and fractions["ankle_angle_r"] < 0.01
+
+
+def test_more_bad_inputs_are_one_sentence_before_any_work(tmp_path, capsys):
+    """Found trying the command as a new user: a muscle named twice was solved as two muscles sharing its load
+    (exit 0), --coordinates '' was reported as an empty --muscles, --t1 before --t0 as a window outside the files, a
+    negative --max-iterations and an --out below a file were tracebacks or errno text after the solve, an EMG map
+    naming a muscle twice kept the last line, and a flat EMG column was not named."""
+    ik = read_storage(GAIT / "subject01_walk_IK.mot")
+    emg = write_storage(tmp_path / "emg.sto", ik.time, {"TA": np.sin(40 * ik.time), "FLAT": np.zeros(ik.time.size)})
+    (tmp_path / "twice.txt").write_text("tib_ant_r = TA\ntib_ant_r = FLAT\n")
+    (tmp_path / "flat.txt").write_text("tib_ant_r = FLAT\n")
+    (tmp_path / "a_file").write_text("")
+    ankle = ["--model", "so", "--coordinates", "ankle_angle_r"]
+    cases = [
+        (["--model", "so", "--muscles", "soleus_r,tib_ant_r,soleus_r"], "names muscle 'soleus_r' twice"),
+        (["--model", "so", "--coordinates", "ankle_angle_r,ankle_angle_r"], "names coordinate 'ankle_angle_r' twice"),
+        (["--model", "so", "--coordinates", ""], "--coordinates '' names no coordinate"),
+        (["--model", "so", "--t0", "1.0", "--t1", "0.8"], "t1 = 0.8 s is not after t0 = 1 s"),
+        (["--coordinates", "ankle_angle_r", "--max-iterations", "-5"], "'max_iterations' must be a positive whole"),
+        ([*ankle, "--emg", str(emg), "--emg-map", str(tmp_path / "twice.txt")],
+         "line 2: muscle 'tib_ant_r' is mapped again (to column 'FLAT', already to 'TA')"),
+        ([*ankle, "--emg", str(emg), "--emg-map", str(tmp_path / "flat.txt")],
+         "column 'FLAT' (muscle 'tib_ant_r'): EMG envelope is zero everywhere"),
+    ]
+    for extra, message in cases:
+        out = tmp_path / "out"
+        assert main(_args(out, *extra)) == 2, extra
+        err = capsys.readouterr().err
+        assert message in err and err.count("\n") == 1, err
+        assert not out.exists()
+    assert main(_args(tmp_path / "a_file" / "out", "--model", "so")) == 2
+    err = capsys.readouterr().err
+    assert "output folder '" in err and "is a file, not a folder" in err and err.count("\n") == 1, err
+
+
+def test_the_correlation_and_lag_of_an_excitation_at_its_bound_are_undefined(tmp_path):
+    # static optimization leaves tib_ant_r at the excitation floor over 0.8-1.0 s: its correlation with an EMG
+    # envelope and its lags were reported as numbers (0.0 and -0.14 s) computed from rounding
+    ik = read_storage(GAIT / "subject01_walk_IK.mot")
+    t = np.arange(0.0, 2.5, 0.001)
+    emg = write_storage(tmp_path / "emg.sto", t, {"TA": np.sin(40 * t) * (1 + np.sin(t))})
+    (tmp_path / "map.txt").write_text("tib_ant_r = TA\n")
+    r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", model="so",
+              coordinates=["ankle_angle_r"], t0=0.8, t1=1.0, emg=emg, emg_map=tmp_path / "map.txt")
+    k = r.solution.muscles.index("tib_ant_r")
+    assert np.ptp(r.solution.excitation[:, k]) == 0.0 and ik.time[0] <= 0.8
+    assert r.emg["tib_ant_r"]["correlation"] is None and r.emg["tib_ant_r"]["lag_s"] is None
+    summary = r.summary()
+    assert summary["delays"]["tib_ant_r"] == {"xcorr_lag_s": None, "onset_delay_s": None}
+    soleus = summary["delays"]["soleus_r"]  # active: its delays stay numbers
+    assert isinstance(soleus["xcorr_lag_s"], float)

@@ -6,17 +6,18 @@ import sys
 from ..parameters import ParameterError
 
 
-def _names(text):
-    """The muscle names of ``--muscles`` (None: every muscle); one sentence for an empty list or an empty name."""
+def _names(text, option="--muscles", what="muscle", example="soleus_r,vasti_r"):
+    """The names of a comma-separated list option (None: the option was left out); one sentence for an empty list
+    or an empty name."""
     if text is None:
         return None
     names = [s.strip() for s in text.split(",")]
     if not any(names):
-        raise ParameterError(f"--muscles {text!r} names no muscle; expected comma-separated muscle names, e.g. "
-                             "--muscles soleus_r,vasti_r (leave the option out for every muscle)")
+        raise ParameterError(f"{option} {text!r} names no {what}; expected comma-separated {what} names, e.g. "
+                             f"{option} {example} (leave the option out for every {what})")
     if not all(names):
-        raise ParameterError(f"--muscles {text!r} holds an empty name; expected comma-separated muscle names, e.g. "
-                             "--muscles soleus_r,vasti_r")
+        raise ParameterError(f"{option} {text!r} holds an empty name; expected comma-separated {what} names, e.g. "
+                             f"{option} {example}")
     return names
 
 
@@ -137,8 +138,10 @@ def _solve(args):
 
     check_outputs(args.out, args.force)
     result = solve(args.osim, args.kinematics, args.moments, external_loads=args.external_loads, model=args.model,
-                   muscles=_names(args.muscles), coordinates=_names(args.coordinates), emg=args.emg,
-                   emg_map=args.emg_map, t0=args.t0, t1=args.t1, dt=args.dt, cost=args.cost, base=args.base,
+                   muscles=_names(args.muscles),
+                   coordinates=_names(args.coordinates, "--coordinates", "coordinate", "knee_angle_r,ankle_angle_r"),
+                   emg=args.emg, emg_map=args.emg_map, t0=args.t0, t1=args.t1, dt=args.dt, cost=args.cost,
+                   base=args.base,
                    max_iterations=args.max_iterations, state_floors=args.state_floors,
                    id_lowpass=args.id_lowpass or None)
     result.write(args.out, overwrite=args.force)

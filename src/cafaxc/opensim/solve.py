@@ -12,6 +12,8 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import numbers
+import os
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,6 +22,7 @@ import numpy as np
 
 from .rest_fibre import check_paths
 from ..data import DataError
+from ..files import OutputError
 from ..parameters import ParameterError
 from .geometry import SPAN_THRESHOLD, geometry_from_opensim, read_moments
 from .inverse_dynamics import DEFAULT_LOWPASS_HZ, inverse_dynamics
@@ -113,7 +116,10 @@ class SolveResult:
             "t0": float(s.t[0]), "t1": float(s.t[-1]), "nodes": int(s.t.size),
             "reserve_rms": s.reserve_rms(), "reserve_fraction_of_moment_rms": s.reserve_fraction(),
             "moment_rms": {c: float(np.sqrt(np.mean(s.moments[:, j] ** 2))) for j, c in enumerate(s.coordinates)},
-            "delays": {m: {"xcorr_lag_s": _finite(a), "onset_delay_s": _finite(b)} for m, (a, b) in delays.items()},
+            "delays": {m: ({"xcorr_lag_s": _finite(a), "onset_delay_s": _finite(b)}
+                           if _varies(s.excitation[:, k]) and _varies(s.tendon_force[:, k])
+                           else {"xcorr_lag_s": None, "onset_delay_s": None})
+                       for k, (m, (a, b)) in enumerate(delays.items())},
             "unspanned_coordinates": list(self.unspanned), "left_out_coordinates": list(self.left_out),
             "dependent_coordinates": list(self.dependent), "emg": self.emg,
             "inputs": {"model": self.model_path, "kinematics": self.kinematics_path, "moments": self.moments_path,
@@ -143,7 +149,10 @@ class SolveResult:
         folder = Path(folder)
         check_outputs(folder, overwrite)
         figure = self.figure()  # before anything is written
-        folder.mkdir(parents=True, exist_ok=True)
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise OutputError(f"output folder '{folder}' cannot be made: {exc.strerror}") from None
         for quantity, name in (("excitation", "excitations.sto"), ("reserve", "reserves.sto"),
                                ("activation", "activations.sto"), ("tendon_force", "tendon_forces.sto"),
                                ("state", "states.sto")):
@@ -160,11 +169,27 @@ def _finite(v):
     return float(v) if math.isfinite(v) else None
 
 
+def _varies(signal):
+    """Whether a signal changes over the window (beyond rounding: 1e-9 of its size); a lag or a correlation of one
+    that does not (an excitation resting at its lower bound) is undefined."""
+    x = np.asarray(signal, float)
+    return bool(np.ptp(x) > 1e-9 * max(float(np.abs(x).max()), 1e-300))
+
+
 def check_outputs(folder, overwrite):
-    """One sentence if ``folder`` already holds one of `OUTPUT_FILES` (and not ``overwrite``)."""
+    """One sentence, before any work, if ``folder`` cannot be written (it, or the nearest folder above it that exists,
+    is a file or not writable) or already holds one of `OUTPUT_FILES` (and not ``overwrite``). A missing folder is
+    made by `SolveResult.write`."""
     folder = Path(folder)
     if folder.exists() and not folder.is_dir():
         raise FileExistsError(f"output folder '{folder}' is a file; choose a folder")
+    above = folder.absolute()
+    while not above.exists():
+        above = above.parent
+    if not above.is_dir():
+        raise OutputError(f"output folder '{folder}' cannot be made: '{above}' is a file, not a folder")
+    if not os.access(above, os.W_OK | os.X_OK):
+        raise OutputError(f"output folder '{folder}' cannot be written: '{above}' is not writable")
     existing = [n for n in OUTPUT_FILES if (folder / n).exists()]
     if existing and not overwrite:
         raise FileExistsError(f"output folder '{folder}' already holds '{existing[0]}'; choose another folder or "
@@ -188,6 +213,9 @@ def read_emg_map(path) -> dict:
                 break
         else:
             raise DataError(f"EMG map '{path}', line {number}: expected 'muscle = column', got {line.strip()!r}")
+        if parts[0] in out:
+            raise DataError(f"EMG map '{path}', line {number}: muscle '{parts[0]}' is mapped again (to column "
+                            f"'{parts[1]}', already to '{out[parts[0]]}'); map each muscle once")
         out[parts[0]] = parts[1]
     if not out:
         raise DataError(f"EMG map '{path}' maps no muscle")
@@ -211,7 +239,33 @@ def _emg_envelopes(emg_path, emg_map, muscles, t0, t1):
     if table.time[0] > t0 or table.time[-1] < t1:
         raise DataError(f"EMG file '{emg_path}' covers {table.time[0]:.6g}–{table.time[-1]:.6g} s, not the whole "
                         f"window {t0:.6g}–{t1:.6g} s")
-    return {m: (table.time, process_emg(table.time, table.column(c))) for m, c in mapping.items()}, mapping
+    envelopes = {}
+    for m, c in mapping.items():
+        try:
+            envelopes[m] = (table.time, process_emg(table.time, table.column(c)))
+        except DataError as exc:
+            raise DataError(f"EMG file '{emg_path}', column '{c}' (muscle '{m}'): {exc}") from None
+    return envelopes, mapping
+
+
+def _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations):
+    """One sentence, before any work, for names given twice (a muscle counted twice in the balance), a window that
+    is not two finite times in order, a node spacing or an iteration limit that is not positive."""
+    for what, names in (("muscle", muscles), ("coordinate", coordinates)):
+        names = list(names or ())
+        twice = [n for k, n in enumerate(names) if n in names[:k]]
+        if twice:
+            raise ParameterError(f"'{what}s' names {what} '{twice[0]}' twice; name each {what} once")
+    for name, value in (("t0", t0), ("t1", t1)):
+        if value is not None and not (isinstance(value, (int, float)) and math.isfinite(value)):
+            raise ParameterError(f"'{name}' must be a time in s, got {value!r}")
+    if t0 is not None and t1 is not None and not t1 > t0:
+        raise ParameterError(f"the window must end after it starts: t1 = {t1:g} s is not after t0 = {t0:g} s")
+    if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
+        raise ParameterError(f"'dt' must be a positive node spacing in s, got {dt!r}")
+    if isinstance(max_iterations, bool) or not isinstance(max_iterations, numbers.Integral) or max_iterations < 1:
+        raise ParameterError(f"'max_iterations' must be a positive whole number of IPOPT iterations, got "
+                             f"{max_iterations!r}")
 
 
 def _select(geometry, model_coordinates, muscles_given, coordinates):
@@ -314,6 +368,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         muscles = [s.strip() for s in muscles.split(",") if s.strip()] or None
     if isinstance(coordinates, str):
         coordinates = [s.strip() for s in coordinates.split(",") if s.strip()] or None
+    _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations)
     everything = import_model(osim, base)
     if native is not None:
         everything.native.update(native)
@@ -380,9 +435,12 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     for m, (et, ev) in envelopes.items():
         k = chosen.index(m)
         env = np.interp(solution.t, et, ev)
-        lag, _ = redundancy.excitation_force_delay(solution.t, env, solution.excitation[:, k])
+        u = solution.excitation[:, k]
+        defined = _varies(env) and _varies(u)  # else the correlation and the lag are undefined: None
+        lag, _ = redundancy.excitation_force_delay(solution.t, env, u)
         report[m] = {"column": mapping[m], "scale": solution.emg_scale.get(m),
-                     "correlation": float(np.corrcoef(env, solution.excitation[:, k])[0, 1]), "lag_s": lag}
+                     "correlation": float(np.corrcoef(env, u)[0, 1]) if defined else None,
+                     "lag_s": lag if defined else None}
     return SolveResult(solution, everything.path, str(kinematics), moments_label, unspanned, left_out,
                        geometry.dependent, report, {m: np.interp(solution.t, *envelopes[m]) for m in envelopes},
                        "" if external_loads is None else str(external_loads))

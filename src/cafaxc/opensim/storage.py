@@ -61,7 +61,8 @@ def read_storage(path) -> Storage:
     """Read an OpenSim ``.sto``/``.mot`` file (or a CSV with a ``time`` header column).
 
     Errors are one `DataError` sentence naming the file: missing file, no ``endheader``,
-    no ``time`` column, rows of the wrong length, non-numeric or non-finite values, times not increasing.
+    no ``time`` column, rows of the wrong length, fewer rows than the header's ``nRows`` (a file cut at a line break),
+    non-numeric or non-finite values, times not increasing.
     """
     path = Path(path)
     if not path.is_file():
@@ -110,6 +111,10 @@ def read_storage(path) -> Storage:
         if not values:
             raise DataError(f"storage file '{path}' has no data rows")
         table = np.array(values)
+    declared = meta.get("nRows", "").strip()
+    if declared.isdigit() and table.shape[0] < int(declared):  # cut at a line break: no short row tells
+        raise DataError(f"storage file '{path}' holds {table.shape[0]} data rows, fewer than the nRows={declared} of "
+                        "its header; the file looks truncated")
     time = table[:, 0]
     if np.any(np.diff(time) <= 0):
         bad = int(np.flatnonzero(np.diff(time) <= 0)[0])
