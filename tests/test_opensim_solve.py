@@ -33,7 +33,9 @@ def test_static_optimization_of_the_whole_walk_writes_the_fixed_outputs(tmp_path
     assert summary["converged"] and summary["model"] == "so" and len(summary["muscles"]) == 18
     # the pelvis and lumbar coordinates carry no muscle of this model: reported, not silently dropped
     assert summary["unspanned_coordinates"] == ["pelvis_tilt", "pelvis_tx", "pelvis_ty", "lumbar_extension"]
-    assert "not balanced: pelvis_tilt" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "not balanced: pelvis_tilt" in err
+    assert f"(Solve_Succeeded, {summary['nodes']} bounded least squares," in err  # one per node, not IPOPT iterations
     assert max(summary["reserve_fraction_of_moment_rms"].values()) < 0.01
     exc = read_storage(out / "excitations.sto")
     assert exc.name == "controls" and set(exc.labels) == set(summary["muscles"])

@@ -152,7 +152,8 @@ def _solve(args):
     if result.left_out:
         print(f"cafaxc: coordinates left out of the balance: {', '.join(result.left_out)}", file=sys.stderr)
     worst = max(s.reserve_fraction().items(), key=lambda kv: kv[1])
-    print(f"{'converged' if result.converged else 'NOT converged'} ({s.status}, {s.iterations} iterations, "
+    steps = f"{s.iterations} bounded least squares" if args.model == "so" else f"{s.iterations} iterations"
+    print(f"{'converged' if result.converged else 'NOT converged'} ({s.status}, {steps}, "
           f"{s.seconds:.1f} s): {args.model}, {len(s.muscles)} muscles, {len(s.coordinates)} coordinates, "
           f"{s.t[0]:.4g}-{s.t[-1]:.4g} s; largest reserve {100 * worst[1]:.2f} % of the moment RMS ({worst[0]}); "
           f"wrote {args.out}", file=sys.stderr)
