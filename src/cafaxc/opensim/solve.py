@@ -288,6 +288,12 @@ def _select(geometry, model_coordinates, muscles_given, coordinates):
     else:
         chosen = list(muscles_given) if muscles_given else list(geometry.muscles)
         balanced = [c for c, ms in spans.items() if any(m in ms for m in chosen)]
+    for m in chosen:  # it would be solved for nothing: its excitation at the floor, read as a result
+        if not any(m in spans.get(c, ()) for c in balanced):
+            own = [c for c, ms in spans.items() if m in ms]
+            raise ParameterError(f"muscle '{m}' spans none of the coordinates balanced ({', '.join(balanced)}); "
+                                 + (f"add one it spans ({', '.join(own)}) or leave it out" if own else
+                                    "it spans no coordinate of the motion: leave it out"))
     spanned_by_chosen = {c for c, ms in spans.items() if any(m in ms for m in chosen)}
     unspanned = tuple(c for c in spans if c not in spanned_by_chosen)
     left_out = tuple(c for c in spans if c in spanned_by_chosen and c not in balanced)
