@@ -289,3 +289,23 @@ def test_the_correlation_and_lag_of_an_excitation_at_its_bound_are_undefined(tmp
     assert summary["delays"]["tib_ant_r"] == {"xcorr_lag_s": None, "onset_delay_s": None}
     soleus = summary["delays"]["soleus_r"]  # active: its delays stay numbers
     assert isinstance(soleus["xcorr_lag_s"], float)
+
+
+def test_a_path_warning_is_one_line_and_the_flag_it_names_exists(tmp_path, capsys):
+    """The warning of a short resting fibre came out of `opensim solve` as Python's two-line warning with a source
+    line, and advised --allow-unphysical, which `opensim solve` did not have."""
+    text = (GAIT / "subject01.osim").read_text()
+    start = text.index('<Millard2012EquilibriumMuscle name="soleus_r">')
+    at = text.index("<tendon_slack_length>", start)
+    end = text.index("</tendon_slack_length>", at)
+    model = tmp_path / "short_soleus.osim"
+    model.write_text(text[:at] + "<tendon_slack_length>0.2735" + text[end:])
+    args = ["opensim", "solve", "--osim", str(model), "--kinematics", str(GAIT / "subject01_walk_IK.mot"), "--moments",
+            str(GAIT / "subject01_walk_ID.sto"), "--model", "so", "--coordinates", "ankle_angle_r", "--t0", "0.8",
+            "--t1", "1.1"]
+    assert main([*args, "--out", str(tmp_path / "a")]) == 0
+    warnings = [line for line in capsys.readouterr().err.splitlines() if "soleus_r" in line]
+    assert len(warnings) == 1 and warnings[0].startswith("cafaxc: warning: muscle 'soleus_r'"), warnings
+    assert "--allow-unphysical" in warnings[0]
+    assert main([*args, "--allow-unphysical", "--out", str(tmp_path / "b")]) == 0
+    assert "soleus_r" not in capsys.readouterr().err

@@ -127,6 +127,7 @@ def add_parser(sub, parser_class):
     sv.add_argument("--out", required=True, metavar="DIR", help="output folder (excitations.sto, reserves.sto, "
                     "activations.sto, tendon_forces.sto, states.sto, summary.json, report.png)")
     sv.add_argument("--force", action="store_true", help="overwrite the outputs in --out")
+    sv.add_argument("--allow-unphysical", action="store_true", help=UNPHYSICAL_HELP)
     return osim
 
 
@@ -137,13 +138,13 @@ def _solve(args):
     from .solve import check_outputs, solve
 
     check_outputs(args.out, args.force)
-    result = solve(args.osim, args.kinematics, args.moments, external_loads=args.external_loads, model=args.model,
-                   muscles=_names(args.muscles),
-                   coordinates=_names(args.coordinates, "--coordinates", "coordinate", "knee_angle_r,ankle_angle_r"),
-                   emg=args.emg, emg_map=args.emg_map, t0=args.t0, t1=args.t1, dt=args.dt, cost=args.cost,
-                   base=args.base,
-                   max_iterations=args.max_iterations, state_floors=args.state_floors,
-                   id_lowpass=args.id_lowpass or None)
+    result = _printing_warnings(
+        solve, args.osim, args.kinematics, args.moments, external_loads=args.external_loads, model=args.model,
+        muscles=_names(args.muscles),
+        coordinates=_names(args.coordinates, "--coordinates", "coordinate", "knee_angle_r,ankle_angle_r"),
+        emg=args.emg, emg_map=args.emg_map, t0=args.t0, t1=args.t1, dt=args.dt, cost=args.cost, base=args.base,
+        max_iterations=args.max_iterations, state_floors=args.state_floors, id_lowpass=args.id_lowpass or None,
+        allow_unphysical=args.allow_unphysical)
     result.write(args.out, overwrite=args.force)
     s = result.solution
     if result.unspanned:

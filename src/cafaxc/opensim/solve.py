@@ -304,7 +304,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
           coordinates=None, emg=None, emg_map=None, t0=None, t1=None, dt=0.01, cost="excitation2", reserve_weight=None,
           base="human-quadriceps", cache_dir=None, max_iterations=1000, tolerance=1e-6, verbose=False,
           native=None, ipopt_options=None, state_floors=False, formulation=None,
-          initial_activation="steady", id_lowpass=DEFAULT_LOWPASS_HZ) -> SolveResult:
+          initial_activation="steady", id_lowpass=DEFAULT_LOWPASS_HZ, allow_unphysical=False) -> SolveResult:
     """The excitations of an OpenSim model's muscles for a motion, solved jointly at the joints.
 
     Parameters
@@ -354,6 +354,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     id_lowpass : float or None
         Low-pass cut-off (Hz) of the coordinates in OpenSim's inverse dynamics (with ``external_loads`` only); the
         default 6 Hz is that of the example's ``walk_Setup_ID.xml``.
+    allow_unphysical : bool
+        No warning for a muscle whose resting fibre leaves [0.5, 2] ℓ_opt over the window (it is solved either way).
     """
     from ..control import redundancy
 
@@ -416,7 +418,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     rows = [geometry.muscles.index(m) for m in chosen]
     # a resting fibre outside the usual range is the model's geometry: a warning naming muscle, time and value
     check_paths({m: everything.muscles[m] for m in chosen}, geometry.time,
-                {m: geometry.lengths[:, r] for m, r in zip(chosen, rows)}, lo, hi)
+                {m: geometry.lengths[:, r] for m, r in zip(chosen, rows)}, lo, hi, allow_unphysical=allow_unphysical)
     cols = [geometry.coordinates.index(c) for c in balanced]
     problem = redundancy.JointProblem(
         geometry.time, tuple(chosen), tuple(everything.muscles[m] for m in chosen), geometry.lengths[:, rows],
