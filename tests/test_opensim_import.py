@@ -259,6 +259,10 @@ def test_bad_storage_files(tmp_path):
     p.write_text("x\nendheader\nt\ta\n0\t1\n")
     with pytest.raises(DataError, match="first column must be 'time'"):
         read_storage(p)
+    # a label twice: readers took the first silently (a pelvis moment balanced at the knee)
+    p.write_text("x\nendheader\ntime\tknee_moment\tb\tknee_moment\n0\t1\t2\t3\n")
+    with pytest.raises(DataError, match=r"line 3: column 'knee_moment' appears twice \(columns 2 and 4\)"):
+        read_storage(p)
 
 
 def test_a_storage_file_cut_at_a_line_break_is_refused(tmp_path):

@@ -248,11 +248,16 @@ def test_more_bad_inputs_are_one_sentence_before_any_work(tmp_path, capsys):
     (tmp_path / "twice.txt").write_text("tib_ant_r = TA\ntib_ant_r = FLAT\n")
     (tmp_path / "flat.txt").write_text("tib_ant_r = FLAT\n")
     (tmp_path / "a_file").write_text("")
+    ident = read_storage(GAIT / "subject01_walk_ID.sto")
+    both = write_storage(tmp_path / "both.sto", ident.time, {**dict(zip(ident.labels, ident.data.T)),
+                                                             "ankle_angle_r_force": ident.data[:, 0]})
     ankle = ["--model", "so", "--coordinates", "ankle_angle_r"]
     cases = [
         (["--model", "so", "--muscles", "soleus_r,tib_ant_r,soleus_r"], "names muscle 'soleus_r' twice"),
         (["--model", "so", "--coordinates", "ankle_angle_r,ankle_angle_r"], "names coordinate 'ankle_angle_r' twice"),
         (["--model", "so", "--coordinates", ""], "--coordinates '' names no coordinate"),
+        (["--model", "so", "--moments", str(both)], "has two columns for coordinate 'ankle_angle_r' "
+                                                    "('ankle_angle_r_moment' and 'ankle_angle_r_force')"),
         (["--model", "so", "--muscles", "soleus_r,vasti_r", "--coordinates", "ankle_angle_r"],
          "muscle 'vasti_r' spans none of the coordinates balanced (ankle_angle_r); add one it spans (knee_angle_r)"),
         (["--model", "so", "--t0", "1.0", "--t1", "0.8"], "t1 = 0.8 s is not after t0 = 1 s"),
@@ -264,7 +269,11 @@ def test_more_bad_inputs_are_one_sentence_before_any_work(tmp_path, capsys):
     ]
     for extra, message in cases:
         out = tmp_path / "out"
-        assert main(_args(out, *extra)) == 2, extra
+        args = _args(out, *extra)
+        if args.count("--moments") == 2:  # a repeated flag replaces the default one
+            i = args.index("--moments")
+            del args[i:i + 2]
+        assert main(args) == 2, extra
         err = capsys.readouterr().err
         assert message in err and err.count("\n") == 1, err
         assert not out.exists()

@@ -141,11 +141,12 @@ def geometry_from_storage(length_file, moment_arm_files, muscles=None) -> Muscle
 
 def moment_column(table: Storage, coordinate):
     """The label of ``coordinate``'s generalized force in an inverse-dynamics table (``<c>_moment``, ``<c>_force`` or
-    ``<c>``), or None."""
-    for label in (f"{coordinate}_moment", f"{coordinate}_force", coordinate):
-        if label in table.labels:
-            return label
-    return None
+    ``<c>``), or None; a `DataError` if the table has more than one of them (which is meant is not for us to pick)."""
+    found = [label for label in (f"{coordinate}_moment", f"{coordinate}_force", coordinate) if label in table.labels]
+    if len(found) > 1:
+        raise DataError(f"inverse-dynamics file '{table.path}' has two columns for coordinate '{coordinate}' "
+                        f"('{found[0]}' and '{found[1]}'); keep the one that is its generalized force")
+    return found[0] if found else None
 
 
 def read_moments(source, coordinates) -> tuple:

@@ -61,7 +61,7 @@ def read_storage(path) -> Storage:
     """Read an OpenSim ``.sto``/``.mot`` file (or a CSV with a ``time`` header column).
 
     Errors are one `DataError` sentence naming the file: missing file, no ``endheader``,
-    no ``time`` column, rows of the wrong length, fewer rows than the header's ``nRows`` (a file cut at a line break),
+    no ``time`` column, a label given twice, rows of the wrong length, fewer rows than the header's ``nRows`` (a file cut at a line break),
     non-numeric or non-finite values, times not increasing.
     """
     path = Path(path)
@@ -94,6 +94,11 @@ def read_storage(path) -> Storage:
     labels = [s.strip() for s in (header.split(sep) if sep in header else header.split())]
     if not labels or labels[0].lower() != "time":
         raise DataError(f"storage file '{path}', line {number}: the first column must be 'time', got {labels[0]!r}")
+    twice = [(k, label) for k, label in enumerate(labels) if label in labels[:k]]
+    if twice:  # which of the two a reader takes would be a silent choice (OpenSim's readers take either)
+        k, label = twice[0]
+        raise DataError(f"storage file '{path}', line {number}: column '{label}' appears twice (columns "
+                        f"{labels.index(label) + 1} and {k + 1}); each column needs its own label")
     table = _fast_table([line for _, line in rows[1:]], sep, len(labels))
     values = []
     for number, line in (rows[1:] if table is None else ()):
