@@ -711,6 +711,9 @@ def test_energy_balance_with_every_option_on_random_protocols(method, seed):
     run = simulate("cafaxc", HUMAN, Sampled(tuple(t), tuple(u), kind="linear"),
                    Ramp(float(rng.uniform(-0.2, 0.2)), hold=0.2, duration=0.2, angle=70.0), duration=0.6, dt=1e-3)
     variants = [DEFAULT.replace(**c) for c in MECHANISMS.values()] + [OFF, ALL_ON.replace(forced_detachment_atp=True)]
+    if method != "mechanistic":  # the mechanisms are refused by the heat models (they were ignored); their options
+        variants = [DEFAULT, OFF, DEFAULT.replace(forbid_negative_total_power=False),
+                    DEFAULT.replace(enforce_minimum_heat_rate=False)]
     for en in variants:
         import warnings
 
@@ -798,3 +801,16 @@ def test_ablation_arithmetic():
 def test_released_calcium_refuses_bad_grids(t, u):
     with pytest.raises(ParameterError, match="released_calcium: 't'"):
         released_calcium(t, u, HUMAN)
+
+
+@pytest.mark.parametrize("option", ["fibre_pools", "calcium_release", "relengthening_atp", "forced_detachment_atp"])
+def test_a_mechanism_with_a_heat_model_is_refused_not_ignored(option):
+    """Hill + Lichtwark & Wilson with fibre_pools=True gave exactly the default's 65.418 J, without a word: the
+    mechanisms are read by the mechanistic method only."""
+    run = simulate("hill", HUMAN, Step(), duration=0.1)
+    for method in ("umberger2003", "bhargava2004", "lichtwark2005"):
+        with pytest.raises(ParameterError, match=f"option '{option}' is a mechanism of the mechanistic energetics, "
+                                                 f"which method '{method}' would ignore"):
+            run.energetics(method, DEFAULT.replace(**{option: True}))
+    xb = simulate("cafaxc", HUMAN, Step(), duration=0.1)
+    assert np.isfinite(xb.energetics("mechanistic", DEFAULT.replace(**{option: True})).energy).all()

@@ -23,6 +23,9 @@ from .equations.energetics import (
 from .parameters import ParameterError, preset
 
 METHODS = ("mechanistic", "umberger2003", "bhargava2004", "lichtwark2005")
+MECHANISTIC_OPTIONS = ("forced_detachment_atp", "relengthening_atp", "calcium_release", "fibre_pools",
+                       "rfd_recruitment")
+"""The switches of `EnergeticsParameters` that only the mechanistic method reads (refused with the others)."""
 
 
 def _e(unit, doc, source, check="positive"):
@@ -329,6 +332,10 @@ def energy_rates(result, method="mechanistic", energetics=None):
         raise ParameterError("'energetics' must be an EnergeticsParameters instance or None")
     if method not in METHODS:
         raise ParameterError(f"unknown energetics method {method!r}; choose one of: {', '.join(METHODS)}")
+    ignored = [name for name in MECHANISTIC_OPTIONS if getattr(energetics, name)] if method != "mechanistic" else []
+    if ignored:
+        raise ParameterError(f"energetics option '{ignored[0]}' is a mechanism of the mechanistic energetics, which "
+                             f"method '{method}' would ignore; use method 'mechanistic' or leave it off")
     params = result.params
     mass = muscle_mass(params, energetics)
     v_ce = _fibre_velocity(result)
