@@ -318,3 +318,16 @@ def test_a_path_warning_is_one_line_and_the_flag_it_names_exists(tmp_path, capsy
     assert "--allow-unphysical" in warnings[0]
     assert main([*args, "--allow-unphysical", "--out", str(tmp_path / "b")]) == 0
     assert "soleus_r" not in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"muscles": []}, "'muscles' must name at least one muscle"),  # was every muscle
+    ({"muscles": "soleus_r,,tib_ant_r"}, "'muscles' must name at least one muscle, each by a non-empty name"),
+    ({"coordinates": []}, "'coordinates' must name at least one coordinate"),  # was 'need at least one array'
+    ({"reserve_weight": -1.0}, "'reserve_weight' must be a positive number, got -1.0"),  # was 'math domain error'
+    ({"reserve_weight": float("nan")}, "'reserve_weight' must be a positive number, got nan"),  # LAPACK's complaint
+], ids=["no-muscle", "empty-name", "no-coordinate", "negative-weight", "nan-weight"])
+def test_bad_python_arguments_are_one_sentence(change, message):
+    kwargs = {"model": "so", "coordinates": ["ankle_angle_r"], "t0": 0.8, "t1": 1.0, **change}
+    with pytest.raises(ParameterError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", **kwargs)

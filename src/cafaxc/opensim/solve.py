@@ -248,9 +248,22 @@ def _emg_envelopes(emg_path, emg_map, muscles, t0, t1):
     return envelopes, mapping
 
 
-def _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations):
+def _name_list(names, what):
+    """``names`` (None, a comma-separated string or a sequence of names) as a list, or None for "every one"; one
+    sentence for an empty selection or an empty name (an empty list once meant every muscle)."""
+    if names is None:
+        return None
+    listed = [s.strip() for s in names.split(",")] if isinstance(names, str) else list(names)
+    if not listed or not all(isinstance(n, str) and n for n in listed):
+        raise ParameterError(f"'{what}' must name at least one {what[:-1]}, each by a non-empty name, got {names!r} "
+                             f"(None: every {what[:-1]})")
+    return listed
+
+
+def _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations, reserve_weight):
     """One sentence, before any work, for names given twice (a muscle counted twice in the balance), a window that
-    is not two finite times in order, a node spacing or an iteration limit that is not positive."""
+    is not two finite times in order, a node spacing, an iteration limit or a reserve weight that is not
+    positive."""
     for what, names in (("muscle", muscles), ("coordinate", coordinates)):
         names = list(names or ())
         twice = [n for k, n in enumerate(names) if n in names[:k]]
@@ -266,6 +279,9 @@ def _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations):
     if isinstance(max_iterations, bool) or not isinstance(max_iterations, numbers.Integral) or max_iterations < 1:
         raise ParameterError(f"'max_iterations' must be a positive whole number of IPOPT iterations, got "
                              f"{max_iterations!r}")
+    if reserve_weight is not None and not (isinstance(reserve_weight, (int, float)) and math.isfinite(reserve_weight)
+                                           and reserve_weight > 0):
+        raise ParameterError(f"'reserve_weight' must be a positive number, got {reserve_weight!r}")
 
 
 def _select(geometry, model_coordinates, muscles_given, coordinates):
@@ -372,11 +388,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                              "ExternalLoads file for OpenSim's inverse dynamics (external_loads=...)")
     if (emg is None) != (emg_map is None):
         raise ParameterError("EMG tracking needs both the EMG file and the EMG map (muscle = column)")
-    if isinstance(muscles, str):
-        muscles = [s.strip() for s in muscles.split(",") if s.strip()] or None
-    if isinstance(coordinates, str):
-        coordinates = [s.strip() for s in coordinates.split(",") if s.strip()] or None
-    _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations)
+    muscles, coordinates = _name_list(muscles, "muscles"), _name_list(coordinates, "coordinates")
+    _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations, reserve_weight)
     everything = import_model(osim, base)
     if native is not None:
         everything.native.update(native)
