@@ -331,3 +331,22 @@ def test_bad_python_arguments_are_one_sentence(change, message):
     kwargs = {"model": "so", "coordinates": ["ankle_angle_r"], "t0": 0.8, "t1": 1.0, **change}
     with pytest.raises(ParameterError, match=message.replace("(", r"\(").replace(")", r"\)")):
         solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", **kwargs)
+
+
+def test_times_that_do_not_overlap_are_refused_before_opensim_computes_the_geometry(tmp_path, monkeypatch):
+    # the moment arms of a first solve take OpenSim seconds to minutes (Rajagopal: 40 s); the files' times are known
+    import sys
+
+    solve_module = sys.modules["cafaxc.opensim.solve"]
+
+    def geometry_from_opensim(*args, **kwargs):
+        raise AssertionError("OpenSim's geometry was computed before the times were checked")
+
+    monkeypatch.setattr(solve_module, "geometry_from_opensim", geometry_from_opensim)
+    ident = read_storage(GAIT / "subject01_walk_ID.sto")
+    late = write_storage(tmp_path / "late.sto", ident.time + 10.0, dict(zip(ident.labels, ident.data.T)))
+    with pytest.raises(DataError, match="the time ranges do not overlap: inverse-dynamics file '.*late.sto' covers"):
+        solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", late, model="so")
+    with pytest.raises(DataError, match="the window 3–4 s is not inside the common time range"):
+        solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", model="so",
+              t0=3.0, t1=4.0)

@@ -400,8 +400,14 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     if external_loads is not None:  # checked (loads file, its data, bodies, times) before any OpenSim work
         moments = inverse_dynamics(everything.path, kinematics, external_loads, lowpass_hz=id_lowpass,
                                    cache_dir=cache_dir)
-    moments_label = moments.path if isinstance(moments, Storage) else str(moments)
+    moments = moments if isinstance(moments, Storage) else read_storage(moments)
+    moments_label = moments.path
+    moments_piece = (f"inverse-dynamics file '{moments_label}'" if external_loads is None else moments_label,
+                     moments.time)
+    kin = read_storage(kinematics) if kinematics is not None else None
+    kin_pieces = [(f"kinematics file '{kin.path}'", kin.time)] if kin is not None else []
     if geometry is None:
+        _window([moments_piece, *kin_pieces], t0, t1)  # the times first: OpenSim's geometry can take minutes
         if kinematics is None:
             raise ParameterError("solve() needs the kinematics (moment arms through OpenSim) or a geometry "
                                  "(geometry_from_storage of MuscleAnalysis files)")
@@ -422,12 +428,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                                  f"({everything.info.get(without[0], {}).get('class', 'unknown')}) that cafaxc has "
                                  "no model of; solve it with --model cafaxc or leave it out (--muscles)")
     id_time, id_moments = read_moments(moments, balanced)
-    pieces = [(f"geometry from {geometry.source}", geometry.time), (f"inverse-dynamics file '{moments_label}'" if external_loads is None else moments_label,
-                                                          id_time)]
-    if kinematics is not None:
-        kin = read_storage(kinematics)
-        pieces.append((f"kinematics file '{kin.path}'", kin.time))
-    lo, hi = _window(pieces, t0, t1)
+    lo, hi = _window([(f"geometry from {geometry.source}", geometry.time), moments_piece, *kin_pieces], t0, t1)
     rows = [geometry.muscles.index(m) for m in chosen]
     # a resting fibre outside the usual range is the model's geometry: a warning naming muscle, time and value
     check_paths({m: everything.muscles[m] for m in chosen}, geometry.time,
