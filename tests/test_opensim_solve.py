@@ -350,3 +350,30 @@ def test_times_that_do_not_overlap_are_refused_before_opensim_computes_the_geome
     with pytest.raises(DataError, match="the window 3–4 s is not inside the common time range"):
         solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", model="so",
               t0=3.0, t1=4.0)
+
+
+def test_an_overwrite_stopped_midway_leaves_no_summary_of_the_previous_solve(tmp_path, monkeypatch):
+    # --force wrote the files one by one over the old ones, the summary before the figure: stopped in the figure,
+    # the folder held the new summary beside the old report (or, stopped earlier, the old summary beside new data)
+    kwargs = dict(model="so", coordinates=["ankle_angle_r"])
+    first = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
+                  t0=0.8, t1=1.0, **kwargs)
+    second = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
+                   t0=0.9, t1=1.2, **kwargs)
+    out = first.write(tmp_path / "out")
+    assert json.loads((out / "summary.json").read_text())["t0"] == pytest.approx(0.8)
+
+    def stopped(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    import matplotlib.figure
+
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", stopped)
+    with pytest.raises(KeyboardInterrupt):
+        second.write(out, overwrite=True)
+    assert not (out / "summary.json").exists() and not (out / "report.png").exists()
+    assert read_storage(out / "excitations.sto").time[0] == pytest.approx(0.9)
+    monkeypatch.undo()
+    second.write(out, overwrite=True)
+    assert json.loads((out / "summary.json").read_text())["t0"] == pytest.approx(0.9)
+    assert (out / "report.png").stat().st_size > 0

@@ -145,7 +145,9 @@ class SolveResult:
 
     def write(self, folder, overwrite=False) -> Path:
         """Write `OUTPUT_FILES` into ``folder`` (``report.png``: `figure`); refused before anything is written if one
-        exists and not ``overwrite``."""
+        exists and not ``overwrite``. With ``overwrite`` the previous outputs are removed first and ``summary.json``
+        is written last, so that a write stopped midway (Ctrl-C, a full disk) never leaves the summary of one solve
+        beside the files of another."""
         folder = Path(folder)
         check_outputs(folder, overwrite)
         figure = self.figure()  # before anything is written
@@ -153,15 +155,17 @@ class SolveResult:
             folder.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             raise OutputError(f"output folder '{folder}' cannot be made: {exc.strerror}") from None
+        for name in ("summary.json", *OUTPUT_FILES):  # the summary first: it says the folder is complete
+            (folder / name).unlink(missing_ok=True)
         for quantity, name in (("excitation", "excitations.sto"), ("reserve", "reserves.sto"),
                                ("activation", "activations.sto"), ("tendon_force", "tendon_forces.sto"),
                                ("state", "states.sto")):
             self.to_storage(folder / name, quantity, overwrite=True)
         from ..files import atomic_open, atomic_write
 
-        atomic_write(folder / "summary.json", json.dumps(self.summary(), indent=2) + "\n")
         with atomic_open(folder / "report.png", "wb") as fh:
             figure.savefig(fh, format="png", dpi=150)
+        atomic_write(folder / "summary.json", json.dumps(self.summary(), indent=2) + "\n")
         return folder
 
 
