@@ -77,6 +77,9 @@ def main(argv=None):
     parser = argparse.ArgumentParser(prog=COMMAND, description="write the compiled kernels as plain modules")
     parser.add_argument("--into", default=str(GENERATED), help="folder to write (default: the package's own)")
     args = parser.parse_args(argv)
+    into = Path(args.into)
+    if into.exists() and not into.is_dir():
+        parser.error(f"--into '{into}' is a file; expected a folder to write the kernel modules into")
     for path in generate(args.into):
         print(path)
     return 0
