@@ -240,7 +240,7 @@ def test_the_right_leg_in_early_stance_converges_without_the_state_floors():
 def test_more_bad_inputs_are_one_sentence_before_any_work(tmp_path, capsys):
     """Found trying the command as a new user: a muscle named twice was solved as two muscles sharing its load
     (exit 0), a muscle chosen beside coordinates it does not cross was written with its excitation at the floor as if
-    solved, --coordinates '' was reported as an empty --muscles, --t1 before --t0 as a window outside the files, a
+    solved, --id-lowpass beside --moments was ignored, --coordinates '' was reported as an empty --muscles, --t1 before --t0 as a window outside the files, a
     negative --max-iterations and an --out below a file were tracebacks or errno text after the solve, an EMG map
     naming a muscle twice kept the last line, and a flat EMG column was not named."""
     ik = read_storage(GAIT / "subject01_walk_IK.mot")
@@ -261,6 +261,8 @@ def test_more_bad_inputs_are_one_sentence_before_any_work(tmp_path, capsys):
         (["--model", "so", "--muscles", "soleus_r,vasti_r", "--coordinates", "ankle_angle_r"],
          "muscle 'vasti_r' spans none of the coordinates balanced (ankle_angle_r); add one it spans (knee_angle_r)"),
         (["--model", "so", "--t0", "1.0", "--t1", "0.8"], "t1 = 0.8 s is not after t0 = 1 s"),
+        (["--model", "so", "--id-lowpass", "4"], "--id-lowpass filters the coordinates of OpenSim's inverse dynamics "
+                                                 "(--external-loads); the moments of --moments are used as they are"),
         (["--coordinates", "ankle_angle_r", "--max-iterations", "-5"], "'max_iterations' must be a positive whole"),
         ([*ankle, "--emg", str(emg), "--emg-map", str(tmp_path / "twice.txt")],
          "line 2: muscle 'tib_ant_r' is mapped again (to column 'FLAT', already to 'TA')"),

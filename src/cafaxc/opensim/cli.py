@@ -106,7 +106,7 @@ def add_parser(sub, parser_class):
     loads.add_argument("--moments", metavar="ID.sto", help="inverse-dynamics result (<coordinate>_moment columns)")
     loads.add_argument("--external-loads", metavar="GRF.xml", help="ExternalLoads file: the moments by OpenSim's "
                        "own inverse dynamics of --kinematics (muscles excluded, cached)")
-    sv.add_argument("--id-lowpass", type=float, default=6.0, metavar="HZ", help="with --external-loads: low-pass "
+    sv.add_argument("--id-lowpass", type=float, metavar="HZ", help="with --external-loads: low-pass "
                     "cut-off of the coordinates in OpenSim's inverse dynamics (default 6 Hz; 0: no filtering)")
     sv.add_argument("--model", choices=SOLVE_CHOICES, default="cafaxc", help="muscle model ('opensim': each muscle with its "
                     "own OpenSim class), or 'so' for static optimization (default cafaxc)")
@@ -137,13 +137,19 @@ SOLVE_CHOICES = ("cafaxc", "hill", "dm", "opensim", "so")  # cafaxc.opensim.solv
 def _solve(args):
     from .solve import check_outputs, solve
 
+    from .inverse_dynamics import DEFAULT_LOWPASS_HZ
+
+    if args.id_lowpass is not None and args.moments is not None:
+        raise ParameterError("--id-lowpass filters the coordinates of OpenSim's inverse dynamics (--external-loads); "
+                             "the moments of --moments are used as they are: leave it out")
+    lowpass = DEFAULT_LOWPASS_HZ if args.id_lowpass is None else (args.id_lowpass or None)
     check_outputs(args.out, args.force)
     result = _printing_warnings(
         solve, args.osim, args.kinematics, args.moments, external_loads=args.external_loads, model=args.model,
         muscles=_names(args.muscles),
         coordinates=_names(args.coordinates, "--coordinates", "coordinate", "knee_angle_r,ankle_angle_r"),
         emg=args.emg, emg_map=args.emg_map, t0=args.t0, t1=args.t1, dt=args.dt, cost=args.cost, base=args.base,
-        max_iterations=args.max_iterations, state_floors=args.state_floors, id_lowpass=args.id_lowpass or None,
+        max_iterations=args.max_iterations, state_floors=args.state_floors, id_lowpass=lowpass,
         allow_unphysical=args.allow_unphysical)
     result.write(args.out, overwrite=args.force)
     s = result.solution
