@@ -114,13 +114,15 @@ def add_parser(sub, parser_class):
                     "spanning --coordinates)")
     sv.add_argument("--coordinates", metavar="LIST", help="comma-separated coordinates to balance (default: every "
                     "coordinate a selected muscle spans)")
-    sv.add_argument("--emg", metavar="EMG.sto", help="raw EMG to track (needs --emg-map)")
+    sv.add_argument("--emg", metavar="EMG.sto", help="raw EMG to track (needs --emg-map; with --model so compared "
+                    "with the solution, not tracked)")
     sv.add_argument("--emg-map", metavar="FILE", help="lines 'muscle = EMG column'")
     sv.add_argument("--t0", type=float, metavar="S", help="window start in s")
     sv.add_argument("--t1", type=float, metavar="S", help="window end in s")
     sv.add_argument("--dt", type=float, default=0.01, metavar="S", help="node spacing in s (default 0.01)")
     sv.add_argument("--cost", choices=("excitation2", "activation3"), default="excitation2")
-    sv.add_argument("--max-iterations", type=int, default=1000, metavar="N", help="IPOPT iteration limit")
+    sv.add_argument("--max-iterations", type=int, default=1000, metavar="N", help="IPOPT iteration limit of each attempt (a joint "
+                    "solve that fails under the adaptive barrier update is tried again under the monotone one)")
     sv.add_argument("--state-floors", action="store_true", help="bound the cross-bridge moments Q0, Q2 >= 0 at the "
                     "nodes (CaFaXC, DM; off by default)")
     sv.add_argument("--base", default="human-quadriceps", help="preset for the fields OpenSim does not define")
