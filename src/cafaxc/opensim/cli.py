@@ -121,8 +121,9 @@ def add_parser(sub, parser_class):
     sv.add_argument("--t1", type=float, metavar="S", help="window end in s")
     sv.add_argument("--dt", type=float, default=0.01, metavar="S", help="node spacing in s (default 0.01)")
     sv.add_argument("--cost", choices=("excitation2", "activation3"), default="excitation2")
-    sv.add_argument("--max-iterations", type=int, default=1000, metavar="N", help="IPOPT iteration limit of each attempt (a joint "
-                    "solve that fails under the adaptive barrier update is tried again under the monotone one)")
+    sv.add_argument("--max-iterations", type=int, default=1000, metavar="N",
+                    help="IPOPT iteration limit of each attempt (a joint solve that fails under the adaptive barrier "
+                    "update is tried again under the monotone one)")
     sv.add_argument("--state-floors", action="store_true", help="bound the cross-bridge moments Q0, Q2 >= 0 at the "
                     "nodes (CaFaXC, DM; off by default)")
     sv.add_argument("--base", default="human-quadriceps", help="preset for the fields OpenSim does not define")
