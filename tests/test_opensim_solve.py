@@ -237,7 +237,7 @@ def test_the_right_leg_in_early_stance_converges_without_the_state_floors():
     assert fractions["hip_flexion_r"] < 0.07 and fractions["knee_angle_r"] < 0.07 and fractions["ankle_angle_r"] < 0.01
 
 
-def test_more_bad_inputs_are_one_sentence_before_any_work(tmp_path, capsys):
+def test_more_bad_inputs_are_one_sentence_before_any_work(tmp_path, capsys, monkeypatch):
     """Found trying the command as a new user: a muscle named twice was solved as two muscles sharing its load
     (exit 0), a muscle chosen beside coordinates it does not cross was written with its excitation at the floor as if
     solved, --id-lowpass beside --moments was ignored, --coordinates '' was reported as an empty --muscles, --t1 before --t0 as a window outside the files, a
@@ -279,6 +279,9 @@ def test_more_bad_inputs_are_one_sentence_before_any_work(tmp_path, capsys):
         err = capsys.readouterr().err
         assert message in err and err.count("\n") == 1, err
         assert not out.exists()
+    monkeypatch.chdir(tmp_path)
+    assert main(_args("-", "--model", "so")) == 2 and not (tmp_path / "-").exists()  # it made a folder named '-'
+    assert "the solve writes a folder of files, not standard output" in capsys.readouterr().err
     assert main(_args(tmp_path / "a_file" / "out", "--model", "so")) == 2
     err = capsys.readouterr().err
     assert "output folder '" in err and "is a file, not a folder" in err and err.count("\n") == 1, err

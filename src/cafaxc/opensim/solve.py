@@ -184,6 +184,8 @@ def check_outputs(folder, overwrite):
     """One sentence, before any work, if ``folder`` cannot be written (it, or the nearest folder above it that exists,
     is a file or not writable) or already holds one of `OUTPUT_FILES` (and not ``overwrite``). A missing folder is
     made by `SolveResult.write`."""
+    if str(folder) == "-":  # standard output for the commands that write one file
+        raise OutputError("output folder '-': the solve writes a folder of files, not standard output; name a folder")
     folder = Path(folder)
     if folder.exists() and not folder.is_dir():
         raise FileExistsError(f"output folder '{folder}' is a file; choose a folder")
