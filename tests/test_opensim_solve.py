@@ -244,7 +244,8 @@ def test_more_bad_inputs_are_one_sentence_before_any_work(tmp_path, capsys, monk
     negative --max-iterations and an --out below a file were tracebacks or errno text after the solve, an EMG map
     naming a muscle twice kept the last line, and a flat EMG column was not named."""
     ik = read_storage(GAIT / "subject01_walk_IK.mot")
-    emg = write_storage(tmp_path / "emg.sto", ik.time, {"TA": np.sin(40 * ik.time), "FLAT": np.zeros(ik.time.size)})
+    t = np.linspace(0.0, 2.5, 2501)  # raw EMG at 1 kHz
+    emg = write_storage(tmp_path / "emg.sto", t, {"TA": np.sin(40 * t), "FLAT": np.zeros(t.size)})
     (tmp_path / "twice.txt").write_text("tib_ant_r = TA\ntib_ant_r = FLAT\n")
     (tmp_path / "flat.txt").write_text("tib_ant_r = FLAT\n")
     (tmp_path / "a_file").write_text("")
@@ -382,3 +383,22 @@ def test_an_overwrite_stopped_midway_leaves_no_summary_of_the_previous_solve(tmp
     second.write(out, overwrite=True)
     assert json.loads((out / "summary.json").read_text())["t0"] == pytest.approx(0.9)
     assert (out / "report.png").stat().st_size > 0
+
+
+def test_an_emg_file_sampled_like_envelopes_is_a_warning(tmp_path):
+    # envelopes at the motion's 60 Hz given as --emg were high-passed at 20 Hz, rectified and tracked, without a word
+    ik = read_storage(GAIT / "subject01_walk_IK.mot")
+    envelope = write_storage(tmp_path / "envelopes.sto", ik.time, {"TA": 0.2 + 0.1 * np.sin(2 * np.pi * ik.time)})
+    (tmp_path / "map.txt").write_text("tib_ant_r = TA\n")
+    kwargs = dict(model="so", coordinates=["ankle_angle_r"], t0=0.8, t1=1.0, emg_map=tmp_path / "map.txt")
+    with pytest.warns(UserWarning, match=r"EMG file '.*envelopes.sto' is sampled at 60 Hz, below the 500 Hz of raw"):
+        solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
+              emg=envelope, **kwargs)
+    t = np.arange(0.0, 2.5, 0.001)
+    raw = write_storage(tmp_path / "raw.sto", t, {"TA": np.sin(40 * t)})
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", emg=raw,
+              **kwargs)

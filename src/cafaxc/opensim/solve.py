@@ -36,6 +36,7 @@ from .storage import Storage, read_storage, write_storage
 SOLVE_MODELS = ("cafaxc", "hill", "dm", "opensim", "so")
 OUTPUT_FILES = ("excitations.sto", "reserves.sto", "activations.sto", "tendon_forces.sto", "states.sto",
                 "summary.json", "report.png")
+RAW_EMG_MIN_RATE = 500.0  # Hz: raw surface EMG is recorded at 1-2 kHz; a slower file is most likely envelopes
 MODEL_LABELS = {"so": "static optimization", "cafaxc": "CaFaXC", "hill": "Hill", "dm": "DM",
                 "opensim": "OpenSim classes"}
 
@@ -245,6 +246,13 @@ def _emg_envelopes(emg_path, emg_map, muscles, t0, t1):
     if table.time[0] > t0 or table.time[-1] < t1:
         raise DataError(f"EMG file '{emg_path}' covers {table.time[0]:.6g}–{table.time[-1]:.6g} s, not the whole "
                         f"window {t0:.6g}–{t1:.6g} s")
+    rate = 1.0 / float(np.median(np.diff(table.time))) if table.time.size > 1 else 0.0
+    if rate < RAW_EMG_MIN_RATE:  # envelopes given as raw EMG would be high-passed, rectified and tracked as if raw
+        import warnings
+
+        warnings.warn(f"EMG file '{emg_path}' is sampled at {rate:.4g} Hz, below the {RAW_EMG_MIN_RATE:g} Hz of raw "
+                      "surface EMG: it is band-passed (20 Hz high-pass), rectified and low-passed as raw EMG; if it "
+                      "holds envelopes already, the tracked envelopes are not those", stacklevel=3)
     envelopes = {}
     for m, c in mapping.items():
         try:
