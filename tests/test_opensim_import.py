@@ -259,6 +259,26 @@ def test_bad_storage_files(tmp_path):
     p.write_text("x\nendheader\nt\ta\n0\t1\n")
     with pytest.raises(DataError, match="first column must be 'time'"):
         read_storage(p)
+    # a label twice: readers took the first silently (a pelvis moment balanced at the knee)
+    p.write_text("x\nendheader\ntime\tknee_moment\tb\tknee_moment\n0\t1\t2\t3\n")
+    with pytest.raises(DataError, match=r"line 3: column 'knee_moment' appears twice \(columns 2 and 4\)"):
+        read_storage(p)
+
+
+def test_a_storage_file_cut_at_a_line_break_is_refused(tmp_path):
+    # cut mid-row a file is refused by its short last row; cut at a line break only the header's nRows can tell
+    # (OpenSim's own readers take the shorter table without a word)
+    t = np.linspace(0.0, 1.0, 11)
+    whole = write_storage(tmp_path / "whole.sto", t, {"a": np.sin(t)})
+    lines = whole.read_text().splitlines(keepends=True)
+    cut = tmp_path / "cut.sto"
+    cut.write_text("".join(lines[:-4]))
+    with pytest.raises(DataError, match=r"'.*cut.sto' holds 7 data rows, fewer than the nRows=11 of its header"):
+        read_storage(cut)
+    assert read_storage(whole).time.size == 11
+    longer = tmp_path / "longer.sto"  # more rows than declared (a file appended to): read as it is
+    longer.write_text("".join(lines) + "1.1\t0.5\n")
+    assert read_storage(longer).time.size == 12
 
 
 def _opensim_python():

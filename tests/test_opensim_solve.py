@@ -33,7 +33,9 @@ def test_static_optimization_of_the_whole_walk_writes_the_fixed_outputs(tmp_path
     assert summary["converged"] and summary["model"] == "so" and len(summary["muscles"]) == 18
     # the pelvis and lumbar coordinates carry no muscle of this model: reported, not silently dropped
     assert summary["unspanned_coordinates"] == ["pelvis_tilt", "pelvis_tx", "pelvis_ty", "lumbar_extension"]
-    assert "not balanced: pelvis_tilt" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "not balanced: pelvis_tilt" in err
+    assert f"(Solve_Succeeded, {summary['nodes']} bounded least squares," in err  # one per node, not IPOPT iterations
     assert max(summary["reserve_fraction_of_moment_rms"].values()) < 0.01
     exc = read_storage(out / "excitations.sto")
     assert exc.name == "controls" and set(exc.labels) == set(summary["muscles"])
@@ -233,3 +235,170 @@ def test_the_right_leg_in_early_stance_converges_without_the_state_floors():
     assert np.all(np.abs(s.balance_residual()) <= 1e-6 * rms)
     fractions = s.reserve_fraction()
     assert fractions["hip_flexion_r"] < 0.07 and fractions["knee_angle_r"] < 0.07 and fractions["ankle_angle_r"] < 0.01
+
+
+def test_more_bad_inputs_are_one_sentence_before_any_work(tmp_path, capsys, monkeypatch):
+    """Found trying the command as a new user: a muscle named twice was solved as two muscles sharing its load
+    (exit 0), a muscle chosen beside coordinates it does not cross was written with its excitation at the floor as if
+    solved, --id-lowpass beside --moments was ignored, --coordinates '' was reported as an empty --muscles, --t1 before --t0 as a window outside the files, a
+    negative --max-iterations and an --out below a file were tracebacks or errno text after the solve, an EMG map
+    naming a muscle twice kept the last line, and a flat EMG column was not named."""
+    ik = read_storage(GAIT / "subject01_walk_IK.mot")
+    t = np.linspace(0.0, 2.5, 2501)  # raw EMG at 1 kHz
+    emg = write_storage(tmp_path / "emg.sto", t, {"TA": np.sin(40 * t), "FLAT": np.zeros(t.size)})
+    (tmp_path / "twice.txt").write_text("tib_ant_r = TA\ntib_ant_r = FLAT\n")
+    (tmp_path / "flat.txt").write_text("tib_ant_r = FLAT\n")
+    (tmp_path / "a_file").write_text("")
+    ident = read_storage(GAIT / "subject01_walk_ID.sto")
+    both = write_storage(tmp_path / "both.sto", ident.time, {**dict(zip(ident.labels, ident.data.T)),
+                                                             "ankle_angle_r_force": ident.data[:, 0]})
+    ankle = ["--model", "so", "--coordinates", "ankle_angle_r"]
+    cases = [
+        (["--model", "so", "--muscles", "soleus_r,tib_ant_r,soleus_r"], "names muscle 'soleus_r' twice"),
+        (["--model", "so", "--coordinates", "ankle_angle_r,ankle_angle_r"], "names coordinate 'ankle_angle_r' twice"),
+        (["--model", "so", "--coordinates", ""], "--coordinates '' names no coordinate"),
+        (["--model", "so", "--moments", str(both)], "has two columns for coordinate 'ankle_angle_r' "
+                                                    "('ankle_angle_r_moment' and 'ankle_angle_r_force')"),
+        (["--model", "so", "--muscles", "soleus_r,vasti_r", "--coordinates", "ankle_angle_r"],
+         "muscle 'vasti_r' spans none of the coordinates balanced (ankle_angle_r); add one it spans (knee_angle_r)"),
+        (["--model", "so", "--t0", "1.0", "--t1", "0.8"], "t1 = 0.8 s is not after t0 = 1 s"),
+        (["--model", "so", "--id-lowpass", "4"], "--id-lowpass filters the coordinates of OpenSim's inverse dynamics "
+                                                 "(--external-loads); the moments of --moments are used as they are"),
+        (["--coordinates", "ankle_angle_r", "--max-iterations", "-5"], "'max_iterations' must be a positive whole"),
+        ([*ankle, "--emg", str(emg), "--emg-map", str(tmp_path / "twice.txt")],
+         "line 2: muscle 'tib_ant_r' is mapped again (to column 'FLAT', already to 'TA')"),
+        ([*ankle, "--emg", str(emg), "--emg-map", str(tmp_path / "flat.txt")],
+         "column 'FLAT' (muscle 'tib_ant_r'): EMG envelope is zero everywhere"),
+    ]
+    for extra, message in cases:
+        out = tmp_path / "out"
+        args = _args(out, *extra)
+        if args.count("--moments") == 2:  # a repeated flag replaces the default one
+            i = args.index("--moments")
+            del args[i:i + 2]
+        assert main(args) == 2, extra
+        err = capsys.readouterr().err
+        assert message in err and err.count("\n") == 1, err
+        assert not out.exists()
+    monkeypatch.chdir(tmp_path)
+    assert main(_args("-", "--model", "so")) == 2 and not (tmp_path / "-").exists()  # it made a folder named '-'
+    assert "the solve writes a folder of files, not standard output" in capsys.readouterr().err
+    assert main(_args(tmp_path / "a_file" / "out", "--model", "so")) == 2
+    err = capsys.readouterr().err
+    assert "output folder '" in err and "is a file, not a folder" in err and err.count("\n") == 1, err
+
+
+def test_the_correlation_and_lag_of_an_excitation_at_its_bound_are_undefined(tmp_path):
+    # static optimization leaves tib_ant_r at the excitation floor over 0.8-1.0 s: its correlation with an EMG
+    # envelope and its lags were reported as numbers (0.0 and -0.14 s) computed from rounding
+    ik = read_storage(GAIT / "subject01_walk_IK.mot")
+    t = np.arange(0.0, 2.5, 0.001)
+    emg = write_storage(tmp_path / "emg.sto", t, {"TA": np.sin(40 * t) * (1 + np.sin(t))})
+    (tmp_path / "map.txt").write_text("tib_ant_r = TA\n")
+    r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", model="so",
+              coordinates=["ankle_angle_r"], t0=0.8, t1=1.0, emg=emg, emg_map=tmp_path / "map.txt")
+    k = r.solution.muscles.index("tib_ant_r")
+    assert np.ptp(r.solution.excitation[:, k]) == 0.0 and ik.time[0] <= 0.8
+    assert r.emg["tib_ant_r"]["correlation"] is None and r.emg["tib_ant_r"]["lag_s"] is None
+    summary = r.summary()
+    assert summary["delays"]["tib_ant_r"] == {"xcorr_lag_s": None, "onset_delay_s": None}
+    soleus = summary["delays"]["soleus_r"]  # active: its delays stay numbers
+    assert isinstance(soleus["xcorr_lag_s"], float)
+
+
+def test_a_path_warning_is_one_line_and_the_flag_it_names_exists(tmp_path, capsys):
+    """The warning of a short resting fibre came out of `opensim solve` as Python's two-line warning with a source
+    line, and advised --allow-unphysical, which `opensim solve` did not have."""
+    text = (GAIT / "subject01.osim").read_text()
+    start = text.index('<Millard2012EquilibriumMuscle name="soleus_r">')
+    at = text.index("<tendon_slack_length>", start)
+    end = text.index("</tendon_slack_length>", at)
+    model = tmp_path / "short_soleus.osim"
+    model.write_text(text[:at] + "<tendon_slack_length>0.2735" + text[end:])
+    args = ["opensim", "solve", "--osim", str(model), "--kinematics", str(GAIT / "subject01_walk_IK.mot"), "--moments",
+            str(GAIT / "subject01_walk_ID.sto"), "--model", "so", "--coordinates", "ankle_angle_r", "--t0", "0.8",
+            "--t1", "1.1"]
+    assert main([*args, "--out", str(tmp_path / "a")]) == 0
+    warnings = [line for line in capsys.readouterr().err.splitlines() if "soleus_r" in line]
+    assert len(warnings) == 1 and warnings[0].startswith("cafaxc: warning: muscle 'soleus_r'"), warnings
+    assert "--allow-unphysical" in warnings[0]
+    assert main([*args, "--allow-unphysical", "--out", str(tmp_path / "b")]) == 0
+    assert "soleus_r" not in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"muscles": []}, "'muscles' must name at least one muscle"),  # was every muscle
+    ({"muscles": "soleus_r,,tib_ant_r"}, "'muscles' must name at least one muscle, each by a non-empty name"),
+    ({"coordinates": []}, "'coordinates' must name at least one coordinate"),  # was 'need at least one array'
+    ({"reserve_weight": -1.0}, "'reserve_weight' must be a positive number, got -1.0"),  # was 'math domain error'
+    ({"reserve_weight": float("nan")}, "'reserve_weight' must be a positive number, got nan"),  # LAPACK's complaint
+], ids=["no-muscle", "empty-name", "no-coordinate", "negative-weight", "nan-weight"])
+def test_bad_python_arguments_are_one_sentence(change, message):
+    kwargs = {"model": "so", "coordinates": ["ankle_angle_r"], "t0": 0.8, "t1": 1.0, **change}
+    with pytest.raises(ParameterError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", **kwargs)
+
+
+def test_times_that_do_not_overlap_are_refused_before_opensim_computes_the_geometry(tmp_path, monkeypatch):
+    # the moment arms of a first solve take OpenSim seconds to minutes (Rajagopal: 40 s); the files' times are known
+    import sys
+
+    solve_module = sys.modules["cafaxc.opensim.solve"]
+
+    def geometry_from_opensim(*args, **kwargs):
+        raise AssertionError("OpenSim's geometry was computed before the times were checked")
+
+    monkeypatch.setattr(solve_module, "geometry_from_opensim", geometry_from_opensim)
+    ident = read_storage(GAIT / "subject01_walk_ID.sto")
+    late = write_storage(tmp_path / "late.sto", ident.time + 10.0, dict(zip(ident.labels, ident.data.T)))
+    with pytest.raises(DataError, match="the time ranges do not overlap: inverse-dynamics file '.*late.sto' covers"):
+        solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", late, model="so")
+    with pytest.raises(DataError, match="the window 3–4 s is not inside the common time range"):
+        solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", model="so",
+              t0=3.0, t1=4.0)
+
+
+def test_an_overwrite_stopped_midway_leaves_no_summary_of_the_previous_solve(tmp_path, monkeypatch):
+    # --force wrote the files one by one over the old ones, the summary before the figure: stopped in the figure,
+    # the folder held the new summary beside the old report (or, stopped earlier, the old summary beside new data)
+    kwargs = dict(model="so", coordinates=["ankle_angle_r"])
+    first = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
+                  t0=0.8, t1=1.0, **kwargs)
+    second = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
+                   t0=0.9, t1=1.2, **kwargs)
+    out = first.write(tmp_path / "out")
+    assert json.loads((out / "summary.json").read_text())["t0"] == pytest.approx(0.8)
+
+    def stopped(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    import matplotlib.figure
+
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", stopped)
+    with pytest.raises(KeyboardInterrupt):
+        second.write(out, overwrite=True)
+    assert not (out / "summary.json").exists() and not (out / "report.png").exists()
+    assert read_storage(out / "excitations.sto").time[0] == pytest.approx(0.9)
+    monkeypatch.undo()
+    second.write(out, overwrite=True)
+    assert json.loads((out / "summary.json").read_text())["t0"] == pytest.approx(0.9)
+    assert (out / "report.png").stat().st_size > 0
+
+
+def test_an_emg_file_sampled_like_envelopes_is_a_warning(tmp_path):
+    # envelopes at the motion's 60 Hz given as --emg were high-passed at 20 Hz, rectified and tracked, without a word
+    ik = read_storage(GAIT / "subject01_walk_IK.mot")
+    envelope = write_storage(tmp_path / "envelopes.sto", ik.time, {"TA": 0.2 + 0.1 * np.sin(2 * np.pi * ik.time)})
+    (tmp_path / "map.txt").write_text("tib_ant_r = TA\n")
+    kwargs = dict(model="so", coordinates=["ankle_angle_r"], t0=0.8, t1=1.0, emg_map=tmp_path / "map.txt")
+    with pytest.warns(UserWarning, match=r"EMG file '.*envelopes.sto' is sampled at 60 Hz, below the 500 Hz of raw"):
+        solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
+              emg=envelope, **kwargs)
+    t = np.arange(0.0, 2.5, 0.001)
+    raw = write_storage(tmp_path / "raw.sto", t, {"TA": np.sin(40 * t)})
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", emg=raw,
+              **kwargs)

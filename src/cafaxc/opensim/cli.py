@@ -6,17 +6,18 @@ import sys
 from ..parameters import ParameterError
 
 
-def _names(text):
-    """The muscle names of ``--muscles`` (None: every muscle); one sentence for an empty list or an empty name."""
+def _names(text, option="--muscles", what="muscle", example="soleus_r,vasti_r"):
+    """The names of a comma-separated list option (None: the option was left out); one sentence for an empty list
+    or an empty name."""
     if text is None:
         return None
     names = [s.strip() for s in text.split(",")]
     if not any(names):
-        raise ParameterError(f"--muscles {text!r} names no muscle; expected comma-separated muscle names, e.g. "
-                             "--muscles soleus_r,vasti_r (leave the option out for every muscle)")
+        raise ParameterError(f"{option} {text!r} names no {what}; expected comma-separated {what} names, e.g. "
+                             f"{option} {example} (leave the option out for every {what})")
     if not all(names):
-        raise ParameterError(f"--muscles {text!r} holds an empty name; expected comma-separated muscle names, e.g. "
-                             "--muscles soleus_r,vasti_r")
+        raise ParameterError(f"{option} {text!r} holds an empty name; expected comma-separated {what} names, e.g. "
+                             f"{option} {example}")
     return names
 
 
@@ -105,7 +106,7 @@ def add_parser(sub, parser_class):
     loads.add_argument("--moments", metavar="ID.sto", help="inverse-dynamics result (<coordinate>_moment columns)")
     loads.add_argument("--external-loads", metavar="GRF.xml", help="ExternalLoads file: the moments by OpenSim's "
                        "own inverse dynamics of --kinematics (muscles excluded, cached)")
-    sv.add_argument("--id-lowpass", type=float, default=6.0, metavar="HZ", help="with --external-loads: low-pass "
+    sv.add_argument("--id-lowpass", type=float, metavar="HZ", help="with --external-loads: low-pass "
                     "cut-off of the coordinates in OpenSim's inverse dynamics (default 6 Hz; 0: no filtering)")
     sv.add_argument("--model", choices=SOLVE_CHOICES, default="cafaxc", help="muscle model ('opensim': each muscle with its "
                     "own OpenSim class), or 'so' for static optimization (default cafaxc)")
@@ -113,19 +114,23 @@ def add_parser(sub, parser_class):
                     "spanning --coordinates)")
     sv.add_argument("--coordinates", metavar="LIST", help="comma-separated coordinates to balance (default: every "
                     "coordinate a selected muscle spans)")
-    sv.add_argument("--emg", metavar="EMG.sto", help="raw EMG to track (needs --emg-map)")
+    sv.add_argument("--emg", metavar="EMG.sto", help="raw EMG to track (needs --emg-map; with --model so compared "
+                    "with the solution, not tracked)")
     sv.add_argument("--emg-map", metavar="FILE", help="lines 'muscle = EMG column'")
     sv.add_argument("--t0", type=float, metavar="S", help="window start in s")
     sv.add_argument("--t1", type=float, metavar="S", help="window end in s")
     sv.add_argument("--dt", type=float, default=0.01, metavar="S", help="node spacing in s (default 0.01)")
     sv.add_argument("--cost", choices=("excitation2", "activation3"), default="excitation2")
-    sv.add_argument("--max-iterations", type=int, default=1000, metavar="N", help="IPOPT iteration limit")
+    sv.add_argument("--max-iterations", type=int, default=1000, metavar="N",
+                    help="IPOPT iteration limit of each attempt (a joint solve that fails under the adaptive barrier "
+                    "update is tried again under the monotone one)")
     sv.add_argument("--state-floors", action="store_true", help="bound the cross-bridge moments Q0, Q2 >= 0 at the "
                     "nodes (CaFaXC, DM; off by default)")
     sv.add_argument("--base", default="human-quadriceps", help="preset for the fields OpenSim does not define")
     sv.add_argument("--out", required=True, metavar="DIR", help="output folder (excitations.sto, reserves.sto, "
                     "activations.sto, tendon_forces.sto, states.sto, summary.json, report.png)")
     sv.add_argument("--force", action="store_true", help="overwrite the outputs in --out")
+    sv.add_argument("--allow-unphysical", action="store_true", help=UNPHYSICAL_HELP)
     return osim
 
 
@@ -135,12 +140,20 @@ SOLVE_CHOICES = ("cafaxc", "hill", "dm", "opensim", "so")  # cafaxc.opensim.solv
 def _solve(args):
     from .solve import check_outputs, solve
 
+    from .inverse_dynamics import DEFAULT_LOWPASS_HZ
+
+    if args.id_lowpass is not None and args.moments is not None:
+        raise ParameterError("--id-lowpass filters the coordinates of OpenSim's inverse dynamics (--external-loads); "
+                             "the moments of --moments are used as they are: leave it out")
+    lowpass = DEFAULT_LOWPASS_HZ if args.id_lowpass is None else (args.id_lowpass or None)
     check_outputs(args.out, args.force)
-    result = solve(args.osim, args.kinematics, args.moments, external_loads=args.external_loads, model=args.model,
-                   muscles=_names(args.muscles), coordinates=_names(args.coordinates), emg=args.emg,
-                   emg_map=args.emg_map, t0=args.t0, t1=args.t1, dt=args.dt, cost=args.cost, base=args.base,
-                   max_iterations=args.max_iterations, state_floors=args.state_floors,
-                   id_lowpass=args.id_lowpass or None)
+    result = _printing_warnings(
+        solve, args.osim, args.kinematics, args.moments, external_loads=args.external_loads, model=args.model,
+        muscles=_names(args.muscles),
+        coordinates=_names(args.coordinates, "--coordinates", "coordinate", "knee_angle_r,ankle_angle_r"),
+        emg=args.emg, emg_map=args.emg_map, t0=args.t0, t1=args.t1, dt=args.dt, cost=args.cost, base=args.base,
+        max_iterations=args.max_iterations, state_floors=args.state_floors, id_lowpass=lowpass,
+        allow_unphysical=args.allow_unphysical)
     result.write(args.out, overwrite=args.force)
     s = result.solution
     if result.unspanned:
@@ -149,7 +162,8 @@ def _solve(args):
     if result.left_out:
         print(f"cafaxc: coordinates left out of the balance: {', '.join(result.left_out)}", file=sys.stderr)
     worst = max(s.reserve_fraction().items(), key=lambda kv: kv[1])
-    print(f"{'converged' if result.converged else 'NOT converged'} ({s.status}, {s.iterations} iterations, "
+    steps = f"{s.iterations} bounded least squares" if args.model == "so" else f"{s.iterations} iterations"
+    print(f"{'converged' if result.converged else 'NOT converged'} ({s.status}, {steps}, "
           f"{s.seconds:.1f} s): {args.model}, {len(s.muscles)} muscles, {len(s.coordinates)} coordinates, "
           f"{s.t[0]:.4g}-{s.t[-1]:.4g} s; largest reserve {100 * worst[1]:.2f} % of the moment RMS ({worst[0]}); "
           f"wrote {args.out}", file=sys.stderr)

@@ -12,6 +12,8 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import numbers
+import os
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,6 +22,7 @@ import numpy as np
 
 from .rest_fibre import check_paths
 from ..data import DataError
+from ..files import OutputError
 from ..parameters import ParameterError
 from .geometry import SPAN_THRESHOLD, geometry_from_opensim, read_moments
 from .inverse_dynamics import DEFAULT_LOWPASS_HZ, inverse_dynamics
@@ -33,6 +36,7 @@ from .storage import Storage, read_storage, write_storage
 SOLVE_MODELS = ("cafaxc", "hill", "dm", "opensim", "so")
 OUTPUT_FILES = ("excitations.sto", "reserves.sto", "activations.sto", "tendon_forces.sto", "states.sto",
                 "summary.json", "report.png")
+RAW_EMG_MIN_RATE = 500.0  # Hz: raw surface EMG is recorded at 1-2 kHz; a slower file is most likely envelopes
 MODEL_LABELS = {"so": "static optimization", "cafaxc": "CaFaXC", "hill": "Hill", "dm": "DM",
                 "opensim": "OpenSim classes"}
 
@@ -113,7 +117,10 @@ class SolveResult:
             "t0": float(s.t[0]), "t1": float(s.t[-1]), "nodes": int(s.t.size),
             "reserve_rms": s.reserve_rms(), "reserve_fraction_of_moment_rms": s.reserve_fraction(),
             "moment_rms": {c: float(np.sqrt(np.mean(s.moments[:, j] ** 2))) for j, c in enumerate(s.coordinates)},
-            "delays": {m: {"xcorr_lag_s": _finite(a), "onset_delay_s": _finite(b)} for m, (a, b) in delays.items()},
+            "delays": {m: ({"xcorr_lag_s": _finite(a), "onset_delay_s": _finite(b)}
+                           if _varies(s.excitation[:, k]) and _varies(s.tendon_force[:, k])
+                           else {"xcorr_lag_s": None, "onset_delay_s": None})
+                       for k, (m, (a, b)) in enumerate(delays.items())},
             "unspanned_coordinates": list(self.unspanned), "left_out_coordinates": list(self.left_out),
             "dependent_coordinates": list(self.dependent), "emg": self.emg,
             "inputs": {"model": self.model_path, "kinematics": self.kinematics_path, "moments": self.moments_path,
@@ -139,20 +146,27 @@ class SolveResult:
 
     def write(self, folder, overwrite=False) -> Path:
         """Write `OUTPUT_FILES` into ``folder`` (``report.png``: `figure`); refused before anything is written if one
-        exists and not ``overwrite``."""
+        exists and not ``overwrite``. With ``overwrite`` the previous outputs are removed first and ``summary.json``
+        is written last, so that a write stopped midway (Ctrl-C, a full disk) never leaves the summary of one solve
+        beside the files of another."""
         folder = Path(folder)
         check_outputs(folder, overwrite)
         figure = self.figure()  # before anything is written
-        folder.mkdir(parents=True, exist_ok=True)
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise OutputError(f"output folder '{folder}' cannot be made: {exc.strerror}") from None
+        for name in ("summary.json", *OUTPUT_FILES):  # the summary first: it says the folder is complete
+            (folder / name).unlink(missing_ok=True)
         for quantity, name in (("excitation", "excitations.sto"), ("reserve", "reserves.sto"),
                                ("activation", "activations.sto"), ("tendon_force", "tendon_forces.sto"),
                                ("state", "states.sto")):
             self.to_storage(folder / name, quantity, overwrite=True)
         from ..files import atomic_open, atomic_write
 
-        atomic_write(folder / "summary.json", json.dumps(self.summary(), indent=2) + "\n")
         with atomic_open(folder / "report.png", "wb") as fh:
             figure.savefig(fh, format="png", dpi=150)
+        atomic_write(folder / "summary.json", json.dumps(self.summary(), indent=2) + "\n")
         return folder
 
 
@@ -160,11 +174,29 @@ def _finite(v):
     return float(v) if math.isfinite(v) else None
 
 
+def _varies(signal):
+    """Whether a signal changes over the window (beyond rounding: 1e-9 of its size); a lag or a correlation of one
+    that does not (an excitation resting at its lower bound) is undefined."""
+    x = np.asarray(signal, float)
+    return bool(np.ptp(x) > 1e-9 * max(float(np.abs(x).max()), 1e-300))
+
+
 def check_outputs(folder, overwrite):
-    """One sentence if ``folder`` already holds one of `OUTPUT_FILES` (and not ``overwrite``)."""
+    """One sentence, before any work, if ``folder`` cannot be written (it, or the nearest folder above it that exists,
+    is a file or not writable) or already holds one of `OUTPUT_FILES` (and not ``overwrite``). A missing folder is
+    made by `SolveResult.write`."""
+    if str(folder) == "-":  # standard output for the commands that write one file
+        raise OutputError("output folder '-': the solve writes a folder of files, not standard output; name a folder")
     folder = Path(folder)
     if folder.exists() and not folder.is_dir():
         raise FileExistsError(f"output folder '{folder}' is a file; choose a folder")
+    above = folder.absolute()
+    while not above.exists():
+        above = above.parent
+    if not above.is_dir():
+        raise OutputError(f"output folder '{folder}' cannot be made: '{above}' is a file, not a folder")
+    if not os.access(above, os.W_OK | os.X_OK):
+        raise OutputError(f"output folder '{folder}' cannot be written: '{above}' is not writable")
     existing = [n for n in OUTPUT_FILES if (folder / n).exists()]
     if existing and not overwrite:
         raise FileExistsError(f"output folder '{folder}' already holds '{existing[0]}'; choose another folder or "
@@ -188,6 +220,9 @@ def read_emg_map(path) -> dict:
                 break
         else:
             raise DataError(f"EMG map '{path}', line {number}: expected 'muscle = column', got {line.strip()!r}")
+        if parts[0] in out:
+            raise DataError(f"EMG map '{path}', line {number}: muscle '{parts[0]}' is mapped again (to column "
+                            f"'{parts[1]}', already to '{out[parts[0]]}'); map each muscle once")
         out[parts[0]] = parts[1]
     if not out:
         raise DataError(f"EMG map '{path}' maps no muscle")
@@ -211,7 +246,56 @@ def _emg_envelopes(emg_path, emg_map, muscles, t0, t1):
     if table.time[0] > t0 or table.time[-1] < t1:
         raise DataError(f"EMG file '{emg_path}' covers {table.time[0]:.6g}–{table.time[-1]:.6g} s, not the whole "
                         f"window {t0:.6g}–{t1:.6g} s")
-    return {m: (table.time, process_emg(table.time, table.column(c))) for m, c in mapping.items()}, mapping
+    rate = 1.0 / float(np.median(np.diff(table.time))) if table.time.size > 1 else 0.0
+    if rate < RAW_EMG_MIN_RATE:  # envelopes given as raw EMG would be high-passed, rectified and tracked as if raw
+        import warnings
+
+        warnings.warn(f"EMG file '{emg_path}' is sampled at {rate:.4g} Hz, below the {RAW_EMG_MIN_RATE:g} Hz of raw "
+                      "surface EMG: it is band-passed (20 Hz high-pass), rectified and low-passed as raw EMG; if it "
+                      "holds envelopes already, the tracked envelopes are not those", stacklevel=3)
+    envelopes = {}
+    for m, c in mapping.items():
+        try:
+            envelopes[m] = (table.time, process_emg(table.time, table.column(c)))
+        except DataError as exc:
+            raise DataError(f"EMG file '{emg_path}', column '{c}' (muscle '{m}'): {exc}") from None
+    return envelopes, mapping
+
+
+def _name_list(names, what):
+    """``names`` (None, a comma-separated string or a sequence of names) as a list, or None for "every one"; one
+    sentence for an empty selection or an empty name (an empty list once meant every muscle)."""
+    if names is None:
+        return None
+    listed = [s.strip() for s in names.split(",")] if isinstance(names, str) else list(names)
+    if not listed or not all(isinstance(n, str) and n for n in listed):
+        raise ParameterError(f"'{what}' must name at least one {what[:-1]}, each by a non-empty name, got {names!r} "
+                             f"(None: every {what[:-1]})")
+    return listed
+
+
+def _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations, reserve_weight):
+    """One sentence, before any work, for names given twice (a muscle counted twice in the balance), a window that
+    is not two finite times in order, a node spacing, an iteration limit or a reserve weight that is not
+    positive."""
+    for what, names in (("muscle", muscles), ("coordinate", coordinates)):
+        names = list(names or ())
+        twice = [n for k, n in enumerate(names) if n in names[:k]]
+        if twice:
+            raise ParameterError(f"'{what}s' names {what} '{twice[0]}' twice; name each {what} once")
+    for name, value in (("t0", t0), ("t1", t1)):
+        if value is not None and not (isinstance(value, (int, float)) and math.isfinite(value)):
+            raise ParameterError(f"'{name}' must be a time in s, got {value!r}")
+    if t0 is not None and t1 is not None and not t1 > t0:
+        raise ParameterError(f"the window must end after it starts: t1 = {t1:g} s is not after t0 = {t0:g} s")
+    if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
+        raise ParameterError(f"'dt' must be a positive node spacing in s, got {dt!r}")
+    if isinstance(max_iterations, bool) or not isinstance(max_iterations, numbers.Integral) or max_iterations < 1:
+        raise ParameterError(f"'max_iterations' must be a positive whole number of IPOPT iterations, got "
+                             f"{max_iterations!r}")
+    if reserve_weight is not None and not (isinstance(reserve_weight, (int, float)) and math.isfinite(reserve_weight)
+                                           and reserve_weight > 0):
+        raise ParameterError(f"'reserve_weight' must be a positive number, got {reserve_weight!r}")
 
 
 def _select(geometry, model_coordinates, muscles_given, coordinates):
@@ -234,6 +318,12 @@ def _select(geometry, model_coordinates, muscles_given, coordinates):
     else:
         chosen = list(muscles_given) if muscles_given else list(geometry.muscles)
         balanced = [c for c, ms in spans.items() if any(m in ms for m in chosen)]
+    for m in chosen:  # it would be solved for nothing: its excitation at the floor, read as a result
+        if not any(m in spans.get(c, ()) for c in balanced):
+            own = [c for c, ms in spans.items() if m in ms]
+            raise ParameterError(f"muscle '{m}' spans none of the coordinates balanced ({', '.join(balanced)}); "
+                                 + (f"add one it spans ({', '.join(own)}) or leave it out" if own else
+                                    "it spans no coordinate of the motion: leave it out"))
     spanned_by_chosen = {c for c, ms in spans.items() if any(m in ms for m in chosen)}
     unspanned = tuple(c for c in spans if c not in spanned_by_chosen)
     left_out = tuple(c for c in spans if c in spanned_by_chosen and c not in balanced)
@@ -244,7 +334,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
           coordinates=None, emg=None, emg_map=None, t0=None, t1=None, dt=0.01, cost="excitation2", reserve_weight=None,
           base="human-quadriceps", cache_dir=None, max_iterations=1000, tolerance=1e-6, verbose=False,
           native=None, ipopt_options=None, state_floors=False, formulation=None,
-          initial_activation="steady", id_lowpass=DEFAULT_LOWPASS_HZ) -> SolveResult:
+          initial_activation="steady", id_lowpass=DEFAULT_LOWPASS_HZ, allow_unphysical=False) -> SolveResult:
     """The excitations of an OpenSim model's muscles for a motion, solved jointly at the joints.
 
     Parameters
@@ -294,6 +384,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     id_lowpass : float or None
         Low-pass cut-off (Hz) of the coordinates in OpenSim's inverse dynamics (with ``external_loads`` only); the
         default 6 Hz is that of the example's ``walk_Setup_ID.xml``.
+    allow_unphysical : bool
+        No warning for a muscle whose resting fibre leaves [0.5, 2] ℓ_opt over the window (it is solved either way).
     """
     from ..control import redundancy
 
@@ -310,10 +402,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                              "ExternalLoads file for OpenSim's inverse dynamics (external_loads=...)")
     if (emg is None) != (emg_map is None):
         raise ParameterError("EMG tracking needs both the EMG file and the EMG map (muscle = column)")
-    if isinstance(muscles, str):
-        muscles = [s.strip() for s in muscles.split(",") if s.strip()] or None
-    if isinstance(coordinates, str):
-        coordinates = [s.strip() for s in coordinates.split(",") if s.strip()] or None
+    muscles, coordinates = _name_list(muscles, "muscles"), _name_list(coordinates, "coordinates")
+    _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations, reserve_weight)
     everything = import_model(osim, base)
     if native is not None:
         everything.native.update(native)
@@ -324,8 +414,14 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     if external_loads is not None:  # checked (loads file, its data, bodies, times) before any OpenSim work
         moments = inverse_dynamics(everything.path, kinematics, external_loads, lowpass_hz=id_lowpass,
                                    cache_dir=cache_dir)
-    moments_label = moments.path if isinstance(moments, Storage) else str(moments)
+    moments = moments if isinstance(moments, Storage) else read_storage(moments)
+    moments_label = moments.path
+    moments_piece = (f"inverse-dynamics file '{moments_label}'" if external_loads is None else moments_label,
+                     moments.time)
+    kin = read_storage(kinematics) if kinematics is not None else None
+    kin_pieces = [(f"kinematics file '{kin.path}'", kin.time)] if kin is not None else []
     if geometry is None:
+        _window([moments_piece, *kin_pieces], t0, t1)  # the times first: OpenSim's geometry can take minutes
         if kinematics is None:
             raise ParameterError("solve() needs the kinematics (moment arms through OpenSim) or a geometry "
                                  "(geometry_from_storage of MuscleAnalysis files)")
@@ -346,16 +442,11 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                                  f"({everything.info.get(without[0], {}).get('class', 'unknown')}) that cafaxc has "
                                  "no model of; solve it with --model cafaxc or leave it out (--muscles)")
     id_time, id_moments = read_moments(moments, balanced)
-    pieces = [(f"geometry from {geometry.source}", geometry.time), (f"inverse-dynamics file '{moments_label}'" if external_loads is None else moments_label,
-                                                          id_time)]
-    if kinematics is not None:
-        kin = read_storage(kinematics)
-        pieces.append((f"kinematics file '{kin.path}'", kin.time))
-    lo, hi = _window(pieces, t0, t1)
+    lo, hi = _window([(f"geometry from {geometry.source}", geometry.time), moments_piece, *kin_pieces], t0, t1)
     rows = [geometry.muscles.index(m) for m in chosen]
     # a resting fibre outside the usual range is the model's geometry: a warning naming muscle, time and value
     check_paths({m: everything.muscles[m] for m in chosen}, geometry.time,
-                {m: geometry.lengths[:, r] for m, r in zip(chosen, rows)}, lo, hi)
+                {m: geometry.lengths[:, r] for m, r in zip(chosen, rows)}, lo, hi, allow_unphysical=allow_unphysical)
     cols = [geometry.coordinates.index(c) for c in balanced]
     problem = redundancy.JointProblem(
         geometry.time, tuple(chosen), tuple(everything.muscles[m] for m in chosen), geometry.lengths[:, rows],
@@ -380,9 +471,12 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     for m, (et, ev) in envelopes.items():
         k = chosen.index(m)
         env = np.interp(solution.t, et, ev)
-        lag, _ = redundancy.excitation_force_delay(solution.t, env, solution.excitation[:, k])
+        u = solution.excitation[:, k]
+        defined = _varies(env) and _varies(u)  # else the correlation and the lag are undefined: None
+        lag, _ = redundancy.excitation_force_delay(solution.t, env, u)
         report[m] = {"column": mapping[m], "scale": solution.emg_scale.get(m),
-                     "correlation": float(np.corrcoef(env, solution.excitation[:, k])[0, 1]), "lag_s": lag}
+                     "correlation": float(np.corrcoef(env, u)[0, 1]) if defined else None,
+                     "lag_s": lag if defined else None}
     return SolveResult(solution, everything.path, str(kinematics), moments_label, unspanned, left_out,
                        geometry.dependent, report, {m: np.interp(solution.t, *envelopes[m]) for m in envelopes},
                        "" if external_loads is None else str(external_loads))
