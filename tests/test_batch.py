@@ -272,3 +272,19 @@ def test_batch_into_a_batch_of_another_shape_is_refused(human):
                                                     "Result"):
         cafaxc.simulate_batch("cafaxc", human, cafaxc.Pulse(), vary={"tau_fac": [0.03, 0.06]}, duration=0.1,
                               out=first[0])
+
+
+def test_a_pickled_batch_keeps_its_values_but_not_its_tables(human):
+    """A batch pickled and loaded again (a Dask worker's result) has every value; it is not an ``out=`` target."""
+    import pickle
+
+    batch = cafaxc.simulate_batch("cafaxc", human, cafaxc.Pulse(), vary={"tau_fac": [0.03, 0.06]}, duration=0.1)
+    loaded = pickle.loads(pickle.dumps(batch))
+    for name in (*batch.states, "F_se", "F_pe", "F_ce", "l_mt"):
+        assert np.array_equal(loaded[name] if name != "l_mt" else loaded.l_mt,
+                              batch[name] if name != "l_mt" else batch.l_mt), name
+    assert loaded.tables is None and batch.tables is not None
+    with pytest.raises(cafaxc.ParameterError, match=r"'out' is a BatchResult without the tables of its run \(a "
+                                                    r"pickled copy, or built by hand\)"):
+        cafaxc.simulate_batch("cafaxc", human, cafaxc.Pulse(), vary={"tau_fac": [0.03, 0.06]}, duration=0.1,
+                              out=loaded)

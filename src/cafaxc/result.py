@@ -163,6 +163,11 @@ class BatchResult:
     # later `simulate_batch(..., out=this)` overwrites instead of allocating its own
     tables: tuple = field(default=None, repr=False, compare=False)
 
+    def __getstate__(self):
+        """Pickled without `tables` (the arrays the fields are views of, which would be written twice): an unpickled
+        batch is not an ``out=`` target."""
+        return {**self.__dict__, "tables": None}
+
     def __len__(self):
         return self.F_se.shape[0]
 

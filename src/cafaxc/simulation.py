@@ -628,8 +628,11 @@ def _batch_tables(out, base, m):
     shapes = ((m, base.t_out.size, base.x0.size), (m, base.t_out.size, 3), (m, base.t_out.size))
     if out is None:
         return tuple(np.empty(shape) for shape in shapes)
-    if not isinstance(out, BatchResult) or out.tables is None:
+    if not isinstance(out, BatchResult):
         raise ParameterError(f"'out' must be a BatchResult returned by simulate_batch, got {type(out).__name__}")
+    if out.tables is None:
+        raise ParameterError("'out' is a BatchResult without the tables of its run (a pickled copy, or built by "
+                             "hand); expected one returned by simulate_batch in this process")
     if (out.model != base.model.name or tuple(out.states) != tuple(base.state_names)
             or tuple(a.shape for a in out.tables) != shapes or not np.array_equal(out.t, base.t_out)):
         raise ParameterError(f"'out' holds {len(out)} members of model '{out.model}' at {out.t.size} output times; "
