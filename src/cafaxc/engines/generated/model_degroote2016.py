@@ -7,6 +7,10 @@ docs/design.md §8 says how to read them.
 import numpy as _np
 import numba as _numba
 from cafaxc.ops import register_jitable as _register_jitable
+from cafaxc.engines.kernel_io import BatchOutput
+from cafaxc.engines.kernel_io import KernelInputs
+from cafaxc.engines.kernel_io import RunEnd
+from cafaxc.engines.kernel_io import RunTables
 from cafaxc.ops import borrowed
 from cafaxc.ops import empty
 from cafaxc.ops import exp
@@ -24,18 +28,19 @@ import numba
 import numpy as np
 
 SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated from
-    'engines/codegen.py': '35f76d23326870ec',
-    'engines/dopri.py': 'e0ef296ff108e312',
+    'engines/codegen.py': '28de142e31a9ed08',
+    'engines/dopri.py': 'db61a4d4bedbf45d',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
-    'engines/kernel_specs.py': 'fe08ce91a1bdd6da',
+    'engines/kernel_io.py': '62f226ac8d0d3090',
+    'engines/kernel_specs.py': '74fba935a1a86878',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/degroote.py': '12a41e18673773f2',
     'equations/elements.py': 'd7f065ff659bb4b2',
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
-    'models/degroote.py': 'e83357bd76efa0cc',
-    'models/stages.py': '6b2761f3abebc1e8',
-    'ops.py': 'd2d0613e8d4c8262',
+    'models/degroote.py': '85e1e8f074a84d9d',
+    'models/stages.py': 'd4e161e53e10d27b',
+    'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)
 B11 = 0.8150671134243542
@@ -166,7 +171,7 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__3 = k[0]
             blended__3 = p[SWITCH_WIDTH] > 0.0
@@ -190,7 +195,7 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -296,11 +301,11 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__17, forces__17 = out
+    l_mt__17, forces__17 = (out.l_mt, out.forces)
     if segment:
         for i__17 in range(x_out.shape[0]):
             angle__18 = x_out[i__17, n_muscle]
@@ -317,45 +322,48 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
         l_state__22 = x__20[1]
         h__22 = p__19[PENNATION_H]
         along_rigid__22 = l_mt__20 - p__19[SE_SLACK]
-        l_m__22 = where(p__19[RIGID] > 0.5, sqrt(along_rigid__22 * along_rigid__22 + h__22 * h__22), l_state__22)
+        flag__23 = p__19[RIGID]
+        return__23 = flag__23 > 0.5
+        l_m__22 = where(return__23, sqrt(along_rigid__22 * along_rigid__22 + h__22 * h__22), l_state__22)
         along__22 = sqrt(fmax(l_m__22 * l_m__22 - h__22 * h__22, 0.0))
         return__22 = (l_m__22, along__22 / l_m__22, (l_mt__20 - along__22) / p__19[SE_SLACK])
         l_m__21, cos_a__21, l_t__21 = return__22
         lam__21 = l_m__21 / p__19[L_OPT]
-        value__24 = p__19[PASSIVE_SCALE]
-        strain_at_one__25 = p__19[PASSIVE_STRAIN]
-        offset__25 = exp(PASSIVE_SHAPE * (MIN_NORM_FIBRE_LENGTH - 1.0) / strain_at_one__25)
-        return__25 = (exp(PASSIVE_SHAPE * (lam__21 - 1.0) / strain_at_one__25) - offset__25) / (exp(PASSIVE_SHAPE) - offset__25)
-        return__23 = value__24 * return__25
-        f_pe__21 = return__23
+        value__25 = p__19[PASSIVE_SCALE]
+        strain_at_one__26 = p__19[PASSIVE_STRAIN]
+        offset__26 = exp(PASSIVE_SHAPE * (MIN_NORM_FIBRE_LENGTH - 1.0) / strain_at_one__26)
+        return__26 = (exp(PASSIVE_SHAPE * (lam__21 - 1.0) / strain_at_one__26) - offset__26) / (exp(PASSIVE_SHAPE) - offset__26)
+        return__24 = value__25 * return__26
+        f_pe__21 = return__24
         v_n__21 = 0.0 * cos_a__21 / (p__19[V_MAX] * p__19[L_OPT])
-        value__26 = x__20[0]
-        width_scale__27 = p__19[WIDTH_SCALE]
-        x__27 = (lam__21 - 1.0) / width_scale__27 + 1.0
-        return__28 = B11 * exp(-0.5 * (x__27 - B21) * (x__27 - B21) / ((B31 + B41 * x__27) * (B31 + B41 * x__27)))
-        return__29 = B12 * exp(-0.5 * (x__27 - B22) * (x__27 - B22) / ((B32 + B42 * x__27) * (B32 + B42 * x__27)))
-        value__30 = return__28 + return__29
-        return__31 = B13 * exp(-0.5 * (x__27 - B23) * (x__27 - B23) / ((B33 + B43 * x__27) * (B33 + B43 * x__27)))
-        return__27 = value__30 + return__31
-        value__32 = value__26 * return__27
-        x__33 = FV_D2 * v_n__21 + FV_D3
-        return__33 = FV_D1 * log(x__33 + sqrt(x__33 * x__33 + 1.0)) + FV_D4
-        rigid__21 = (value__32 * return__33 + f_pe__21 + p__19[DAMPING] * v_n__21) * cos_a__21
-        value__34 = p__19[RIGID] > 0.5
-        k_t__35 = p__19[K_T]
-        return__35 = TENDON_C1 * exp(k_t__35 * (l_t__21 - TENDON_C2)) - TENDON_C3
-        f_t__21 = where(value__34, rigid__21, return__35)
+        value__27 = x__20[0]
+        width_scale__28 = p__19[WIDTH_SCALE]
+        x__28 = (lam__21 - 1.0) / width_scale__28 + 1.0
+        return__29 = B11 * exp(-0.5 * (x__28 - B21) * (x__28 - B21) / ((B31 + B41 * x__28) * (B31 + B41 * x__28)))
+        return__30 = B12 * exp(-0.5 * (x__28 - B22) * (x__28 - B22) / ((B32 + B42 * x__28) * (B32 + B42 * x__28)))
+        value__31 = return__29 + return__30
+        return__32 = B13 * exp(-0.5 * (x__28 - B23) * (x__28 - B23) / ((B33 + B43 * x__28) * (B33 + B43 * x__28)))
+        return__28 = value__31 + return__32
+        value__33 = value__27 * return__28
+        x__34 = FV_D2 * v_n__21 + FV_D3
+        return__34 = FV_D1 * log(x__34 + sqrt(x__34 * x__34 + 1.0)) + FV_D4
+        rigid__21 = (value__33 * return__34 + f_pe__21 + p__19[DAMPING] * v_n__21) * cos_a__21
+        flag__35 = p__19[RIGID]
+        return__35 = flag__35 > 0.5
+        k_t__36 = p__19[K_T]
+        return__36 = TENDON_C1 * exp(k_t__36 * (l_t__21 - TENDON_C2)) - TENDON_C3
+        f_t__21 = where(return__35, rigid__21, return__36)
         return__21 = (p__19[F_MAX] * f_t__21, p__19[F_MAX] * f_pe__21, p__19[F_MAX] * (f_t__21 / cos_a__21 - f_pe__21))
         return__20 = return__21
         f__19 = return__20
         forces__17[i__19, 0], forces__17[i__19, 1], forces__17[i__19, 2] = (f__19[0], f__19[1], f__19[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
 
 
 @_register_jitable
 def system_degroote_rhs(t, t_lo, x, p, inp, out):
-    breaks__1 = inp[0]
-    coef__1 = inp[1]
+    breaks__1 = inp.u_breaks
+    coef__1 = inp.u_coefficients
     lo__2 = 0
     hi__2 = breaks__1.size
     right__2 = t <= t_lo
@@ -371,8 +379,8 @@ def system_degroote_rhs(t, t_lo, x, p, inp, out):
     slope__1 = coef__1[k__1, 1] + s__1 * (2.0 * coef__1[k__1, 2] + 3.0 * s__1 * coef__1[k__1, 3])
     return__1 = (value__1, slope__1)
     u, _ = return__1
-    breaks__3 = inp[2]
-    coef__3 = inp[3]
+    breaks__3 = inp.mtu_breaks
+    coef__3 = inp.mtu_coefficients
     lo__4 = 0
     hi__4 = breaks__3.size
     right__4 = t <= t_lo
@@ -396,58 +404,61 @@ def system_degroote_rhs(t, t_lo, x, p, inp, out):
     f__6 = 0.5 * tanh(smoothing__6 * (u - a__5))
     return__6 = ((f__6 + 0.5) / (tau_act__6 * z__6) + (0.5 - f__6) * z__6 / tau_deact__6) * (u - a__5)
     rate__5 = return__6
-    value__7 = where(p[MAXIMAL] > 0.5, 0.0, rate__5)
-    h__9 = p[PENNATION_H]
-    along_rigid__9 = l_mt - p[SE_SLACK]
-    l_m__9 = where(p[RIGID] > 0.5, sqrt(along_rigid__9 * along_rigid__9 + h__9 * h__9), l_m__5)
-    along__9 = sqrt(fmax(l_m__9 * l_m__9 - h__9 * h__9, 0.0))
-    return__9 = (l_m__9, along__9 / l_m__9, (l_mt - along__9) / p[SE_SLACK])
-    l_m__8, cos_a__8, l_t__8 = return__9
-    lam__8 = l_m__8 / p[L_OPT]
-    k_t__10 = p[K_T]
-    return__10 = TENDON_C1 * exp(k_t__10 * (l_t__8 - TENDON_C2)) - TENDON_C3
-    value__11 = return__10 / cos_a__8
-    value__13 = p[PASSIVE_SCALE]
-    strain_at_one__14 = p[PASSIVE_STRAIN]
-    offset__14 = exp(PASSIVE_SHAPE * (MIN_NORM_FIBRE_LENGTH - 1.0) / strain_at_one__14)
-    return__14 = (exp(PASSIVE_SHAPE * (lam__8 - 1.0) / strain_at_one__14) - offset__14) / (exp(PASSIVE_SHAPE) - offset__14)
-    return__12 = value__13 * return__14
-    value__15 = value__11 - return__12
-    width_scale__16 = p[WIDTH_SCALE]
-    x__16 = (lam__8 - 1.0) / width_scale__16 + 1.0
-    return__17 = B11 * exp(-0.5 * (x__16 - B21) * (x__16 - B21) / ((B31 + B41 * x__16) * (B31 + B41 * x__16)))
-    return__18 = B12 * exp(-0.5 * (x__16 - B22) * (x__16 - B22) / ((B32 + B42 * x__16) * (B32 + B42 * x__16)))
-    value__19 = return__17 + return__18
-    return__20 = B13 * exp(-0.5 * (x__16 - B23) * (x__16 - B23) / ((B33 + B43 * x__16) * (B33 + B43 * x__16)))
-    return__16 = value__19 + return__20
-    f_v__8 = value__15 / (a__5 * return__16)
-    y__21 = fmin(fmax((f_v__8 - FV_D4) / FV_D1, -FV_INVERSE_LIMIT), FV_INVERSE_LIMIT)
-    return__21 = (0.5 * (exp(y__21) - exp(-y__21)) - FV_D3) / FV_D2
-    v__8 = return__21 * p[V_MAX] * p[L_OPT]
-    return__8 = where(p[RIGID] > 0.5, v_mt * cos_a__8, v__8)
-    return__5 = (value__7, return__8)
+    flag__7 = p[MAXIMAL]
+    return__7 = flag__7 > 0.5
+    value__8 = where(return__7, 0.0, rate__5)
+    h__10 = p[PENNATION_H]
+    along_rigid__10 = l_mt - p[SE_SLACK]
+    flag__11 = p[RIGID]
+    return__11 = flag__11 > 0.5
+    l_m__10 = where(return__11, sqrt(along_rigid__10 * along_rigid__10 + h__10 * h__10), l_m__5)
+    along__10 = sqrt(fmax(l_m__10 * l_m__10 - h__10 * h__10, 0.0))
+    return__10 = (l_m__10, along__10 / l_m__10, (l_mt - along__10) / p[SE_SLACK])
+    l_m__9, cos_a__9, l_t__9 = return__10
+    lam__9 = l_m__9 / p[L_OPT]
+    k_t__12 = p[K_T]
+    return__12 = TENDON_C1 * exp(k_t__12 * (l_t__9 - TENDON_C2)) - TENDON_C3
+    value__13 = return__12 / cos_a__9
+    value__15 = p[PASSIVE_SCALE]
+    strain_at_one__16 = p[PASSIVE_STRAIN]
+    offset__16 = exp(PASSIVE_SHAPE * (MIN_NORM_FIBRE_LENGTH - 1.0) / strain_at_one__16)
+    return__16 = (exp(PASSIVE_SHAPE * (lam__9 - 1.0) / strain_at_one__16) - offset__16) / (exp(PASSIVE_SHAPE) - offset__16)
+    return__14 = value__15 * return__16
+    value__17 = value__13 - return__14
+    width_scale__18 = p[WIDTH_SCALE]
+    x__18 = (lam__9 - 1.0) / width_scale__18 + 1.0
+    return__19 = B11 * exp(-0.5 * (x__18 - B21) * (x__18 - B21) / ((B31 + B41 * x__18) * (B31 + B41 * x__18)))
+    return__20 = B12 * exp(-0.5 * (x__18 - B22) * (x__18 - B22) / ((B32 + B42 * x__18) * (B32 + B42 * x__18)))
+    value__21 = return__19 + return__20
+    return__22 = B13 * exp(-0.5 * (x__18 - B23) * (x__18 - B23) / ((B33 + B43 * x__18) * (B33 + B43 * x__18)))
+    return__18 = value__21 + return__22
+    f_v__9 = value__17 / (a__5 * return__18)
+    y__23 = fmin(fmax((f_v__9 - FV_D4) / FV_D1, -FV_INVERSE_LIMIT), FV_INVERSE_LIMIT)
+    return__23 = (0.5 * (exp(y__23) - exp(-y__23)) - FV_D3) / FV_D2
+    v__9 = return__23 * p[V_MAX] * p[L_OPT]
+    flag__24 = p[RIGID]
+    return__24 = flag__24 > 0.5
+    return__9 = where(return__24, v_mt * cos_a__9, v__9)
+    return__5 = (value__8, return__9)
     d = return__5
     for i in range(len(d)):
         out[i] = d[i]
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_prescribed(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_prescribed(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = empty((m, t_out.size, x0s.shape[1]))
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
         rows = x_out[i]
-        for j in range(rows.shape[0]):
-            for k in range(rows.shape[1]):
-                rows[j, k] = np.nan
-        member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
-        st, t, x = dopri5_finish_degroote2016_prescribed(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        fill_nan(rows)
+        member_inp = KernelInputs(inp.u_breaks, inp.u_coefficients, inp.mtu_breaks, mtu_coefficients[i], inp.segment)
+        end = dopri5_finish_degroote2016_prescribed(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(status, t_fail, stats)
 
 
 @_register_jitable
@@ -512,7 +523,7 @@ def dopri5_finish_degroote2016_prescribed(x0, t_out, segments, smooth, p, inp, r
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__3 = k[0]
             blended__3 = p[SWITCH_WIDTH] > 0.0
@@ -536,7 +547,7 @@ def dopri5_finish_degroote2016_prescribed(x0, t_out, segments, smooth, p, inp, r
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -642,11 +653,11 @@ def dopri5_finish_degroote2016_prescribed(x0, t_out, segments, smooth, p, inp, r
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__17, forces__17 = out
+    l_mt__17, forces__17 = (out.l_mt, out.forces)
     if segment:
         for i__17 in range(x_out.shape[0]):
             angle__18 = x_out[i__17, n_muscle]
@@ -663,39 +674,49 @@ def dopri5_finish_degroote2016_prescribed(x0, t_out, segments, smooth, p, inp, r
         l_state__22 = x__20[1]
         h__22 = p__19[PENNATION_H]
         along_rigid__22 = l_mt__20 - p__19[SE_SLACK]
-        l_m__22 = where(p__19[RIGID] > 0.5, sqrt(along_rigid__22 * along_rigid__22 + h__22 * h__22), l_state__22)
+        flag__23 = p__19[RIGID]
+        return__23 = flag__23 > 0.5
+        l_m__22 = where(return__23, sqrt(along_rigid__22 * along_rigid__22 + h__22 * h__22), l_state__22)
         along__22 = sqrt(fmax(l_m__22 * l_m__22 - h__22 * h__22, 0.0))
         return__22 = (l_m__22, along__22 / l_m__22, (l_mt__20 - along__22) / p__19[SE_SLACK])
         l_m__21, cos_a__21, l_t__21 = return__22
         lam__21 = l_m__21 / p__19[L_OPT]
-        value__24 = p__19[PASSIVE_SCALE]
-        strain_at_one__25 = p__19[PASSIVE_STRAIN]
-        offset__25 = exp(PASSIVE_SHAPE * (MIN_NORM_FIBRE_LENGTH - 1.0) / strain_at_one__25)
-        return__25 = (exp(PASSIVE_SHAPE * (lam__21 - 1.0) / strain_at_one__25) - offset__25) / (exp(PASSIVE_SHAPE) - offset__25)
-        return__23 = value__24 * return__25
-        f_pe__21 = return__23
+        value__25 = p__19[PASSIVE_SCALE]
+        strain_at_one__26 = p__19[PASSIVE_STRAIN]
+        offset__26 = exp(PASSIVE_SHAPE * (MIN_NORM_FIBRE_LENGTH - 1.0) / strain_at_one__26)
+        return__26 = (exp(PASSIVE_SHAPE * (lam__21 - 1.0) / strain_at_one__26) - offset__26) / (exp(PASSIVE_SHAPE) - offset__26)
+        return__24 = value__25 * return__26
+        f_pe__21 = return__24
         v_n__21 = 0.0 * cos_a__21 / (p__19[V_MAX] * p__19[L_OPT])
-        value__26 = x__20[0]
-        width_scale__27 = p__19[WIDTH_SCALE]
-        x__27 = (lam__21 - 1.0) / width_scale__27 + 1.0
-        return__28 = B11 * exp(-0.5 * (x__27 - B21) * (x__27 - B21) / ((B31 + B41 * x__27) * (B31 + B41 * x__27)))
-        return__29 = B12 * exp(-0.5 * (x__27 - B22) * (x__27 - B22) / ((B32 + B42 * x__27) * (B32 + B42 * x__27)))
-        value__30 = return__28 + return__29
-        return__31 = B13 * exp(-0.5 * (x__27 - B23) * (x__27 - B23) / ((B33 + B43 * x__27) * (B33 + B43 * x__27)))
-        return__27 = value__30 + return__31
-        value__32 = value__26 * return__27
-        x__33 = FV_D2 * v_n__21 + FV_D3
-        return__33 = FV_D1 * log(x__33 + sqrt(x__33 * x__33 + 1.0)) + FV_D4
-        rigid__21 = (value__32 * return__33 + f_pe__21 + p__19[DAMPING] * v_n__21) * cos_a__21
-        value__34 = p__19[RIGID] > 0.5
-        k_t__35 = p__19[K_T]
-        return__35 = TENDON_C1 * exp(k_t__35 * (l_t__21 - TENDON_C2)) - TENDON_C3
-        f_t__21 = where(value__34, rigid__21, return__35)
+        value__27 = x__20[0]
+        width_scale__28 = p__19[WIDTH_SCALE]
+        x__28 = (lam__21 - 1.0) / width_scale__28 + 1.0
+        return__29 = B11 * exp(-0.5 * (x__28 - B21) * (x__28 - B21) / ((B31 + B41 * x__28) * (B31 + B41 * x__28)))
+        return__30 = B12 * exp(-0.5 * (x__28 - B22) * (x__28 - B22) / ((B32 + B42 * x__28) * (B32 + B42 * x__28)))
+        value__31 = return__29 + return__30
+        return__32 = B13 * exp(-0.5 * (x__28 - B23) * (x__28 - B23) / ((B33 + B43 * x__28) * (B33 + B43 * x__28)))
+        return__28 = value__31 + return__32
+        value__33 = value__27 * return__28
+        x__34 = FV_D2 * v_n__21 + FV_D3
+        return__34 = FV_D1 * log(x__34 + sqrt(x__34 * x__34 + 1.0)) + FV_D4
+        rigid__21 = (value__33 * return__34 + f_pe__21 + p__19[DAMPING] * v_n__21) * cos_a__21
+        flag__35 = p__19[RIGID]
+        return__35 = flag__35 > 0.5
+        k_t__36 = p__19[K_T]
+        return__36 = TENDON_C1 * exp(k_t__36 * (l_t__21 - TENDON_C2)) - TENDON_C3
+        f_t__21 = where(return__35, rigid__21, return__36)
         return__21 = (p__19[F_MAX] * f_t__21, p__19[F_MAX] * f_pe__21, p__19[F_MAX] * (f_t__21 / cos_a__21 - f_pe__21))
         return__20 = return__21
         f__19 = return__20
         forces__17[i__19, 0], forces__17[i__19, 1], forces__17[i__19, 2] = (f__19[0], f__19[1], f__19[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
+
+
+@_register_jitable
+def fill_nan(rows):
+    for j in range(rows.shape[0]):
+        for k in range(rows.shape[1]):
+            rows[j, k] = np.nan
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -706,19 +727,20 @@ def evaluate_prescribed(t, x, p, inp):
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_each_prescribed(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_each_prescribed(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = np.full((m, t_out.size, x0s.shape[1]), np.nan)
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
-        member_inp = (u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
+        rows = x_out[i]
+        fill_nan(rows)
+        member_inp = KernelInputs(u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
         lo, hi = (seg_off[i], seg_off[i + 1])
-        st, t, x = dopri5_finish_degroote2016_prescribed(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        end = dopri5_finish_degroote2016_prescribed(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(status, t_fail, stats)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -783,7 +805,7 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__3 = k[0]
             blended__3 = p[SWITCH_WIDTH] > 0.0
@@ -807,7 +829,7 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -913,11 +935,11 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__17, forces__17 = out
+    l_mt__17, forces__17 = (out.l_mt, out.forces)
     if segment_1:
         for i__17 in range(x_out.shape[0]):
             angle__18 = x_out[i__17, n_muscle]
@@ -934,45 +956,48 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
         l_state__22 = x__20[1]
         h__22 = p__19[PENNATION_H]
         along_rigid__22 = l_mt__20 - p__19[SE_SLACK]
-        l_m__22 = where(p__19[RIGID] > 0.5, sqrt(along_rigid__22 * along_rigid__22 + h__22 * h__22), l_state__22)
+        flag__23 = p__19[RIGID]
+        return__23 = flag__23 > 0.5
+        l_m__22 = where(return__23, sqrt(along_rigid__22 * along_rigid__22 + h__22 * h__22), l_state__22)
         along__22 = sqrt(fmax(l_m__22 * l_m__22 - h__22 * h__22, 0.0))
         return__22 = (l_m__22, along__22 / l_m__22, (l_mt__20 - along__22) / p__19[SE_SLACK])
         l_m__21, cos_a__21, l_t__21 = return__22
         lam__21 = l_m__21 / p__19[L_OPT]
-        value__24 = p__19[PASSIVE_SCALE]
-        strain_at_one__25 = p__19[PASSIVE_STRAIN]
-        offset__25 = exp(PASSIVE_SHAPE * (MIN_NORM_FIBRE_LENGTH - 1.0) / strain_at_one__25)
-        return__25 = (exp(PASSIVE_SHAPE * (lam__21 - 1.0) / strain_at_one__25) - offset__25) / (exp(PASSIVE_SHAPE) - offset__25)
-        return__23 = value__24 * return__25
-        f_pe__21 = return__23
+        value__25 = p__19[PASSIVE_SCALE]
+        strain_at_one__26 = p__19[PASSIVE_STRAIN]
+        offset__26 = exp(PASSIVE_SHAPE * (MIN_NORM_FIBRE_LENGTH - 1.0) / strain_at_one__26)
+        return__26 = (exp(PASSIVE_SHAPE * (lam__21 - 1.0) / strain_at_one__26) - offset__26) / (exp(PASSIVE_SHAPE) - offset__26)
+        return__24 = value__25 * return__26
+        f_pe__21 = return__24
         v_n__21 = 0.0 * cos_a__21 / (p__19[V_MAX] * p__19[L_OPT])
-        value__26 = x__20[0]
-        width_scale__27 = p__19[WIDTH_SCALE]
-        x__27 = (lam__21 - 1.0) / width_scale__27 + 1.0
-        return__28 = B11 * exp(-0.5 * (x__27 - B21) * (x__27 - B21) / ((B31 + B41 * x__27) * (B31 + B41 * x__27)))
-        return__29 = B12 * exp(-0.5 * (x__27 - B22) * (x__27 - B22) / ((B32 + B42 * x__27) * (B32 + B42 * x__27)))
-        value__30 = return__28 + return__29
-        return__31 = B13 * exp(-0.5 * (x__27 - B23) * (x__27 - B23) / ((B33 + B43 * x__27) * (B33 + B43 * x__27)))
-        return__27 = value__30 + return__31
-        value__32 = value__26 * return__27
-        x__33 = FV_D2 * v_n__21 + FV_D3
-        return__33 = FV_D1 * log(x__33 + sqrt(x__33 * x__33 + 1.0)) + FV_D4
-        rigid__21 = (value__32 * return__33 + f_pe__21 + p__19[DAMPING] * v_n__21) * cos_a__21
-        value__34 = p__19[RIGID] > 0.5
-        k_t__35 = p__19[K_T]
-        return__35 = TENDON_C1 * exp(k_t__35 * (l_t__21 - TENDON_C2)) - TENDON_C3
-        f_t__21 = where(value__34, rigid__21, return__35)
+        value__27 = x__20[0]
+        width_scale__28 = p__19[WIDTH_SCALE]
+        x__28 = (lam__21 - 1.0) / width_scale__28 + 1.0
+        return__29 = B11 * exp(-0.5 * (x__28 - B21) * (x__28 - B21) / ((B31 + B41 * x__28) * (B31 + B41 * x__28)))
+        return__30 = B12 * exp(-0.5 * (x__28 - B22) * (x__28 - B22) / ((B32 + B42 * x__28) * (B32 + B42 * x__28)))
+        value__31 = return__29 + return__30
+        return__32 = B13 * exp(-0.5 * (x__28 - B23) * (x__28 - B23) / ((B33 + B43 * x__28) * (B33 + B43 * x__28)))
+        return__28 = value__31 + return__32
+        value__33 = value__27 * return__28
+        x__34 = FV_D2 * v_n__21 + FV_D3
+        return__34 = FV_D1 * log(x__34 + sqrt(x__34 * x__34 + 1.0)) + FV_D4
+        rigid__21 = (value__33 * return__34 + f_pe__21 + p__19[DAMPING] * v_n__21) * cos_a__21
+        flag__35 = p__19[RIGID]
+        return__35 = flag__35 > 0.5
+        k_t__36 = p__19[K_T]
+        return__36 = TENDON_C1 * exp(k_t__36 * (l_t__21 - TENDON_C2)) - TENDON_C3
+        f_t__21 = where(return__35, rigid__21, return__36)
         return__21 = (p__19[F_MAX] * f_t__21, p__19[F_MAX] * f_pe__21, p__19[F_MAX] * (f_t__21 / cos_a__21 - f_pe__21))
         return__20 = return__21
         f__19 = return__20
         forces__17[i__19, 0], forces__17[i__19, 1], forces__17[i__19, 2] = (f__19[0], f__19[1], f__19[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
 
 
 @_register_jitable
 def segment_system_degroote_rhs(t, t_lo, x, p, inp, out):
-    breaks__1 = inp[0]
-    coef__1 = inp[1]
+    breaks__1 = inp.u_breaks
+    coef__1 = inp.u_coefficients
     lo__2 = 0
     hi__2 = breaks__1.size
     right__2 = t <= t_lo
@@ -988,7 +1013,7 @@ def segment_system_degroote_rhs(t, t_lo, x, p, inp, out):
     slope__1 = coef__1[k__1, 1] + s__1 * (2.0 * coef__1[k__1, 2] + 3.0 * s__1 * coef__1[k__1, 3])
     return__1 = (value__1, slope__1)
     u, _ = return__1
-    seg = inp[4]
+    seg = inp.segment
     angle = x[n_muscle]
     omega = x[n_muscle + 1]
     l_mt0__3 = p[L_MT0]
@@ -1004,83 +1029,81 @@ def segment_system_degroote_rhs(t, t_lo, x, p, inp, out):
     f__5 = 0.5 * tanh(smoothing__5 * (u - a__4))
     return__5 = ((f__5 + 0.5) / (tau_act__5 * z__5) + (0.5 - f__5) * z__5 / tau_deact__5) * (u - a__4)
     rate__4 = return__5
-    value__6 = where(p[MAXIMAL] > 0.5, 0.0, rate__4)
-    h__8 = p[PENNATION_H]
-    along_rigid__8 = l_mt - p[SE_SLACK]
-    l_m__8 = where(p[RIGID] > 0.5, sqrt(along_rigid__8 * along_rigid__8 + h__8 * h__8), l_m__4)
-    along__8 = sqrt(fmax(l_m__8 * l_m__8 - h__8 * h__8, 0.0))
-    return__8 = (l_m__8, along__8 / l_m__8, (l_mt - along__8) / p[SE_SLACK])
-    l_m__7, cos_a__7, l_t__7 = return__8
-    lam__7 = l_m__7 / p[L_OPT]
-    k_t__9 = p[K_T]
-    return__9 = TENDON_C1 * exp(k_t__9 * (l_t__7 - TENDON_C2)) - TENDON_C3
-    value__10 = return__9 / cos_a__7
-    value__12 = p[PASSIVE_SCALE]
-    strain_at_one__13 = p[PASSIVE_STRAIN]
-    offset__13 = exp(PASSIVE_SHAPE * (MIN_NORM_FIBRE_LENGTH - 1.0) / strain_at_one__13)
-    return__13 = (exp(PASSIVE_SHAPE * (lam__7 - 1.0) / strain_at_one__13) - offset__13) / (exp(PASSIVE_SHAPE) - offset__13)
-    return__11 = value__12 * return__13
-    value__14 = value__10 - return__11
-    width_scale__15 = p[WIDTH_SCALE]
-    x__15 = (lam__7 - 1.0) / width_scale__15 + 1.0
-    return__16 = B11 * exp(-0.5 * (x__15 - B21) * (x__15 - B21) / ((B31 + B41 * x__15) * (B31 + B41 * x__15)))
-    return__17 = B12 * exp(-0.5 * (x__15 - B22) * (x__15 - B22) / ((B32 + B42 * x__15) * (B32 + B42 * x__15)))
-    value__18 = return__16 + return__17
-    return__19 = B13 * exp(-0.5 * (x__15 - B23) * (x__15 - B23) / ((B33 + B43 * x__15) * (B33 + B43 * x__15)))
-    return__15 = value__18 + return__19
-    f_v__7 = value__14 / (a__4 * return__15)
-    y__20 = fmin(fmax((f_v__7 - FV_D4) / FV_D1, -FV_INVERSE_LIMIT), FV_INVERSE_LIMIT)
-    return__20 = (0.5 * (exp(y__20) - exp(-y__20)) - FV_D3) / FV_D2
-    v__7 = return__20 * p[V_MAX] * p[L_OPT]
-    return__7 = where(p[RIGID] > 0.5, v_mt * cos_a__7, v__7)
-    return__4 = (value__6, return__7)
+    flag__6 = p[MAXIMAL]
+    return__6 = flag__6 > 0.5
+    value__7 = where(return__6, 0.0, rate__4)
+    h__9 = p[PENNATION_H]
+    along_rigid__9 = l_mt - p[SE_SLACK]
+    flag__10 = p[RIGID]
+    return__10 = flag__10 > 0.5
+    l_m__9 = where(return__10, sqrt(along_rigid__9 * along_rigid__9 + h__9 * h__9), l_m__4)
+    along__9 = sqrt(fmax(l_m__9 * l_m__9 - h__9 * h__9, 0.0))
+    return__9 = (l_m__9, along__9 / l_m__9, (l_mt - along__9) / p[SE_SLACK])
+    l_m__8, cos_a__8, l_t__8 = return__9
+    lam__8 = l_m__8 / p[L_OPT]
+    k_t__11 = p[K_T]
+    return__11 = TENDON_C1 * exp(k_t__11 * (l_t__8 - TENDON_C2)) - TENDON_C3
+    value__12 = return__11 / cos_a__8
+    value__14 = p[PASSIVE_SCALE]
+    strain_at_one__15 = p[PASSIVE_STRAIN]
+    offset__15 = exp(PASSIVE_SHAPE * (MIN_NORM_FIBRE_LENGTH - 1.0) / strain_at_one__15)
+    return__15 = (exp(PASSIVE_SHAPE * (lam__8 - 1.0) / strain_at_one__15) - offset__15) / (exp(PASSIVE_SHAPE) - offset__15)
+    return__13 = value__14 * return__15
+    value__16 = value__12 - return__13
+    width_scale__17 = p[WIDTH_SCALE]
+    x__17 = (lam__8 - 1.0) / width_scale__17 + 1.0
+    return__18 = B11 * exp(-0.5 * (x__17 - B21) * (x__17 - B21) / ((B31 + B41 * x__17) * (B31 + B41 * x__17)))
+    return__19 = B12 * exp(-0.5 * (x__17 - B22) * (x__17 - B22) / ((B32 + B42 * x__17) * (B32 + B42 * x__17)))
+    value__20 = return__18 + return__19
+    return__21 = B13 * exp(-0.5 * (x__17 - B23) * (x__17 - B23) / ((B33 + B43 * x__17) * (B33 + B43 * x__17)))
+    return__17 = value__20 + return__21
+    f_v__8 = value__16 / (a__4 * return__17)
+    y__22 = fmin(fmax((f_v__8 - FV_D4) / FV_D1, -FV_INVERSE_LIMIT), FV_INVERSE_LIMIT)
+    return__22 = (0.5 * (exp(y__22) - exp(-y__22)) - FV_D3) / FV_D2
+    v__8 = return__22 * p[V_MAX] * p[L_OPT]
+    flag__23 = p[RIGID]
+    return__23 = flag__23 > 0.5
+    return__8 = where(return__23, v_mt * cos_a__8, v__8)
+    return__4 = (value__7, return__8)
     d = return__4
     for i in range(len(d)):
         out[i] = d[i]
-    l_m__21 = x[n_muscle - 1]
-    height__24 = p[PENNATION_H]
-    s__24 = height__24 / l_m__21
-    return__24 = sqrt(fmax(1.0 - s__24 * s__24, MIN_COSINE * MIN_COSINE))
-    return__23 = return__24
-    return__22 = (l_mt - l_m__21 * return__23 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__21 = return__22
-    value__25 = p[F_MAX]
-    toe_strain__26 = p[SE_TOE_STRAIN]
-    toe_force__26 = p[SE_TOE_FORCE]
-    stiffness__26 = p[SE_STIFFNESS]
-    shape__26 = p[SE_SHAPE]
-    exp_shape__26 = p[SE_EXP_SHAPE]
-    toe__26 = toe_force__26 / (exp_shape__26 - 1.0) * (exp(shape__26 * fmin(eps__21, toe_strain__26) / toe_strain__26) - 1.0)
-    linear__26 = toe_force__26 + stiffness__26 * (eps__21 - toe_strain__26)
-    return__26 = where(eps__21 <= 0.0, 0.0, where(eps__21 < toe_strain__26, toe__26, linear__26))
-    return__21 = value__25 * return__26
-    f_se = return__21
+    l_m__24 = x[n_muscle - 1]
+    f_max__24, toe_strain__24, toe_force__24, stiffness__24, shape__24, exp_shape__24 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__27 = p[PENNATION_H]
+    s__27 = height__27 / l_m__24
+    return__27 = sqrt(fmax(1.0 - s__27 * s__27, MIN_COSINE * MIN_COSINE))
+    return__26 = return__27
+    return__25 = (l_mt - l_m__24 * return__26 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__24 = return__25
+    toe__28 = toe_force__24 / (exp_shape__24 - 1.0) * (exp(shape__24 * fmin(eps__24, toe_strain__24) / toe_strain__24) - 1.0)
+    linear__28 = toe_force__24 + stiffness__24 * (eps__24 - toe_strain__24)
+    return__28 = where(eps__24 <= 0.0, 0.0, where(eps__24 < toe_strain__24, toe__28, linear__28))
+    return__24 = f_max__24 * return__28
+    f_se = return__24
     out[n_muscle] = omega
-    moment_arm__27 = p[MOMENT_ARM]
-    inertia__27 = seg[0]
-    gravity_moment__27 = seg[1]
-    hang_angle__27 = seg[2]
-    return__27 = (-moment_arm__27 * f_se + gravity_moment__27 * sin(hang_angle__27 - angle)) / inertia__27
-    out[n_muscle + 1] = return__27
+    moment_arm__29 = p[MOMENT_ARM]
+    inertia__29 = seg[0]
+    gravity_moment__29 = seg[1]
+    hang_angle__29 = seg[2]
+    return__29 = (-moment_arm__29 * f_se + gravity_moment__29 * sin(hang_angle__29 - angle)) / inertia__29
+    out[n_muscle + 1] = return__29
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_segment(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_segment(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = empty((m, t_out.size, x0s.shape[1]))
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
         rows = x_out[i]
-        for j in range(rows.shape[0]):
-            for k in range(rows.shape[1]):
-                rows[j, k] = np.nan
-        member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
-        st, t, x = dopri5_finish_degroote2016_segment(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        fill_nan_1(rows)
+        member_inp = KernelInputs(inp.u_breaks, inp.u_coefficients, inp.mtu_breaks, mtu_coefficients[i], inp.segment)
+        end = dopri5_finish_degroote2016_segment(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(status, t_fail, stats)
 
 
 @_register_jitable
@@ -1145,7 +1168,7 @@ def dopri5_finish_degroote2016_segment(x0, t_out, segments, smooth, p, inp, rtol
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__3 = k[0]
             blended__3 = p[SWITCH_WIDTH] > 0.0
@@ -1169,7 +1192,7 @@ def dopri5_finish_degroote2016_segment(x0, t_out, segments, smooth, p, inp, rtol
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -1275,11 +1298,11 @@ def dopri5_finish_degroote2016_segment(x0, t_out, segments, smooth, p, inp, rtol
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__17, forces__17 = out
+    l_mt__17, forces__17 = (out.l_mt, out.forces)
     if segment_1:
         for i__17 in range(x_out.shape[0]):
             angle__18 = x_out[i__17, n_muscle]
@@ -1296,39 +1319,49 @@ def dopri5_finish_degroote2016_segment(x0, t_out, segments, smooth, p, inp, rtol
         l_state__22 = x__20[1]
         h__22 = p__19[PENNATION_H]
         along_rigid__22 = l_mt__20 - p__19[SE_SLACK]
-        l_m__22 = where(p__19[RIGID] > 0.5, sqrt(along_rigid__22 * along_rigid__22 + h__22 * h__22), l_state__22)
+        flag__23 = p__19[RIGID]
+        return__23 = flag__23 > 0.5
+        l_m__22 = where(return__23, sqrt(along_rigid__22 * along_rigid__22 + h__22 * h__22), l_state__22)
         along__22 = sqrt(fmax(l_m__22 * l_m__22 - h__22 * h__22, 0.0))
         return__22 = (l_m__22, along__22 / l_m__22, (l_mt__20 - along__22) / p__19[SE_SLACK])
         l_m__21, cos_a__21, l_t__21 = return__22
         lam__21 = l_m__21 / p__19[L_OPT]
-        value__24 = p__19[PASSIVE_SCALE]
-        strain_at_one__25 = p__19[PASSIVE_STRAIN]
-        offset__25 = exp(PASSIVE_SHAPE * (MIN_NORM_FIBRE_LENGTH - 1.0) / strain_at_one__25)
-        return__25 = (exp(PASSIVE_SHAPE * (lam__21 - 1.0) / strain_at_one__25) - offset__25) / (exp(PASSIVE_SHAPE) - offset__25)
-        return__23 = value__24 * return__25
-        f_pe__21 = return__23
+        value__25 = p__19[PASSIVE_SCALE]
+        strain_at_one__26 = p__19[PASSIVE_STRAIN]
+        offset__26 = exp(PASSIVE_SHAPE * (MIN_NORM_FIBRE_LENGTH - 1.0) / strain_at_one__26)
+        return__26 = (exp(PASSIVE_SHAPE * (lam__21 - 1.0) / strain_at_one__26) - offset__26) / (exp(PASSIVE_SHAPE) - offset__26)
+        return__24 = value__25 * return__26
+        f_pe__21 = return__24
         v_n__21 = 0.0 * cos_a__21 / (p__19[V_MAX] * p__19[L_OPT])
-        value__26 = x__20[0]
-        width_scale__27 = p__19[WIDTH_SCALE]
-        x__27 = (lam__21 - 1.0) / width_scale__27 + 1.0
-        return__28 = B11 * exp(-0.5 * (x__27 - B21) * (x__27 - B21) / ((B31 + B41 * x__27) * (B31 + B41 * x__27)))
-        return__29 = B12 * exp(-0.5 * (x__27 - B22) * (x__27 - B22) / ((B32 + B42 * x__27) * (B32 + B42 * x__27)))
-        value__30 = return__28 + return__29
-        return__31 = B13 * exp(-0.5 * (x__27 - B23) * (x__27 - B23) / ((B33 + B43 * x__27) * (B33 + B43 * x__27)))
-        return__27 = value__30 + return__31
-        value__32 = value__26 * return__27
-        x__33 = FV_D2 * v_n__21 + FV_D3
-        return__33 = FV_D1 * log(x__33 + sqrt(x__33 * x__33 + 1.0)) + FV_D4
-        rigid__21 = (value__32 * return__33 + f_pe__21 + p__19[DAMPING] * v_n__21) * cos_a__21
-        value__34 = p__19[RIGID] > 0.5
-        k_t__35 = p__19[K_T]
-        return__35 = TENDON_C1 * exp(k_t__35 * (l_t__21 - TENDON_C2)) - TENDON_C3
-        f_t__21 = where(value__34, rigid__21, return__35)
+        value__27 = x__20[0]
+        width_scale__28 = p__19[WIDTH_SCALE]
+        x__28 = (lam__21 - 1.0) / width_scale__28 + 1.0
+        return__29 = B11 * exp(-0.5 * (x__28 - B21) * (x__28 - B21) / ((B31 + B41 * x__28) * (B31 + B41 * x__28)))
+        return__30 = B12 * exp(-0.5 * (x__28 - B22) * (x__28 - B22) / ((B32 + B42 * x__28) * (B32 + B42 * x__28)))
+        value__31 = return__29 + return__30
+        return__32 = B13 * exp(-0.5 * (x__28 - B23) * (x__28 - B23) / ((B33 + B43 * x__28) * (B33 + B43 * x__28)))
+        return__28 = value__31 + return__32
+        value__33 = value__27 * return__28
+        x__34 = FV_D2 * v_n__21 + FV_D3
+        return__34 = FV_D1 * log(x__34 + sqrt(x__34 * x__34 + 1.0)) + FV_D4
+        rigid__21 = (value__33 * return__34 + f_pe__21 + p__19[DAMPING] * v_n__21) * cos_a__21
+        flag__35 = p__19[RIGID]
+        return__35 = flag__35 > 0.5
+        k_t__36 = p__19[K_T]
+        return__36 = TENDON_C1 * exp(k_t__36 * (l_t__21 - TENDON_C2)) - TENDON_C3
+        f_t__21 = where(return__35, rigid__21, return__36)
         return__21 = (p__19[F_MAX] * f_t__21, p__19[F_MAX] * f_pe__21, p__19[F_MAX] * (f_t__21 / cos_a__21 - f_pe__21))
         return__20 = return__21
         f__19 = return__20
         forces__17[i__19, 0], forces__17[i__19, 1], forces__17[i__19, 2] = (f__19[0], f__19[1], f__19[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
+
+
+@_register_jitable
+def fill_nan_1(rows):
+    for j in range(rows.shape[0]):
+        for k in range(rows.shape[1]):
+            rows[j, k] = np.nan
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -1339,19 +1372,20 @@ def evaluate_segment(t, x, p, inp):
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_each_segment(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_each_segment(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = np.full((m, t_out.size, x0s.shape[1]), np.nan)
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
-        member_inp = (u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
+        rows = x_out[i]
+        fill_nan_1(rows)
+        member_inp = KernelInputs(u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
         lo, hi = (seg_off[i], seg_off[i + 1])
-        st, t, x = dopri5_finish_degroote2016_segment(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        end = dopri5_finish_degroote2016_segment(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(status, t_fail, stats)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -1366,34 +1400,37 @@ def forces_table(x_out, p, l_mt):
         l_state__4 = x__2[1]
         h__4 = p__1[PENNATION_H]
         along_rigid__4 = l_mt__2 - p__1[SE_SLACK]
-        l_m__4 = where(p__1[RIGID] > 0.5, sqrt(along_rigid__4 * along_rigid__4 + h__4 * h__4), l_state__4)
+        flag__5 = p__1[RIGID]
+        return__5 = flag__5 > 0.5
+        l_m__4 = where(return__5, sqrt(along_rigid__4 * along_rigid__4 + h__4 * h__4), l_state__4)
         along__4 = sqrt(fmax(l_m__4 * l_m__4 - h__4 * h__4, 0.0))
         return__4 = (l_m__4, along__4 / l_m__4, (l_mt__2 - along__4) / p__1[SE_SLACK])
         l_m__3, cos_a__3, l_t__3 = return__4
         lam__3 = l_m__3 / p__1[L_OPT]
-        value__6 = p__1[PASSIVE_SCALE]
-        strain_at_one__7 = p__1[PASSIVE_STRAIN]
-        offset__7 = exp(PASSIVE_SHAPE * (MIN_NORM_FIBRE_LENGTH - 1.0) / strain_at_one__7)
-        return__7 = (exp(PASSIVE_SHAPE * (lam__3 - 1.0) / strain_at_one__7) - offset__7) / (exp(PASSIVE_SHAPE) - offset__7)
-        return__5 = value__6 * return__7
-        f_pe__3 = return__5
+        value__7 = p__1[PASSIVE_SCALE]
+        strain_at_one__8 = p__1[PASSIVE_STRAIN]
+        offset__8 = exp(PASSIVE_SHAPE * (MIN_NORM_FIBRE_LENGTH - 1.0) / strain_at_one__8)
+        return__8 = (exp(PASSIVE_SHAPE * (lam__3 - 1.0) / strain_at_one__8) - offset__8) / (exp(PASSIVE_SHAPE) - offset__8)
+        return__6 = value__7 * return__8
+        f_pe__3 = return__6
         v_n__3 = 0.0 * cos_a__3 / (p__1[V_MAX] * p__1[L_OPT])
-        value__8 = x__2[0]
-        width_scale__9 = p__1[WIDTH_SCALE]
-        x__9 = (lam__3 - 1.0) / width_scale__9 + 1.0
-        return__10 = B11 * exp(-0.5 * (x__9 - B21) * (x__9 - B21) / ((B31 + B41 * x__9) * (B31 + B41 * x__9)))
-        return__11 = B12 * exp(-0.5 * (x__9 - B22) * (x__9 - B22) / ((B32 + B42 * x__9) * (B32 + B42 * x__9)))
-        value__12 = return__10 + return__11
-        return__13 = B13 * exp(-0.5 * (x__9 - B23) * (x__9 - B23) / ((B33 + B43 * x__9) * (B33 + B43 * x__9)))
-        return__9 = value__12 + return__13
-        value__14 = value__8 * return__9
-        x__15 = FV_D2 * v_n__3 + FV_D3
-        return__15 = FV_D1 * log(x__15 + sqrt(x__15 * x__15 + 1.0)) + FV_D4
-        rigid__3 = (value__14 * return__15 + f_pe__3 + p__1[DAMPING] * v_n__3) * cos_a__3
-        value__16 = p__1[RIGID] > 0.5
-        k_t__17 = p__1[K_T]
-        return__17 = TENDON_C1 * exp(k_t__17 * (l_t__3 - TENDON_C2)) - TENDON_C3
-        f_t__3 = where(value__16, rigid__3, return__17)
+        value__9 = x__2[0]
+        width_scale__10 = p__1[WIDTH_SCALE]
+        x__10 = (lam__3 - 1.0) / width_scale__10 + 1.0
+        return__11 = B11 * exp(-0.5 * (x__10 - B21) * (x__10 - B21) / ((B31 + B41 * x__10) * (B31 + B41 * x__10)))
+        return__12 = B12 * exp(-0.5 * (x__10 - B22) * (x__10 - B22) / ((B32 + B42 * x__10) * (B32 + B42 * x__10)))
+        value__13 = return__11 + return__12
+        return__14 = B13 * exp(-0.5 * (x__10 - B23) * (x__10 - B23) / ((B33 + B43 * x__10) * (B33 + B43 * x__10)))
+        return__10 = value__13 + return__14
+        value__15 = value__9 * return__10
+        x__16 = FV_D2 * v_n__3 + FV_D3
+        return__16 = FV_D1 * log(x__16 + sqrt(x__16 * x__16 + 1.0)) + FV_D4
+        rigid__3 = (value__15 * return__16 + f_pe__3 + p__1[DAMPING] * v_n__3) * cos_a__3
+        flag__17 = p__1[RIGID]
+        return__17 = flag__17 > 0.5
+        k_t__18 = p__1[K_T]
+        return__18 = TENDON_C1 * exp(k_t__18 * (l_t__3 - TENDON_C2)) - TENDON_C3
+        f_t__3 = where(return__17, rigid__3, return__18)
         return__3 = (p__1[F_MAX] * f_t__3, p__1[F_MAX] * f_pe__3, p__1[F_MAX] * (f_t__3 / cos_a__3 - f_pe__3))
         return__2 = return__3
         f__1 = return__2
@@ -1411,34 +1448,37 @@ def velocity_forces_table(x_out, p, l_mt, v_mt):
         l_state__2 = x__1[1]
         h__2 = p[PENNATION_H]
         along_rigid__2 = l_mt__1 - p[SE_SLACK]
-        l_m__2 = where(p[RIGID] > 0.5, sqrt(along_rigid__2 * along_rigid__2 + h__2 * h__2), l_state__2)
+        flag__3 = p[RIGID]
+        return__3 = flag__3 > 0.5
+        l_m__2 = where(return__3, sqrt(along_rigid__2 * along_rigid__2 + h__2 * h__2), l_state__2)
         along__2 = sqrt(fmax(l_m__2 * l_m__2 - h__2 * h__2, 0.0))
         return__2 = (l_m__2, along__2 / l_m__2, (l_mt__1 - along__2) / p[SE_SLACK])
         l_m__1, cos_a__1, l_t__1 = return__2
         lam__1 = l_m__1 / p[L_OPT]
-        value__4 = p[PASSIVE_SCALE]
-        strain_at_one__5 = p[PASSIVE_STRAIN]
-        offset__5 = exp(PASSIVE_SHAPE * (MIN_NORM_FIBRE_LENGTH - 1.0) / strain_at_one__5)
-        return__5 = (exp(PASSIVE_SHAPE * (lam__1 - 1.0) / strain_at_one__5) - offset__5) / (exp(PASSIVE_SHAPE) - offset__5)
-        return__3 = value__4 * return__5
-        f_pe__1 = return__3
+        value__5 = p[PASSIVE_SCALE]
+        strain_at_one__6 = p[PASSIVE_STRAIN]
+        offset__6 = exp(PASSIVE_SHAPE * (MIN_NORM_FIBRE_LENGTH - 1.0) / strain_at_one__6)
+        return__6 = (exp(PASSIVE_SHAPE * (lam__1 - 1.0) / strain_at_one__6) - offset__6) / (exp(PASSIVE_SHAPE) - offset__6)
+        return__4 = value__5 * return__6
+        f_pe__1 = return__4
         v_n__1 = v_mt__1 * cos_a__1 / (p[V_MAX] * p[L_OPT])
-        value__6 = x__1[0]
-        width_scale__7 = p[WIDTH_SCALE]
-        x__7 = (lam__1 - 1.0) / width_scale__7 + 1.0
-        return__8 = B11 * exp(-0.5 * (x__7 - B21) * (x__7 - B21) / ((B31 + B41 * x__7) * (B31 + B41 * x__7)))
-        return__9 = B12 * exp(-0.5 * (x__7 - B22) * (x__7 - B22) / ((B32 + B42 * x__7) * (B32 + B42 * x__7)))
-        value__10 = return__8 + return__9
-        return__11 = B13 * exp(-0.5 * (x__7 - B23) * (x__7 - B23) / ((B33 + B43 * x__7) * (B33 + B43 * x__7)))
-        return__7 = value__10 + return__11
-        value__12 = value__6 * return__7
-        x__13 = FV_D2 * v_n__1 + FV_D3
-        return__13 = FV_D1 * log(x__13 + sqrt(x__13 * x__13 + 1.0)) + FV_D4
-        rigid__1 = (value__12 * return__13 + f_pe__1 + p[DAMPING] * v_n__1) * cos_a__1
-        value__14 = p[RIGID] > 0.5
-        k_t__15 = p[K_T]
-        return__15 = TENDON_C1 * exp(k_t__15 * (l_t__1 - TENDON_C2)) - TENDON_C3
-        f_t__1 = where(value__14, rigid__1, return__15)
+        value__7 = x__1[0]
+        width_scale__8 = p[WIDTH_SCALE]
+        x__8 = (lam__1 - 1.0) / width_scale__8 + 1.0
+        return__9 = B11 * exp(-0.5 * (x__8 - B21) * (x__8 - B21) / ((B31 + B41 * x__8) * (B31 + B41 * x__8)))
+        return__10 = B12 * exp(-0.5 * (x__8 - B22) * (x__8 - B22) / ((B32 + B42 * x__8) * (B32 + B42 * x__8)))
+        value__11 = return__9 + return__10
+        return__12 = B13 * exp(-0.5 * (x__8 - B23) * (x__8 - B23) / ((B33 + B43 * x__8) * (B33 + B43 * x__8)))
+        return__8 = value__11 + return__12
+        value__13 = value__7 * return__8
+        x__14 = FV_D2 * v_n__1 + FV_D3
+        return__14 = FV_D1 * log(x__14 + sqrt(x__14 * x__14 + 1.0)) + FV_D4
+        rigid__1 = (value__13 * return__14 + f_pe__1 + p[DAMPING] * v_n__1) * cos_a__1
+        flag__15 = p[RIGID]
+        return__15 = flag__15 > 0.5
+        k_t__16 = p[K_T]
+        return__16 = TENDON_C1 * exp(k_t__16 * (l_t__1 - TENDON_C2)) - TENDON_C3
+        f_t__1 = where(return__15, rigid__1, return__16)
         return__1 = (p[F_MAX] * f_t__1, p[F_MAX] * f_pe__1, p[F_MAX] * (f_t__1 / cos_a__1 - f_pe__1))
         f = return__1
         out[i, 0], out[i, 1], out[i, 2] = (f[0], f[1], f[2])
