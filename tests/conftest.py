@@ -89,8 +89,8 @@ COLD_START = "cold start"
 SHARED = {"report": REPRODUCTION, "cold_start": COLD_START}
 """Session fixtures computed once for tests of several files: the tests reading one run on one worker."""
 
-LONGEST_FIRST = ("test_generated_kernels.py", REPRODUCTION, "test_opensim_classes.py", "test_batch.py",
-                 "test_numba_cache.py", COLD_START, "test_redundancy.py", "test_own_curves.py", "test_opensim_solve.py",
+LONGEST_FIRST = (REPRODUCTION, "test_opensim_classes.py", "test_batch.py",
+                 "test_numba_cache.py", COLD_START, "test_generated_kernels.py", "test_redundancy.py", "test_own_curves.py", "test_opensim_solve.py",
                  "test_scale.py", "test_signals.py", "test_scale_workers.py", "test_opensim_compare.py",
                  "test_control.py", "test_class_rest.py", "test_docs.py", "test_user_models.py", "test_scale_fits.py",
                  "test_properties_bridges.py", "test_input_checks.py", "test_sampled_boundaries.py",

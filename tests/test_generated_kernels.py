@@ -1,6 +1,7 @@
 """The committed kernel modules (cafaxc/engines/generated): what the generator writes, equal bit for bit to the
 flatten-at-run-time entries they replace, stale ones refused with one sentence, user models generated into the
 user's kernel folder."""
+import importlib.util
 import os
 import shutil
 import subprocess
@@ -13,10 +14,10 @@ import pytest
 
 import cafaxc
 from cafaxc.engines import compiled
-from cafaxc.engines.flatten import flatten
 from cafaxc.engines.generate import GENERATED, generate
 
 ROOT = Path(cafaxc.__file__).resolve().parent
+DATA = Path(__file__).resolve().parent / "data"
 
 
 def test_committed_kernels_are_what_the_generator_writes(tmp_path):
@@ -29,58 +30,26 @@ def test_committed_kernels_are_what_the_generator_writes(tmp_path):
             f"{path.name} differs from the committed module: run `python -m cafaxc.engines.generate`")
 
 
-class InMemoryKernels:
-    """A model's kernels compiled as before they were files: `flatten` in memory, handed to numba (no cache)."""
-
-    def __init__(self, model):
-        self.kernels = {k.name: k for k in compiled.model_kernels(model)}
-        self.made = {}
-
-    def __getattr__(self, name):
-        if name not in self.made:
-            k = self.kernels[name]
-            self.made[name] = numba.njit(parallel=k.parallel, nogil=True, error_model="numpy")(flatten(k.fn, k.keep))
-        return self.made[name]
+def _entry_reference():
+    """tests/data/make_entry_reference.py, importable without tests/ being a package."""
+    spec = importlib.util.spec_from_file_location("make_entry_reference", DATA / "make_entry_reference.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
-def _runs(model, params):
-    """Every entry kind of ``model`` through the public API: one run, a moving segment, a batch, members, the fibre
-    velocity (the evaluate entry) and a separate forces table (the SciPy engine's)."""
-    out = {}
-    run = cafaxc.simulate(model, params, cafaxc.Pulse(), duration=0.05)
-    out["simulate"] = (run.F_se, run.F_ce, run.states["l_ce"])
-    out["forces"] = cafaxc.simulate(model, params, cafaxc.Pulse(), duration=0.02, engine="scipy").F_se
-    if model in ("hill", "dm", "cafaxc", "cafac"):
-        seg = cafaxc.simulate(model, params, cafaxc.Pulse(), cafaxc.Segment(), duration=0.05)
-        out["segment"] = (seg.F_se, seg.l_mt)
-        out["velocity"] = run.extra["velocity"]()
-        batch = cafaxc.simulate_batch(model, params, cafaxc.Pulse(), vary={"f_max": [3000.0, 4000.0]}, duration=0.05)
-        out["batch"] = tuple(r.F_se for r in batch)
-        members = cafaxc.simulate_members(model, [(params, cafaxc.Pulse(), None), (params, cafaxc.Step(), None)],
-                                          duration=0.05)
-        out["members"] = tuple(r.F_se for r in members)
-    return out
-
-
-def _flat(value):
-    return [np.asarray(v) for v in (value if isinstance(value, tuple) else (value,))]
-
-
-@pytest.mark.parametrize("model, params", [("cafaxc", "human-quadriceps"), ("hill", "human-quadriceps"),
-                                           ("dm", "human-quadriceps"), ("cafac", "human-quadriceps"),
-                                           ("millard2012", None), ("thelen2003", None), ("degroote2016", None)])
-def test_generated_entries_equal_the_flattened_entries_bitwise(model, params, monkeypatch):
-    if params is None:
-        params = cafaxc.get_model(model).muscle_class.default()
-    generated = _runs(model, params)
-    monkeypatch.setattr(compiled, "model_module", InMemoryKernels)
-    monkeypatch.setattr(compiled, "_MODULES", {})
-    monkeypatch.setattr(compiled, "_ENTRIES", {})
-    flattened = _runs(model, params)
-    assert generated.keys() == flattened.keys()
-    for kind in generated:
-        for a, b in zip(_flat(generated[kind]), _flat(flattened[kind])):
-            assert a.tobytes() == b.tobytes(), f"{model} {kind}: the generated entry differs from the flattened one"
+@pytest.mark.parametrize("model, params", _entry_reference().CASES)
+def test_generated_entries_equal_the_flattened_entries_bitwise(model, params):
+    """Every entry kind equals, bit for bit, the flatten-at-run-time path's output stored by
+    tests/data/make_entry_reference.py (which writes only when that path and the generated modules agree)."""
+    maker = _entry_reference()
+    reference = np.load(maker.REFERENCE)
+    runs = maker.entry_runs(model, maker.parameters(model, params))
+    stored = {name.split("__", 1)[1] for name in reference.files if name.startswith(f"{model}__")}
+    assert set(runs) == stored, f"{model}: the entry kinds differ from the stored reference"
+    for name, value in runs.items():
+        assert value.tobytes() == reference[f"{model}__{name}"].tobytes(), (
+            f"{model} {name}: the generated entry differs from the flattened one")
 
 
 STALE = """
