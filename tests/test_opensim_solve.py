@@ -161,7 +161,7 @@ def test_the_right_leg_in_early_stance_converges_with_the_state_floors():
            "tib_ant_r"]
     r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
               muscles=leg, t0=0.62, t1=1.0, dt=0.02, state_floors=True, formulation="explicit",
-              ipopt_options={"mu_strategy": "monotone"})
+              initial_activation="steady", ipopt_options={"mu_strategy": "monotone"})
     s = r.solution
     assert r.converged, s.status
     rms = np.sqrt(np.mean(s.moments ** 2, axis=0))
@@ -214,7 +214,13 @@ def test_state_floors_on_the_command_line_reach_the_solve(tmp_path, monkeypatch)
 
     monkeypatch.setattr(solve_module, "solve", stop)
     assert main(_args(tmp_path / "f", "--state-floors")) == 2 and seen["state_floors"] is True
-    assert main(_args(tmp_path / "g")) == 2 and seen["state_floors"] is False
+    assert main(_args(tmp_path / "g", "--no-state-floors", "--initial-activation", "steady", "--formulation",
+                      "explicit")) == 2
+    assert seen["state_floors"] is False and seen["initial_activation"] == "steady"
+    assert seen["formulation"] == "explicit"
+    # not given: None, which `solve` resolves by model (solve.MOTION_DEFAULTS)
+    assert main(_args(tmp_path / "h")) == 2
+    assert seen["state_floors"] is None and seen["initial_activation"] is None and seen["formulation"] is None
     assert not (tmp_path / "f").exists()
 
 
@@ -226,10 +232,34 @@ def test_the_right_leg_in_early_stance_converges_without_the_state_floors():
     leg = ["hamstrings_r", "bifemsh_r", "glut_max_r", "iliopsoas_r", "rect_fem_r", "vasti_r", "gastroc_r", "soleus_r",
            "tib_ant_r"]
     r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
-              muscles=leg, t0=0.62, t1=1.0, dt=0.02)
+              muscles=leg, t0=0.62, t1=1.0, dt=0.02, initial_activation="steady", state_floors=False)
     s = r.solution
     assert r.converged, s.status
     rms = np.sqrt(np.mean(s.moments ** 2, axis=0))
     assert np.all(np.abs(s.balance_residual()) <= 1e-6 * rms)
     fractions = s.reserve_fraction()
     assert fractions["hip_flexion_r"] < 0.07 and fractions["knee_angle_r"] < 0.07 and fractions["ankle_angle_r"] < 0.01
+
+
+def test_the_defaults_let_the_muscles_enter_the_window_active():
+    # the nine right-leg muscles, 0.62–1.0 s (right heel strike), nodes 0.02 s, with the defaults of `solve`
+    # (solve.MOTION_DEFAULTS: a free first node and the floors on Q0, Q2 for CaFaXC). With the muscles held in the
+    # steady state of their first excitation (the old default, test above) the right hip's reserve RMS is 6.4 % of
+    # its ID RMS, most of it at the first nodes: the hip moment goes from −9 to −37 N·m in the first 20 ms and a
+    # resting muscle cannot follow (24.6 % of the hip's ID RMS at the first node, 140 iterations). Measured with the
+    # defaults: 132 iterations, reserves 1.42 % (hip), 3.89 % (knee), 0.88 % (ankle), 1.7 % at the first node
+    leg = ["hamstrings_r", "bifemsh_r", "glut_max_r", "iliopsoas_r", "rect_fem_r", "vasti_r", "gastroc_r", "soleus_r",
+           "tib_ant_r"]
+    r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
+              muscles=leg, t0=0.62, t1=1.0, dt=0.02)
+    s = r.solution
+    assert r.converged, s.status
+    rms = np.sqrt(np.mean(s.moments ** 2, axis=0))
+    assert np.all(np.abs(s.balance_residual()) <= 1e-6 * rms)
+    hip = s.coordinates.index("hip_flexion_r")
+    assert abs(s.reserves[0, hip]) < 0.05 * rms[hip]
+    fractions = s.reserve_fraction()
+    assert fractions["hip_flexion_r"] < 0.02 and fractions["knee_angle_r"] < 0.05 and fractions["ankle_angle_r"] < 0.01
+    for k, name in enumerate(s.state_names):  # the floors are on by default
+        if name in ("Q0", "Q2"):
+            assert s.states[:, :, k].min() >= -1e-6

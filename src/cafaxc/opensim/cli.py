@@ -1,6 +1,7 @@
 """``cafaxc opensim import|run``: registered from `cafaxc.cli` by `add_parser` and `dispatch`."""
 from __future__ import annotations
 
+import argparse
 import sys
 
 from ..parameters import ParameterError
@@ -120,8 +121,13 @@ def add_parser(sub, parser_class):
     sv.add_argument("--dt", type=float, default=0.01, metavar="S", help="node spacing in s (default 0.01)")
     sv.add_argument("--cost", choices=("excitation2", "activation3"), default="excitation2")
     sv.add_argument("--max-iterations", type=int, default=1000, metavar="N", help="IPOPT iteration limit")
-    sv.add_argument("--state-floors", action="store_true", help="bound the cross-bridge moments Q0, Q2 >= 0 at the "
-                    "nodes (CaFaXC, DM; off by default)")
+    sv.add_argument("--state-floors", action=argparse.BooleanOptionalAction, default=None, help="bound the "
+                    "cross-bridge moments Q0, Q2 >= 0 at the nodes (CaFaXC, DM; default: on for cafaxc, off otherwise)")
+    sv.add_argument("--initial-activation", choices=("free", "steady"), default=None, help="first node: the "
+                    "activation states chosen by the solve ('free': the muscles enter the window active) or in steady "
+                    "state under the first excitation (default: free for cafaxc, steady otherwise)")
+    sv.add_argument("--formulation", choices=("implicit", "explicit"), default=None, help="contraction collocated "
+                    "with the fibre velocity a variable (implicit, the default for cafaxc and dm) or divided out")
     sv.add_argument("--base", default="human-quadriceps", help="preset for the fields OpenSim does not define")
     sv.add_argument("--out", required=True, metavar="DIR", help="output folder (excitations.sto, reserves.sto, "
                     "activations.sto, tendon_forces.sto, states.sto, summary.json, report.png)")
@@ -140,6 +146,7 @@ def _solve(args):
                    muscles=_names(args.muscles), coordinates=_names(args.coordinates), emg=args.emg,
                    emg_map=args.emg_map, t0=args.t0, t1=args.t1, dt=args.dt, cost=args.cost, base=args.base,
                    max_iterations=args.max_iterations, state_floors=args.state_floors,
+                   initial_activation=args.initial_activation, formulation=args.formulation,
                    id_lowpass=args.id_lowpass or None)
     result.write(args.out, overwrite=args.force)
     s = result.solution

@@ -31,6 +31,13 @@ from .storage import Storage, read_storage, write_storage
 # "hill": the paper's Hill model through the same solver (accepted; on the walk it does not converge yet, and an
 # unconverged solve is reported as such: summary.json "converged": false, the command exits 1)
 SOLVE_MODELS = ("cafaxc", "hill", "dm", "opensim", "so")
+# model -> (initial_activation, state_floors) of `solve` when they are not given: a window cut out of a measured
+# motion, so the muscles enter it active ("free" first node), and, for CaFaXC, the cross-bridge moments Q0, Q2 ≥ 0.
+# Measured on the 18-muscle gait cycle (0.62–1.85 s, nodes 0.02 s): the steady start converged in 1246 iterations
+# (adaptive barrier update at its limit, then monotone) with 34 % of the right hip's ID RMS as reserve at the first
+# node alone (4.9 % over the cycle); the free start with the floors converged in 284 (adaptive), reserves ≤ 2.2 %.
+# Other models keep the steady start without floors (not measured on the cycle with these).
+MOTION_DEFAULTS = {"cafaxc": ("free", True)}
 OUTPUT_FILES = ("excitations.sto", "reserves.sto", "activations.sto", "tendon_forces.sto", "states.sto",
                 "summary.json", "report.png")
 MODEL_LABELS = {"so": "static optimization", "cafaxc": "CaFaXC", "hill": "Hill", "dm": "DM",
@@ -243,8 +250,8 @@ def _select(geometry, model_coordinates, muscles_given, coordinates):
 def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=None, model="cafaxc", muscles=None,
           coordinates=None, emg=None, emg_map=None, t0=None, t1=None, dt=0.01, cost="excitation2", reserve_weight=None,
           base="human-quadriceps", cache_dir=None, max_iterations=1000, tolerance=1e-6, verbose=False,
-          native=None, ipopt_options=None, state_floors=False, formulation=None,
-          initial_activation="steady", id_lowpass=DEFAULT_LOWPASS_HZ) -> SolveResult:
+          native=None, ipopt_options=None, state_floors=None, formulation=None,
+          initial_activation=None, id_lowpass=DEFAULT_LOWPASS_HZ) -> SolveResult:
     """The excitations of an OpenSim model's muscles for a motion, solved jointly at the joints.
 
     Parameters
@@ -285,12 +292,13 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         as a rigid-tendon ``DeGrooteParameters``, what MocoInverse solves).
     ipopt_options : dict, optional
         Extra IPOPT options (e.g. ``{"max_cpu_time": 60}``).
-    state_floors : bool
-        As in `cafaxc.control.redundancy.solve_joints` (Q0, Q2 ≥ 0: what makes the 18-muscle CaFaXC cycle converge).
+    state_floors : bool, optional
+        As in `cafaxc.control.redundancy.solve_joints` (Q0, Q2 ≥ 0). Default: `MOTION_DEFAULTS` (True for CaFaXC).
     formulation : {"implicit", "explicit"}, optional
         As in `cafaxc.control.redundancy.solve_joints` (implicit by default for CaFaXC and DM).
-    initial_activation : {"steady", "free"}
-        As in `cafaxc.control.redundancy.solve_joints` (``"free"``: the muscles enter the window active).
+    initial_activation : {"steady", "free"}, optional
+        As in `cafaxc.control.redundancy.solve_joints` (``"free"``: the muscles enter the window active). Default:
+        `MOTION_DEFAULTS` (``"free"`` for CaFaXC, ``"steady"`` otherwise).
     id_lowpass : float or None
         Low-pass cut-off (Hz) of the coordinates in OpenSim's inverse dynamics (with ``external_loads`` only); the
         default 6 Hz is that of the example's ``walk_Setup_ID.xml``.
@@ -363,6 +371,9 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         np.column_stack([np.interp(geometry.time, id_time, id_moments[:, j]) for j in range(len(balanced))]))
     envelopes, mapping = _emg_envelopes(emg, emg_map, chosen, lo, hi) if emg is not None else ({}, {})
     weight = redundancy.RESERVE_WEIGHT if reserve_weight is None else reserve_weight
+    start, floors = MOTION_DEFAULTS.get(model, ("steady", False))
+    initial_activation = start if initial_activation is None else initial_activation
+    state_floors = floors if state_floors is None else state_floors
     if model == "so":
         solution = redundancy.static_optimization(problem, redundancy.node_times(lo, hi, dt), reserve_weight=weight)
     else:
