@@ -14,7 +14,8 @@ each row on the same 18 muscles and the ID moments:
 * ``degroote_rigid``: like with like, every muscle as MocoInverse's processor makes it (`moco_muscles`), solved
   with ``model="opensim"`` (DeGroote's own equations, rigid tendon);
 * ``so``: static optimization (ideal force generators at their force–length–velocity, rigid tendon, no dynamics);
-* ``cafaxc``, ``hill``: the paper's models with their compliant tendons, each IPOPT call capped at ``--max-seconds``
+* ``cafaxc``, ``hill``: the paper's models with their compliant tendons (``solve``'s defaults: for CaFaXC a free
+  first node and Q0, Q2 ≥ 0, `cafaxc.opensim.solve.MOTION_DEFAULTS`), each IPOPT call capped at ``--max-seconds``
   of CPU time (converged or not, the table says which); ``dm`` on request.
 
 The table: per row the wall time (set-up, warm start and IPOPT) and, in brackets, the CPU time of every thread of
@@ -186,10 +187,12 @@ def main():
 
 def formulation_rows(files, dt):
     """The 18-muscle CaFaXC cycle in each form of the contraction (explicit: the compatible fibre velocity of the
-    right-hand side; implicit: the velocity a variable, the compatibility a residual) under each of IPOPT's barrier
-    updates alone, and the implicit form with the activation states free at the first node and the floors on Q0, Q2:
+    right-hand side; implicit: the velocity a variable, the compatibility a residual) from rest under each of IPOPT's
+    barrier updates alone, and the implicit form with the activation states free at the first node and the floors on
+    Q0, Q2 (the default):
     a Markdown table (wall s, IPOPT status, iterations, reserve % of ID RMS per coordinate)."""
-    cases = [(f"{form}, mu {mu}", {"formulation": form, "ipopt_options": {"mu_strategy": mu}})
+    cases = [(f"{form}, first node at rest, mu {mu}", {"formulation": form, "initial_activation": "steady",
+                                                       "state_floors": False, "ipopt_options": {"mu_strategy": mu}})
              for form in ("explicit", "implicit") for mu in ("monotone", "adaptive")]
     cases += [(f"implicit, free first node, Q floors, mu {mu}",
                {"initial_activation": "free", "state_floors": True, "ipopt_options": {"mu_strategy": mu}})

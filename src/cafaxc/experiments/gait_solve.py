@@ -21,7 +21,7 @@ MUSCLES = ("hamstrings_r", "bifemsh_r", "glut_max_r", "iliopsoas_r", "rect_fem_r
 WINDOW = (0.62, 1.0)  # s: right heel strike to late stance
 DT = 0.02  # s between nodes
 MODELS = {"so": "SO", "cafaxc": "CaFaXC", "hill": "Hill"}  # solve model -> label on the page
-MAX_ITERATIONS = 300  # IPOPT's limit on the page (CaFaXC converges in 235; the Hill model does not yet)
+MAX_ITERATIONS = 300  # IPOPT's limit on the page (CaFaXC converges in 132 with solve's defaults; Hill does not yet)
 MAX_SECONDS = 30.0  # IPOPT CPU-time limit of each solve on the page, s
 
 
@@ -43,7 +43,7 @@ def _median(values):
 
 
 def add_solve_section(exp, folder, *, muscles=MUSCLES, window=WINDOW, dt=DT, models=tuple(MODELS),
-                      max_iterations=MAX_ITERATIONS, max_seconds=MAX_SECONDS, state_floors=False):
+                      max_iterations=MAX_ITERATIONS, max_seconds=MAX_SECONDS, state_floors=None):
     """Solve the walk with each of ``models`` and add the metrics, the table, the notes and the traces
     (``exp.traces["solve"]``) to ``exp``; a note instead when the moment arms cannot be had (no opensim package and
     nothing cached)."""
