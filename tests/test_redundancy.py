@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from cafaxc.equations.elements import se_strain
+from cafaxc.equations.pennation import pennation_cosine
 from cafaxc.control.redundancy import JointProblem, excitation_force_delay, solve_joints, static_optimization
 from cafaxc.inputs import LengthTrajectory, Sampled
 from cafaxc.parameters import ParameterError, preset
@@ -62,7 +63,7 @@ def _one_muscle_per_joint(model, names, params, rest_lengths):
     return JointProblem(T, tuple(names), params, lengths, arms, ("knee", "ankle"), moments), u
 
 
-@pytest.mark.parametrize("model", ["cafaxc", "dm"])
+@pytest.mark.parametrize("model", ["cafaxc", "dm", "hill", "cafac"])
 def test_round_trip_without_redundancy_solves_back_the_excitations(model):
     problem, u_true = _two_joint_problem(model)
     sol = solve_joints(problem, model, dt=0.01, reserve_weight=1e4)
@@ -70,7 +71,8 @@ def test_round_trip_without_redundancy_solves_back_the_excitations(model):
     truth = np.column_stack([np.interp(sol.t, T, u_true[:, k]) for k in range(2)])
     rms = np.sqrt(np.mean((sol.excitation - truth) ** 2, axis=0))
     # the excitations of the forward runs come back to 0.03 RMS (10 % of their mean) with the reserves at 0.1 % of
-    # the moments; the moment balance holds at every node to 1e-6 of each coordinate's moment RMS
+    # the moments; the moment balance holds at every node to 1e-6 of each coordinate's moment RMS (measured, Hill:
+    # 0.0068 and 0.0087 RMS, reserves 0.02 %; CaFaC 0.013, 0.018, 0.02 %)
     assert np.all(rms < 0.03), rms
     assert max(sol.reserve_fraction().values()) < 1e-3
     scale = np.sqrt(np.mean(sol.moments ** 2, axis=0))
@@ -232,3 +234,107 @@ def test_a_free_first_node_solves_back_a_window_cut_out_of_a_movement():
     steady_error, steady_reserve = misses(steady, 0.05, 0.15)
     assert steady_error > 3 * misses(free, 0.05, 0.15)[0] and steady_reserve > 0.01, (steady_error, steady_reserve)
     assert np.all(np.abs(free.balance_residual()) <= 1e-6 * scale)
+
+
+def test_the_forward_hill_relation_inverts_hill_velocity_and_has_a_kink_at_isometric():
+    # y(ṽ) of hill_force_given_velocity is the inverse of §4.1's hill_velocity at every activation and capacity; its
+    # slope at ṽ = 0 is (F_i + A_a)/(V A) shortening and S times that lengthening (§4.1's properties): a kink, which
+    # the collocation blends over ±SWITCH_WIDTH·A·V, within 0.3 % of F_i of the exact relation (measured 0.28 %)
+    from cafaxc.control.collocation import SWITCH_WIDTH
+    from cafaxc.equations.hill import hill_force_given_velocity, hill_velocity
+
+    args = (QUAD.v_max, QUAD.hill_curvature, QUAD.hill_asymptote, QUAD.hill_slope_factor)
+    width = SWITCH_WIDTH * QUAD.hill_curvature * QUAD.v_max
+    for a in (0.01, 0.3, 1.0):
+        for f_i in (0.4, 1.0):
+            for v in (-5.0, -1.0, -0.1, -1e-4, 1e-4, 0.1, 1.0, 5.0):
+                y = hill_force_given_velocity(a, v, f_i, *args, 0.0)
+                assert hill_velocity(a, a * y, f_i, *args, 0.0) == pytest.approx(v, rel=1e-12, abs=1e-15)
+                if abs(v) > 30 * width:
+                    assert hill_force_given_velocity(a, v, f_i, *args, SWITCH_WIDTH) == pytest.approx(y, rel=1e-12)
+            d = 1e-7
+            y0 = hill_force_given_velocity(a, 0.0, f_i, *args, 0.0)
+            concentric = (y0 - hill_force_given_velocity(a, -d, f_i, *args, 0.0)) / d
+            eccentric = (hill_force_given_velocity(a, d, f_i, *args, 0.0) - y0) / d
+            expected = (f_i + QUAD.hill_curvature * a ** -0.3) / (QUAD.v_max * QUAD.hill_curvature)
+            assert y0 == pytest.approx(f_i, rel=1e-14)
+            assert concentric == pytest.approx(expected, rel=1e-5)
+            assert eccentric == pytest.approx(QUAD.hill_slope_factor * expected, rel=1e-5)
+            grid = np.linspace(-0.2, 0.2, 2001)
+            blend = [hill_force_given_velocity(a, v, f_i, *args, SWITCH_WIDTH) for v in grid]
+            exact = [hill_force_given_velocity(a, v, f_i, *args, 0.0) for v in grid]
+            assert np.abs(np.subtract(blend, exact)).max() < 3e-3
+
+
+@pytest.mark.parametrize("model", ["hill", "cafac"])
+def test_the_implicit_hill_form_is_the_explicit_rhs_at_its_velocity(model):
+    # without the smooth switch, the implicit form's rates at w = (dℓ_M/dt of the explicit right-hand side)/ℓ_opt are
+    # the explicit ones and its residual (the force equilibrium, F_max) vanishes, shortening and lengthening; the
+    # residual grows with the velocity error (the force–velocity relation is increasing)
+    from cafaxc.control.redundancy import PE_SMOOTHING, dynamics_of
+    from cafaxc.models.options import ModelOptions
+
+    dyn = dynamics_of(model, ModelOptions(switch_width=0.0, pe_smoothing=PE_SMOOTHING))
+    p = dyn.pack(QUAD)
+    names = dyn.state_names
+    typical = {"a": 0.3, "c": 0.4, "r": 0.3, "l_ce": 1.03 * QUAD.l_opt}
+    x = np.array([typical[n] for n in names])
+    speeds = []
+    cos_a = pennation_cosine(x[-1], QUAD.pennation_height)
+    for tendon_force in (0.1, 0.4):  # F_max: below and above the isometric a f_L, below a f_L F_asy (the guard)
+        strain = se_strain(tendon_force, QUAD.se_toe_strain, QUAD.se_toe_force, QUAD.se_stiffness, QUAD.se_shape)
+        l_mt = x[-1] * cos_a + QUAD.se_slack * (1 + strain)
+        explicit = np.array(dyn.rhs(x, 0.5, l_mt, 0.0, p)).ravel()
+        w = explicit[names.index("l_ce")] / QUAD.l_opt
+        speeds.append(w)
+        rates, residual = (np.array(v).ravel() for v in dyn.given_velocity(x, 0.5, l_mt, 0.0, w, p))
+        np.testing.assert_allclose(rates, explicit, rtol=1e-12, atol=1e-12 * np.abs(explicit).max())
+        assert abs(residual[0]) < 1e-12
+        off = [float(dyn.given_velocity(x, 0.5, l_mt, 0.0, w + d, p)[1]) for d in (0.05, 0.1)]
+        assert off[1] < off[0] < 0.0
+    assert speeds[0] < 0.0 < speeds[1]  # one shortening, one lengthening
+
+
+def _resimulated_tendon_force(model, params, solution, k, problem):
+    """Tendon force (N) at the nodes of a numba run of the solved excitations of muscle ``k`` (linear between
+    nodes) on its MTU path, from the isometric steady state under the first excitation (the solve's start)."""
+    still = LengthTrajectory((0.0, 1.0), (float(problem.lengths[0, k]),) * 2)
+    settle = simulate(model, params, float(solution.excitation[0, k]), still, t_out=np.array([0.0, 2.0]))
+    run = simulate(model, params, Sampled(tuple(solution.t - solution.t[0]), tuple(solution.excitation[:, k]),
+                                          kind="linear"),
+                   LengthTrajectory(tuple(problem.t - problem.t[0]), tuple(problem.lengths[:, k])),
+                   t_out=solution.t - solution.t[0], initial={n: settle.states[n][-1] for n in settle.states},
+                   rtol=1e-9, atol=1e-11)
+    return run.F_se
+
+
+def test_hill_excitations_resimulated_forward_reproduce_the_tendon_forces():
+    # the collocation blends the force–velocity kink and the τ switch (SWITCH_WIDTH); the numba engine runs the exact
+    # model. Its tendon forces under the solved excitations are the solved ones to 1.3 % (knee muscle) and 0.2 % of
+    # the peak, 0.47 % and 0.1 % RMS (measured; with the switch width 0.003: 0.4 %, 0.1 %; 0.001: 0.1 %, 0.04 %, 695
+    # iterations); CaFaXC's, with the τ switch only, 0.85 % and 0.6 % on the same problem
+    problem, _ = _two_joint_problem("hill")
+    sol = solve_joints(problem, "hill", dt=0.01, reserve_weight=1e4)
+    assert sol.converged, sol.status
+    for k, (p, worst, typical) in enumerate(zip(problem.params, (0.02, 0.005), (0.007, 0.002))):
+        force = _resimulated_tendon_force("hill", p, sol, k, problem)
+        miss = (force - sol.tendon_force[:, k]) / sol.tendon_force[:, k].max()
+        assert np.abs(miss).max() < worst and np.sqrt(np.mean(miss ** 2)) < typical, (k, np.abs(miss).max())
+
+
+def test_cafaxc_needs_earlier_excitation_than_the_hill_model_for_the_same_force():
+    # the pulse of _pulse_problem with the paper's Hill model (activation, Hill contraction) and CaFaXC: both make the
+    # force, CaFaXC's excitation leads it by more (measured: lag 0.11 vs 0.05 s, onset 0.099 vs 0.038 s) and peaks
+    # higher (0.61 vs 0.47)
+    problem = _pulse_problem()
+    cafaxc, hill = (solve_joints(problem, m, dt=0.01, reserve_weight=1e4) for m in ("cafaxc", "hill"))
+    assert cafaxc.converged and hill.converged, hill.status
+    target = problem.moments[:, 0] / 0.04
+    for sol in (cafaxc, hill):
+        assert max(sol.reserve_fraction().values()) < 0.02
+        assert np.abs(sol.tendon_force[:, 0] - np.interp(sol.t, problem.t, target)).max() < 0.02 * target.max()
+        assert np.all(np.abs(sol.balance_residual()) <= 1e-6 * np.sqrt(np.mean(sol.moments ** 2, axis=0)))
+    lag_c, onset_c = cafaxc.delays()["quad"]
+    lag_h, onset_h = hill.delays()["quad"]
+    assert lag_c > lag_h + 0.03 and onset_c > onset_h + 0.03
+    assert cafaxc.excitation.max() > 1.15 * hill.excitation.max()

@@ -29,8 +29,8 @@ from ..models import get_model
 from ..models import layout
 from ..models.catalog import MODELS
 from ..models.options import ModelOptions
-from ..models.stages import (dm_ce_force, dm_contraction_implicit, fibre_cosine, overlap, pe_force_newton,
-                             se_force_newton)
+from ..models.stages import (dm_ce_force, dm_contraction_implicit, fibre_cosine, hill_contraction_implicit, overlap,
+                             pe_force_newton, se_force_newton)
 from ..parameters import MuscleParameters, ParameterError
 from ..settings import DEFAULT_SETTINGS, check_settings
 from .collocation import SWITCH_WIDTH, hermite_simpson, solve
@@ -63,6 +63,11 @@ SMOOTHING = 10.0
 STATE_FLOORS = {"l_ce": 0.05, "Q0": 0.0, "Q2": 0.0}
 GUESS_EXCITATION = 0.1  # the flat warm start of muscles without a static optimization (OpenSim classes' own sets)
 PE_SMOOTHING = 0.01  # PE slack kink rounded over 1 % of ℓ_opt, as in cafaxc.opensim.track (walking fibres cross it)
+# Lower bound of a Hill-type model's drive activation (hill: a, cafac: r) at the nodes, as a fraction of u_min: the
+# exact state stays ≥ u_min, but its force–velocity relation has a^-0.3, and IPOPT's iterates that took a to 0 and
+# below (where the equations floor it at 1e-12) needed a regularisation of 1e8 for 130 iterations: on the Hill round
+# trip of tests/test_redundancy.py 437 iterations (adaptive barrier) without the bound, 102 with it
+HILL_DRIVE_FLOOR = 0.5
 
 
 @dataclass(frozen=True)
@@ -327,6 +332,9 @@ class MuscleDynamics:
         The implicit form: (x, u, l_mt, v_mt, w, p) -> (ẋ, residual) with the normalised fibre velocity
         w = v_M/ℓ_opt (1/s) given; the residual (F_max/s) of the contraction vanishes where ``rhs`` gives the same
         dℓ_M/dt = w ℓ_opt. None for models solved in the explicit form only.
+    floors : dict
+        state name -> lower bound at the nodes that the model's equations need (the Hill-type drive, whose
+        force–velocity relation has a^-0.3: `HILL_DRIVE_FLOOR`).
     """
 
     name: str
@@ -339,6 +347,7 @@ class MuscleDynamics:
     scale: object
     activation_states: tuple = ()
     given_velocity: ca.Function = None
+    floors: dict = field(default_factory=dict)
 
     @property
     def n_states(self):
@@ -358,7 +367,8 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS) -> MuscleDynamic
     if model.rhs is None:
         raise ParameterError(f"model '{model.name}' has no moment-form right-hand side for the joint solve")
     options = options or ModelOptions(switch_width=SWITCH_WIDTH, pe_smoothing=PE_SMOOTHING)
-    settings = check_settings(settings).replace(u_min=0.0)
+    settings = check_settings(settings)
+    u_floor, settings = settings.u_min, settings.replace(u_min=0.0)
     names = tuple(model.state_names)
     chain = [names.index(s) for s in model.activation_states]
     i_l = names.index("l_ce")
@@ -382,22 +392,31 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS) -> MuscleDynamic
                                                                    s * p[layout.G3])]
         fibre = (dm_ce_force(q[1], p) + pe_force_newton(l_m, p)) * fibre_cosine(l_m, p)
         residual.append((se_force_newton(l_mt, l_m, p) - fibre) / p[layout.F_MAX])
+    hill_type = "Q1" not in names and model.muscle_class is None  # hill, cafac: the stage of models/stages.py
+    if hill_type:  # the Hill-type contraction driven by the last activation state: the fibre in isometric equilibrium
+        residual.append(hill_contraction_implicit(x[chain[-1]], x[i_l], l_mt, 0.0, p)[1])
     start = ca.Function(f"{model.name}_start", [x, u, l_mt, v_mt, p_sym], [ca.vertcat(*residual)])
-    given = None
-    if "Q1" in names:  # the DM stage driven by the last activation state: its implicit form (fibre velocity given)
-        w = ca.SX.sym("w")
-        explicit = model.rhs(x, p, u, l_mt, v_mt)
+    # the implicit form (fibre velocity given) of the contraction driven by the last activation state
+    w = ca.SX.sym("w")
+    explicit = model.rhs(x, p, u, l_mt, v_mt)
+    rates = None
+    if "Q1" in names:  # the DM stage: the force-rate compatibility a residual
         *contraction, mismatch = dm_contraction_implicit(x[chain[-1]], *q, l_m, l_mt, v_mt, w, p)
         rates = dict(zip(("Q0", "Q1", "Q2", "l_ce"), contraction))
-        given = ca.Function(f"{model.name}_given_velocity", [x, u, l_mt, v_mt, w, p_sym],
-                            [ca.vertcat(*(rates.get(nm, explicit[i]) for i, nm in enumerate(names))), mismatch])
+    elif hill_type:  # the Hill-type stage: the force equilibrium a residual
+        fibre_rate, mismatch = hill_contraction_implicit(x[chain[-1]], x[i_l], l_mt, w, p)
+        rates = {"l_ce": fibre_rate}
+    given = None if rates is None else ca.Function(
+        f"{model.name}_given_velocity", [x, u, l_mt, v_mt, w, p_sym],
+        [ca.vertcat(*(rates.get(nm, explicit[i]) for i, nm in enumerate(names))), mismatch])
 
     def scale(params):
         typical = {"l_ce": params.l_opt, "Q0": params.q_hat[0], "Q1": params.q_hat[1], "Q2": params.q_hat[2]}
         return np.array([typical.get(n, 1.0) for n in names])
 
+    floors = {names[chain[-1]]: HILL_DRIVE_FLOOR * u_floor} if hill_type else {}
     return MuscleDynamics(model.name, names, rhs, tendon, start, chain[-1], pack, scale,
-                          tuple(names[i] for i in chain), given)
+                          tuple(names[i] for i in chain), given, floors)
 
 
 def class_dynamics(params, settings=DEFAULT_SETTINGS) -> MuscleDynamics:
@@ -640,7 +659,8 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         opti.subject_to(opti.bounded(FREE_START_FLOOR, X[chain, 0], 1.0))
     opti.subject_to(opti.bounded(settings.u_min, ca.vec(U), 1.0))
     floors = STATE_FLOORS if state_floors else {"l_ce": STATE_FLOORS["l_ce"]}
-    lower = np.tile([floors.get(nm, -np.inf) for nm in dyn.state_names], M)
+    lower = np.concatenate([[max(floors.get(nm, -np.inf), d.floors.get(nm, -np.inf)) for nm in dyn.state_names]
+                            for d in dynamics])
     bounded = [int(i) for i in np.flatnonzero(np.isfinite(lower))]
     opti.subject_to(ca.vec(X[bounded, :]) >= ca.vec(ca.repmat(ca.DM(lower[bounded]), 1, N)))
     fibre = [k * n + dyn.state_names.index("l_ce") for k in range(M)]
@@ -680,13 +700,14 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     opti.set_initial(X, (xg.reshape(N, M * n) / scale).T)
     opti.set_initial(Xm, (xmg.reshape(N - 1, M * n) / scale).T)
     opti.set_initial(U, u_guess.T)
-    if formulation == "implicit":  # the fibre velocities of the forward guess
+    if formulation == "implicit":  # the fibre velocities of the forward guess, inside their bounds |W| ≤ v_max
         for var, states, u_at, lengths, speeds in ((W, xg, u_guess, l_n, v_n),
                                                    (Wm, xmg, 0.5 * (u_guess[:-1] + u_guess[1:]), l_m, v_m)):
             k = states.shape[0]
             rate = np.array(f_all.map(k)(ca.DM(states.reshape(k, M * n).T), ca.DM(u_at.T), ca.DM(lengths.T),
                                          ca.DM(speeds.T)))[fibre, :]
-            opti.set_initial(var, rate / l_opt[:, None])
+            v_top = np.array([p.v_max for p in params])[:, None]
+            opti.set_initial(var, np.clip(rate / l_opt[:, None], -v_top, v_top))
     force_guess = np.array(force_all.map(N)(ca.DM(xg.reshape(N, M * n).T), ca.DM(l_n.T),
                                             ca.DM(v_n.T))).reshape(M, N).T
     opti.set_initial(R, ((moments - np.einsum("nmc,nm->nc", arms, force_guess)) / rms).T)

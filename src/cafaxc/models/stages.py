@@ -9,7 +9,7 @@ from ..equations.activation import excitation_floor, first_order_rate
 from ..equations.compatibility import compatibility_terms
 from ..equations.crossbridge import dm_kinetics, dm_moment_rates, rate_scale
 from ..equations.elements import force_length, pe_force, pe_stiffness, se_force_given_exp, se_stiffness_given_exp
-from ..equations.hill import hill_velocity
+from ..equations.hill import hill_force_given_velocity, hill_velocity
 from ..equations.pennation import pennation_cosine, pennation_tan2
 from ..ops import fmax, where
 from .layout import (
@@ -89,6 +89,20 @@ def hill_contraction(a, l_m, l_mt, p):
     v = hill_velocity(a, force, overlap(l_m, p), p[V_MAX], p[HILL_CURVATURE], p[HILL_ASYMPTOTE],
                       p[HILL_SLOPE], p[HILL_GUARD])
     return v * p[L_OPT]
+
+
+@register_jitable
+def hill_contraction_implicit(a, l_m, l_mt, v_n, p):
+    """(dℓ_M/dt, residual) of the Hill-type model with the normalised fibre velocity ṽ_M = ``v_n`` (ℓ_opt/s) given:
+    the force equilibrium F_CE/F_max − a·y(ṽ_M) (dimensionless; F_CE of `hill_ce_force`, y of
+    `hill_force_given_velocity` at F_i = f_L(ℓ_M), blended over the smooth switch width p[SWITCH_WIDTH]), zero
+    exactly where `hill_contraction` gives dℓ_M/dt = ṽ_M ℓ_opt (for p[SWITCH_WIDTH] = 0, below the eccentric guard).
+    The implicit form of the joint solve (De Groote et al. 2016): no division by the activation, no kink at
+    isometric."""
+    force = hill_ce_force(l_mt, l_m, p) / p[F_MAX]
+    y = hill_force_given_velocity(a, v_n, overlap(l_m, p), p[V_MAX], p[HILL_CURVATURE], p[HILL_ASYMPTOTE],
+                                  p[HILL_SLOPE], p[SWITCH_WIDTH])
+    return v_n * p[L_OPT], force - fmax(a, 1e-12) * y
 
 
 @register_jitable

@@ -39,7 +39,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'cadf0e9dc10a3ffe',
     'models/own_curves.py': '3054d561ef824729',
-    'models/stages.py': '6b2761f3abebc1e8',
+    'models/stages.py': 'f65d517333d97025',
     'ops.py': 'd2d0613e8d4c8262',
 }
 BOUND = ()  # names the loader binds (values without a source form)

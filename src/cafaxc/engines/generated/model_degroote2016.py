@@ -34,7 +34,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
     'models/degroote.py': 'e83357bd76efa0cc',
-    'models/stages.py': '6b2761f3abebc1e8',
+    'models/stages.py': 'f65d517333d97025',
     'ops.py': 'd2d0613e8d4c8262',
 }
 BOUND = ()  # names the loader binds (values without a source form)

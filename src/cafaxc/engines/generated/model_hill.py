@@ -30,11 +30,11 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'engines/kernel_specs.py': 'fe08ce91a1bdd6da',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/elements.py': 'd7f065ff659bb4b2',
-    'equations/hill.py': '9235e731d0aed3e0',
+    'equations/hill.py': '0362cb9bf0a912f7',
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
     'models/catalog.py': 'caac419be6409e0d',
-    'models/stages.py': '6b2761f3abebc1e8',
+    'models/stages.py': 'f65d517333d97025',
     'ops.py': 'd2d0613e8d4c8262',
 }
 BOUND = ()  # names the loader binds (values without a source form)

@@ -31,12 +31,12 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/bezier.py': '14ebdd2e79caa5e5',
     'equations/degroote.py': '12a41e18673773f2',
     'equations/elements.py': 'd7f065ff659bb4b2',
-    'equations/hill.py': '9235e731d0aed3e0',
+    'equations/hill.py': '0362cb9bf0a912f7',
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'cadf0e9dc10a3ffe',
     'models/own_curves.py': '3054d561ef824729',
-    'models/stages.py': '6b2761f3abebc1e8',
+    'models/stages.py': 'f65d517333d97025',
     'ops.py': 'd2d0613e8d4c8262',
 }
 BOUND = ()  # names the loader binds (values without a source form)

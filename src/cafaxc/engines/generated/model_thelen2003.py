@@ -32,7 +32,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'cadf0e9dc10a3ffe',
     'models/class_parameters.py': 'ad4c548b5e4f92b8',
-    'models/stages.py': '6b2761f3abebc1e8',
+    'models/stages.py': 'f65d517333d97025',
     'models/thelen.py': '8a07b47c121e3a28',
     'ops.py': 'd2d0613e8d4c8262',
 }

@@ -32,12 +32,13 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/crossbridge.py': '6115e80faab17eb3',
     'equations/elements.py': 'd7f065ff659bb4b2',
     'equations/energetics.py': 'c06448fe62324294',
-    'equations/hill.py': '9235e731d0aed3e0',
+    'equations/hill.py': '0362cb9bf0a912f7',
     'equations/pennation.py': '31fead14f3417535',
-    'models/stages.py': '6b2761f3abebc1e8',
+    'models/stages.py': 'f65d517333d97025',
     'ops.py': 'd2d0613e8d4c8262',
 }
 BOUND = ()  # names the loader binds (values without a source form)
+ACTIVATION_EXPONENT = 0.3
 ACTIVE_HI = 2.0
 ACTIVE_LO = -1.0
 F1 = 17
@@ -50,6 +51,7 @@ G2 = 19
 G3 = 20
 GAMMA = 15
 GRID_EXHAUSTED = 4
+ISO_FLOOR = 1e-09
 L_OPT = 1
 MAXIMAL = 29
 MIN_COSINE = 0.1
@@ -63,6 +65,7 @@ PENNATION_H = 34
 PE_MAX = 9
 PE_SLACK = 8
 PE_WIDTH = 35
+POLE_MARGIN = 0.9
 Q0_FLOOR = 1e-06
 Q1_MAX = 25
 SE_EXP_SHAPE = 36
@@ -626,25 +629,39 @@ def lichtwark_table(act, f_l, v_norm, t_stim, labile, v_max, curvature, asymptot
     out = empty((3, act.size))
     for i in range(act.size):
         v_norm__1 = v_norm[i]
-        conc__1 = curvature * (v_max + v_norm__1) / (v_max * curvature - v_norm__1)
-        slope__1 = v_max * curvature * ipow(asymptote - 1.0, 2) / (slope_factor * (1.0 + curvature))
-        ecc__1 = asymptote - 1.0 / (v_norm__1 / slope__1 + 1.0 / (asymptote - 1.0))
-        return__1 = where(v_norm__1 < 0.0, fmax(conc__1, 0.0), ecc__1)
+        a__2 = 1.0
+        a__2 = fmax(a__2, 1e-12)
+        f_i__2 = fmax(1.0, ISO_FLOOR)
+        curv_a__2 = curvature * a__2 ** (-ACTIVATION_EXPONENT)
+        ce__2 = v_max * curvature * ipow(f_i__2, 2) * ipow(asymptote - 1.0, 2) / (slope_factor * (f_i__2 + curv_a__2))
+        if 0.0 > 0.0:
+            v_c__2 = fmin(v_norm__1, POLE_MARGIN * v_max * curvature)
+            v_e__2 = fmax(v_norm__1, -POLE_MARGIN * ce__2 / (f_i__2 * (asymptote - 1.0)))
+        else:
+            v_c__2 = fmin(v_norm__1, 0.0)
+            v_e__2 = fmax(v_norm__1, 0.0)
+        conc__2 = (v_max * curvature * f_i__2 + v_c__2 * curv_a__2) / (v_max * curvature - v_c__2)
+        ecc__2 = f_i__2 * asymptote - 1.0 / (v_e__2 / ce__2 + 1.0 / (f_i__2 * (asymptote - 1.0)))
+        if 0.0 > 0.0:
+            return__2 = conc__2 + (ecc__2 - conc__2) * 0.5 * (1.0 + tanh(v_norm__1 / (0.0 * curvature * v_max)))
+        else:
+            return__2 = where(v_norm__1 < 0.0, conc__2, ecc__2)
+        return__1 = fmax(return__2, 0.0)
         g = return__1
         if labile:
-            t_stim__2 = t_stim[i]
-            return__2 = 0.8 * exp(-0.72 * t_stim__2) + 0.175 * exp(-0.022 * t_stim__2)
-            gamma = return__2
+            t_stim__3 = t_stim[i]
+            return__3 = 0.8 * exp(-0.72 * t_stim__3) + 0.175 * exp(-0.022 * t_stim__3)
+            gamma = return__3
         else:
             gamma = 1.0
-        a__3 = act[i]
-        f_l__3 = f_l[i]
-        v_norm__3 = v_norm[i]
-        stable__3 = gamma * v_max / (curvature_g * curvature_g)
-        v__3 = -v_norm__3
-        hm__3 = where(v__3 > 0.0, stable__3, stable__3 * (0.3 + 0.7 * exp(-7.0 * v_max * (g - 1.0))))
-        hs__3 = where(v__3 > 0.0, v__3 / curvature_g, -0.5 * g * v__3)
-        scale__3 = f_max * l_opt
-        return__3 = (0.3 * a__3 * hm__3 * scale__3, 0.7 * a__3 * f_l__3 * hm__3 * scale__3, a__3 * f_l__3 * hs__3 * scale__3)
-        out[0, i], out[1, i], out[2, i] = return__3
+        a__4 = act[i]
+        f_l__4 = f_l[i]
+        v_norm__4 = v_norm[i]
+        stable__4 = gamma * v_max / (curvature_g * curvature_g)
+        v__4 = -v_norm__4
+        hm__4 = where(v__4 > 0.0, stable__4, stable__4 * (0.3 + 0.7 * exp(-7.0 * v_max * (g - 1.0))))
+        hs__4 = where(v__4 > 0.0, v__4 / curvature_g, -0.5 * g * v__4)
+        scale__4 = f_max * l_opt
+        return__4 = (0.3 * a__4 * hm__4 * scale__4, 0.7 * a__4 * f_l__4 * hm__4 * scale__4, a__4 * f_l__4 * hs__4 * scale__4)
+        out[0, i], out[1, i], out[2, i] = return__4
     return out
