@@ -72,6 +72,18 @@ def write_walk(path, data, rows=None, overwrite=True):
     return write_storage(path, t, columns, name="Coordinates", in_degrees=True, overwrite=overwrite)
 
 
+def print_violations(solution, count):
+    """Print the ``count`` muscles with the largest constraint violation (kind, time) and the worst nodes."""
+    v = solution.violations
+    print(f"largest constraint violations per muscle ({solution.status}):", file=sys.stderr)
+    for m, (value, kind, at) in list(v.per_muscle().items())[:count]:
+        print(f"  {m:16s} {value:10.3g}  {kind:15s} t = {at:.3f} s", file=sys.stderr)
+    nodes = v.per_node()
+    worst = np.argsort(nodes)[::-1][:count]
+    print("  worst nodes: " + ", ".join(f"{v.t[i]:.2f} s ({nodes[i]:.2g})" for i in worst), file=sys.stderr)
+    print(f"  balance: largest {v.balance.max():.3g} (of a coordinate's ID RMS)", file=sys.stderr, flush=True)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--data", help="data directory (default: CAFAXC_DATA, then ../shared/data)")
@@ -84,6 +96,10 @@ def main():
     ap.add_argument("--dt", type=float, default=0.02, help="node spacing of the joint solve, s")
     ap.add_argument("--work", help="folder for the motion (default: a temporary folder)")
     ap.add_argument("--verbose", action="store_true", help="IPOPT's iteration output")
+    ap.add_argument("--max-iterations", type=int, default=1000, help="IPOPT's iteration limit per solve")
+    ap.add_argument("--diagnose", type=int, default=0, metavar="K",
+                    help="after each joint solve, print the K muscles whose constraints are violated most at the "
+                         "returned point (IPOPT's last iterate when not converged), with the kind and time")
     args = ap.parse_args()
     data = resolve_data_dir(args.data)
     if data is None:
@@ -110,7 +126,7 @@ def main():
             options.update(state_floors=args.state_floors, initial_activation=args.initial_activation)
         clock, cpu = time.perf_counter(), time.process_time()
         result = solve(osim, motion, dt=args.dt, ipopt_options={"max_cpu_time": args.max_cpu}, verbose=args.verbose,
-                       **options, **common)
+                       max_iterations=args.max_iterations, **options, **common)
         seconds, cpu = time.perf_counter() - clock, time.process_time() - cpu
         s = result.solution
         worst = max(s.reserve_fraction().items(), key=lambda kv: kv[1])
@@ -118,6 +134,8 @@ def main():
         print(f"{model}: {seconds:.2f} s ({cpu:.2f} s of CPU), converged {result.converged} ({s.status}), "
               f"{s.iterations} iterations, largest reserve {100 * worst[1]:.2f} % of ID RMS ({worst[0]})",
               file=sys.stderr, flush=True)
+        if args.diagnose and s.violations is not None:
+            print_violations(s, args.diagnose)
     print(f"| workload (Rajagopal 2016 right leg, {len(first.solution.muscles)} muscles, {len(LEG)} coordinates, "
           f"cycle {T0}–{T1} s) | wall s | CPU s | converged | iterations | max reserve / ID RMS |")
     print("|---|---|---|---|---|---|")

@@ -232,3 +232,27 @@ def test_a_free_first_node_solves_back_a_window_cut_out_of_a_movement():
     steady_error, steady_reserve = misses(steady, 0.05, 0.15)
     assert steady_error > 3 * misses(free, 0.05, 0.15)[0] and steady_reserve > 0.01, (steady_error, steady_reserve)
     assert np.all(np.abs(free.balance_residual()) <= 1e-6 * scale)
+
+
+def test_constraint_violations_of_an_unconverged_solve_name_the_muscle_node_and_kind():
+    # stopped after 3 iterations: the reported violations are those of the returned point, evaluated independently
+    # (the balance from the returned forces and reserves, the first node's consistency from MuscleDynamics.start)
+    from cafaxc.control.redundancy import dynamics_of
+
+    problem, _ = _two_joint_problem("cafaxc")
+    sol = solve_joints(problem, "cafaxc", dt=0.02, reserve_weight=1e4, max_iterations=3)
+    assert not sol.converged
+    v = sol.violations
+    scale = np.sqrt(np.mean(sol.moments ** 2, axis=0))
+    np.testing.assert_allclose(v.balance, np.abs(sol.balance_residual()) / scale, rtol=1e-9, atol=1e-12)
+    dyn = dynamics_of("cafaxc")
+    l_mt, v_mt, _, _ = problem.at(sol.t[:1])
+    for k, p in enumerate(problem.params):
+        start = np.abs(np.array(dyn.start(sol.states[0, k], sol.excitation[0, k], l_mt[0, k], v_mt[0, k],
+                                          dyn.pack(p))).ravel())
+        assert v.muscle["start"][0, k] == pytest.approx(start.max(), rel=1e-6)
+        assert np.all(v.muscle["start"][1:, k] == 0.0)
+    worst = v.worst(1)[0]
+    ranked = v.per_muscle()
+    assert worst[0] > 0.1 and worst[2] == next(iter(ranked)) and ranked[worst[2]][0] == worst[0]
+    assert np.allclose(v.per_node().max(), worst[0])

@@ -156,6 +156,9 @@ class JointSolution:
         Wall time of the solve (set-up and IPOPT), s.
     emg_scale : dict
         muscle -> fitted EMG scale, when EMG was tracked.
+    violations : ConstraintViolations or None
+        How far the returned point (IPOPT's last iterate when not converged) is from each constraint, per muscle,
+        node and kind (joint solves only).
     """
 
     t: np.ndarray
@@ -175,6 +178,7 @@ class JointSolution:
     iterations: int
     seconds: float
     emg_scale: dict = field(default_factory=dict)
+    violations: object = None
 
     def balance_residual(self):
         """Σ moment arm × tendon force + reserve − moment at every node and coordinate, (N, C)."""
@@ -199,6 +203,100 @@ class JointSolution:
         return {c: float(np.sqrt(np.mean(self.reserves[:, j] ** 2)) / max(np.sqrt(np.mean(self.moments[:, j] ** 2)),
                                                                          1e-12))
                 for j, c in enumerate(self.coordinates)}
+
+
+@dataclass
+class ConstraintViolations:
+    """Constraint violations of a joint solve's returned point, by kind, muscle and node: where an unconverged
+    solve's infeasibility sits.
+
+    Each violation is max(lower − g, g − upper, 0) of one constraint row g in the problem's own scaling (states
+    divided by `MuscleDynamics.scale`, contraction residuals in F_max/s, balances divided by the coordinate's ID
+    RMS); a row of an interval (collocation defect, mid-point) counts for both of its nodes.
+
+    Attributes
+    ----------
+    t : ndarray (N,)
+        Node times, s.
+    muscles, coordinates : tuple of str
+    muscle : dict
+        kind -> (N, M) largest violation of that kind per node and muscle (kinds: ``"dynamics"`` the
+        Hermite–Simpson defects, ``"contraction"`` the implicit form's residual, ``"fibre velocity"``,
+        ``"start"`` the first node's consistency, ``"state floor"``, ``"excitation"``).
+    balance : ndarray (N, C)
+        Violation of Σ r F + τ = M per node and coordinate (in units of the coordinate's ID RMS).
+    """
+
+    t: np.ndarray
+    muscles: tuple
+    coordinates: tuple
+    muscle: dict
+    balance: np.ndarray
+
+    def per_muscle(self):
+        """muscle -> (largest violation, its kind, its time s), largest first."""
+        rows = []
+        for k, m in enumerate(self.muscles):
+            kind, value = max(((kd, float(v[:, k].max())) for kd, v in self.muscle.items()), key=lambda kv: kv[1])
+            rows.append((m, value, kind, float(self.t[int(np.argmax(self.muscle[kind][:, k]))])))
+        return {m: (v, kd, tt) for m, v, kd, tt in sorted(rows, key=lambda r: -r[1])}
+
+    def per_node(self):
+        """(N,) largest violation of any constraint at each node."""
+        return np.max([v.max(axis=1) for v in self.muscle.values()] + [self.balance.max(axis=1)], axis=0)
+
+    def worst(self, count=10):
+        """The ``count`` largest violations as (value, kind, muscle or coordinate, time s), largest first."""
+        entries = [(float(v[i, k]), kind, self.muscles[k], float(self.t[i]))
+                   for kind, v in self.muscle.items() for i, k in zip(*np.nonzero(v))]
+        entries += [(float(self.balance[i, j]), "balance", self.coordinates[j], float(self.t[i]))
+                    for i, j in zip(*np.nonzero(self.balance))]
+        return sorted(entries, key=lambda e: -e[0])[:count]
+
+
+def _violations(values, lower, upper, blocks, t, muscles, coordinates, start_rows):
+    """`ConstraintViolations` from the constraint values and bounds of an Opti problem and ``blocks``:
+    (kind, first row, last row + 1, layout) with layout ``"intervals"`` ((rows per interval, N−1) column-major, each
+    muscle's rows given by the number of rows per muscle), ``"nodes"`` ((M, N) column-major), ``"mids"`` ((M, N−1)),
+    ``"both"`` (M × (2N−1), nodes then mid-points, row-major by muscle), ``"balance"`` ((1, N) of coordinate j),
+    ``"start"`` (rows of muscle ``start_rows[r]``), ``"states"`` (rows × N column-major of the muscle's states)."""
+    values, lower, upper = (np.asarray(a, float).ravel() for a in (values, lower, upper))
+    gap = np.maximum(np.maximum(lower - values, values - upper), 0.0)
+    N, M = t.size, len(muscles)
+    out = {}
+    balance = np.zeros((N, len(coordinates)))
+
+    def add(kind, per_node):
+        out[kind] = np.maximum(out.get(kind, np.zeros((N, M))), per_node)
+
+    def both_ends(per_interval):  # (N−1, M) -> (N, M): an interval's row counts for its two nodes
+        ends = np.zeros((N, M))
+        ends[:-1] = per_interval
+        ends[1:] = np.maximum(ends[1:], per_interval)
+        return ends
+
+    for kind, first, last, layout, extra in blocks:
+        g = gap[first:last]
+        if layout == "intervals":  # extra: rows per muscle (each interval: mid then step, muscle by muscle)
+            add(kind, both_ends(g.reshape(N - 1, 2, M, extra).max(axis=(1, 3))))
+        elif layout == "nodes":
+            add(kind, g.reshape(N, M))
+        elif layout == "mids":
+            add(kind, both_ends(g.reshape(N - 1, M)))
+        elif layout == "both":
+            v = g.reshape(2 * N - 1, M)
+            add(kind, np.maximum(v[:N], both_ends(v[N:])))
+        elif layout == "balance":
+            balance[:, extra] = np.maximum(balance[:, extra], g)
+        elif layout == "start":
+            first_node = np.zeros((N, M))
+            np.maximum.at(first_node[0], np.asarray(start_rows), g)
+            add(kind, first_node)
+        elif layout == "states":  # extra: the muscle of each bounded state row
+            v = np.zeros((N, M))
+            np.maximum.at(v, (np.repeat(np.arange(N), len(extra)), np.tile(extra, N)), g)
+            add(kind, v)
+    return ConstraintViolations(t, tuple(muscles), tuple(coordinates), out, balance)
 
 
 def onset(t, signal, fraction=0.5):
@@ -612,6 +710,11 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     node_args, mid_args = [(l_n[i], v_n[i]) for i in range(N)], [(l_m[i], v_m[i]) for i in range(N - 1)]
     S = ca.DM(scale)
     v_limit = ca.DM(np.array([p.v_max for p in params]))  # normalised: |dℓ_M/dt| ≤ v_max ℓ_opt
+    blocks = []  # (kind, first row, last row + 1, layout, extra) of the constraints, for `_violations`
+
+    def mark(kind, first, layout, extra=None):
+        blocks.append((kind, first, opti.ng, layout, extra))
+
     if formulation == "implicit":
         # De Groote et al. 2016's implicit form: the normalised fibre velocity W a variable at every node and
         # mid-point, the contraction's residual (the force-rate compatibility, not divided by its stiffness) a
@@ -619,30 +722,50 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         given_rhs, mismatch = given
         W, Wm = opti.variable(M, N), opti.variable(M, N - 1)
         Um = 0.5 * (U[:, :-1] + U[:, 1:])
+        first = opti.ng
         Xm = hermite_simpson(opti, given_rhs, X, ca.vertcat(U, W), h, scale, node_args=node_args,
                              mid_args=mid_args, mid_controls=ca.vertcat(Um, Wm))
+        mark("dynamics", first, "intervals", n)
+        first = opti.ng
         opti.subject_to(mismatch.map(N)(ca.repmat(S, 1, N) * X, U, ca.DM(l_n.T), ca.DM(v_n.T), W) == 0)
+        mark("contraction", first, "nodes")
+        first = opti.ng
         opti.subject_to(mismatch.map(N - 1)(ca.repmat(S, 1, N - 1) * Xm, Um, ca.DM(l_m.T), ca.DM(v_m.T), Wm) == 0)
+        mark("contraction", first, "mids")
+        first = opti.ng
         opti.subject_to(opti.bounded(-1.0, ca.vec(ca.horzcat(W, Wm) / ca.repmat(v_limit, 1, 2 * N - 1)), 1.0))
+        mark("fibre velocity", first, "both")
     else:
+        first = opti.ng
         Xm = hermite_simpson(opti, f_all, X, U, h, scale, node_args=node_args, mid_args=mid_args)
+        mark("dynamics", first, "intervals", n)
     F = force_all.map(N)(ca.repmat(S, 1, N) * X, ca.DM(l_n.T), ca.DM(v_n.T))  # (M, N) tendon forces, N
     rms = _reserve_scale(moments)
     for j in range(C):
         r_j = ca.DM(arms[:, :, j].T)  # (M, N)
+        first = opti.ng
         opti.subject_to(ca.sum1(r_j * F) / rms[j] + R[j, :] == ca.DM((moments[:, j] / rms[j]).reshape(1, -1)))
+        mark("balance", first, "balance", j)
     x0 = X[:, 0] * S
+    first = opti.ng
     if initial_activation == "steady":
         opti.subject_to(start_all(x0, U[:, 0], ca.DM(l_n[0]), ca.DM(v_n[0])) == 0)
+        start_rows = _start_rows(dynamics, False)
     else:  # the activation chain free in [FREE_START_FLOOR, 1] at the first node, the contraction consistent with it
         opti.subject_to(free_start_all(x0, U[:, 0], ca.DM(l_n[0]), ca.DM(v_n[0])) == 0)
         chain = [k * n + dyn.state_names.index(a) for k in range(M) for a in dyn.activation_states]
         opti.subject_to(opti.bounded(FREE_START_FLOOR, X[chain, 0], 1.0))
+        start_rows = _start_rows(dynamics, True) + [i // n for i in chain]
+    mark("start", first, "start")
+    first = opti.ng
     opti.subject_to(opti.bounded(settings.u_min, ca.vec(U), 1.0))
+    mark("excitation", first, "nodes")
     floors = STATE_FLOORS if state_floors else {"l_ce": STATE_FLOORS["l_ce"]}
     lower = np.tile([floors.get(nm, -np.inf) for nm in dyn.state_names], M)
     bounded = [int(i) for i in np.flatnonzero(np.isfinite(lower))]
+    first = opti.ng
     opti.subject_to(ca.vec(X[bounded, :]) >= ca.vec(ca.repmat(ca.DM(lower[bounded]), 1, N)))
+    mark("state floor", first, "states", np.array(bounded) // n)
     fibre = [k * n + dyn.state_names.index("l_ce") for k in range(M)]
     l_opt = np.array([p.l_opt for p in params])
     if formulation == "explicit":
@@ -650,7 +773,9 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         # near-singular regions (the Hill eccentric asymptote, a fibre with slack tendon at rest) where the fibre
         # velocity of the explicit dynamics grows without bound
         rates = f_all.map(N)(ca.repmat(S, 1, N) * X, U, ca.DM(l_n.T), ca.DM(v_n.T))[fibre, :]
+        first = opti.ng
         opti.subject_to(opti.bounded(-1.0, ca.vec(rates / ca.repmat(v_limit * ca.DM(l_opt), 1, N)), 1.0))
+        mark("fibre velocity", first, "nodes")
     weights = np.zeros(N)
     weights[:-1] += h / 2
     weights[1:] += h / 2
@@ -710,9 +835,21 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         values = np.atleast_1d(np.array(sol.value(emg_scale)).ravel())
         scales = dict(zip(tracked[1], (float(v) for v in values)))
     name = dyn.name if len({d.name for d in dynamics}) == 1 and model != "opensim" else "opensim"
+    violations = _violations(sol.value(opti.g), sol.value(opti.lbg), sol.value(opti.ubg), blocks, t,
+                             problem.muscles, problem.coordinates, start_rows)
     return JointSolution(t, name, tuple(problem.muscles), tuple(problem.coordinates), u, x[:, :, dyn.drive], x,
                          dyn.state_names, force, reserves, moments, arms, status, success, iterations,
-                         time.perf_counter() - clock, scales)
+                         time.perf_counter() - clock, scales, violations)
+
+
+def _start_rows(dynamics, free):
+    """The muscle of each row of the stacked start residuals (`_stacked`: group by group, muscle by muscle);
+    ``free``: without the activation chain's rows."""
+    rows = []
+    for d, members in _groups(dynamics):
+        count = d.start.size1_out(0) - (len(d.activation_states) if free else 0)
+        rows += [k for k in members for _ in range(count)]
+    return rows
 
 
 def _forward_guess(dynamics, params, t, u, l_nodes, l_mids, settings):
