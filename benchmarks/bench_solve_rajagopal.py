@@ -72,6 +72,18 @@ def write_walk(path, data, rows=None, overwrite=True):
     return write_storage(path, t, columns, name="Coordinates", in_degrees=True, overwrite=overwrite)
 
 
+def short_fibres(osim, motion, muscles):
+    """muscle -> (smallest resting fibre / l_opt, time s) of the ``muscles`` whose resting fibre leaves the
+    force-length range in the cycle (`cafaxc.opensim.rest_fibre.below_overlap`; geometry from the cache)."""
+    from cafaxc.opensim.geometry import geometry_from_opensim
+    from cafaxc.opensim.rest_fibre import below_overlap
+
+    model = import_model(osim)
+    geometry = geometry_from_opensim(model.path, motion, list(model.muscles), model.coordinates)
+    return below_overlap({m: model.muscles[m] for m in muscles}, geometry.time,
+                         {m: geometry.lengths[:, geometry.muscles.index(m)] for m in muscles}, T0, T1)
+
+
 def print_violations(solution, count):
     """Print the ``count`` muscles with the largest constraint violation (kind, time) and the worst nodes."""
     v = solution.violations
@@ -96,6 +108,11 @@ def main():
     ap.add_argument("--dt", type=float, default=0.02, help="node spacing of the joint solve, s")
     ap.add_argument("--work", help="folder for the motion (default: a temporary folder)")
     ap.add_argument("--verbose", action="store_true", help="IPOPT's iteration output")
+    ap.add_argument("--velocity-weight", type=float, default=0.0,
+                    help="cafaxc/dm: weight of the fibre velocities in the cost (solve_joints velocity_weight)")
+    ap.add_argument("--keep-all", action="store_true",
+                    help="cafaxc/dm: keep the muscles whose resting fibre leaves the force-length range (by default "
+                         "they are left out of those rows, each named with a sentence)")
     ap.add_argument("--max-iterations", type=int, default=1000, help="IPOPT's iteration limit per solve")
     ap.add_argument("--diagnose", type=int, default=0, metavar="K",
                     help="after each joint solve, print the K muscles whose constraints are violated most at the "
@@ -120,10 +137,18 @@ def main():
           f"out: {', '.join(first.left_out)}", file=sys.stderr, flush=True)
     rows = {}
     degroote = moco_muscles(import_model(osim))
+    dropped = short_fibres(osim, motion, first.solution.muscles)
+    for m, (value, at) in dropped.items():
+        print(f"cafaxc/dm rows: {m} left out: its resting fibre reaches {value:.3g} l_opt at {at:.3f} s, below its "
+              "force-length range (no active force, the cross-bridge moments vanish; the joint solve stalls on it)"
+              + (" -- kept (--keep-all)" if args.keep_all else ""), file=sys.stderr, flush=True)
     for model in args.models.split(","):
         options = dict(model="opensim", native=degroote) if model == "degroote" else dict(model=model)
         if model in ("cafaxc", "dm"):
-            options.update(state_floors=args.state_floors, initial_activation=args.initial_activation)
+            if dropped and not args.keep_all:
+                options["muscles"] = [m for m in first.solution.muscles if m not in dropped]
+            options.update(state_floors=args.state_floors, initial_activation=args.initial_activation,
+                           velocity_weight=args.velocity_weight)
         clock, cpu = time.perf_counter(), time.process_time()
         result = solve(osim, motion, dt=args.dt, ipopt_options={"max_cpu_time": args.max_cpu}, verbose=args.verbose,
                        max_iterations=args.max_iterations, **options, **common)

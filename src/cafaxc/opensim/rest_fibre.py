@@ -78,3 +78,24 @@ def check_paths(params, time, lengths, start, end, *, allow_unphysical=False):
         warnings.warn(f"muscle '{name}': its resting fibre (MTU length minus tendon slack length) is {where}, "
                       f"{fibre[worst]:.4g} l_opt at t = {t[worst]:.6g} s, outside [{lo:g}, {hi:g}] l_opt{first_note}; "
                       f"OpenSim runs it and so does cafaxc; {ADVICE}", UserWarning, stacklevel=3)
+
+
+def below_overlap(params, time, lengths, start, end):
+    """Muscles whose resting fibre drops below the force–length range, (1 − W) ℓ_opt, in the window [start, end] s.
+
+    There the muscle makes no active force whatever its activation (the fibre outside the filament overlap, or
+    its tendon slack), and the cross-bridge moments of CaFaXC and DM collapse to zero, where their closure is
+    singular: a joint solve stalls on such a muscle (Rajagopal 2016's semimem_r in swing, 0.23 ℓ_opt).
+
+    Parameters are those of `check_paths`. Returns muscle -> (smallest resting fibre / ℓ_opt, its time s), in the
+    order of ``params``.
+    """
+    time = np.asarray(time, float)
+    inside = (time >= start) & (time <= end)
+    out = {}
+    for name, p in params.items():
+        fibre = rest_fibre(p, np.asarray(lengths[name], float)[inside])
+        k = int(np.argmin(fibre))
+        if fibre[k] < 1.0 - p.fl_width:
+            out[name] = (float(fibre[k]), float(time[inside][k]))
+    return out

@@ -13,12 +13,13 @@ import dataclasses
 import json
 import math
 import time
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from .rest_fibre import check_paths
+from .rest_fibre import below_overlap, check_paths
 from ..data import DataError
 from ..parameters import ParameterError
 from .geometry import SPAN_THRESHOLD, geometry_from_opensim, read_moments
@@ -244,7 +245,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
           coordinates=None, emg=None, emg_map=None, t0=None, t1=None, dt=0.01, cost="excitation2", reserve_weight=None,
           base="human-quadriceps", cache_dir=None, max_iterations=1000, tolerance=1e-6, verbose=False,
           native=None, ipopt_options=None, state_floors=False, formulation=None,
-          initial_activation="steady", id_lowpass=DEFAULT_LOWPASS_HZ) -> SolveResult:
+          initial_activation="steady", id_lowpass=DEFAULT_LOWPASS_HZ, velocity_weight=0.0) -> SolveResult:
     """The excitations of an OpenSim model's muscles for a motion, solved jointly at the joints.
 
     Parameters
@@ -291,6 +292,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         As in `cafaxc.control.redundancy.solve_joints` (implicit by default for CaFaXC and DM).
     initial_activation : {"steady", "free"}
         As in `cafaxc.control.redundancy.solve_joints` (``"free"``: the muscles enter the window active).
+    velocity_weight : float
+        As in `cafaxc.control.redundancy.solve_joints` (the implicit form's fibre velocities in the cost; 0: none).
     id_lowpass : float or None
         Low-pass cut-off (Hz) of the coordinates in OpenSim's inverse dynamics (with ``external_loads`` only); the
         default 6 Hz is that of the example's ``walk_Setup_ID.xml``.
@@ -356,6 +359,15 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     # a resting fibre outside the usual range is the model's geometry: a warning naming muscle, time and value
     check_paths({m: everything.muscles[m] for m in chosen}, geometry.time,
                 {m: geometry.lengths[:, r] for m, r in zip(chosen, rows)}, lo, hi)
+    if model in ("cafaxc", "dm"):  # the cross-bridge moments vanish there: the joint solve stalls (measured)
+        for m, (value, at) in below_overlap({m: everything.muscles[m] for m in chosen}, geometry.time,
+                                            {m: geometry.lengths[:, r] for m, r in zip(chosen, rows)}, lo,
+                                            hi).items():
+            warnings.warn(f"muscle '{m}': its resting fibre reaches {value:.3g} l_opt at t = {at:.4g} s, below its "
+                          f"force-length range ({1 - everything.muscles[m].fl_width:.3g} l_opt), where it makes no "
+                          f"active force and its cross-bridge moments vanish; the {model} joint solve stalls on such "
+                          "a muscle: leave it out (muscles=...) if the solve does not converge", UserWarning,
+                          stacklevel=2)
     cols = [geometry.coordinates.index(c) for c in balanced]
     problem = redundancy.JointProblem(
         geometry.time, tuple(chosen), tuple(everything.muscles[m] for m in chosen), geometry.lengths[:, rows],
@@ -374,7 +386,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                                            emg=envelopes or None, guess=guess, tolerance=tolerance,
                                            max_iterations=max_iterations, ipopt_options=ipopt_options, verbose=verbose,
                                            state_floors=state_floors, formulation=formulation,
-                                           initial_activation=initial_activation)
+                                           initial_activation=initial_activation, velocity_weight=velocity_weight)
         solution.seconds = time.perf_counter() - clock
     report = {}
     for m, (et, ev) in envelopes.items():
