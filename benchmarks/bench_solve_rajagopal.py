@@ -108,8 +108,6 @@ def main():
     ap.add_argument("--dt", type=float, default=0.02, help="node spacing of the joint solve, s")
     ap.add_argument("--work", help="folder for the motion (default: a temporary folder)")
     ap.add_argument("--verbose", action="store_true", help="IPOPT's iteration output")
-    ap.add_argument("--velocity-weight", type=float, default=0.0,
-                    help="cafaxc/dm: weight of the fibre velocities in the cost (solve_joints velocity_weight)")
     ap.add_argument("--keep-all", action="store_true",
                     help="cafaxc/dm: keep the muscles whose resting fibre leaves the force-length range (by default "
                          "they are left out of those rows, each named with a sentence)")
@@ -147,8 +145,7 @@ def main():
         if model in ("cafaxc", "dm"):
             if dropped and not args.keep_all:
                 options["muscles"] = [m for m in first.solution.muscles if m not in dropped]
-            options.update(state_floors=args.state_floors, initial_activation=args.initial_activation,
-                           velocity_weight=args.velocity_weight)
+            options.update(state_floors=args.state_floors, initial_activation=args.initial_activation)
         clock, cpu = time.perf_counter(), time.process_time()
         result = solve(osim, motion, dt=args.dt, ipopt_options={"max_cpu_time": args.max_cpu}, verbose=args.verbose,
                        max_iterations=args.max_iterations, **options, **common)

@@ -615,8 +615,7 @@ def _stacked(dynamics, packed):
 def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None, cost="excitation2", reserve_weight=RESERVE_WEIGHT,
                  smoothing=SMOOTHING, emg=None, emg_weight=EMG_WEIGHT, guess=None, tolerance=1e-6, max_iterations=1000,
                  options=None, ipopt_options=None, verbose=False, settings=DEFAULT_SETTINGS,
-                 state_floors=False, formulation=None, initial_activation="steady",
-                 velocity_weight=0.0) -> JointSolution:
+                 state_floors=False, formulation=None, initial_activation="steady") -> JointSolution:
     """Excitations of every muscle of ``problem`` solved jointly with the muscles' full dynamics (direct collocation).
 
     Every muscle's model (`dynamics_of`: for CaFaXC calcium, facilitation, cross-bridge moments, contraction against
@@ -666,9 +665,6 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         normalised fibre velocity is a variable at every node and mid-point and the contraction's residual a
         constraint (De Groote et al. 2016); ``"explicit"``: the fibre velocity of the model's right-hand side.
         Both collocate the same equations: at a solution the velocities agree.
-    velocity_weight : float
-        Implicit form only: the weight of ∫ Σ (ṽ_M/v_max)² in the cost (`_velocity_penalty`; 0, the default:
-        none).
 
     Returns
     -------
@@ -793,9 +789,6 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     objective = effort + reserve_weight * ca.sum2(ca.sum1(R ** 2) * Wt)
     if smoothing:
         objective += smoothing * ca.sumsqr(U[:, 1:] - U[:, :-1]) / (N - 1)
-    if velocity_weight:
-        objective += _velocity_penalty(velocity_weight, formulation, W if formulation == "implicit" else None,
-                                       v_limit, Wt)
     tracked, emg_scale = _emg_term(opti, problem, emg, t, U, Wt) if emg else ([], None)
     if tracked:
         objective += emg_weight * tracked[0]
@@ -847,18 +840,6 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     return JointSolution(t, name, tuple(problem.muscles), tuple(problem.coordinates), u, x[:, :, dyn.drive], x,
                          dyn.state_names, force, reserves, moments, arms, status, success, iterations,
                          time.perf_counter() - clock, scales, violations)
-
-
-def _velocity_penalty(weight, formulation, W, v_limit, Wt):
-    """``weight`` × ∫ Σ (ṽ_M / v_max)² dt / duration over the nodes: the implicit form's fibre velocities W kept
-    small where nothing else decides them (an inactive fibre on a slack tendon, whose contraction residual vanishes
-    for every velocity), as MocoInverse's ``minimize_implicit_auxiliary_derivatives`` does for its tendon-force
-    derivatives. A term of the cost: it changes the optimum by O(weight)."""
-    if formulation != "implicit":
-        raise ParameterError("'velocity_weight' needs the implicit formulation (the fibre velocity a variable)")
-    if not (isinstance(weight, (int, float)) and math.isfinite(weight) and weight > 0):
-        raise ParameterError(f"'velocity_weight' must be a non-negative number, got {weight!r}")
-    return weight * ca.sum2(ca.sum1((W / ca.repmat(v_limit, 1, W.shape[1])) ** 2) * Wt)
 
 
 def _start_rows(dynamics, free):

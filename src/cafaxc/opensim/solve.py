@@ -245,7 +245,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
           coordinates=None, emg=None, emg_map=None, t0=None, t1=None, dt=0.01, cost="excitation2", reserve_weight=None,
           base="human-quadriceps", cache_dir=None, max_iterations=1000, tolerance=1e-6, verbose=False,
           native=None, ipopt_options=None, state_floors=False, formulation=None,
-          initial_activation="steady", id_lowpass=DEFAULT_LOWPASS_HZ, velocity_weight=0.0) -> SolveResult:
+          initial_activation="steady", id_lowpass=DEFAULT_LOWPASS_HZ) -> SolveResult:
     """The excitations of an OpenSim model's muscles for a motion, solved jointly at the joints.
 
     Parameters
@@ -292,8 +292,6 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         As in `cafaxc.control.redundancy.solve_joints` (implicit by default for CaFaXC and DM).
     initial_activation : {"steady", "free"}
         As in `cafaxc.control.redundancy.solve_joints` (``"free"``: the muscles enter the window active).
-    velocity_weight : float
-        As in `cafaxc.control.redundancy.solve_joints` (the implicit form's fibre velocities in the cost; 0: none).
     id_lowpass : float or None
         Low-pass cut-off (Hz) of the coordinates in OpenSim's inverse dynamics (with ``external_loads`` only); the
         default 6 Hz is that of the example's ``walk_Setup_ID.xml``.
@@ -386,7 +384,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                                            emg=envelopes or None, guess=guess, tolerance=tolerance,
                                            max_iterations=max_iterations, ipopt_options=ipopt_options, verbose=verbose,
                                            state_floors=state_floors, formulation=formulation,
-                                           initial_activation=initial_activation, velocity_weight=velocity_weight)
+                                           initial_activation=initial_activation)
         solution.seconds = time.perf_counter() - clock
     report = {}
     for m, (et, ev) in envelopes.items():
