@@ -101,9 +101,10 @@ def main():
     ap.add_argument("--data", help="data directory (default: CAFAXC_DATA, then ../shared/data)")
     ap.add_argument("--models", default="so,degroote,cafaxc", help="comma-separated: so, cafaxc, dm, opensim (each "
                     "muscle's own Millard class), degroote (DeGroote, rigid tendon: what MocoInverse solves)")
-    ap.add_argument("--state-floors", action="store_true", help="cafaxc/dm: Q0, Q2 >= 0 at the nodes")
-    ap.add_argument("--initial-activation", choices=("steady", "free"), default="steady",
-                    help="cafaxc/dm: the first node's activation in steady state, or chosen by the solve")
+    ap.add_argument("--state-floors", action=argparse.BooleanOptionalAction, default=None,
+                    help="cafaxc/dm: Q0, Q2 >= 0 at the nodes (default: the model's, solve.MOTION_DEFAULTS)")
+    ap.add_argument("--initial-activation", choices=("steady", "free"), default=None,
+                    help="cafaxc/dm: the first node's activation in steady state, or chosen by the solve (default: the model's)")
     ap.add_argument("--max-cpu", type=float, default=900.0, help="IPOPT's max_cpu_time per solve, s")
     ap.add_argument("--dt", type=float, default=0.02, help="node spacing of the joint solve, s")
     ap.add_argument("--work", help="folder for the motion (default: a temporary folder)")
