@@ -104,7 +104,8 @@ def main():
     ap.add_argument("--state-floors", action=argparse.BooleanOptionalAction, default=None,
                     help="cafaxc/dm: Q0, Q2 >= 0 at the nodes (default: the model's, solve.MOTION_DEFAULTS)")
     ap.add_argument("--initial-activation", choices=("steady", "free"), default=None,
-                    help="cafaxc/dm: the first node's activation in steady state, or chosen by the solve (default: the model's)")
+                    help="cafaxc/dm: the first node's activation in steady state, or chosen by the solve "
+                         "(default: the model's)")
     ap.add_argument("--max-cpu", type=float, default=900.0, help="IPOPT's max_cpu_time per solve, s")
     ap.add_argument("--dt", type=float, default=0.02, help="node spacing of the joint solve, s")
     ap.add_argument("--work", help="folder for the motion (default: a temporary folder)")
