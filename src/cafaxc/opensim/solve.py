@@ -13,12 +13,13 @@ import dataclasses
 import json
 import math
 import time
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from .rest_fibre import check_paths
+from .rest_fibre import below_overlap, check_paths
 from ..data import DataError
 from ..parameters import ParameterError
 from .geometry import SPAN_THRESHOLD, geometry_from_opensim, read_moments
@@ -364,6 +365,15 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     # a resting fibre outside the usual range is the model's geometry: a warning naming muscle, time and value
     check_paths({m: everything.muscles[m] for m in chosen}, geometry.time,
                 {m: geometry.lengths[:, r] for m, r in zip(chosen, rows)}, lo, hi)
+    if model in ("cafaxc", "dm"):  # the cross-bridge moments vanish there: the joint solve stalls (measured)
+        for m, (value, at) in below_overlap({m: everything.muscles[m] for m in chosen}, geometry.time,
+                                            {m: geometry.lengths[:, r] for m, r in zip(chosen, rows)}, lo,
+                                            hi).items():
+            warnings.warn(f"muscle '{m}': its resting fibre reaches {value:.3g} l_opt at t = {at:.4g} s, below its "
+                          f"force-length range ({1 - everything.muscles[m].fl_width:.3g} l_opt), where it makes no "
+                          f"active force and its cross-bridge moments vanish; the {model} joint solve stalls on such "
+                          "a muscle: leave it out (muscles=...) if the solve does not converge", UserWarning,
+                          stacklevel=2)
     cols = [geometry.coordinates.index(c) for c in balanced]
     problem = redundancy.JointProblem(
         geometry.time, tuple(chosen), tuple(everything.muscles[m] for m in chosen), geometry.lengths[:, rows],
