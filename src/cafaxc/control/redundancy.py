@@ -7,10 +7,12 @@ a rigid tendon and solves one bounded least-squares problem per time. The joint 
 the full dynamics of any model with a CasADi right-hand side (`MuscleDynamics`, built by `dynamics_of` from a
 `cafaxc.models.Model`: ``cafaxc``, ``hill``, ``dm``, ``cafac``; or, muscle by muscle, `class_dynamics` of an OpenSim
 class's own parameter set: ``model="opensim"``) by separated Hermite–Simpson on one IPOPT problem
-with exact sparse derivatives, warm-started from static optimization; the DM-type contraction (CaFaXC, DM) in its
-implicit form by default (`MuscleDynamics.given_velocity`). CaFaXC and DM converge; the Hill contraction
-(``hill``, ``cafac``) does not yet (IPOPT's regularisation grows without bound on a round trip and on an isometric
-pulse: its force–velocity relation divides by the activation and has a kink at isometric).
+with exact sparse derivatives, warm-started from static optimization; every contraction of the project's stages in
+its implicit form by default (`MuscleDynamics.given_velocity`): the DM-type (CaFaXC, DM) with the force-rate
+compatibility a residual, the Hill-type (``hill``, ``cafac``) with the force equilibrium F_CE = a F_max y(ṽ_M) a
+residual (`cafaxc.models.stages.hill_contraction_implicit`: no division by the activation; the force–velocity
+kink at isometric blended over the smooth switch width, a collocation-side approximation). Round trips and the
+isometric pulse converge for all four; the 18-muscle gait cycle with the Hill model does not yet (README).
 """
 from __future__ import annotations
 

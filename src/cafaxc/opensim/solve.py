@@ -28,8 +28,9 @@ from .osim import import_model
 from .storage import Storage, read_storage, write_storage
 
 # "so": static optimization; "opensim": each muscle with the model of its own OpenSim class (ImportedModel.native);
-# "hill": the paper's Hill model through the same solver (accepted; on the walk it does not converge yet, and an
-# unconverged solve is reported as such: summary.json "converged": false, the command exits 1)
+# "hill": the paper's Hill model through the same solver (implicit form; three ankle muscles converge, the whole
+# 18-muscle cycle does not yet, and an unconverged solve is reported as such: summary.json "converged": false, the
+# command exits 1)
 SOLVE_MODELS = ("cafaxc", "hill", "dm", "opensim", "so")
 OUTPUT_FILES = ("excitations.sto", "reserves.sto", "activations.sto", "tendon_forces.sto", "states.sto",
                 "summary.json", "report.png")
