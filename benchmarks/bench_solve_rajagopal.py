@@ -72,18 +72,51 @@ def write_walk(path, data, rows=None, overwrite=True):
     return write_storage(path, t, columns, name="Coordinates", in_degrees=True, overwrite=overwrite)
 
 
+def short_fibres(osim, motion, muscles):
+    """muscle -> (smallest resting fibre / l_opt, time s) of the ``muscles`` whose resting fibre leaves the
+    force-length range in the cycle (`cafaxc.opensim.rest_fibre.below_overlap`; geometry from the cache)."""
+    from cafaxc.opensim.geometry import geometry_from_opensim
+    from cafaxc.opensim.rest_fibre import below_overlap
+
+    model = import_model(osim)
+    geometry = geometry_from_opensim(model.path, motion, list(model.muscles), model.coordinates)
+    return below_overlap({m: model.muscles[m] for m in muscles}, geometry.time,
+                         {m: geometry.lengths[:, geometry.muscles.index(m)] for m in muscles}, T0, T1)
+
+
+def print_violations(solution, count):
+    """Print the ``count`` muscles with the largest constraint violation (kind, time) and the worst nodes."""
+    v = solution.violations
+    print(f"largest constraint violations per muscle ({solution.status}):", file=sys.stderr)
+    for m, (value, kind, at) in list(v.per_muscle().items())[:count]:
+        print(f"  {m:16s} {value:10.3g}  {kind:15s} t = {at:.3f} s", file=sys.stderr)
+    nodes = v.per_node()
+    worst = np.argsort(nodes)[::-1][:count]
+    print("  worst nodes: " + ", ".join(f"{v.t[i]:.2f} s ({nodes[i]:.2g})" for i in worst), file=sys.stderr)
+    print(f"  balance: largest {v.balance.max():.3g} (of a coordinate's ID RMS)", file=sys.stderr, flush=True)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--data", help="data directory (default: CAFAXC_DATA, then ../shared/data)")
     ap.add_argument("--models", default="so,degroote,cafaxc", help="comma-separated: so, cafaxc, dm, opensim (each "
                     "muscle's own Millard class), degroote (DeGroote, rigid tendon: what MocoInverse solves)")
-    ap.add_argument("--state-floors", action="store_true", help="cafaxc/dm: Q0, Q2 >= 0 at the nodes")
-    ap.add_argument("--initial-activation", choices=("steady", "free"), default="steady",
-                    help="cafaxc/dm: the first node's activation in steady state, or chosen by the solve")
+    ap.add_argument("--state-floors", action=argparse.BooleanOptionalAction, default=None,
+                    help="cafaxc/dm: Q0, Q2 >= 0 at the nodes (default: the model's, solve.MOTION_DEFAULTS)")
+    ap.add_argument("--initial-activation", choices=("steady", "free"), default=None,
+                    help="cafaxc/dm: the first node's activation in steady state, or chosen by the solve "
+                         "(default: the model's)")
     ap.add_argument("--max-cpu", type=float, default=900.0, help="IPOPT's max_cpu_time per solve, s")
     ap.add_argument("--dt", type=float, default=0.02, help="node spacing of the joint solve, s")
     ap.add_argument("--work", help="folder for the motion (default: a temporary folder)")
     ap.add_argument("--verbose", action="store_true", help="IPOPT's iteration output")
+    ap.add_argument("--keep-all", action="store_true",
+                    help="cafaxc/dm: keep the muscles whose resting fibre leaves the force-length range (by default "
+                         "they are left out of those rows, each named with a sentence)")
+    ap.add_argument("--max-iterations", type=int, default=1000, help="IPOPT's iteration limit per solve")
+    ap.add_argument("--diagnose", type=int, default=0, metavar="K",
+                    help="after each joint solve, print the K muscles whose constraints are violated most at the "
+                         "returned point (IPOPT's last iterate when not converged), with the kind and time")
     args = ap.parse_args()
     data = resolve_data_dir(args.data)
     if data is None:
@@ -104,13 +137,20 @@ def main():
           f"out: {', '.join(first.left_out)}", file=sys.stderr, flush=True)
     rows = {}
     degroote = moco_muscles(import_model(osim))
+    dropped = short_fibres(osim, motion, first.solution.muscles)
+    for m, (value, at) in dropped.items():
+        print(f"cafaxc/dm rows: {m} left out: its resting fibre reaches {value:.3g} l_opt at {at:.3f} s, below its "
+              "force-length range (no active force, the cross-bridge moments vanish; the joint solve stalls on it)"
+              + (" -- kept (--keep-all)" if args.keep_all else ""), file=sys.stderr, flush=True)
     for model in args.models.split(","):
         options = dict(model="opensim", native=degroote) if model == "degroote" else dict(model=model)
         if model in ("cafaxc", "dm"):
+            if dropped and not args.keep_all:
+                options["muscles"] = [m for m in first.solution.muscles if m not in dropped]
             options.update(state_floors=args.state_floors, initial_activation=args.initial_activation)
         clock, cpu = time.perf_counter(), time.process_time()
         result = solve(osim, motion, dt=args.dt, ipopt_options={"max_cpu_time": args.max_cpu}, verbose=args.verbose,
-                       **options, **common)
+                       max_iterations=args.max_iterations, **options, **common)
         seconds, cpu = time.perf_counter() - clock, time.process_time() - cpu
         s = result.solution
         worst = max(s.reserve_fraction().items(), key=lambda kv: kv[1])
@@ -118,6 +158,8 @@ def main():
         print(f"{model}: {seconds:.2f} s ({cpu:.2f} s of CPU), converged {result.converged} ({s.status}), "
               f"{s.iterations} iterations, largest reserve {100 * worst[1]:.2f} % of ID RMS ({worst[0]})",
               file=sys.stderr, flush=True)
+        if args.diagnose and s.violations is not None:
+            print_violations(s, args.diagnose)
     print(f"| workload (Rajagopal 2016 right leg, {len(first.solution.muscles)} muscles, {len(LEG)} coordinates, "
           f"cycle {T0}–{T1} s) | wall s | CPU s | converged | iterations | max reserve / ID RMS |")
     print("|---|---|---|---|---|---|")
