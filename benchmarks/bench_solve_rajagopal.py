@@ -22,7 +22,10 @@ dynamics of that motion with the walk's measured ground reaction forces applied 
 ``calcn_l`` (the Gait10dof18musc ``ExternalLoads`` file, coordinates low-passed at 6 Hz): the generic model is not
 the subject, so the loads are where the subject's feet were, a few centimetres from the model's; the pelvis
 residuals absorb the mismatch and are not balanced. Balanced: the six right-leg coordinates of `LEG` (mtp and every
-other coordinate left out, reported); the muscles are those spanning them.
+other coordinate left out, reported); the muscles are those spanning them. A muscle whose resting fibre leaves its
+force-length range in the cycle (`semimem_r`: 0.23 l_opt in swing) is left out of the cafaxc/dm rows, named with a
+sentence (``--keep-all`` keeps it): the CaFaXC collocation stalls on it (``--diagnose K`` prints where a solve is
+stuck: `JointSolution.violations`).
 """
 import argparse
 import sys
