@@ -158,8 +158,8 @@ def _solve(args):
         muscles=_names(args.muscles),
         coordinates=_names(args.coordinates, "--coordinates", "coordinate", "knee_angle_r,ankle_angle_r"),
         emg=args.emg, emg_map=args.emg_map, t0=args.t0, t1=args.t1, dt=args.dt, cost=args.cost, base=args.base,
-        max_iterations=args.max_iterations, state_floors=args.state_floors, id_lowpass=lowpass,
-        initial_activation=args.initial_activation, formulation=args.formulation,
+        max_iterations=args.max_iterations, state_floors=args.state_floors,
+        initial_activation=args.initial_activation, formulation=args.formulation, id_lowpass=lowpass,
         allow_unphysical=args.allow_unphysical)
     result.write(args.out, overwrite=args.force)
     s = result.solution
