@@ -7,6 +7,10 @@ docs/design.md §8 says how to read them.
 import numpy as _np
 import numba as _numba
 from cafaxc.ops import register_jitable as _register_jitable
+from cafaxc.engines.kernel_io import BatchOutput
+from cafaxc.engines.kernel_io import KernelInputs
+from cafaxc.engines.kernel_io import RunEnd
+from cafaxc.engines.kernel_io import RunTables
 from cafaxc.ops import borrowed
 from cafaxc.ops import empty
 from cafaxc.ops import exp
@@ -22,19 +26,20 @@ import numba
 import numpy as np
 
 SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated from
-    'engines/codegen.py': '35f76d23326870ec',
-    'engines/dopri.py': 'e0ef296ff108e312',
+    'engines/codegen.py': '28de142e31a9ed08',
+    'engines/dopri.py': 'db61a4d4bedbf45d',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
-    'engines/kernel_specs.py': 'fe08ce91a1bdd6da',
+    'engines/kernel_io.py': '62f226ac8d0d3090',
+    'engines/kernel_specs.py': '74fba935a1a86878',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/elements.py': 'd7f065ff659bb4b2',
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'cadf0e9dc10a3ffe',
     'models/class_parameters.py': 'ad4c548b5e4f92b8',
-    'models/stages.py': 'f65d517333d97025',
-    'models/thelen.py': '8a07b47c121e3a28',
-    'ops.py': 'd2d0613e8d4c8262',
+    'models/stages.py': '1cc897aadbd3379d',
+    'models/thelen.py': '5ef5c207c6112ab5',
+    'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)
 AF = 42
@@ -150,7 +155,7 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__3 = k[0]
             blended__3 = p[SWITCH_WIDTH] > 0.0
@@ -174,7 +179,7 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -280,11 +285,11 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__17, forces__17 = out
+    l_mt__17, forces__17 = (out.l_mt, out.forces)
     if segment:
         for i__17 in range(x_out.shape[0]):
             angle__18 = x_out[i__17, n_muscle]
@@ -321,13 +326,13 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
         return__20 = (p__19[F_MAX] * f_t__20, p__19[F_MAX] * f_pe__20, p__19[F_MAX] * (f_t__20 / cos_a__20 - f_pe__20))
         f__19 = return__20
         forces__17[i__19, 0], forces__17[i__19, 1], forces__17[i__19, 2] = (f__19[0], f__19[1], f__19[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
 
 
 @_register_jitable
 def system_thelen_rhs(t, t_lo, x, p, inp, out):
-    breaks__1 = inp[0]
-    coef__1 = inp[1]
+    breaks__1 = inp.u_breaks
+    coef__1 = inp.u_coefficients
     lo__2 = 0
     hi__2 = breaks__1.size
     right__2 = t <= t_lo
@@ -343,8 +348,8 @@ def system_thelen_rhs(t, t_lo, x, p, inp, out):
     slope__1 = coef__1[k__1, 1] + s__1 * (2.0 * coef__1[k__1, 2] + 3.0 * s__1 * coef__1[k__1, 3])
     return__1 = (value__1, slope__1)
     u, _ = return__1
-    breaks__3 = inp[2]
-    coef__3 = inp[3]
+    breaks__3 = inp.mtu_breaks
+    coef__3 = inp.mtu_coefficients
     lo__4 = 0
     hi__4 = breaks__3.size
     right__4 = t <= t_lo
@@ -369,68 +374,67 @@ def system_thelen_rhs(t, t_lo, x, p, inp, out):
     tau__6 = where(u > a_c__6, tau_act__6 * factor__6, tau_deact__6 / factor__6)
     return__6 = (u - a_c__6) / tau__6
     rate__5 = return__6
-    value__7 = where(p[MAXIMAL] > 0.5, 0.0, rate__5)
-    l_m__9 = fmax(l_m__5, p[L_MIN])
-    s__9 = p[PENNATION_H] / l_m__9
-    cos_a__9 = sqrt(1.0 - s__9 * s__9)
-    return__9 = (l_m__9, cos_a__9, (l_mt - l_m__9 * cos_a__9 - p[SE_SLACK]) / p[SE_SLACK])
-    l_m__8, cos_a__8, strain__8 = return__9
-    lam__8 = l_m__8 / p[L_OPT]
-    max_tendon_strain__10 = p[MAX_TENDON_STRAIN]
-    e3__11 = exp(TENDON_TOE_SHAPE)
-    return__11 = 99.0 * max_tendon_strain__10 * e3__11 / (166.0 * e3__11 - 67.0)
-    toe_strain__10 = return__11
-    toe__10 = TENDON_TOE_FORCE / (exp(TENDON_TOE_SHAPE) - 1.0) * (exp(TENDON_TOE_SHAPE * fmin(strain__8, toe_strain__10) / toe_strain__10) - 1.0)
-    linear__10 = TENDON_TOE_FORCE + (1.0 - TENDON_TOE_FORCE) / (max_tendon_strain__10 - toe_strain__10) * (strain__8 - toe_strain__10)
-    return__10 = where(strain__8 > toe_strain__10, linear__10, where(strain__8 > 0.0, toe__10, 0.0))
-    value__12 = return__10 / cos_a__8
-    max_muscle_strain__13 = p[MAX_MUSCLE_STRAIN]
-    k_shape_passive__13 = p[K_PASSIVE]
-    value__13 = (exp(k_shape_passive__13 * (fmax(lam__8, 1.0) - 1.0) / max_muscle_strain__13) - 1.0) / (exp(k_shape_passive__13) - 1.0)
-    return__13 = where(lam__8 > 1.0, value__13, 0.0)
-    force__8 = value__12 - return__13
-    a_c__8 = fmin(fmax(a__5, p[A_MIN]), 1.0)
-    k_shape_active__14 = p[K_ACTIVE]
-    return__14 = exp(-(lam__8 - 1.0) * (lam__8 - 1.0) / k_shape_active__14)
-    af__15 = p[AF]
-    flen__15 = p[FLEN]
-    threshold__15 = p[FV_THRESHOLD]
-    afl__15 = a_c__8 * return__14
-    eccentric_end__15 = threshold__15 * flen__15 * afl__15
-    fm0__15 = where(force__8 <= 0.0, 0.0, fmin(force__8, eccentric_end__15))
-    shortening__15 = fm0__15 <= afl__15
-    b__15 = where(shortening__15, afl__15 + fm0__15 / af__15, (2.0 + 2.0 / af__15) * (afl__15 * flen__15 - fm0__15) / (flen__15 - 1.0))
-    db__15 = where(shortening__15, 1.0 / af__15, -(2.0 + 2.0 / af__15) / (flen__15 - 1.0))
-    scale__15 = 0.25 + 0.75 * a_c__8
-    v0__15 = scale__15 * (fm0__15 - afl__15) / b__15
-    slope__15 = scale__15 / b__15 - scale__15 * (fm0__15 - afl__15) * db__15 / (b__15 * b__15)
-    return__15 = v0__15 + slope__15 * (force__8 - fm0__15)
-    v_n__8 = return__15
-    v__8 = v_n__8 * p[V_MAX] * p[L_OPT]
-    return__8 = where(l_m__5 <= p[L_MIN], fmax(v__8, 0.0), v__8)
-    return__5 = (value__7, return__8)
+    flag__7 = p[MAXIMAL]
+    return__7 = flag__7 > 0.5
+    value__8 = where(return__7, 0.0, rate__5)
+    l_m__10 = fmax(l_m__5, p[L_MIN])
+    s__10 = p[PENNATION_H] / l_m__10
+    cos_a__10 = sqrt(1.0 - s__10 * s__10)
+    return__10 = (l_m__10, cos_a__10, (l_mt - l_m__10 * cos_a__10 - p[SE_SLACK]) / p[SE_SLACK])
+    l_m__9, cos_a__9, strain__9 = return__10
+    lam__9 = l_m__9 / p[L_OPT]
+    max_tendon_strain__11 = p[MAX_TENDON_STRAIN]
+    e3__12 = exp(TENDON_TOE_SHAPE)
+    return__12 = 99.0 * max_tendon_strain__11 * e3__12 / (166.0 * e3__12 - 67.0)
+    toe_strain__11 = return__12
+    toe__11 = TENDON_TOE_FORCE / (exp(TENDON_TOE_SHAPE) - 1.0) * (exp(TENDON_TOE_SHAPE * fmin(strain__9, toe_strain__11) / toe_strain__11) - 1.0)
+    linear__11 = TENDON_TOE_FORCE + (1.0 - TENDON_TOE_FORCE) / (max_tendon_strain__11 - toe_strain__11) * (strain__9 - toe_strain__11)
+    return__11 = where(strain__9 > toe_strain__11, linear__11, where(strain__9 > 0.0, toe__11, 0.0))
+    value__13 = return__11 / cos_a__9
+    max_muscle_strain__14 = p[MAX_MUSCLE_STRAIN]
+    k_shape_passive__14 = p[K_PASSIVE]
+    value__14 = (exp(k_shape_passive__14 * (fmax(lam__9, 1.0) - 1.0) / max_muscle_strain__14) - 1.0) / (exp(k_shape_passive__14) - 1.0)
+    return__14 = where(lam__9 > 1.0, value__14, 0.0)
+    force__9 = value__13 - return__14
+    a_c__9 = fmin(fmax(a__5, p[A_MIN]), 1.0)
+    k_shape_active__15 = p[K_ACTIVE]
+    return__15 = exp(-(lam__9 - 1.0) * (lam__9 - 1.0) / k_shape_active__15)
+    af__16 = p[AF]
+    flen__16 = p[FLEN]
+    threshold__16 = p[FV_THRESHOLD]
+    afl__16 = a_c__9 * return__15
+    eccentric_end__16 = threshold__16 * flen__16 * afl__16
+    fm0__16 = where(force__9 <= 0.0, 0.0, fmin(force__9, eccentric_end__16))
+    shortening__16 = fm0__16 <= afl__16
+    b__16 = where(shortening__16, afl__16 + fm0__16 / af__16, (2.0 + 2.0 / af__16) * (afl__16 * flen__16 - fm0__16) / (flen__16 - 1.0))
+    db__16 = where(shortening__16, 1.0 / af__16, -(2.0 + 2.0 / af__16) / (flen__16 - 1.0))
+    scale__16 = 0.25 + 0.75 * a_c__9
+    v0__16 = scale__16 * (fm0__16 - afl__16) / b__16
+    slope__16 = scale__16 / b__16 - scale__16 * (fm0__16 - afl__16) * db__16 / (b__16 * b__16)
+    return__16 = v0__16 + slope__16 * (force__9 - fm0__16)
+    v_n__9 = return__16
+    v__9 = v_n__9 * p[V_MAX] * p[L_OPT]
+    return__9 = where(l_m__5 <= p[L_MIN], fmax(v__9, 0.0), v__9)
+    return__5 = (value__8, return__9)
     d = return__5
     for i in range(len(d)):
         out[i] = d[i]
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_prescribed(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_prescribed(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = empty((m, t_out.size, x0s.shape[1]))
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
         rows = x_out[i]
-        for j in range(rows.shape[0]):
-            for k in range(rows.shape[1]):
-                rows[j, k] = np.nan
-        member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
-        st, t, x = dopri5_finish_thelen2003_prescribed(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        fill_nan(rows)
+        member_inp = KernelInputs(inp.u_breaks, inp.u_coefficients, inp.mtu_breaks, mtu_coefficients[i], inp.segment)
+        end = dopri5_finish_thelen2003_prescribed(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(status, t_fail, stats)
 
 
 @_register_jitable
@@ -495,7 +499,7 @@ def dopri5_finish_thelen2003_prescribed(x0, t_out, segments, smooth, p, inp, rto
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__3 = k[0]
             blended__3 = p[SWITCH_WIDTH] > 0.0
@@ -519,7 +523,7 @@ def dopri5_finish_thelen2003_prescribed(x0, t_out, segments, smooth, p, inp, rto
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -625,11 +629,11 @@ def dopri5_finish_thelen2003_prescribed(x0, t_out, segments, smooth, p, inp, rto
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__17, forces__17 = out
+    l_mt__17, forces__17 = (out.l_mt, out.forces)
     if segment:
         for i__17 in range(x_out.shape[0]):
             angle__18 = x_out[i__17, n_muscle]
@@ -666,7 +670,14 @@ def dopri5_finish_thelen2003_prescribed(x0, t_out, segments, smooth, p, inp, rto
         return__20 = (p__19[F_MAX] * f_t__20, p__19[F_MAX] * f_pe__20, p__19[F_MAX] * (f_t__20 / cos_a__20 - f_pe__20))
         f__19 = return__20
         forces__17[i__19, 0], forces__17[i__19, 1], forces__17[i__19, 2] = (f__19[0], f__19[1], f__19[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
+
+
+@_register_jitable
+def fill_nan(rows):
+    for j in range(rows.shape[0]):
+        for k in range(rows.shape[1]):
+            rows[j, k] = np.nan
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -677,19 +688,20 @@ def evaluate_prescribed(t, x, p, inp):
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_each_prescribed(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_each_prescribed(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = np.full((m, t_out.size, x0s.shape[1]), np.nan)
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
-        member_inp = (u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
+        rows = x_out[i]
+        fill_nan(rows)
+        member_inp = KernelInputs(u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
         lo, hi = (seg_off[i], seg_off[i + 1])
-        st, t, x = dopri5_finish_thelen2003_prescribed(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        end = dopri5_finish_thelen2003_prescribed(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(status, t_fail, stats)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -754,7 +766,7 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__3 = k[0]
             blended__3 = p[SWITCH_WIDTH] > 0.0
@@ -778,7 +790,7 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -884,11 +896,11 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__17, forces__17 = out
+    l_mt__17, forces__17 = (out.l_mt, out.forces)
     if segment_1:
         for i__17 in range(x_out.shape[0]):
             angle__18 = x_out[i__17, n_muscle]
@@ -925,13 +937,13 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
         return__20 = (p__19[F_MAX] * f_t__20, p__19[F_MAX] * f_pe__20, p__19[F_MAX] * (f_t__20 / cos_a__20 - f_pe__20))
         f__19 = return__20
         forces__17[i__19, 0], forces__17[i__19, 1], forces__17[i__19, 2] = (f__19[0], f__19[1], f__19[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
 
 
 @_register_jitable
 def segment_system_thelen_rhs(t, t_lo, x, p, inp, out):
-    breaks__1 = inp[0]
-    coef__1 = inp[1]
+    breaks__1 = inp.u_breaks
+    coef__1 = inp.u_coefficients
     lo__2 = 0
     hi__2 = breaks__1.size
     right__2 = t <= t_lo
@@ -947,7 +959,7 @@ def segment_system_thelen_rhs(t, t_lo, x, p, inp, out):
     slope__1 = coef__1[k__1, 1] + s__1 * (2.0 * coef__1[k__1, 2] + 3.0 * s__1 * coef__1[k__1, 3])
     return__1 = (value__1, slope__1)
     u, _ = return__1
-    seg = inp[4]
+    seg = inp.segment
     angle = x[n_muscle]
     omega = x[n_muscle + 1]
     l_mt0__3 = p[L_MT0]
@@ -964,67 +976,64 @@ def segment_system_thelen_rhs(t, t_lo, x, p, inp, out):
     tau__5 = where(u > a_c__5, tau_act__5 * factor__5, tau_deact__5 / factor__5)
     return__5 = (u - a_c__5) / tau__5
     rate__4 = return__5
-    value__6 = where(p[MAXIMAL] > 0.5, 0.0, rate__4)
-    l_m__8 = fmax(l_m__4, p[L_MIN])
-    s__8 = p[PENNATION_H] / l_m__8
-    cos_a__8 = sqrt(1.0 - s__8 * s__8)
-    return__8 = (l_m__8, cos_a__8, (l_mt - l_m__8 * cos_a__8 - p[SE_SLACK]) / p[SE_SLACK])
-    l_m__7, cos_a__7, strain__7 = return__8
-    lam__7 = l_m__7 / p[L_OPT]
-    max_tendon_strain__9 = p[MAX_TENDON_STRAIN]
-    e3__10 = exp(TENDON_TOE_SHAPE)
-    return__10 = 99.0 * max_tendon_strain__9 * e3__10 / (166.0 * e3__10 - 67.0)
-    toe_strain__9 = return__10
-    toe__9 = TENDON_TOE_FORCE / (exp(TENDON_TOE_SHAPE) - 1.0) * (exp(TENDON_TOE_SHAPE * fmin(strain__7, toe_strain__9) / toe_strain__9) - 1.0)
-    linear__9 = TENDON_TOE_FORCE + (1.0 - TENDON_TOE_FORCE) / (max_tendon_strain__9 - toe_strain__9) * (strain__7 - toe_strain__9)
-    return__9 = where(strain__7 > toe_strain__9, linear__9, where(strain__7 > 0.0, toe__9, 0.0))
-    value__11 = return__9 / cos_a__7
-    max_muscle_strain__12 = p[MAX_MUSCLE_STRAIN]
-    k_shape_passive__12 = p[K_PASSIVE]
-    value__12 = (exp(k_shape_passive__12 * (fmax(lam__7, 1.0) - 1.0) / max_muscle_strain__12) - 1.0) / (exp(k_shape_passive__12) - 1.0)
-    return__12 = where(lam__7 > 1.0, value__12, 0.0)
-    force__7 = value__11 - return__12
-    a_c__7 = fmin(fmax(a__4, p[A_MIN]), 1.0)
-    k_shape_active__13 = p[K_ACTIVE]
-    return__13 = exp(-(lam__7 - 1.0) * (lam__7 - 1.0) / k_shape_active__13)
-    af__14 = p[AF]
-    flen__14 = p[FLEN]
-    threshold__14 = p[FV_THRESHOLD]
-    afl__14 = a_c__7 * return__13
-    eccentric_end__14 = threshold__14 * flen__14 * afl__14
-    fm0__14 = where(force__7 <= 0.0, 0.0, fmin(force__7, eccentric_end__14))
-    shortening__14 = fm0__14 <= afl__14
-    b__14 = where(shortening__14, afl__14 + fm0__14 / af__14, (2.0 + 2.0 / af__14) * (afl__14 * flen__14 - fm0__14) / (flen__14 - 1.0))
-    db__14 = where(shortening__14, 1.0 / af__14, -(2.0 + 2.0 / af__14) / (flen__14 - 1.0))
-    scale__14 = 0.25 + 0.75 * a_c__7
-    v0__14 = scale__14 * (fm0__14 - afl__14) / b__14
-    slope__14 = scale__14 / b__14 - scale__14 * (fm0__14 - afl__14) * db__14 / (b__14 * b__14)
-    return__14 = v0__14 + slope__14 * (force__7 - fm0__14)
-    v_n__7 = return__14
-    v__7 = v_n__7 * p[V_MAX] * p[L_OPT]
-    return__7 = where(l_m__4 <= p[L_MIN], fmax(v__7, 0.0), v__7)
-    return__4 = (value__6, return__7)
+    flag__6 = p[MAXIMAL]
+    return__6 = flag__6 > 0.5
+    value__7 = where(return__6, 0.0, rate__4)
+    l_m__9 = fmax(l_m__4, p[L_MIN])
+    s__9 = p[PENNATION_H] / l_m__9
+    cos_a__9 = sqrt(1.0 - s__9 * s__9)
+    return__9 = (l_m__9, cos_a__9, (l_mt - l_m__9 * cos_a__9 - p[SE_SLACK]) / p[SE_SLACK])
+    l_m__8, cos_a__8, strain__8 = return__9
+    lam__8 = l_m__8 / p[L_OPT]
+    max_tendon_strain__10 = p[MAX_TENDON_STRAIN]
+    e3__11 = exp(TENDON_TOE_SHAPE)
+    return__11 = 99.0 * max_tendon_strain__10 * e3__11 / (166.0 * e3__11 - 67.0)
+    toe_strain__10 = return__11
+    toe__10 = TENDON_TOE_FORCE / (exp(TENDON_TOE_SHAPE) - 1.0) * (exp(TENDON_TOE_SHAPE * fmin(strain__8, toe_strain__10) / toe_strain__10) - 1.0)
+    linear__10 = TENDON_TOE_FORCE + (1.0 - TENDON_TOE_FORCE) / (max_tendon_strain__10 - toe_strain__10) * (strain__8 - toe_strain__10)
+    return__10 = where(strain__8 > toe_strain__10, linear__10, where(strain__8 > 0.0, toe__10, 0.0))
+    value__12 = return__10 / cos_a__8
+    max_muscle_strain__13 = p[MAX_MUSCLE_STRAIN]
+    k_shape_passive__13 = p[K_PASSIVE]
+    value__13 = (exp(k_shape_passive__13 * (fmax(lam__8, 1.0) - 1.0) / max_muscle_strain__13) - 1.0) / (exp(k_shape_passive__13) - 1.0)
+    return__13 = where(lam__8 > 1.0, value__13, 0.0)
+    force__8 = value__12 - return__13
+    a_c__8 = fmin(fmax(a__4, p[A_MIN]), 1.0)
+    k_shape_active__14 = p[K_ACTIVE]
+    return__14 = exp(-(lam__8 - 1.0) * (lam__8 - 1.0) / k_shape_active__14)
+    af__15 = p[AF]
+    flen__15 = p[FLEN]
+    threshold__15 = p[FV_THRESHOLD]
+    afl__15 = a_c__8 * return__14
+    eccentric_end__15 = threshold__15 * flen__15 * afl__15
+    fm0__15 = where(force__8 <= 0.0, 0.0, fmin(force__8, eccentric_end__15))
+    shortening__15 = fm0__15 <= afl__15
+    b__15 = where(shortening__15, afl__15 + fm0__15 / af__15, (2.0 + 2.0 / af__15) * (afl__15 * flen__15 - fm0__15) / (flen__15 - 1.0))
+    db__15 = where(shortening__15, 1.0 / af__15, -(2.0 + 2.0 / af__15) / (flen__15 - 1.0))
+    scale__15 = 0.25 + 0.75 * a_c__8
+    v0__15 = scale__15 * (fm0__15 - afl__15) / b__15
+    slope__15 = scale__15 / b__15 - scale__15 * (fm0__15 - afl__15) * db__15 / (b__15 * b__15)
+    return__15 = v0__15 + slope__15 * (force__8 - fm0__15)
+    v_n__8 = return__15
+    v__8 = v_n__8 * p[V_MAX] * p[L_OPT]
+    return__8 = where(l_m__4 <= p[L_MIN], fmax(v__8, 0.0), v__8)
+    return__4 = (value__7, return__8)
     d = return__4
     for i in range(len(d)):
         out[i] = d[i]
-    l_m__15 = x[n_muscle - 1]
-    height__18 = p[PENNATION_H]
-    s__18 = height__18 / l_m__15
-    return__18 = sqrt(fmax(1.0 - s__18 * s__18, MIN_COSINE * MIN_COSINE))
-    return__17 = return__18
-    return__16 = (l_mt - l_m__15 * return__17 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__15 = return__16
-    value__19 = p[F_MAX]
-    toe_strain__20 = p[SE_TOE_STRAIN]
-    toe_force__20 = p[SE_TOE_FORCE]
-    stiffness__20 = p[SE_STIFFNESS]
-    shape__20 = p[SE_SHAPE]
-    exp_shape__20 = p[SE_EXP_SHAPE]
-    toe__20 = toe_force__20 / (exp_shape__20 - 1.0) * (exp(shape__20 * fmin(eps__15, toe_strain__20) / toe_strain__20) - 1.0)
-    linear__20 = toe_force__20 + stiffness__20 * (eps__15 - toe_strain__20)
-    return__20 = where(eps__15 <= 0.0, 0.0, where(eps__15 < toe_strain__20, toe__20, linear__20))
-    return__15 = value__19 * return__20
-    f_se = return__15
+    l_m__16 = x[n_muscle - 1]
+    f_max__16, toe_strain__16, toe_force__16, stiffness__16, shape__16, exp_shape__16 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__19 = p[PENNATION_H]
+    s__19 = height__19 / l_m__16
+    return__19 = sqrt(fmax(1.0 - s__19 * s__19, MIN_COSINE * MIN_COSINE))
+    return__18 = return__19
+    return__17 = (l_mt - l_m__16 * return__18 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__16 = return__17
+    toe__20 = toe_force__16 / (exp_shape__16 - 1.0) * (exp(shape__16 * fmin(eps__16, toe_strain__16) / toe_strain__16) - 1.0)
+    linear__20 = toe_force__16 + stiffness__16 * (eps__16 - toe_strain__16)
+    return__20 = where(eps__16 <= 0.0, 0.0, where(eps__16 < toe_strain__16, toe__20, linear__20))
+    return__16 = f_max__16 * return__20
+    f_se = return__16
     out[n_muscle] = omega
     moment_arm__21 = p[MOMENT_ARM]
     inertia__21 = seg[0]
@@ -1035,22 +1044,19 @@ def segment_system_thelen_rhs(t, t_lo, x, p, inp, out):
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_segment(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_segment(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = empty((m, t_out.size, x0s.shape[1]))
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
         rows = x_out[i]
-        for j in range(rows.shape[0]):
-            for k in range(rows.shape[1]):
-                rows[j, k] = np.nan
-        member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
-        st, t, x = dopri5_finish_thelen2003_segment(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        fill_nan_1(rows)
+        member_inp = KernelInputs(inp.u_breaks, inp.u_coefficients, inp.mtu_breaks, mtu_coefficients[i], inp.segment)
+        end = dopri5_finish_thelen2003_segment(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(status, t_fail, stats)
 
 
 @_register_jitable
@@ -1115,7 +1121,7 @@ def dopri5_finish_thelen2003_segment(x0, t_out, segments, smooth, p, inp, rtol, 
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__3 = k[0]
             blended__3 = p[SWITCH_WIDTH] > 0.0
@@ -1139,7 +1145,7 @@ def dopri5_finish_thelen2003_segment(x0, t_out, segments, smooth, p, inp, rtol, 
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -1245,11 +1251,11 @@ def dopri5_finish_thelen2003_segment(x0, t_out, segments, smooth, p, inp, rtol, 
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__17, forces__17 = out
+    l_mt__17, forces__17 = (out.l_mt, out.forces)
     if segment_1:
         for i__17 in range(x_out.shape[0]):
             angle__18 = x_out[i__17, n_muscle]
@@ -1286,7 +1292,14 @@ def dopri5_finish_thelen2003_segment(x0, t_out, segments, smooth, p, inp, rtol, 
         return__20 = (p__19[F_MAX] * f_t__20, p__19[F_MAX] * f_pe__20, p__19[F_MAX] * (f_t__20 / cos_a__20 - f_pe__20))
         f__19 = return__20
         forces__17[i__19, 0], forces__17[i__19, 1], forces__17[i__19, 2] = (f__19[0], f__19[1], f__19[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
+
+
+@_register_jitable
+def fill_nan_1(rows):
+    for j in range(rows.shape[0]):
+        for k in range(rows.shape[1]):
+            rows[j, k] = np.nan
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -1297,19 +1310,20 @@ def evaluate_segment(t, x, p, inp):
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_each_segment(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_each_segment(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = np.full((m, t_out.size, x0s.shape[1]), np.nan)
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
-        member_inp = (u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
+        rows = x_out[i]
+        fill_nan_1(rows)
+        member_inp = KernelInputs(u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
         lo, hi = (seg_off[i], seg_off[i + 1])
-        st, t, x = dopri5_finish_thelen2003_segment(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        end = dopri5_finish_thelen2003_segment(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(status, t_fail, stats)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
