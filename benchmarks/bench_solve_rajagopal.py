@@ -116,6 +116,9 @@ def main():
     ap.add_argument("--keep-all", action="store_true",
                     help="cafaxc/dm: keep the muscles whose resting fibre leaves the force-length range (by default "
                          "they are left out of those rows, each named with a sentence)")
+    ap.add_argument("--muscles", help="comma-separated muscles of every row (default: those spanning --coordinates)")
+    ap.add_argument("--coordinates", default=",".join(LEG), help="comma-separated coordinates balanced (default: "
+                    "the six of the right leg)")
     ap.add_argument("--max-iterations", type=int, default=1000, help="IPOPT's iteration limit per solve")
     ap.add_argument("--diagnose", type=int, default=0, metavar="K",
                     help="after each joint solve, print the K muscles whose constraints are violated most at the "
@@ -131,12 +134,14 @@ def main():
     motion = write_walk(work / "rajagopal_walk.mot", data)
     osim = data / "opensim" / "rajagopal2016" / "Rajagopal2016.osim"
     grf = data / "opensim" / "gait10dof18musc" / "subject01_walk_grf.xml"
-    common = dict(external_loads=grf, coordinates=list(LEG), t0=T0, t1=T1)
+    leg = [c for c in args.coordinates.split(",") if c]
+    common = dict(external_loads=grf, coordinates=leg, t0=T0, t1=T1,
+                  muscles=[m for m in args.muscles.split(",") if m] if args.muscles else None)
     clock = time.perf_counter()
     first = solve(osim, motion, model="so", **common)  # fills the moment-arm and inverse-dynamics caches
     print(f"first call (OpenSim's moment arms of {len(import_model(osim).muscles)} muscles about every coordinate "
           f"and its inverse dynamics, child processes, unless cached; then static optimization): "
-          f"{time.perf_counter() - clock:.1f} s; {len(first.solution.muscles)} muscles span {', '.join(LEG)}; left "
+          f"{time.perf_counter() - clock:.1f} s; {len(first.solution.muscles)} muscles span {', '.join(leg)}; left "
           f"out: {', '.join(first.left_out)}", file=sys.stderr, flush=True)
     rows = {}
     degroote = moco_muscles(import_model(osim))
@@ -147,13 +152,14 @@ def main():
               + (" -- kept (--keep-all)" if args.keep_all else ""), file=sys.stderr, flush=True)
     for model in args.models.split(","):
         options = dict(model="opensim", native=degroote) if model == "degroote" else dict(model=model)
+        row = dict(common)
         if model in ("cafaxc", "dm"):
             if dropped and not args.keep_all:
-                options["muscles"] = [m for m in first.solution.muscles if m not in dropped]
+                row["muscles"] = [m for m in first.solution.muscles if m not in dropped]
             options.update(state_floors=args.state_floors, initial_activation=args.initial_activation)
         clock, cpu = time.perf_counter(), time.process_time()
         result = solve(osim, motion, dt=args.dt, ipopt_options={"max_cpu_time": args.max_cpu}, verbose=args.verbose,
-                       max_iterations=args.max_iterations, **options, **common)
+                       max_iterations=args.max_iterations, **options, **row)
         seconds, cpu = time.perf_counter() - clock, time.process_time() - cpu
         s = result.solution
         worst = max(s.reserve_fraction().items(), key=lambda kv: kv[1])
@@ -163,7 +169,7 @@ def main():
               file=sys.stderr, flush=True)
         if args.diagnose and s.violations is not None:
             print_violations(s, args.diagnose)
-    print(f"| workload (Rajagopal 2016 right leg, {len(first.solution.muscles)} muscles, {len(LEG)} coordinates, "
+    print(f"| workload (Rajagopal 2016 right leg, {len(first.solution.muscles)} muscles, {len(leg)} coordinates, "
           f"cycle {T0}–{T1} s) | wall s | CPU s | converged | iterations | max reserve / ID RMS |")
     print("|---|---|---|---|---|---|")
     for model, (seconds, cpu, ok, status, its, worst) in rows.items():
