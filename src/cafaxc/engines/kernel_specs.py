@@ -14,6 +14,7 @@ from ..models.layout import L_MT0, MOMENT_ARM, SWITCH_WIDTH
 from ..models.stages import activation_segment, se_force_newton
 from .code_key import Uncacheable, code_key
 from .dopri import integrator
+from .kernel_io import BatchOutput, KernelInputs, RunTables
 from .kernels import Kernel
 
 
@@ -60,6 +61,14 @@ def constant_on(breaks, coef, t_lo, t_hi):
     return constant, value if constant else 0.0
 
 
+@register_jitable
+def fill_nan(rows):
+    """Every entry of the 2-D table ``rows`` set to NaN (a batch member's state rows before its integration)."""
+    for j in range(rows.shape[0]):
+        for k in range(rows.shape[1]):
+            rows[j, k] = np.nan
+
+
 def _driven(index):
     """The ``driven`` callback of `dopri5` for a model whose excitation drives the activation state ``index``.
 
@@ -69,7 +78,7 @@ def _driven(index):
 
     def driven(t_lo, t_hi, x, p, inp):
         if p[SWITCH_WIDTH] == 0.0:
-            constant, u = constant_on(inp[0], inp[1], t_lo, t_hi)
+            constant, u = constant_on(inp.u_breaks, inp.u_coefficients, t_lo, t_hi)
             if constant:
                 target, tau = activation_segment(u, x[index], p)
                 return index, target, tau
@@ -89,8 +98,8 @@ def _prescribed_system(rhs, name):
     """System with the MTU length a known function of time (registered as ``system_<name>``)."""
 
     def system(t, t_lo, x, p, inp, out):
-        u, _ = eval_piece(inp[0], inp[1], t, t_lo)
-        l_mt, v_mt = eval_piece(inp[2], inp[3], t, t_lo)
+        u, _ = eval_piece(inp.u_breaks, inp.u_coefficients, t, t_lo)
+        l_mt, v_mt = eval_piece(inp.mtu_breaks, inp.mtu_coefficients, t, t_lo)
         d = rhs(x, p, u, l_mt, v_mt)
         for i in range(len(d)):
             out[i] = d[i]
@@ -109,8 +118,8 @@ def _segment_system(rhs, n_muscle, name):
     as ``segment_system_<name>``)."""
 
     def segment_system(t, t_lo, x, p, inp, out):
-        u, _ = eval_piece(inp[0], inp[1], t, t_lo)
-        seg = inp[4]
+        u, _ = eval_piece(inp.u_breaks, inp.u_coefficients, t, t_lo)
+        seg = inp.segment
         angle = x[n_muscle]
         omega = x[n_muscle + 1]
         l_mt = segment_mtu_length(angle, p[L_MT0], p[MOMENT_ARM])
@@ -185,52 +194,54 @@ def _segment_kernels(model, segment):
 
     # The single run's entry is the integrator itself, not a wrapper calling it (numba would otherwise also compile,
     # optimise and machine-code the integrator with the whole right-hand side as a function of its own). Its caller
-    # allocates the outputs: x_out (NaN), stats (zero) and out = (l_mt, forces), filled by `_finish` on success.
+    # allocates the outputs: x_out (NaN), stats (zero) and out = RunTables(l_mt, forces), filled by `_finish`.
     simulate = integrator(system, relax, driven, finish, "simulate")
     integrate_finish = register_jitable(integrator(system, relax, driven, finish, f"dopri5_finish_{tag}"))
 
-    def batch(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, l_mt, forces):
+    def batch(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, x_out, l_mt,
+              forces):
         # member i runs on its own MTU path: inp with the MTU coefficients replaced by mtu_coefficients[i]; a member
-        # that succeeds fills its row of the MTU lengths (moving segment; given for a prescribed path) and of the
-        # forces table (m, n_t, 3) while its states are still in cache. Each member's rows start as NaN inside the
-        # parallel loop (no serial pass over the whole table before it).
+        # that succeeds fills its rows of the states table x_out (m, n_t, n_x), of the MTU lengths (moving segment;
+        # given for a prescribed path) and of the forces table (m, n_t, 3) while its states are still in cache. The
+        # caller allocates the three tables; each member's state rows start as NaN inside the parallel loop (no
+        # serial pass over the whole table before it).
         m = ps.shape[0]
-        x_out = np.empty((m, t_out.size, x0s.shape[1]))
         status = np.zeros(m, np.int64)
         t_fail = np.zeros(m)
         stats = np.zeros((m, 3), np.int64)
         for i in numba.prange(m):
             rows = x_out[i]
-            for j in range(rows.shape[0]):
-                for k in range(rows.shape[1]):
-                    rows[j, k] = np.nan
-            member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
-            st, t, x = integrate_finish(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max,
-                                        max_steps, rows, stats[i], (l_mt[i], forces[i]))
-            status[i] = st
-            t_fail[i] = t
-        return x_out, status, t_fail, stats
+            fill_nan(rows)
+            member_inp = KernelInputs(inp.u_breaks, inp.u_coefficients, inp.mtu_breaks, mtu_coefficients[i],
+                                      inp.segment)
+            end = integrate_finish(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps,
+                                   rows, stats[i], RunTables(l_mt[i], forces[i]))
+            status[i] = end.status
+            t_fail[i] = end.t
+        return BatchOutput(status, t_fail, stats)
 
     def batch_each(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off,
-                   seg_vecs, rtol, atol, h_max, max_steps, l_mt, forces):
+                   seg_vecs, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
         # member i runs on its own inputs: rows u_off[i]:u_off[i+1] of the stacked excitation pieces, rows
         # m_off[i]:m_off[i+1] of the stacked MTU-path pieces, segments[seg_off[i]:seg_off[i+1]] as segment
-        # boundaries (smooth[seg_off[i]:seg_off[i+1]] their flags); a member that succeeds also fills its row of
-        # the MTU lengths (moving segment; given for a prescribed path) and of the forces table (m, n_t, 3)
+        # boundaries (smooth[seg_off[i]:seg_off[i+1]] their flags); a member that succeeds fills its rows of the
+        # states table x_out, of the MTU lengths (moving segment; given for a prescribed path) and of the forces
+        # table (m, n_t, 3), the three allocated by the caller; its state rows start as NaN, as in `batch`
         m = ps.shape[0]
-        x_out = np.full((m, t_out.size, x0s.shape[1]), np.nan)
         status = np.zeros(m, np.int64)
         t_fail = np.zeros(m)
         stats = np.zeros((m, 3), np.int64)
         for i in numba.prange(m):
-            member_inp = (u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]],
-                          m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
+            rows = x_out[i]
+            fill_nan(rows)
+            member_inp = KernelInputs(u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]],
+                                      m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
             lo, hi = seg_off[i], seg_off[i + 1]
-            st, t, x = integrate_finish(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol,
-                                        atol, h_max, max_steps, x_out[i], stats[i], (l_mt[i], forces[i]))
-            status[i] = st
-            t_fail[i] = t
-        return x_out, status, t_fail, stats
+            end = integrate_finish(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol,
+                                   h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
+            status[i] = end.status
+            t_fail[i] = end.t
+        return BatchOutput(status, t_fail, stats)
 
     def evaluate(t, x, p, inp):
         out = np.empty(x.size)
@@ -245,7 +256,7 @@ def _segment_kernels(model, segment):
 
 
 def _finish(model, segment):
-    """After a successful run, with ``out = (l_mt, forces)``: a moving segment's ℓ_MT (m) at the output times (given
+    """After a successful run, with ``out`` a `RunTables`: a moving segment's ℓ_MT (m) at the output times (given
     for a prescribed path), then the forces table (n_t, 3) of F_se, F_pe, F_ce (N)."""
     key = (model_key(model), segment, "finish")
     if key not in _CALLBACKS:
@@ -253,7 +264,7 @@ def _finish(model, segment):
         n_muscle = model.n_states
 
         def finish(x_out, p, out):
-            l_mt, forces = out
+            l_mt, forces = out.l_mt, out.forces
             if segment:
                 for i in range(x_out.shape[0]):
                     l_mt[i] = segment_mtu_length(x_out[i, n_muscle], p[L_MT0], p[MOMENT_ARM])

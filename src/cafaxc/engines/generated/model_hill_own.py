@@ -7,6 +7,10 @@ docs/design.md §8 says how to read them.
 import numpy as _np
 import numba as _numba
 from cafaxc.ops import register_jitable as _register_jitable
+from cafaxc.engines.kernel_io import BatchOutput
+from cafaxc.engines.kernel_io import KernelInputs
+from cafaxc.engines.kernel_io import RunEnd
+from cafaxc.engines.kernel_io import RunTables
 from cafaxc.ops import borrowed
 from cafaxc.ops import empty
 from cafaxc.ops import exp
@@ -23,21 +27,22 @@ import numba
 import numpy as np
 
 SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated from
-    'engines/codegen.py': '35f76d23326870ec',
-    'engines/dopri.py': 'e0ef296ff108e312',
+    'engines/codegen.py': '28de142e31a9ed08',
+    'engines/dopri.py': 'db61a4d4bedbf45d',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
-    'engines/kernel_specs.py': 'fe08ce91a1bdd6da',
+    'engines/kernel_io.py': '62f226ac8d0d3090',
+    'engines/kernel_specs.py': '74fba935a1a86878',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/bezier.py': '14ebdd2e79caa5e5',
     'equations/degroote.py': '12a41e18673773f2',
     'equations/elements.py': 'd7f065ff659bb4b2',
-    'equations/hill.py': '9235e731d0aed3e0',
+    'equations/hill.py': '6534e3476e839335',
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'cadf0e9dc10a3ffe',
     'models/own_curves.py': '3054d561ef824729',
-    'models/stages.py': '6b2761f3abebc1e8',
-    'ops.py': 'd2d0613e8d4c8262',
+    'models/stages.py': 'd4e161e53e10d27b',
+    'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)
 ACTIVATION_EXPONENT = 0.3
@@ -141,8 +146,8 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
         t_lo = t
         t_hi = segments[seg + 1]
         if p[SWITCH_WIDTH] == 0.0:
-            breaks__2 = inp[0]
-            coef__2 = inp[1]
+            breaks__2 = inp.u_breaks
+            coef__2 = inp.u_coefficients
             lo__3 = 0
             hi__3 = breaks__2.size
             right__3 = t_lo <= t_lo
@@ -173,11 +178,11 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -223,7 +228,7 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__9 = k[0]
             blended__9 = p[SWITCH_WIDTH] > 0.0
@@ -247,7 +252,7 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -353,11 +358,11 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__23, forces__23 = out
+    l_mt__23, forces__23 = (out.l_mt, out.forces)
     if segment:
         for i__23 in range(x_out.shape[0]):
             angle__24 = x_out[i__23, n_muscle]
@@ -445,7 +450,7 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
         return__26 = (p__25[F_MAX] * f_t__26, p__25[F_MAX] * f_pe__26, p__25[F_MAX] * fmax(f_t__26 / cos_a__26 - f_pe__26, 0.0))
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
 
 
 @_register_jitable
@@ -505,8 +510,8 @@ def curve_value(p, base, n, x):
 
 @_register_jitable
 def system_own_hill_rhs(t, t_lo, x, p, inp, out):
-    breaks__1 = inp[0]
-    coef__1 = inp[1]
+    breaks__1 = inp.u_breaks
+    coef__1 = inp.u_coefficients
     lo__2 = 0
     hi__2 = breaks__1.size
     right__2 = t <= t_lo
@@ -522,8 +527,8 @@ def system_own_hill_rhs(t, t_lo, x, p, inp, out):
     slope__1 = coef__1[k__1, 1] + s__1 * (2.0 * coef__1[k__1, 2] + 3.0 * s__1 * coef__1[k__1, 3])
     return__1 = (value__1, slope__1)
     u, _ = return__1
-    breaks__3 = inp[2]
-    coef__3 = inp[3]
+    breaks__3 = inp.mtu_breaks
+    coef__3 = inp.mtu_coefficients
     lo__4 = 0
     hi__4 = breaks__3.size
     right__4 = t <= t_lo
@@ -620,7 +625,11 @@ def system_own_hill_rhs(t, t_lo, x, p, inp, out):
     a__27 = fmax(a__27, 1e-12)
     curv_a__27 = curvature__27 * a__27 ** (-ACTIVATION_EXPONENT)
     y_raw__27 = force__5 / a__27
-    y__27 = fmin(y_raw__27, f_l__5 * asymptote__27 * (1.0 - ECCENTRIC_GUARD)) if guarded__27 != 0.0 else y_raw__27
+    return__28 = guarded__27 > 0.5
+    if return__28:
+        y__27 = fmin(y_raw__27, f_l__5 * asymptote__27 * (1.0 - ECCENTRIC_GUARD))
+    else:
+        y__27 = y_raw__27
     vc__27 = v_max__27 * curvature__27 * (y__27 - f_l__5) / (y__27 + curv_a__27)
     safe_iso__27 = where(f_l__5 > 0.0, f_l__5, 1.0)
     ce__27 = v_max__27 * curvature__27 * ipow(safe_iso__27, 2) * ipow(asymptote__27 - 1.0, 2) / (slope_factor__27 * (safe_iso__27 + curv_a__27))
@@ -629,43 +638,38 @@ def system_own_hill_rhs(t, t_lo, x, p, inp, out):
     v__27 = where(vc__27 < 0.0, vc__27, where(y__27 == f_l__5, 0.0, ecc__27))
     return__27 = where(f_l__5 > 0.0, v__27, 0.0)
     v__5 = return__27
-    u_min__29 = p[U_MIN]
-    return__29 = fmax(u, u_min__29)
-    tau_rise__30 = p[TAU_ACT]
-    tau_fall__30 = p[TAU_DEACT]
-    switch_width__30 = p[SWITCH_WIDTH]
-    value__31 = return__29 - a__5
-    diff__32 = return__29 - a__5
-    if switch_width__30 > 0.0:
-        return__32 = tau_fall__30 + (tau_rise__30 - tau_fall__30) * 0.5 * (1.0 + tanh(diff__32 / switch_width__30))
+    u_min__29, tau_act__29, tau_deact__29, width__29, maximal__29 = (p[U_MIN], p[TAU_ACT], p[TAU_DEACT], p[SWITCH_WIDTH], p[MAXIMAL])
+    return__30 = fmax(u, u_min__29)
+    value__32 = return__30 - a__5
+    diff__33 = return__30 - a__5
+    if width__29 > 0.0:
+        return__33 = tau_deact__29 + (tau_act__29 - tau_deact__29) * 0.5 * (1.0 + tanh(diff__33 / width__29))
     else:
-        return__32 = where(diff__32 > 0.0, tau_rise__30, tau_fall__30)
-    return__30 = value__31 / return__32
-    rate__28 = return__30
-    return__28 = where(p[MAXIMAL] > 0.5, 0.0, rate__28)
-    return__5 = (return__28, v__5 * p[L_OPT])
+        return__33 = where(diff__33 > 0.0, tau_act__29, tau_deact__29)
+    return__31 = value__32 / return__33
+    rate__29 = return__31
+    return__34 = maximal__29 > 0.5
+    return__29 = where(return__34, 0.0, rate__29)
+    return__5 = (return__29, v__5 * p[L_OPT])
     d = return__5
     for i in range(len(d)):
         out[i] = d[i]
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_prescribed(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_prescribed(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = empty((m, t_out.size, x0s.shape[1]))
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
         rows = x_out[i]
-        for j in range(rows.shape[0]):
-            for k in range(rows.shape[1]):
-                rows[j, k] = np.nan
-        member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
-        st, t, x = dopri5_finish_hill_own_prescribed(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        fill_nan(rows)
+        member_inp = KernelInputs(inp.u_breaks, inp.u_coefficients, inp.mtu_breaks, mtu_coefficients[i], inp.segment)
+        end = dopri5_finish_hill_own_prescribed(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(status, t_fail, stats)
 
 
 @_register_jitable
@@ -691,8 +695,8 @@ def dopri5_finish_hill_own_prescribed(x0, t_out, segments, smooth, p, inp, rtol,
         t_lo = t
         t_hi = segments[seg + 1]
         if p[SWITCH_WIDTH] == 0.0:
-            breaks__2 = inp[0]
-            coef__2 = inp[1]
+            breaks__2 = inp.u_breaks
+            coef__2 = inp.u_coefficients
             lo__3 = 0
             hi__3 = breaks__2.size
             right__3 = t_lo <= t_lo
@@ -723,11 +727,11 @@ def dopri5_finish_hill_own_prescribed(x0, t_out, segments, smooth, p, inp, rtol,
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -773,7 +777,7 @@ def dopri5_finish_hill_own_prescribed(x0, t_out, segments, smooth, p, inp, rtol,
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__9 = k[0]
             blended__9 = p[SWITCH_WIDTH] > 0.0
@@ -797,7 +801,7 @@ def dopri5_finish_hill_own_prescribed(x0, t_out, segments, smooth, p, inp, rtol,
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -903,11 +907,11 @@ def dopri5_finish_hill_own_prescribed(x0, t_out, segments, smooth, p, inp, rtol,
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__23, forces__23 = out
+    l_mt__23, forces__23 = (out.l_mt, out.forces)
     if segment:
         for i__23 in range(x_out.shape[0]):
             angle__24 = x_out[i__23, n_muscle]
@@ -995,7 +999,14 @@ def dopri5_finish_hill_own_prescribed(x0, t_out, segments, smooth, p, inp, rtol,
         return__26 = (p__25[F_MAX] * f_t__26, p__25[F_MAX] * f_pe__26, p__25[F_MAX] * fmax(f_t__26 / cos_a__26 - f_pe__26, 0.0))
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
+
+
+@_register_jitable
+def fill_nan(rows):
+    for j in range(rows.shape[0]):
+        for k in range(rows.shape[1]):
+            rows[j, k] = np.nan
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -1006,19 +1017,20 @@ def evaluate_prescribed(t, x, p, inp):
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_each_prescribed(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_each_prescribed(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = np.full((m, t_out.size, x0s.shape[1]), np.nan)
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
-        member_inp = (u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
+        rows = x_out[i]
+        fill_nan(rows)
+        member_inp = KernelInputs(u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
         lo, hi = (seg_off[i], seg_off[i + 1])
-        st, t, x = dopri5_finish_hill_own_prescribed(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        end = dopri5_finish_hill_own_prescribed(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(status, t_fail, stats)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -1044,8 +1056,8 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
         t_lo = t
         t_hi = segments[seg + 1]
         if p[SWITCH_WIDTH] == 0.0:
-            breaks__2 = inp[0]
-            coef__2 = inp[1]
+            breaks__2 = inp.u_breaks
+            coef__2 = inp.u_coefficients
             lo__3 = 0
             hi__3 = breaks__2.size
             right__3 = t_lo <= t_lo
@@ -1076,11 +1088,11 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -1126,7 +1138,7 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__9 = k[0]
             blended__9 = p[SWITCH_WIDTH] > 0.0
@@ -1150,7 +1162,7 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -1256,11 +1268,11 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__23, forces__23 = out
+    l_mt__23, forces__23 = (out.l_mt, out.forces)
     if segment_1:
         for i__23 in range(x_out.shape[0]):
             angle__24 = x_out[i__23, n_muscle]
@@ -1348,7 +1360,7 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
         return__26 = (p__25[F_MAX] * f_t__26, p__25[F_MAX] * f_pe__26, p__25[F_MAX] * fmax(f_t__26 / cos_a__26 - f_pe__26, 0.0))
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
 
 
 @_register_jitable
@@ -1408,8 +1420,8 @@ def curve_value_1(p, base, n, x):
 
 @_register_jitable
 def segment_system_own_hill_rhs(t, t_lo, x, p, inp, out):
-    breaks__1 = inp[0]
-    coef__1 = inp[1]
+    breaks__1 = inp.u_breaks
+    coef__1 = inp.u_coefficients
     lo__2 = 0
     hi__2 = breaks__1.size
     right__2 = t <= t_lo
@@ -1425,7 +1437,7 @@ def segment_system_own_hill_rhs(t, t_lo, x, p, inp, out):
     slope__1 = coef__1[k__1, 1] + s__1 * (2.0 * coef__1[k__1, 2] + 3.0 * s__1 * coef__1[k__1, 3])
     return__1 = (value__1, slope__1)
     u, _ = return__1
-    seg = inp[4]
+    seg = inp.segment
     angle = x[n_muscle]
     omega = x[n_muscle + 1]
     l_mt0__3 = p[L_MT0]
@@ -1514,7 +1526,11 @@ def segment_system_own_hill_rhs(t, t_lo, x, p, inp, out):
     a__26 = fmax(a__26, 1e-12)
     curv_a__26 = curvature__26 * a__26 ** (-ACTIVATION_EXPONENT)
     y_raw__26 = force__4 / a__26
-    y__26 = fmin(y_raw__26, f_l__4 * asymptote__26 * (1.0 - ECCENTRIC_GUARD)) if guarded__26 != 0.0 else y_raw__26
+    return__27 = guarded__26 > 0.5
+    if return__27:
+        y__26 = fmin(y_raw__26, f_l__4 * asymptote__26 * (1.0 - ECCENTRIC_GUARD))
+    else:
+        y__26 = y_raw__26
     vc__26 = v_max__26 * curvature__26 * (y__26 - f_l__4) / (y__26 + curv_a__26)
     safe_iso__26 = where(f_l__4 > 0.0, f_l__4, 1.0)
     ce__26 = v_max__26 * curvature__26 * ipow(safe_iso__26, 2) * ipow(asymptote__26 - 1.0, 2) / (slope_factor__26 * (safe_iso__26 + curv_a__26))
@@ -1523,68 +1539,58 @@ def segment_system_own_hill_rhs(t, t_lo, x, p, inp, out):
     v__26 = where(vc__26 < 0.0, vc__26, where(y__26 == f_l__4, 0.0, ecc__26))
     return__26 = where(f_l__4 > 0.0, v__26, 0.0)
     v__4 = return__26
-    u_min__28 = p[U_MIN]
-    return__28 = fmax(u, u_min__28)
-    tau_rise__29 = p[TAU_ACT]
-    tau_fall__29 = p[TAU_DEACT]
-    switch_width__29 = p[SWITCH_WIDTH]
-    value__30 = return__28 - a__4
-    diff__31 = return__28 - a__4
-    if switch_width__29 > 0.0:
-        return__31 = tau_fall__29 + (tau_rise__29 - tau_fall__29) * 0.5 * (1.0 + tanh(diff__31 / switch_width__29))
+    u_min__28, tau_act__28, tau_deact__28, width__28, maximal__28 = (p[U_MIN], p[TAU_ACT], p[TAU_DEACT], p[SWITCH_WIDTH], p[MAXIMAL])
+    return__29 = fmax(u, u_min__28)
+    value__31 = return__29 - a__4
+    diff__32 = return__29 - a__4
+    if width__28 > 0.0:
+        return__32 = tau_deact__28 + (tau_act__28 - tau_deact__28) * 0.5 * (1.0 + tanh(diff__32 / width__28))
     else:
-        return__31 = where(diff__31 > 0.0, tau_rise__29, tau_fall__29)
-    return__29 = value__30 / return__31
-    rate__27 = return__29
-    return__27 = where(p[MAXIMAL] > 0.5, 0.0, rate__27)
-    return__4 = (return__27, v__4 * p[L_OPT])
+        return__32 = where(diff__32 > 0.0, tau_act__28, tau_deact__28)
+    return__30 = value__31 / return__32
+    rate__28 = return__30
+    return__33 = maximal__28 > 0.5
+    return__28 = where(return__33, 0.0, rate__28)
+    return__4 = (return__28, v__4 * p[L_OPT])
     d = return__4
     for i in range(len(d)):
         out[i] = d[i]
-    l_m__32 = x[n_muscle - 1]
-    height__35 = p[PENNATION_H]
-    s__35 = height__35 / l_m__32
-    return__35 = sqrt(fmax(1.0 - s__35 * s__35, MIN_COSINE * MIN_COSINE))
-    return__34 = return__35
-    return__33 = (l_mt - l_m__32 * return__34 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__32 = return__33
-    value__36 = p[F_MAX]
-    toe_strain__37 = p[SE_TOE_STRAIN]
-    toe_force__37 = p[SE_TOE_FORCE]
-    stiffness__37 = p[SE_STIFFNESS]
-    shape__37 = p[SE_SHAPE]
-    exp_shape__37 = p[SE_EXP_SHAPE]
-    toe__37 = toe_force__37 / (exp_shape__37 - 1.0) * (exp(shape__37 * fmin(eps__32, toe_strain__37) / toe_strain__37) - 1.0)
-    linear__37 = toe_force__37 + stiffness__37 * (eps__32 - toe_strain__37)
-    return__37 = where(eps__32 <= 0.0, 0.0, where(eps__32 < toe_strain__37, toe__37, linear__37))
-    return__32 = value__36 * return__37
-    f_se = return__32
+    l_m__34 = x[n_muscle - 1]
+    f_max__34, toe_strain__34, toe_force__34, stiffness__34, shape__34, exp_shape__34 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__37 = p[PENNATION_H]
+    s__37 = height__37 / l_m__34
+    return__37 = sqrt(fmax(1.0 - s__37 * s__37, MIN_COSINE * MIN_COSINE))
+    return__36 = return__37
+    return__35 = (l_mt - l_m__34 * return__36 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__34 = return__35
+    toe__38 = toe_force__34 / (exp_shape__34 - 1.0) * (exp(shape__34 * fmin(eps__34, toe_strain__34) / toe_strain__34) - 1.0)
+    linear__38 = toe_force__34 + stiffness__34 * (eps__34 - toe_strain__34)
+    return__38 = where(eps__34 <= 0.0, 0.0, where(eps__34 < toe_strain__34, toe__38, linear__38))
+    return__34 = f_max__34 * return__38
+    f_se = return__34
     out[n_muscle] = omega
-    moment_arm__38 = p[MOMENT_ARM]
-    inertia__38 = seg[0]
-    gravity_moment__38 = seg[1]
-    hang_angle__38 = seg[2]
-    return__38 = (-moment_arm__38 * f_se + gravity_moment__38 * sin(hang_angle__38 - angle)) / inertia__38
-    out[n_muscle + 1] = return__38
+    moment_arm__39 = p[MOMENT_ARM]
+    inertia__39 = seg[0]
+    gravity_moment__39 = seg[1]
+    hang_angle__39 = seg[2]
+    return__39 = (-moment_arm__39 * f_se + gravity_moment__39 * sin(hang_angle__39 - angle)) / inertia__39
+    out[n_muscle + 1] = return__39
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_segment(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_segment(x0s, t_out, segments, smooth, ps, inp, mtu_coefficients, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = empty((m, t_out.size, x0s.shape[1]))
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
         rows = x_out[i]
-        for j in range(rows.shape[0]):
-            for k in range(rows.shape[1]):
-                rows[j, k] = np.nan
-        member_inp = (inp[0], inp[1], inp[2], mtu_coefficients[i], inp[4])
-        st, t, x = dopri5_finish_hill_own_segment(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        fill_nan_1(rows)
+        member_inp = KernelInputs(inp.u_breaks, inp.u_coefficients, inp.mtu_breaks, mtu_coefficients[i], inp.segment)
+        end = dopri5_finish_hill_own_segment(x0s[i], t_out, segments, smooth, ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(status, t_fail, stats)
 
 
 @_register_jitable
@@ -1610,8 +1616,8 @@ def dopri5_finish_hill_own_segment(x0, t_out, segments, smooth, p, inp, rtol, at
         t_lo = t
         t_hi = segments[seg + 1]
         if p[SWITCH_WIDTH] == 0.0:
-            breaks__2 = inp[0]
-            coef__2 = inp[1]
+            breaks__2 = inp.u_breaks
+            coef__2 = inp.u_coefficients
             lo__3 = 0
             hi__3 = breaks__2.size
             right__3 = t_lo <= t_lo
@@ -1642,11 +1648,11 @@ def dopri5_finish_hill_own_segment(x0, t_out, segments, smooth, p, inp, rtol, at
             constant__1, u__1 = return__2
             if constant__1:
                 a0__5 = x[index]
-                value__6 = p[MAXIMAL] > 0.5
-                u_min__7 = p[U_MIN]
-                return__7 = fmax(u__1, u_min__7)
-                target__5 = where(value__6, a0__5, return__7)
-                return__5 = (target__5, where(target__5 > a0__5, p[TAU_ACT], p[TAU_DEACT]))
+                maximal__5, u_min__5, tau_act__5, tau_deact__5 = (p[MAXIMAL], p[U_MIN], p[TAU_ACT], p[TAU_DEACT])
+                return__6 = maximal__5 > 0.5
+                return__7 = fmax(u__1, u_min__5)
+                target__5 = where(return__6, a0__5, return__7)
+                return__5 = (target__5, where(target__5 > a0__5, tau_act__5, tau_deact__5))
                 target__1, tau__1 = return__5
                 return__1 = (index, target__1, tau__1)
             else:
@@ -1692,7 +1698,7 @@ def dopri5_finish_hill_own_segment(x0, t_out, segments, smooth, p, inp, rtol, at
         tries = 0
         while t < t_hi:
             if steps >= max_steps:
-                return (TOO_MANY_STEPS, t, x_own)
+                return RunEnd(TOO_MANY_STEPS, t, x_own)
             last = False
             f0__9 = k[0]
             blended__9 = p[SWITCH_WIDTH] > 0.0
@@ -1716,7 +1722,7 @@ def dopri5_finish_hill_own_segment(x0, t_out, segments, smooth, p, inp, rtol, at
                 h = t_hi - t
                 last = True
             if h < 1e-14 * max2(1.0, abs(t)):
-                return (STEP_TOO_SMALL, t, x_own)
+                return RunEnd(STEP_TOO_SMALL, t, x_own)
             for s in range(1, 7):
                 for i in range(n):
                     acc = x[i]
@@ -1822,11 +1828,11 @@ def dopri5_finish_hill_own_segment(x0, t_out, segments, smooth, p, inp, rtol, at
                 stats[1] += 1
                 if not finite:
                     if h < 1e-12:
-                        return (NOT_FINITE, t, x_own)
+                        return RunEnd(NOT_FINITE, t, x_own)
                     h *= 0.1
                 else:
                     h *= max2(0.2, 0.9 * en ** (-0.25))
-    l_mt__23, forces__23 = out
+    l_mt__23, forces__23 = (out.l_mt, out.forces)
     if segment_1:
         for i__23 in range(x_out.shape[0]):
             angle__24 = x_out[i__23, n_muscle]
@@ -1914,7 +1920,14 @@ def dopri5_finish_hill_own_segment(x0, t_out, segments, smooth, p, inp, rtol, at
         return__26 = (p__25[F_MAX] * f_t__26, p__25[F_MAX] * f_pe__26, p__25[F_MAX] * fmax(f_t__26 / cos_a__26 - f_pe__26, 0.0))
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
-    return (OK, t, x_own)
+    return RunEnd(OK, t, x_own)
+
+
+@_register_jitable
+def fill_nan_1(rows):
+    for j in range(rows.shape[0]):
+        for k in range(rows.shape[1]):
+            rows[j, k] = np.nan
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
@@ -1925,19 +1938,20 @@ def evaluate_segment(t, x, p, inp):
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
-def batch_each_segment(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, l_mt, forces):
+def batch_each_segment(x0s, t_out, segments, smooth, seg_off, ps, u_breaks, u_coef, u_off, m_breaks, m_coef, m_off, seg_vecs, rtol, atol, h_max, max_steps, x_out, l_mt, forces):
     m = ps.shape[0]
-    x_out = np.full((m, t_out.size, x0s.shape[1]), np.nan)
     status = np.zeros(m, np.int64)
     t_fail = np.zeros(m)
     stats = np.zeros((m, 3), np.int64)
     for i in numba.prange(m):
-        member_inp = (u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
+        rows = x_out[i]
+        fill_nan_1(rows)
+        member_inp = KernelInputs(u_breaks[u_off[i]:u_off[i + 1]], u_coef[u_off[i]:u_off[i + 1]], m_breaks[m_off[i]:m_off[i + 1]], m_coef[m_off[i]:m_off[i + 1]], seg_vecs[i])
         lo, hi = (seg_off[i], seg_off[i + 1])
-        st, t, x = dopri5_finish_hill_own_segment(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, x_out[i], stats[i], (l_mt[i], forces[i]))
-        status[i] = st
-        t_fail[i] = t
-    return (x_out, status, t_fail, stats)
+        end = dopri5_finish_hill_own_segment(x0s[i], t_out, segments[lo:hi], smooth[lo:hi], ps[i], member_inp, rtol, atol, h_max, max_steps, rows, stats[i], RunTables(l_mt[i], forces[i]))
+        status[i] = end.status
+        t_fail[i] = end.t
+    return BatchOutput(status, t_fail, stats)
 
 
 @_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
