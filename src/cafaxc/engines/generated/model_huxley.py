@@ -23,7 +23,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/elements.py': 'd7f065ff659bb4b2',
     'equations/pennation.py': '31fead14f3417535',
     'models/catalog.py': 'caac419be6409e0d',
-    'models/stages.py': 'd4e161e53e10d27b',
+    'models/stages.py': '1cc897aadbd3379d',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)

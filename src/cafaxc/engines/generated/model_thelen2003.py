@@ -37,7 +37,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'cadf0e9dc10a3ffe',
     'models/class_parameters.py': 'ad4c548b5e4f92b8',
-    'models/stages.py': 'd4e161e53e10d27b',
+    'models/stages.py': '1cc897aadbd3379d',
     'models/thelen.py': '5ef5c207c6112ab5',
     'ops.py': 'b253f28d884025ba',
 }
