@@ -253,7 +253,9 @@ def test_the_defaults_let_the_muscles_enter_the_window_active():
     # steady state of their first excitation (the old default, test above) the right hip's reserve RMS is 6.4 % of
     # its ID RMS, most of it at the first nodes: the hip moment goes from −9 to −37 N·m in the first 20 ms and a
     # resting muscle cannot follow (24.6 % of the hip's ID RMS at the first node, 140 iterations). Measured with the
-    # defaults: 132 iterations, reserves 1.42 % (hip), 3.89 % (knee), 0.88 % (ankle), 1.7 % at the first node
+    # defaults: 132 iterations, reserves 1.42 % (hip), 3.89 % (knee), 0.88 % (ankle), 1.7 % at the first node; with
+    # the moment arms scaled by 1 ± 1e-15 (the test above is sensitive to that) 117 and 135 iterations, hip 1.42 and
+    # 1.35 %, knee 3.89 and 3.90 %, first node 1.73 and 1.78 %: the same optimum
     leg = ["hamstrings_r", "bifemsh_r", "glut_max_r", "iliopsoas_r", "rect_fem_r", "vasti_r", "gastroc_r", "soleus_r",
            "tib_ant_r"]
     r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
