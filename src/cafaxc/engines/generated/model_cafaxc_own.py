@@ -44,7 +44,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'cadf0e9dc10a3ffe',
     'models/own_curves.py': '3054d561ef824729',
-    'models/stages.py': 'd4e161e53e10d27b',
+    'models/stages.py': '1cc897aadbd3379d',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)

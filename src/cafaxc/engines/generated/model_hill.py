@@ -35,11 +35,11 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'engines/kernel_specs.py': '74fba935a1a86878',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/elements.py': 'd7f065ff659bb4b2',
-    'equations/hill.py': '6534e3476e839335',
+    'equations/hill.py': '7b8dae89ca682e49',
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
     'models/catalog.py': 'caac419be6409e0d',
-    'models/stages.py': 'd4e161e53e10d27b',
+    'models/stages.py': '1cc897aadbd3379d',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)

@@ -36,12 +36,12 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/bezier.py': '14ebdd2e79caa5e5',
     'equations/degroote.py': '12a41e18673773f2',
     'equations/elements.py': 'd7f065ff659bb4b2',
-    'equations/hill.py': '6534e3476e839335',
+    'equations/hill.py': '7b8dae89ca682e49',
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'cadf0e9dc10a3ffe',
     'models/own_curves.py': '3054d561ef824729',
-    'models/stages.py': 'd4e161e53e10d27b',
+    'models/stages.py': '1cc897aadbd3379d',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)

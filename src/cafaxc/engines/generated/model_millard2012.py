@@ -39,7 +39,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/segment.py': '398a76edbdbe882d',
     'models/class_parameters.py': 'ad4c548b5e4f92b8',
     'models/millard.py': '9e17e7360f250d6c',
-    'models/stages.py': 'd4e161e53e10d27b',
+    'models/stages.py': '1cc897aadbd3379d',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)
