@@ -105,6 +105,23 @@ def test_edit_of_an_equation_invalidates_every_cached_entry(tmp_path):
     assert fresh["cafaxc"] == pytest.approx(cfx.F_se, rel=1e-8, abs=1e-9 * p.f_max)
 
 
+def test_another_checkout_of_the_same_code_reuses_the_compiled_entries(tmp_path):
+    """The entries of the committed kernel modules are keyed on the modules' bytes, not on their path and time: a
+    second copy of the package elsewhere (a fresh clone), its files newer, compiles nothing and gives the same bits."""
+    cache = tmp_path / "cache"
+    roots = [tmp_path / name for name in ("first", "second")]
+    for root in roots:
+        shutil.copytree(PACKAGE, root / "cafaxc", ignore=shutil.ignore_patterns("__pycache__"))
+    first = _run(roots[0], cache, tmp_path / "first.npz", CAFAXC_ONLY)
+    entries = sorted(p.relative_to(cache) for p in cache.rglob("*.nbc"))
+    assert entries, "the first run cached nothing"
+    for path in (roots[1] / "cafaxc" / "engines" / "generated").glob("*.py"):
+        os.utime(path)  # a later modification time: numba's own stamp would call every entry stale
+    second = _run(roots[1], cache, tmp_path / "second.npz", CAFAXC_ONLY)
+    assert sorted(p.relative_to(cache) for p in cache.rglob("*.nbc")) == entries  # nothing compiled again
+    assert first["cafaxc"].tobytes() == second["cafaxc"].tobytes()
+
+
 def test_numba_cache_is_turned_on_in_one_place():
     """Only the generated kernel modules (one file each, numba's per-file cache then correct) enable numba's disk
     cache, through the one decorator the writer puts on their entries."""
@@ -234,10 +251,8 @@ def test_damaged_or_foreign_cache_entries_are_compiled_again(tmp_path, cold_star
     clean, messages = cold_start["stdout"], cold_start["stderr"]
     assert messages == []
     shutil.copytree(cold_start["cache"], tmp_path / "cache")
-    (folder,) = (tmp_path / "cache").iterdir()
-
-    def entry(model, suffix):
-        (path,) = folder.glob(f"model_{model}.simulate_prescribed-*{suffix}")
+    def entry(model, suffix):  # each kernel module's entries in a folder of their own (keyed on the module's bytes)
+        (path,) = (tmp_path / "cache").rglob(f"model_{model}.simulate_prescribed-*{suffix}")
         return path
 
     # two damages per round, one on each model's entry: (cafaxc, hill) for the data files, then the indexes

@@ -23,12 +23,18 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
+import inspect
 import os
 import pickle
+import sys
 import warnings
+from pathlib import Path
 
+import numba
 from numba.core.caching import FunctionCache, IndexDataCacheFile
 
+BUILTIN_KERNELS = "cafaxc.engines.generated."
+"""The package of the committed kernel modules: each holds everything its code depends on."""
 MAGIC = b"cafaxc compiled entry 1\n"
 """First bytes of every data file this cache writes; followed by the SHA-256 (32 bytes) of the pickled payload."""
 
@@ -95,8 +101,8 @@ class _HealingCache(FunctionCache):
 
     def __init__(self, py_func):
         super().__init__(py_func)
-        self._cache_file = _CheckedFiles(self._cache_path, self._impl.filename_base,
-                                         self._impl.locator.get_source_stamp(),
+        self._cache_path, stamp = _content_keyed(py_func, self._cache_path)
+        self._cache_file = _CheckedFiles(self._cache_path, self._impl.filename_base, stamp,
                                          f"{py_func.__module__}.{py_func.__qualname__}")
 
     def load_overload(self, sig, target_context):
@@ -111,6 +117,31 @@ class _HealingCache(FunctionCache):
             super().save_overload(sig, data)
         except _UnusableEntry as bad:  # the index went bad between the load and now (another process): next time
             _discard(bad)
+
+
+def _content_keyed(py_func, numba_path):
+    """The folder and the freshness stamp of ``py_func``'s entries, keyed on its module file's content.
+
+    numba keys an entry on the source file's path (the folder) and its modification time (the stamp), so a fresh
+    clone of the same code, or the same file touched, compiled everything again. A generated kernel module holds
+    everything its code depends on (its `SOURCES` table names the hash of each file it was generated from, `ops.py`
+    included), so its bytes are the key: the stamp is their SHA-256, and with a user-chosen cache folder
+    (``NUMBA_CACHE_DIR``) the folder is ``by-content/<module>-<hash>`` under it, shared by every checkout of the same
+    code. Without one, and for the modules of user models (their folder is keyed by their code and the values
+    the loader binds into them, which the bytes do not hold), numba's own folder is kept. Returns (folder, stamp).
+    """
+    source = Path(inspect.getfile(py_func))
+    digest = hashlib.sha256(source.read_bytes()).hexdigest()
+    stamp = ("sha256", digest)
+    module = sys.modules.get(py_func.__module__)
+    if not numba.config.CACHE_DIR or not py_func.__module__.startswith(BUILTIN_KERNELS) or getattr(module, "BOUND", ()):
+        return numba_path, stamp  # a user model's module: its folder is keyed by its code (and the values it binds)
+    folder = Path(numba.config.CACHE_DIR) / "by-content" / f"{source.stem}-{digest[:32]}"
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError:  # numba's own folder was writable (numba checked it); keep it
+        return numba_path, stamp
+    return str(folder), stamp
 
 
 def _discard(bad):
