@@ -154,3 +154,21 @@ def test_a_plain_python_right_hand_side_is_refused_by_numba_and_runs_on_scipy():
     plain = cafaxc.simulate(user, "human-quadriceps", cafaxc.Pulse(), duration=0.05, engine="scipy")
     builtin = cafaxc.simulate("hill", "human-quadriceps", cafaxc.Pulse(), duration=0.05, engine="scipy")
     assert np.array_equal(plain.F_se, builtin.F_se)
+
+
+def test_a_right_hand_side_without_readable_source_is_one_sentence():
+    """A right-hand side made by ``exec`` (or ``python -c``) has no source to generate its kernel from: a
+    `ParameterError` naming the model and the function, not the generator's internal exception."""
+    namespace = {}
+    exec(textwrap.dedent("""
+        from cafaxc.ops import register_jitable
+        from cafaxc.models.stages import activation_stage, dm_contraction, facilitation_stage
+
+        @register_jitable
+        def rhs(x, p, u, l_mt, v_mt):
+            dq0, dq1, dq2, dl = dm_contraction(x[1], x[2], x[3], x[4], x[5], l_mt, v_mt, p)
+            return (activation_stage(u, x[0], p), facilitation_stage(x[0], x[1], p), dq0, dq1, dq2, dl)
+    """), namespace)
+    user = dataclasses.replace(CAFAXC, rhs=namespace["rhs"])
+    with pytest.raises(cafaxc.ParameterError, match=r"^model 'cafaxc' cannot be compiled: rhs .*source"):
+        cafaxc.simulate(user, "human-quadriceps", cafaxc.Pulse(), duration=0.01)

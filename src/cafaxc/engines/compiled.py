@@ -84,13 +84,17 @@ def user_module(model):
     written to `cafaxc.engines.kernels.kernel_folder` as ``user_<key>.py`` (`model_key`), unless that file
     already holds the same text; a model whose functions have no stable key (or a folder that cannot be written:
     one warning) is compiled from the text in memory and never cached."""
-    from .codegen import module_text
+    from .codegen import NotGeneratable, module_text
 
     key, cacheable = model_key(model)
     with _USER_LOCK:
         if key not in _USER:
             name, title = f"_cafaxc_kernels_user_{key}", f"the user model {model.name!r}"
-            text, bound = module_text(title, model_kernels(model), bind_unknown=True, cache=cacheable)
+            try:
+                text, bound = module_text(title, model_kernels(model), bind_unknown=True, cache=cacheable)
+            except NotGeneratable as error:
+                raise ParameterError(f"model {model.name!r} cannot be compiled: {error} (define its functions in a "
+                                     "file or a notebook cell, where their source can be read)") from None
             try:
                 _USER[key] = load_module(name, text, bound, kernel_folder() / f"user_{key}.py" if cacheable else None)
             except OSError as error:  # a read-only or full cache folder: compiled from the text, this process only
