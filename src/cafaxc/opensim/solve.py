@@ -257,8 +257,6 @@ def _emg_envelopes(emg_path, emg_map, muscles, t0, t1):
                         f"window {t0:.6g}–{t1:.6g} s")
     rate = 1.0 / float(np.median(np.diff(table.time))) if table.time.size > 1 else 0.0
     if rate < RAW_EMG_MIN_RATE:  # envelopes given as raw EMG would be high-passed, rectified and tracked as if raw
-        import warnings
-
         warnings.warn(f"EMG file '{emg_path}' is sampled at {rate:.4g} Hz, below the {RAW_EMG_MIN_RATE:g} Hz of raw "
                       "surface EMG: it is band-passed (20 Hz high-pass), rectified and low-passed as raw EMG; if it "
                       "holds envelopes already, the tracked envelopes are not those", stacklevel=3)
@@ -455,12 +453,11 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     lo, hi = _window([(f"geometry from {geometry.source}", geometry.time), moments_piece, *kin_pieces], t0, t1)
     rows = [geometry.muscles.index(m) for m in chosen]
     # a resting fibre outside the usual range is the model's geometry: a warning naming muscle, time and value
-    check_paths({m: everything.muscles[m] for m in chosen}, geometry.time,
-                {m: geometry.lengths[:, r] for m, r in zip(chosen, rows)}, lo, hi, allow_unphysical=allow_unphysical)
+    chosen_params = {m: everything.muscles[m] for m in chosen}
+    chosen_lengths = {m: geometry.lengths[:, r] for m, r in zip(chosen, rows)}
+    check_paths(chosen_params, geometry.time, chosen_lengths, lo, hi, allow_unphysical=allow_unphysical)
     if model in ("cafaxc", "dm"):  # the cross-bridge moments vanish there: the joint solve stalls (measured)
-        for m, (value, at) in below_overlap({m: everything.muscles[m] for m in chosen}, geometry.time,
-                                            {m: geometry.lengths[:, r] for m, r in zip(chosen, rows)}, lo,
-                                            hi).items():
+        for m, (value, at) in below_overlap(chosen_params, geometry.time, chosen_lengths, lo, hi).items():
             warnings.warn(f"muscle '{m}': its resting fibre reaches {value:.3g} l_opt at t = {at:.4g} s, below its "
                           f"force-length range ({1 - everything.muscles[m].fl_width:.3g} l_opt), where it makes no "
                           f"active force and its cross-bridge moments vanish; the {model} joint solve stalls on such "
