@@ -127,6 +127,10 @@ def main():
                     "muscle's own Millard class), degroote (DeGroote, rigid tendon: what MocoInverse solves)")
     ap.add_argument("--state-floors", action=argparse.BooleanOptionalAction, default=None,
                     help="cafaxc/dm: Q0, Q2 >= 0 at the nodes (default: the model's, solve.MOTION_DEFAULTS)")
+    ap.add_argument("--closure", action=argparse.BooleanOptionalAction, default=None,
+                    help="cafaxc/dm: the cross-bridge moments kept where the DM closure is defined (default: on)")
+    ap.add_argument("--fibre-unit", choices=("optimal", "tendon"), default=None,
+                    help="cafaxc/dm: the unit of the fibre-length variables (default: the solve's)")
     ap.add_argument("--initial-activation", choices=("steady", "free"), default=None,
                     help="cafaxc/dm: the first node's activation in steady state, or chosen by the solve "
                          "(default: the model's)")
@@ -187,7 +191,8 @@ def main():
         if model in ("cafaxc", "dm"):
             if dropped and not args.keep_all:
                 row["muscles"] = [m for m in first.solution.muscles if m not in dropped]
-            options.update(state_floors=args.state_floors, initial_activation=args.initial_activation)
+            options.update(state_floors=args.state_floors, initial_activation=args.initial_activation,
+                           closure=args.closure, fibre_unit=args.fibre_unit)
         clock, cpu = time.perf_counter(), time.process_time()
         result = solve(osim, motion, dt=args.dt, ipopt_options=ipopt, verbose=args.verbose,
                        max_iterations=args.max_iterations, reserve_weight=args.reserve_weight, **options, **row)

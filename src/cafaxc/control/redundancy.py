@@ -55,6 +55,8 @@ INITIAL_ACTIVATIONS = ("steady", "free")
 # the CPU time mapped, each evaluates about as fast, but the rounding differences take IPOPT's adaptive barrier on
 # another path: 1000 iterations unconverged instead of 284 (benchmarks/bench_construction.py, docs/guide/opensim.md)
 CONSTRUCTIONS = ("expanded", "mapped")
+# The unit of the fibre length in the NLP (`collocation_scale`): ℓ_opt, or the tendon's stretch at its toe force
+FIBRE_UNITS = ("optimal", "tendon")
 # Lower bound of the activation states at a free first node (``initial_activation="free"``, = the default u_min):
 # on the nine right-leg muscles of the walk, 0.62–1.0 s, dt 0.02 s, a bound of 0 without the state floors ended in a
 # restoration failure (r → 0, Q0 < 0: the moment closure degenerate); 0.01 without the floors converged in 571
@@ -75,6 +77,19 @@ SMOOTHING = 10.0
 # walk (tests/test_opensim_solve.py) stop at 1000 iterations; and the Q floors make the CaFaXC round trip
 # (tests/test_redundancy.py) stop at 1000 iterations, so they are an option (``state_floors``), off by default
 STATE_FLOORS = {"l_ce": 0.05, "Q0": 0.0, "Q2": 0.0}
+# The domain of the DM closure (docs/model.md §7.4) kept by constraints that every exact trajectory satisfies
+# (``closure_bounds``, `closure_bounds`): at every node and mid-point the mean bridge strain p = Q1/Q0 within
+# CLOSURE_MEAN = (p_lo, p_hi), as p_lo Q0 ≤ Q1 ≤ p_hi Q0 (linear, so IPOPT's iterates satisfy it after a full step),
+# and the variance Q2/Q0 − p² ≥ CLOSURE_VARIANCE, as Q0 Q2 − Q1² ≥ CLOSURE_VARIANCE Q0² (a rotated cone: with the
+# mean bounds it implies Q0, Q2 ≥ 0). Measured (numba forward simulations, 24 Dec): the isovelocity steady states of
+# the paper's rates at |ṽ_M| ≤ v_max (the collocation's bound) and ρ = 0.001–1 have p in [−0.87, 2.53] and a
+# variance ≥ 0.061; the 18 muscles of the walk under their static-optimization excitations and random steps
+# (u_min–1, held 20–150 ms), nodes and mid-points of 0.62–1.85 s at 0.01 s, p in [−0.016, 1.87], variance ≥ 0.053
+# (the isometric maximum's p 0.614, variance 0.055); the 39 right-leg muscles of Rajagopal 2016 (semimem_r, whose
+# fibre leaves its force-length range, apart) likewise p in [−0.064, 2.01], variance ≥ 0.053. The bounds keep a
+# margin of 0.6 in p beyond the steady states at the velocity bound and a factor 2.6 in the variance
+CLOSURE_MEAN = (-1.5, 3.2)
+CLOSURE_VARIANCE = 0.02
 # Half-width (units of v_max ℓ_opt) over which the implicit form blends Thelen2003's force–velocity kink at isometric
 # (its slope doubles there, eq. 6): on the 18-muscle walk (Thelen muscles, one gait cycle, dt 0.02 s) IPOPT cycled
 # for 2000 iterations with the kink, converged in 577 with a width of 0.01 and in 366 with 0.002 (reserves ≤ 0.7 %
@@ -255,7 +270,8 @@ class ConstraintViolations:
     muscle : dict
         kind -> (N, M) largest violation of that kind per node and muscle (kinds: ``"dynamics"`` the
         Hermite–Simpson defects, ``"contraction"`` the implicit form's residual, ``"fibre velocity"``,
-        ``"start"`` the first node's consistency, ``"state floor"``, ``"excitation"``).
+        ``"start"`` the first node's consistency, ``"state floor"``, ``"closure"`` the domain of the DM closure,
+        ``"excitation"``).
     balance : ndarray (N, C)
         Violation of Σ r F + τ = M per node and coordinate (in units of the coordinate's ID RMS).
     """
@@ -719,11 +735,53 @@ def _stacked(dynamics, packed, scalar=False):
     return [f.expand() for f in functions] if scalar else functions
 
 
+def collocation_scale(dynamics, params, fibre_unit="optimal"):
+    """(n·M,) the unit of every state of every muscle in the NLP (its variables are the states divided by it):
+    `MuscleDynamics.scale`, with the fibre length ℓ_M in ``fibre_unit`` (`FIBRE_UNITS`): ``"optimal"`` ℓ_opt,
+    ``"tendon"`` min(ℓ_opt, ℓ_T0 ε_m), the tendon's stretch at the end of its toe (m; a muscle without tendon
+    parameters keeps ℓ_opt). An exact change of variables: the same optimum, another path of IPOPT."""
+    if fibre_unit not in FIBRE_UNITS:
+        raise ParameterError(f"'fibre_unit' must be one of {', '.join(FIBRE_UNITS)}, got {fibre_unit!r}")
+    scale = np.concatenate([d.scale(p) for d, p in zip(dynamics, params)])
+    names = dynamics[0].state_names
+    if fibre_unit == "tendon" and "l_ce" in names:
+        n, i = len(names), names.index("l_ce")
+        for k, p in enumerate(params):
+            if hasattr(p, "se_toe_strain"):
+                scale[k * n + i] = min(scale[k * n + i], p.se_slack * p.se_toe_strain)
+    return scale
+
+
+def closure_bounds(states, state_names, q_hat, mean=CLOSURE_MEAN, variance=CLOSURE_VARIANCE):
+    """The closure's domain constraints g ≥ 0 of one or more muscles' cross-bridge moments (docs/model.md §7.4).
+
+    ``states``: scaled states (the NLP's: each moment divided by its Q̂), rows ``state_names`` per muscle, muscle
+    after muscle (n·M rows, any number of columns, numeric or CasADi); ``q_hat`` (M, 3) each muscle's Q̂. Returns
+    three (M, columns) arrays, each ≥ 0 where the closure is defined: Q1/Q̂0 − p_lo Q0/Q̂0, p_hi Q0/Q̂0 − Q1/Q̂0 (the
+    mean p = Q1/Q0 within ``mean``), and (Q0 Q2 − Q1² − ``variance`` Q0²)/(Q̂0 Q̂2) (the variance
+    Q2/Q0 − p² ≥ ``variance``); see `CLOSURE_MEAN` for the measured range of exact trajectories.
+    """
+    n = len(state_names)
+    q_hat = np.asarray(q_hat, float).reshape(-1, 3)
+    M = q_hat.shape[0]
+    y0, y1, y2 = (states[[k * n + state_names.index(s) for k in range(M)], :] for s in ("Q0", "Q1", "Q2"))
+    columns = y0.shape[1]
+
+    def per_muscle(values):
+        return ca.repmat(ca.DM(values), 1, columns) if isinstance(y0, (ca.MX, ca.SX, ca.DM)) else values[:, None]
+
+    ratio = per_muscle(q_hat[:, 1] / q_hat[:, 0])  # Q1 in units of Q̂0
+    lo, hi = mean
+    cross = per_muscle(q_hat[:, 1] ** 2 / (q_hat[:, 0] * q_hat[:, 2]))
+    spread = per_muscle(q_hat[:, 0] / q_hat[:, 2])
+    return (ratio * y1 - lo * y0, hi * y0 - ratio * y1, y0 * y2 - cross * y1 * y1 - variance * spread * y0 * y0)
+
+
 def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None, cost="excitation2", reserve_weight=RESERVE_WEIGHT,
                  smoothing=SMOOTHING, emg=None, emg_weight=EMG_WEIGHT, guess=None, tolerance=1e-6, max_iterations=1000,
                  options=None, ipopt_options=None, verbose=False, settings=DEFAULT_SETTINGS,
                  state_floors=False, formulation=None, initial_activation="steady",
-                 construction="expanded") -> JointSolution:
+                 construction="expanded", closure=None, fibre_unit="optimal") -> JointSolution:
     """Excitations of every muscle of ``problem`` solved jointly with the muscles' full dynamics (direct collocation).
 
     Every muscle's model (`dynamics_of`: for CaFaXC calcium, facilitation, cross-bridge moments, contraction against
@@ -766,6 +824,13 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         ``settings.u_min`` is the lower bound of u.
     state_floors : bool
         Also bound the cross-bridge moments Q0, Q2 ≥ 0 at the nodes (`STATE_FLOORS`; ℓ_M ≥ 0.05 ℓ_opt always).
+    closure : bool, optional
+        Keep every muscle's cross-bridge moments where the DM closure is defined, at the nodes and mid-points: the
+        mean bridge strain Q1/Q0 within `CLOSURE_MEAN` and the variance ≥ `CLOSURE_VARIANCE` (`closure_bounds`:
+        constraints every exact trajectory satisfies). Default: on for models with cross-bridge moments (CaFaXC,
+        DM); True for a model without them is refused.
+    fibre_unit : {"optimal", "tendon"}
+        The unit of the fibre-length variables (`collocation_scale`).
     initial_activation : {"steady", "free"}
         The first node: ``"steady"``, the activation chain in steady state under the first excitation (the
         muscles at rest before the window); ``"free"``, the activation states chosen by the solve in
@@ -797,6 +862,12 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     clock = time.perf_counter()
     dynamics = muscle_dynamics(problem, model, options, settings)
     dyn = dynamics[0]
+    moments_model = "Q1" in dyn.state_names
+    if closure is None:
+        closure = moments_model
+    if not isinstance(closure, (bool, np.bool_)) or (closure and not moments_model):
+        raise ParameterError(f"'closure' must be True or False, and True only for a model with cross-bridge moments "
+                             f"(Q0, Q1, Q2), got {closure!r} for model '{dyn.name}'")
     lo, hi = (float(problem.t[0]), float(problem.t[-1])) if window is None else (float(v) for v in window)
     if not problem.t[0] <= lo < hi <= problem.t[-1]:
         raise ParameterError(f"'window' ({lo:.6g}–{hi:.6g} s) must lie inside the problem's samples "
@@ -809,7 +880,8 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     l_m, v_m, _, _ = problem.at(tm)
     params = problem.params
     packed = [d.pack(p) for d, p in zip(dynamics, params)]
-    scale = np.concatenate([d.scale(p) for d, p in zip(dynamics, params)])
+    natural = np.concatenate([d.scale(p) for d, p in zip(dynamics, params)])  # the units of the floors
+    scale = collocation_scale(dynamics, params, fibre_unit)
     f_all, force_all, start_all, free_start_all, *given = _stacked(dynamics, packed, construction == "mapped")
     if formulation is None:
         formulation = "implicit" if given else "explicit"
@@ -879,11 +951,16 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     mark("excitation", first, "nodes")
     floors = STATE_FLOORS if state_floors else {"l_ce": STATE_FLOORS["l_ce"]}
     lower = np.concatenate([[max(floors.get(nm, -np.inf), d.floors.get(nm, -np.inf)) for nm in dyn.state_names]
-                            for d in dynamics])
+                            for d in dynamics]) * natural / scale
     bounded = [int(i) for i in np.flatnonzero(np.isfinite(lower))]
     first = opti.ng
     opti.subject_to(ca.vec(X[bounded, :]) >= ca.vec(ca.repmat(ca.DM(lower[bounded]), 1, N)))
     mark("state floor", first, "states", np.array(bounded) // n)
+    if closure:
+        for bound in closure_bounds(ca.horzcat(X, Xm), dyn.state_names, [p.q_hat for p in params]):
+            first = opti.ng
+            opti.subject_to(ca.vec(bound) >= 0)
+            mark("closure", first, "both")
     fibre = [k * n + dyn.state_names.index("l_ce") for k in range(M)]
     l_opt = np.array([p.l_opt for p in params])
     if formulation == "explicit":

@@ -474,7 +474,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
           coordinates=None, emg=None, emg_map=None, t0=None, t1=None, dt=0.01, cost="excitation2", reserve_weight=None,
           base="human-quadriceps", cache_dir=None, max_iterations=1000, tolerance=1e-6, verbose=False,
           native=None, ipopt_options=None, state_floors=None, formulation=None,
-          initial_activation=None, id_lowpass=DEFAULT_LOWPASS_HZ, allow_unphysical=False) -> SolveResult:
+          initial_activation=None, id_lowpass=DEFAULT_LOWPASS_HZ, allow_unphysical=False, closure=None,
+          fibre_unit=None) -> SolveResult:
     """The excitations of an OpenSim model's muscles for a motion, solved jointly at the joints.
 
     Parameters
@@ -524,6 +525,12 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     initial_activation : {"steady", "free"}, optional
         As in `cafaxc.control.redundancy.solve_joints` (``"free"``: the muscles enter the window active). Default:
         `MOTION_DEFAULTS` (``"free"`` for CaFaXC, ``"steady"`` otherwise).
+    closure : bool, optional
+        As in `cafaxc.control.redundancy.solve_joints`: the cross-bridge moments kept where the DM closure is
+        defined (`redundancy.CLOSURE_MEAN`, `redundancy.CLOSURE_VARIANCE`). Default: on for CaFaXC and DM.
+    fibre_unit : {"optimal", "tendon"}, optional
+        As in `cafaxc.control.redundancy.solve_joints`: the unit of the fibre-length variables. Default:
+        `MOTION_DEFAULTS`.
     id_lowpass : float or None
         Low-pass cut-off (Hz) of the coordinates in OpenSim's inverse dynamics (with ``external_loads`` only); the
         default 6 Hz is that of the example's ``walk_Setup_ID.xml``.
@@ -634,7 +641,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                                            emg=envelopes or None, guess=guess, tolerance=tolerance,
                                            max_iterations=max_iterations, ipopt_options=ipopt_options, verbose=verbose,
                                            state_floors=state_floors, formulation=formulation,
-                                           initial_activation=initial_activation)
+                                           initial_activation=initial_activation, closure=closure,
+                                           fibre_unit=fibre_unit or "optimal")
         solution.seconds = time.perf_counter() - clock
     report = {}
     for m, (et, ev) in envelopes.items():
