@@ -78,17 +78,22 @@ SMOOTHING = 10.0
 # (tests/test_redundancy.py) stop at 1000 iterations, so they are an option (``state_floors``), off by default
 STATE_FLOORS = {"l_ce": 0.05, "Q0": 0.0, "Q2": 0.0}
 # The domain of the DM closure (docs/model.md §7.4) kept by constraints that every exact trajectory satisfies
-# (``closure_bounds``, `closure_bounds`): at every node and mid-point the mean bridge strain p = Q1/Q0 within
+# (``closure``, `closure_bounds`): at every node and mid-point the mean bridge strain p = Q1/Q0 within
 # CLOSURE_MEAN = (p_lo, p_hi), as p_lo Q0 ≤ Q1 ≤ p_hi Q0 (linear, so IPOPT's iterates satisfy it after a full step),
 # and the variance Q2/Q0 − p² ≥ CLOSURE_VARIANCE, as Q0 Q2 − Q1² ≥ CLOSURE_VARIANCE Q0² (a rotated cone: with the
-# mean bounds it implies Q0, Q2 ≥ 0). Measured (numba forward simulations, 24 Dec): the isovelocity steady states of
-# the paper's rates at |ṽ_M| ≤ v_max (the collocation's bound) and ρ = 0.001–1 have p in [−0.87, 2.53] and a
-# variance ≥ 0.061; the 18 muscles of the walk under their static-optimization excitations and random steps
-# (u_min–1, held 20–150 ms), nodes and mid-points of 0.62–1.85 s at 0.01 s, p in [−0.016, 1.87], variance ≥ 0.053
-# (the isometric maximum's p 0.614, variance 0.055); the 39 right-leg muscles of Rajagopal 2016 (semimem_r, whose
-# fibre leaves its force-length range, apart) likewise p in [−0.064, 2.01], variance ≥ 0.053. The bounds keep a
-# margin of 0.6 in p beyond the steady states at the velocity bound and a factor 2.6 in the variance
-CLOSURE_MEAN = (-1.5, 3.2)
+# mean bounds it implies Q0, Q2 ≥ 0). Measured (numba forward simulations, 24 Dec; the paper's rates, which every
+# imported muscle has): the 18 muscles of the walk under their static-optimization excitations and random steps
+# (u_min–1, held 20–150 ms), nodes and mid-points of 0.62–1.85 s at 0.01 s: p in [−0.016, 1.87], variance ≥ 0.053;
+# the 39 right-leg muscles of Rajagopal 2016 (semimem_r apart) likewise: p in [−0.064, 2.01], variance ≥ 0.053; the
+# isovelocity steady states at |ṽ_M| ≤ v_max and ρ = 0.001–1: p in [−0.87, 2.53], variance ≥ 0.061 (isometric
+# maximum: p 0.614, variance 0.055 ≈ 1/18, the attachment density's); a fibre about ℓ_opt driven by fast steps at
+# up to 2.8 v_max (tendon recoil; tests/test_closure_domain.py): p in [−1.3, 6.2], variance ≥ 0.049. Only a fibre
+# at the end of its force–length range (f_L → 0, Q0 → 1e-4 Q̂0) went lower (0.039 at 0.7 v_max, 0.003 beyond
+# v_max): `solve` warns of those muscles (`cafaxc.opensim.rest_fibre.below_overlap`). Rajagopal's ankle group (11
+# muscles, dt 0.04 s): without the bounds 800 iterations unconverged (88.5 CPU s); the variance bound alone
+# converged in 370, the mean bounds alone in 768 (at a variance of −1.2: the closure outside its domain), both in
+# 227 with p in [−1.5, 3.2], 177 with these; κ = 0 instead of 0.02: 800, unconverged (docs/guide/opensim.md)
+CLOSURE_MEAN = (-2.5, 7.0)
 CLOSURE_VARIANCE = 0.02
 # Half-width (units of v_max ℓ_opt) over which the implicit form blends Thelen2003's force–velocity kink at isometric
 # (its slope doubles there, eq. 6): on the 18-muscle walk (Thelen muscles, one gait cycle, dt 0.02 s) IPOPT cycled
