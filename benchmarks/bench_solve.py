@@ -111,6 +111,8 @@ def main():
     ap.add_argument("--formulations", action="store_true",
                     help="also solve CaFaXC in the explicit and the implicit form under each IPOPT barrier update "
                          "(slow: six solves of the cycle)")
+    ap.add_argument("--closure", action=argparse.BooleanOptionalAction, default=None,
+                    help="cafaxc/dm: the cross-bridge moments kept where the DM closure is defined (default: on)")
     args = ap.parse_args()
     rows = args.rows.split(",")
     unknown = [r for r in rows if r not in ROWS]
@@ -140,8 +142,9 @@ def main():
     for row in rows:
         _, model, _ = ROWS[row]
         clock, cpu = time.perf_counter(), time.process_time()
+        extra = {"closure": args.closure} if model in ("cafaxc", "dm") else {}
         result = solve(*files, model=model, t0=T0, t1=T1, dt=args.dt, native=natives.get(row),
-                       ipopt_options={"max_cpu_time": args.max_seconds})
+                       ipopt_options={"max_cpu_time": args.max_seconds}, **extra)
         seconds, cpu = time.perf_counter() - clock, time.process_time() - cpu
         s = result.solution
         results[row] = (seconds, s, correlation_summary(s, moco) if moco else None, cpu)
