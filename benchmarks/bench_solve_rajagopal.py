@@ -37,6 +37,14 @@ tendon at slack). Semimem_r's short fibre is the generic model's (l_opt 0.069 m 
 pennate): OpenSim's Millard curve still gives it active force down to 0.25 l_opt, cafaxc's parabola (W = 0.56)
 none below 0.44 l_opt. Every other right-leg fibre stays within 0.53-1.40 l_opt over the cycle (OpenSim's
 normalised fibre lengths).
+
+The closure's bounds (``--closure``, the default; `cafaxc.control.redundancy.closure_bounds`), measured 24 Dec late
+morning on a busy machine (CPU s): the ankle group (``--coordinates ankle_angle_r,subtalar_angle_r --dt 0.04
+--max-iterations 400 --max-cpu 120``) converges in 177 iterations (22.1 CPU s; reserves 0.89 %, 1.49 %), against
+400 + 400 unconverged (88.5 CPU s) with ``--no-closure``; the hip group (``--coordinates
+hip_flexion_r,hip_adduction_r,hip_rotation_r --ipopt mu_strategy=adaptive``) stays unconverged after 400 iterations
+(87.5 CPU s, balance 0.27 of the ID RMS at the stop, against 1.7 without the bounds); ``--fibre-unit tendon`` (the
+fibre length in units of min(l_opt, l_T0 eps_toe)) helped neither (docs/guide/opensim.md, "The closure's domain").
 """
 import argparse
 import sys

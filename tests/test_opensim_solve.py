@@ -253,12 +253,13 @@ def test_state_floors_on_the_command_line_reach_the_solve(tmp_path, monkeypatch)
     monkeypatch.setattr(solve_module, "solve", stop)
     assert main(_args(tmp_path / "f", "--state-floors")) == 2 and seen["state_floors"] is True
     assert main(_args(tmp_path / "g", "--no-state-floors", "--initial-activation", "steady", "--formulation",
-                      "explicit")) == 2
-    assert seen["state_floors"] is False and seen["initial_activation"] == "steady"
+                      "explicit", "--no-closure")) == 2
+    assert seen["state_floors"] is False and seen["initial_activation"] == "steady" and seen["closure"] is False
     assert seen["formulation"] == "explicit"
     # not given: None, which `solve` resolves by model (solve.MOTION_DEFAULTS)
     assert main(_args(tmp_path / "h")) == 2
     assert seen["state_floors"] is None and seen["initial_activation"] is None and seen["formulation"] is None
+    assert seen["closure"] is None
     assert not (tmp_path / "f").exists()
 
 
@@ -451,9 +452,12 @@ def test_a_path_warning_is_one_line_and_the_flag_it_names_exists(tmp_path, capsy
     ({"formulation": "implicit"}, "'formulation' (--formulation) is an option of the joint solve"),
     ({"model": "hill", "state_floors": True}, "'state_floors' (--state-floors) bounds the cross-bridge moments Q0, "
                                               "Q2 of CaFaXC and DM; model 'hill' has none"),
+    ({"closure": True}, "'closure' (--closure) is an option of the joint solve"),
+    ({"model": "opensim", "closure": True}, "'closure' (--closure) bounds the cross-bridge moments Q0, Q1, Q2 of "
+                                            "CaFaXC and DM; model 'opensim' has none"),
 ], ids=["no-muscle", "empty-name", "no-coordinate", "negative-weight", "nan-weight", "unknown-cost",
         "negative-tolerance", "bool-time", "misspelt-ipopt-option", "ipopt-value", "ipopt-solver", "ipopt-list",
-        "so-cost", "so-floors", "so-start", "so-formulation", "hill-floors"])
+        "so-cost", "so-floors", "so-start", "so-formulation", "hill-floors", "so-closure", "opensim-closure"])
 def test_bad_python_arguments_are_one_sentence(change, message, monkeypatch):
     import sys
 

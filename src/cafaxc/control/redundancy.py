@@ -76,6 +76,7 @@ SMOOTHING = 10.0
 # 1e7 times their scale, and the solve ends in a restoration failure. Floors on c and r too made the three-ankle-muscle
 # walk (tests/test_opensim_solve.py) stop at 1000 iterations; and the Q floors make the CaFaXC round trip
 # (tests/test_redundancy.py) stop at 1000 iterations, so they are an option (``state_floors``), off by default
+# (The closure's bounds below, on by default for CaFaXC and DM, imply the Q floors.)
 STATE_FLOORS = {"l_ce": 0.05, "Q0": 0.0, "Q2": 0.0}
 # The domain of the DM closure (docs/model.md §7.4) kept by constraints that every exact trajectory satisfies
 # (``closure``, `closure_bounds`): at every node and mid-point the mean bridge strain p = Q1/Q0 within

@@ -129,6 +129,9 @@ def add_parser(sub, parser_class):
                     "update is tried again under the monotone one)")
     sv.add_argument("--state-floors", action=argparse.BooleanOptionalAction, default=None, help="bound the "
                     "cross-bridge moments Q0, Q2 >= 0 at the nodes (CaFaXC, DM; default: on for cafaxc, off otherwise)")
+    sv.add_argument("--closure", action=argparse.BooleanOptionalAction, default=None, help="keep the cross-bridge "
+                    "moments where the DM closure is defined: mean bridge strain Q1/Q0 and variance bounded at the "
+                    "nodes and mid-points (CaFaXC, DM; default: on)")
     sv.add_argument("--initial-activation", choices=("free", "steady"), default=None, help="first node: the "
                     "activation states chosen by the solve ('free': the muscles enter the window active) or in steady "
                     "state under the first excitation (default: free for cafaxc, steady otherwise)")
@@ -167,7 +170,7 @@ def _solve(args):
         emg=args.emg, emg_map=args.emg_map, t0=args.t0, t1=args.t1, dt=args.dt, cost=args.cost or "excitation2",
         base=args.base, max_iterations=args.max_iterations, state_floors=args.state_floors,
         initial_activation=args.initial_activation, formulation=args.formulation, id_lowpass=lowpass,
-        allow_unphysical=args.allow_unphysical)
+        allow_unphysical=args.allow_unphysical, closure=args.closure)
     result.write(args.out, overwrite=args.force)
     s = result.solution
     if result.unspanned:

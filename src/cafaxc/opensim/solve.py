@@ -408,13 +408,14 @@ def _flush_c_stdout():
         pass
 
 
-def _check_model_options(model, cost, state_floors, formulation, initial_activation):
+def _check_model_options(model, cost, state_floors, formulation, initial_activation, closure=None):
     """One sentence for an option the chosen model would ignore: the joint solve's options with static optimization
     (no dynamics: Σ a² per node), the floors on the cross-bridge moments with a model that has none."""
     if model == "so":
         given = [name for name, value in (("cost", None if cost == "excitation2" else cost),
                                           ("state_floors", state_floors), ("formulation", formulation),
-                                          ("initial_activation", initial_activation)) if value is not None]
+                                          ("initial_activation", initial_activation), ("closure", closure))
+                 if value is not None]
         if given:
             flag = "--" + given[0].replace("_", "-")
             raise ParameterError(f"'{given[0]}' ({flag}) is an option of the joint solve; static optimization (model "
@@ -422,6 +423,9 @@ def _check_model_options(model, cost, state_floors, formulation, initial_activat
                                  "node: leave it out, or choose a joint-solve model")
     if model in ("hill", "opensim") and state_floors:
         raise ParameterError(f"'state_floors' (--state-floors) bounds the cross-bridge moments Q0, Q2 of CaFaXC and DM; "
+                             f"model '{model}' has none: leave it out")
+    if model in ("hill", "opensim") and closure:
+        raise ParameterError(f"'closure' (--closure) bounds the cross-bridge moments Q0, Q1, Q2 of CaFaXC and DM; "
                              f"model '{model}' has none: leave it out")
 
 
@@ -556,7 +560,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations, reserve_weight, tolerance, cost,
                      ipopt_options)
     t0, t1, dt = (None if v is None else to_float(v) for v in (t0, t1, dt))  # np.float32(0.8) is 0.8
-    _check_model_options(model, cost, state_floors, formulation, initial_activation)
+    _check_model_options(model, cost, state_floors, formulation, initial_activation, closure)
     everything = import_model(osim, base)
     if native is not None:
         everything.native.update(native)
