@@ -141,7 +141,7 @@ def main():
         _, model, _ = ROWS[row]
         clock, cpu = time.perf_counter(), time.process_time()
         result = solve(*files, model=model, t0=T0, t1=T1, dt=args.dt, native=natives.get(row),
-                       ipopt_options={"max_cpu_time": args.max_seconds})
+                       ipopt_options=None if model == "so" else {"max_cpu_time": args.max_seconds})
         seconds, cpu = time.perf_counter() - clock, time.process_time() - cpu
         s = result.solution
         results[row] = (seconds, s, correlation_summary(s, moco) if moco else None, cpu)

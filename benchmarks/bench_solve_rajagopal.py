@@ -189,8 +189,10 @@ def main():
                 row["muscles"] = [m for m in first.solution.muscles if m not in dropped]
             options.update(state_floors=args.state_floors, initial_activation=args.initial_activation)
         clock, cpu = time.perf_counter(), time.process_time()
-        result = solve(osim, motion, dt=args.dt, ipopt_options=ipopt, verbose=args.verbose,
-                       max_iterations=args.max_iterations, reserve_weight=args.reserve_weight, **options, **row)
+        if model != "so":  # static optimization has no IPOPT (its options refused)
+            options.update(ipopt_options=ipopt, max_iterations=args.max_iterations)
+        result = solve(osim, motion, dt=args.dt, verbose=args.verbose, reserve_weight=args.reserve_weight, **options,
+                       **row)
         seconds, cpu = time.perf_counter() - clock, time.process_time() - cpu
         s = result.solution
         worst = max(s.reserve_fraction().items(), key=lambda kv: kv[1])

@@ -345,6 +345,9 @@ def test_more_bad_inputs_are_one_sentence_before_any_work(tmp_path, capsys, monk
          "muscle 'vasti_r' spans none of the coordinates balanced (ankle_angle_r); add one it spans (knee_angle_r)"),
         (["--model", "so", "--t0", "1.0", "--t1", "0.8"], "t1 = 0.8 s is not after t0 = 1 s"),
         (["--model", "so", "--cost", "activation3"], "'cost' (--cost) is an option of the joint solve"),  # ignored
+        (["--model", "so", "--max-iterations", "5"], "'max_iterations' (--max-iterations) is an option of the joint "
+                                                     "solve; static optimization (model 'so') has no muscle dynamics "
+                                                     "and no IPOPT"),  # was accepted and ignored
         # the motion given as the moments: its bare coordinate columns were read as N·m (exit 0, reserves 2.2 %)
         (["--model", "so", "--moments", str(GAIT / "subject01_walk_IK.mot")],
          "is the kinematics file; pass OpenSim's inverse-dynamics result as the moments"),
@@ -451,9 +454,19 @@ def test_a_path_warning_is_one_line_and_the_flag_it_names_exists(tmp_path, capsy
     ({"formulation": "implicit"}, "'formulation' (--formulation) is an option of the joint solve"),
     ({"model": "hill", "state_floors": True}, "'state_floors' (--state-floors) bounds the cross-bridge moments Q0, "
                                               "Q2 of CaFaXC and DM; model 'hill' has none"),
+    # IPOPT's options with static optimization (no IPOPT), accepted and ignored until 24 Dec
+    ({"max_iterations": 5}, "'max_iterations' (--max-iterations) is an option of the joint solve; static "
+                            "optimization (model 'so') has no muscle dynamics and no IPOPT"),
+    ({"tolerance": 1e-3}, "'tolerance' is an option of the joint solve"),
+    ({"ipopt_options": {"max_cpu_time": 60}}, "'ipopt_options' is an option of the joint solve"),
+    ({"verbose": True}, "'verbose' is an option of the joint solve"),
+    # OpenSim's class parameters with a model that does not run the classes
+    ({"model": "cafaxc", "native": {}}, "'native' replaces the parameter sets of the muscles' OpenSim classes, which "
+                                        "only model 'opensim' uses; model 'cafaxc' would ignore it"),
 ], ids=["no-muscle", "empty-name", "no-coordinate", "negative-weight", "nan-weight", "unknown-cost",
         "negative-tolerance", "bool-time", "misspelt-ipopt-option", "ipopt-value", "ipopt-solver", "ipopt-list",
-        "so-cost", "so-floors", "so-start", "so-formulation", "hill-floors"])
+        "so-cost", "so-floors", "so-start", "so-formulation", "hill-floors", "so-iterations", "so-tolerance",
+        "so-ipopt", "so-verbose", "cafaxc-native"])
 def test_bad_python_arguments_are_one_sentence(change, message, monkeypatch):
     import sys
 
@@ -484,16 +497,29 @@ def test_the_implicit_form_of_a_rigid_tendon_class_is_one_sentence_before_the_wa
               model="opensim", native=native, coordinates=["ankle_angle_r"], t0=0.8, t1=1.0, formulation="implicit")
 
 
-def test_numpy_numbers_are_numbers_and_good_ipopt_options_pass(capfd):
+def test_numpy_numbers_are_numbers_and_good_ipopt_options_pass(capfd, monkeypatch):
     # a window and a node spacing as numpy float32 were refused ("'dt' must be a positive node spacing in s, got
-    # np.float32(0.01)"); IPOPT options it accepts pass the check silently, and its help text of a refused one stays
-    # off the terminal
+    # np.float32(0.01)"); IPOPT options it accepts pass the check silently (the model is read after the checks),
+    # and its help text of a refused one stays off the terminal
+    import sys
+
     r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", model="so",
-              coordinates=["ankle_angle_r"], t0=np.float32(0.8), t1=np.float64(1.0), dt=np.float32(0.02),
-              ipopt_options={"max_cpu_time": 60, "mu_strategy": "monotone"})
+              coordinates=["ankle_angle_r"], t0=np.float32(0.8), t1=np.float64(1.0), dt=np.float32(0.02))
     assert r.converged and r.solution.t[0] == pytest.approx(0.8) and r.solution.t.size == 11
+
+    class Checked(Exception):
+        pass
+
+    def import_model(*args, **kwargs):
+        raise Checked
+
+    with monkeypatch.context() as m:
+        m.setattr(sys.modules["cafaxc.opensim.solve"], "import_model", import_model)
+        with pytest.raises(Checked):
+            solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
+                  model="cafaxc", ipopt_options={"max_cpu_time": 60, "mu_strategy": "monotone"})
     with pytest.raises(ParameterError, match="mu_strategy"):
-        solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", model="so",
+        solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", model="cafaxc",
               ipopt_options={"mu_strategy": "fast"})
     out, err = capfd.readouterr()
     assert "mu_strategy" not in out and "mu_strategy" not in err

@@ -59,9 +59,10 @@ def add_solve_section(exp, folder, *, muscles=MUSCLES, window=WINDOW, dt=DT, mod
         clock = time.perf_counter()
         try:
             result = solve(f["osim"], f["kinematics"], f["moments"], model=model, muscles=list(muscles),
-                           t0=window[0], t1=window[1], dt=dt, max_iterations=max_iterations,
+                           t0=window[0], t1=window[1], dt=dt,
                            state_floors=state_floors if model in ("cafaxc", "dm") else None,  # the others have no Q
-                           ipopt_options={"max_cpu_time": max_seconds})
+                           **({} if model == "so" else {"max_iterations": max_iterations,  # no IPOPT in SO
+                                                        "ipopt_options": {"max_cpu_time": max_seconds}}))
         except (OpenSimUnavailable, DataError) as err:  # no opensim and nothing cached, or OpenSim's child failed
             exp.notes.append(f"Joint solve skipped: {err}.")
             return

@@ -124,9 +124,9 @@ def add_parser(sub, parser_class):
     sv.add_argument("--dt", type=float, default=0.01, metavar="S", help="node spacing in s (default 0.01)")
     sv.add_argument("--cost", choices=("excitation2", "activation3"), default=None, help="effort term of the "
                     "joint solve: the sum of squared excitations (default) or of cubed activations")
-    sv.add_argument("--max-iterations", type=int, default=1000, metavar="N",
-                    help="IPOPT iteration limit of each attempt (a joint solve that fails under the adaptive barrier "
-                    "update is tried again under the monotone one)")
+    sv.add_argument("--max-iterations", type=int, default=None, metavar="N",
+                    help="IPOPT iteration limit of each attempt of a joint solve (default 1000; a joint solve that "
+                    "fails under the adaptive barrier update is tried again under the monotone one)")
     sv.add_argument("--state-floors", action=argparse.BooleanOptionalAction, default=None, help="bound the "
                     "cross-bridge moments Q0, Q2 >= 0 at the nodes (CaFaXC, DM; default: on for cafaxc, off otherwise)")
     sv.add_argument("--initial-activation", choices=("free", "steady"), default=None, help="first node: the "

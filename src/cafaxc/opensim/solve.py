@@ -51,6 +51,11 @@ SOLVE_MODELS = ("cafaxc", "hill", "dm", "opensim", "so")
 MOTION_DEFAULTS = {"cafaxc": ("free", True)}
 OUTPUT_FILES = ("excitations.sto", "reserves.sto", "activations.sto", "tendon_forces.sto", "states.sto",
                 "summary.json", "report.png")
+MAX_ITERATIONS = 1000  # IPOPT iteration limit of each barrier strategy of a joint solve (`solve`'s default)
+TOLERANCE = 1e-6  # IPOPT's convergence tolerance of a joint solve (`solve`'s default)
+# the joint solve's options that have a flag of `cafaxc opensim solve`; static optimization refuses each by name
+JOINT_SOLVE_FLAGS = {"cost": "--cost", "state_floors": "--state-floors", "formulation": "--formulation",
+                     "initial_activation": "--initial-activation", "max_iterations": "--max-iterations"}
 RAW_EMG_MIN_RATE = 500.0  # Hz: raw surface EMG is recorded at 1-2 kHz; a slower file is most likely envelopes
 MODEL_LABELS = {"so": "static optimization", "cafaxc": "CaFaXC", "hill": "Hill", "dm": "DM",
                 "opensim": "OpenSim classes"}
@@ -408,18 +413,26 @@ def _flush_c_stdout():
         pass
 
 
-def _check_model_options(model, cost, state_floors, formulation, initial_activation):
+def _check_model_options(model, cost, state_floors, formulation, initial_activation, max_iterations=None,
+                         tolerance=None, ipopt_options=None, native=None, verbose=False):
     """One sentence for an option the chosen model would ignore: the joint solve's options with static optimization
-    (no dynamics: Σ a² per node), the floors on the cross-bridge moments with a model that has none."""
+    (no dynamics, no IPOPT: Σ a² per node), the floors on the cross-bridge moments with a model that has none, the
+    OpenSim classes' parameter sets (``native``) with a model other than ``"opensim"``."""
     if model == "so":
         given = [name for name, value in (("cost", None if cost == "excitation2" else cost),
                                           ("state_floors", state_floors), ("formulation", formulation),
-                                          ("initial_activation", initial_activation)) if value is not None]
+                                          ("initial_activation", initial_activation),
+                                          ("max_iterations", max_iterations), ("tolerance", tolerance),
+                                          ("ipopt_options", ipopt_options), ("verbose", verbose or None))
+                 if value is not None]
         if given:
-            flag = "--" + given[0].replace("_", "-")
-            raise ParameterError(f"'{given[0]}' ({flag}) is an option of the joint solve; static optimization (model "
-                                 "'so') has no muscle dynamics and minimises the sum of squared activations at each "
-                                 "node: leave it out, or choose a joint-solve model")
+            flag = f" ({JOINT_SOLVE_FLAGS[given[0]]})" if given[0] in JOINT_SOLVE_FLAGS else ""
+            raise ParameterError(f"'{given[0]}'{flag} is an option of the joint solve; static optimization (model "
+                                 "'so') has no muscle dynamics and no IPOPT: it minimises the sum of squared "
+                                 "activations at each node: leave it out, or choose a joint-solve model")
+    if native is not None and model != "opensim":
+        raise ParameterError(f"'native' replaces the parameter sets of the muscles' OpenSim classes, which only model "
+                             f"'opensim' uses; model '{model}' would ignore it: leave it out, or choose 'opensim'")
     if model in ("hill", "opensim") and state_floors:
         raise ParameterError(f"'state_floors' (--state-floors) bounds the cross-bridge moments Q0, Q2 of CaFaXC and DM; "
                              f"model '{model}' has none: leave it out")
@@ -472,7 +485,7 @@ def _select(geometry, model_coordinates, muscles_given, coordinates):
 
 def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=None, model="cafaxc", muscles=None,
           coordinates=None, emg=None, emg_map=None, t0=None, t1=None, dt=0.01, cost="excitation2", reserve_weight=None,
-          base="human-quadriceps", cache_dir=None, max_iterations=1000, tolerance=1e-6, verbose=False,
+          base="human-quadriceps", cache_dir=None, max_iterations=None, tolerance=None, verbose=False,
           native=None, ipopt_options=None, state_floors=None, formulation=None,
           initial_activation=None, id_lowpass=DEFAULT_LOWPASS_HZ, allow_unphysical=False) -> SolveResult:
     """The excitations of an OpenSim model's muscles for a motion, solved jointly at the joints.
@@ -511,11 +524,16 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         Node spacing, s.
     cost, reserve_weight :
         As in `cafaxc.control.redundancy.solve_joints`.
+    max_iterations, tolerance : int, float, optional
+        IPOPT's iteration limit (of each barrier strategy) and convergence tolerance of a joint solve (default
+        `MAX_ITERATIONS`, `TOLERANCE`). Static optimization uses no IPOPT: with ``model="so"`` these, ``cost``,
+        ``ipopt_options``, ``verbose``, ``state_floors``, ``formulation`` and ``initial_activation`` are refused, one
+        sentence.
     native : dict, optional
         muscle -> parameter set of an OpenSim class, replacing the file's for ``model="opensim"`` (e.g. every muscle
-        as a rigid-tendon ``DeGrooteParameters``, what MocoInverse solves).
+        as a rigid-tendon ``DeGrooteParameters``, what MocoInverse solves); refused with any other model.
     ipopt_options : dict, optional
-        Extra IPOPT options (e.g. ``{"max_cpu_time": 60}``).
+        Extra IPOPT options of a joint solve (e.g. ``{"max_cpu_time": 60}``).
     state_floors : bool, optional
         As in `cafaxc.control.redundancy.solve_joints` (Q0, Q2 ≥ 0). Default: `MOTION_DEFAULTS` (True for CaFaXC).
     formulation : {"implicit", "explicit"}, optional
@@ -546,10 +564,13 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     if (emg is None) != (emg_map is None):
         raise ParameterError("EMG tracking needs both the EMG file and the EMG map (muscle = column)")
     muscles, coordinates = _name_list(muscles, "muscles"), _name_list(coordinates, "coordinates")
-    _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations, reserve_weight, tolerance, cost,
-                     ipopt_options)
+    _check_arguments(muscles, coordinates, t0, t1, dt, MAX_ITERATIONS if max_iterations is None else max_iterations,
+                     reserve_weight, TOLERANCE if tolerance is None else tolerance, cost, ipopt_options)
     t0, t1, dt = (None if v is None else to_float(v) for v in (t0, t1, dt))  # np.float32(0.8) is 0.8
-    _check_model_options(model, cost, state_floors, formulation, initial_activation)
+    _check_model_options(model, cost, state_floors, formulation, initial_activation, max_iterations, tolerance,
+                         ipopt_options, native, verbose)
+    max_iterations = MAX_ITERATIONS if max_iterations is None else max_iterations
+    tolerance = TOLERANCE if tolerance is None else tolerance
     everything = import_model(osim, base)
     if native is not None:
         everything.native.update(native)
