@@ -24,6 +24,7 @@ from ..presets import default_angle
 from ..settings import DEFAULT_SETTINGS, check_settings
 from ..models.options import ModelOptions
 from ..simulation import simulate
+from .feasibility import acceptable_checked
 
 SWITCH_WIDTH = 0.01  # smooth τ switch width (units of the activation state)
 
@@ -418,6 +419,7 @@ def track_force(t, target, model="cafaxc", params="human-quadriceps", angle=None
     opti.set_initial(U, u0)
     sol, success, status, iterations, seconds = solve(opti, max_iterations, tolerance, ipopt_options, verbose,
                                                       expand)
+    success, status = acceptable_checked(sol, opti, success, status, ipopt_options)
     u = np.clip(np.array(sol.value(U)).ravel(), u_lo, u_hi)  # IPOPT relaxes bounds by ~1e-8; report them exact
     x = (np.array(sol.value(X)).reshape(n, N) * scale[:, None]).T
     out = np.array(sol.value(y)).ravel()

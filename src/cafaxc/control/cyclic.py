@@ -24,6 +24,7 @@ from ..parameters import preset
 from ..settings import DEFAULT_SETTINGS, check_settings
 from ..simulation import simulate
 from .collocation import hermite_simpson, solve, track_force
+from .feasibility import acceptable_checked
 
 NODES = 100
 REGULARISATION = 1e-4  # weight of Σ(Δu)² added to the pure tracking cost: suppresses node-to-node chattering of the
@@ -132,8 +133,9 @@ def _crossbridge_stage(params, t, target, f_l, w, u_min, guess=None):
     opti.set_initial(R, r0)
     opti.set_initial(Q, np.outer(params.q_hat, r0 * f_l))
     # the adaptive barrier update avoids thousands of iterations at some frequencies (1 Hz: 4476 → ~60)
-    sol, ok, status, iters, secs = solve(opti, 10000, ipopt_options={"mu_strategy": "adaptive"})
-    return np.array(sol.value(R)).ravel(), status, secs
+    options = {"mu_strategy": "adaptive"}
+    sol, ok, status, iters, secs = solve(opti, 10000, ipopt_options=options)
+    return np.array(sol.value(R)).ravel(), acceptable_checked(sol, opti, ok, status, options)[1], secs
 
 
 def _first_order_stage(t, target, tau_rise, tau_fall, x0, u0, lower):
@@ -153,7 +155,7 @@ def _first_order_stage(t, target, tau_rise, tau_fall, x0, u0, lower):
     opti.set_initial(X, target)
     opti.set_initial(U, np.clip(target, lower, 1.0))
     sol, ok, status, iters, secs = solve(opti, 10000)
-    return np.array(sol.value(U)).ravel(), status, secs
+    return np.array(sol.value(U)).ravel(), acceptable_checked(sol, opti, ok, status)[1], secs
 
 
 @dataclass

@@ -38,6 +38,7 @@ from ..models.stages import (dm_ce_force, dm_contraction_implicit, fibre_cosine,
 from ..parameters import MuscleParameters, ParameterError
 from ..settings import DEFAULT_SETTINGS, check_settings
 from .collocation import SWITCH_WIDTH, constraint_jacobian, hermite_simpson, solve
+from .feasibility import acceptable_checked
 
 COSTS = ("excitation2", "activation3")
 FORMULATIONS = ("implicit", "explicit")
@@ -60,8 +61,6 @@ CONSTRUCTIONS = ("expanded", "mapped")
 # restoration failure (r → 0, Q0 < 0: the moment closure degenerate); 0.01 without the floors converged in 571
 # iterations, 0.01 with them in 155 and 0.001 with them in 118 (reserves 1.4 %, 3.9 %, 0.9 % of the ID RMS)
 FREE_START_FLOOR = 0.001
-ACCEPTABLE_STATUS = "Solved_To_Acceptable_Level"
-CONSTRAINT_TOLERANCE = 1e-4  # IPOPT's default constr_viol_tol: a converged joint solve's constraints hold to it
 RESERVE_WEIGHT = 1000.0  # weight of Σ (reserve / coordinate's ID RMS)² against Σ u² (both integrated over time)
 EMG_WEIGHT = 1.0  # weight of Σ (u − s·EMG)² in the cost when EMG is tracked
 # Weight of Σ (u_{i+1} − u_i)² / (number of intervals): with calcium rising in 2 ms and falling in 50 ms (τ_act ≪ node
@@ -958,10 +957,7 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         sol, success, status, its, _ = solve(opti, max_iterations, tolerance, {**ipopt, "mu_strategy": strategy},
                                              verbose, construction == "expanded", jacobian)
         iterations += its
-        if success and status == ACCEPTABLE_STATUS:
-            limit = ipopt.get("constr_viol_tol", CONSTRAINT_TOLERANCE)
-            success = _feasible(sol, opti, limit)
-            status = status if success else f"{status} with constraints violated by more than {limit:g}"
+        success, status = acceptable_checked(sol, opti, success, status, ipopt)
         if success:
             break
     x = (np.array(sol.value(X)).reshape(n * M, N) * scale[:, None]).T.reshape(N, M, n)
@@ -978,14 +974,6 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     return JointSolution(t, name, tuple(problem.muscles), tuple(problem.coordinates), u, x[:, :, dyn.drive], x,
                          dyn.state_names, force, reserves, moments, arms, status, success, iterations,
                          time.perf_counter() - clock, scales, violations)
-
-
-def _feasible(sol, opti, tolerance):
-    """True when every constraint of the returned point holds to ``tolerance`` (IPOPT's ``constr_viol_tol``): the
-    test a solve stopped at IPOPT's acceptable level (whose own feasibility bound is 0.01) must pass to count as
-    converged."""
-    g, lower, upper = (np.asarray(sol.value(v), float).ravel() for v in (opti.g, opti.lbg, opti.ubg))
-    return float(np.max(np.maximum(np.maximum(lower - g, g - upper), 0.0), initial=0.0)) <= tolerance
 
 
 def _start_rows(dynamics, free):
