@@ -411,9 +411,11 @@ def test_the_correlation_and_lag_of_an_excitation_at_its_bound_are_undefined(tmp
     assert np.ptp(r.solution.excitation[:, k]) == 0.0 and ik.time[0] <= 0.8
     assert r.emg["tib_ant_r"]["correlation"] is None and r.emg["tib_ant_r"]["lag_s"] is None
     summary = r.summary()
-    assert summary["delays"]["tib_ant_r"] == {"xcorr_lag_s": None, "onset_delay_s": None}
+    still = "the excitation does not change over the window"
+    assert summary["delays"]["tib_ant_r"] == {"xcorr_lag_s": None, "xcorr_correlation": None, "onset_delay_s": None,
+                                              "xcorr_lag_reason": still, "onset_delay_reason": still}
     soleus = summary["delays"]["soleus_r"]  # active: its delays stay numbers
-    assert isinstance(soleus["xcorr_lag_s"], float)
+    assert isinstance(soleus["xcorr_lag_s"], float) and soleus["xcorr_lag_reason"] is None
 
 
 def test_a_path_warning_is_one_line_and_the_flag_it_names_exists(tmp_path, capsys):
@@ -749,3 +751,24 @@ def test_excitations_sto_is_read_by_opensim_as_a_control_set(tmp_path):
     controls = dict(json.loads(done.stdout.strip().splitlines()[-1]))
     assert list(controls) == list(s.muscles)
     np.testing.assert_allclose([controls[m] for m in s.muscles], s.excitation[k], rtol=1e-12, atol=1e-15)
+
+
+def test_cafaxc_lags_its_excitations_by_more_than_hill_on_the_walk(tmp_path):
+    # the paper's point, on a short window of the walk (right stance 0.62-1.0 s, the three ankle muscles): CaFaXC's
+    # force follows its excitation later than the Hill model's. Measured: lags 59, 64, 61 ms against 16, 21, 15 ms
+    # (the page's nine muscles: CaFaXC 37-67 ms, median 52; Hill 4-29, median 17; the former metric gave CaFaXC a
+    # median of 0 ms there and bifemsh_r -280 ms); every lag here correlates at r >= 0.85
+    common = dict(muscles=["gastroc_r", "soleus_r", "tib_ant_r"], coordinates=["ankle_angle_r"], t0=0.62, t1=1.0,
+                  dt=0.02, ipopt_options={"max_cpu_time": 60})
+    files = (GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto")
+    cafaxc, hill = (solve(*files, model=model, **common) for model in ("cafaxc", "hill"))
+    assert cafaxc.converged and hill.converged
+    for m in common["muscles"]:
+        c, h = cafaxc.solution.delays()[m], hill.solution.delays()[m]
+        assert c.lag_reason == h.lag_reason == "" and min(c.correlation, h.correlation) > 0.8
+        assert 0.0 < h.lag < c.lag - 0.03 and c.lag < 0.12, (m, c.lag, h.lag)
+    cafaxc.write(tmp_path / "out")
+    delays = json.loads((tmp_path / "out" / "summary.json").read_text())["delays"]
+    assert delays["soleus_r"]["xcorr_lag_s"] == pytest.approx(cafaxc.solution.delays()["soleus_r"].lag)
+    assert set(delays["soleus_r"]) == {"xcorr_lag_s", "xcorr_correlation", "onset_delay_s", "xcorr_lag_reason",
+                                       "onset_delay_reason"}

@@ -99,17 +99,17 @@ def test_cafaxc_needs_earlier_and_larger_excitation_than_first_order_activation(
     for sol in (cafaxc, dm):  # both make the force (to 2 % of its peak; the reserve 1 % of the moment's RMS)
         assert max(sol.reserve_fraction().values()) < 0.02
         assert np.abs(sol.tendon_force[:, 0] - np.interp(sol.t, problem.t, target)).max() < 0.02 * target.max()
-    lag_c, onset_c = cafaxc.delays()["quad"]
-    lag_d, onset_d = dm.delays()["quad"]
-    assert lag_c > lag_d + 0.02 and onset_c > onset_d + 0.02  # measured: 0.11 vs 0.07 s, 0.099 vs 0.062 s
+    lag_c, onset_c = (getattr(cafaxc.delays()["quad"], k) for k in ("lag", "onset"))
+    lag_d, onset_d = (getattr(dm.delays()["quad"], k) for k in ("lag", "onset"))
+    assert lag_c > lag_d + 0.02 and onset_c > onset_d + 0.02  # measured: 0.114 vs 0.077 s, 0.099 vs 0.062 s
     assert cafaxc.excitation.max() > 1.1 * dm.excitation.max()  # 0.61 vs 0.50
 
 
 def test_excitation_force_delay_of_a_shifted_signal():
     t = np.linspace(0, 1, 201)
     u = np.exp(-0.5 * ((t - 0.4) / 0.05) ** 2)
-    lag, onset_delay = excitation_force_delay(t, u, np.exp(-0.5 * ((t - 0.46) / 0.05) ** 2))
-    assert lag == pytest.approx(0.06, abs=1e-9) and onset_delay == pytest.approx(0.06, abs=1e-3)
+    d = excitation_force_delay(t, u, np.exp(-0.5 * ((t - 0.46) / 0.05) ** 2))
+    assert d.lag == pytest.approx(0.06, abs=1e-5) and d.onset == pytest.approx(0.06, abs=1e-3)
 
 
 def test_bad_inputs_are_one_sentence():
@@ -442,7 +442,7 @@ def test_hill_excitations_resimulated_forward_reproduce_the_tendon_forces():
 
 def test_cafaxc_needs_earlier_excitation_than_the_hill_model_for_the_same_force():
     # the pulse of _pulse_problem with the paper's Hill model (activation, Hill contraction) and CaFaXC: both make the
-    # force, CaFaXC's excitation leads it by more (measured: lag 0.11 vs 0.05 s, onset 0.099 vs 0.038 s) and peaks
+    # force, CaFaXC's excitation leads it by more (measured: lag 0.114 vs 0.057 s, onset 0.099 vs 0.038 s) and peaks
     # higher (0.61 vs 0.47)
     problem = _pulse_problem()
     cafaxc, hill = (solve_joints(problem, m, dt=0.01, reserve_weight=1e4) for m in ("cafaxc", "hill"))
@@ -452,8 +452,8 @@ def test_cafaxc_needs_earlier_excitation_than_the_hill_model_for_the_same_force(
         assert max(sol.reserve_fraction().values()) < 0.02
         assert np.abs(sol.tendon_force[:, 0] - np.interp(sol.t, problem.t, target)).max() < 0.02 * target.max()
         assert np.all(np.abs(sol.balance_residual()) <= 1e-6 * np.sqrt(np.mean(sol.moments ** 2, axis=0)))
-    lag_c, onset_c = cafaxc.delays()["quad"]
-    lag_h, onset_h = hill.delays()["quad"]
+    lag_c, onset_c = (getattr(cafaxc.delays()["quad"], k) for k in ("lag", "onset"))
+    lag_h, onset_h = (getattr(hill.delays()["quad"], k) for k in ("lag", "onset"))
     assert lag_c > lag_h + 0.03 and onset_c > onset_h + 0.03
     assert cafaxc.excitation.max() > 1.15 * hill.excitation.max()
 

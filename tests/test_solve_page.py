@@ -78,7 +78,9 @@ def test_the_page_metrics_are_those_of_the_solutions(tmp_path, monkeypatch):
     ankle = exp.traces["solve"]["metrics"]["SO"]["reserve_fraction"]
     assert ankle["ankle_angle_r"] < 1e-3 and ankle["knee_angle_r"] > 0.1
     lags = [v for v in exp.traces["solve"]["metrics"]["CaFaXC"]["lag"].values()]
-    assert metrics["opensim_gait.solve.cafaxc.median_lag_ms"] == pytest.approx(1e3 * np.median(lags))
+    # the median over the muscles whose lag is defined (`cafaxc.analysis.delays`: NaN where the window cannot tell)
+    assert metrics["opensim_gait.solve.cafaxc.median_lag_ms"] == pytest.approx(1e3 * np.nanmedian(lags))
+    assert any(n.startswith("Excitation-to-force lag: the peak of the detrended cross-correlation") for n in exp.notes)
     assert exp.tables[-1][1] == ["model"] + list(solutions["SO"].coordinates)
     figures = make_figures({"opensim_gait": exp}, tmp_path)
     assert figures["opensim_gait_solve"].is_file()

@@ -455,7 +455,7 @@ def figure_solved_excitations(solutions, reference=None, title="Excitations solv
             k = list(s.muscles).index(m)
             ax.plot(s.t, s.excitation[:, k], color=MODEL_COLOURS.get(s.model, SOLVE_COLOURS.get(s.model, "k")),
                     lw=0.9, ls="-" if s.converged else "--", label=label if s.converged else f"{label} (not converged)")
-            lag = s.delays()[m][0]
+            lag = s.delays()[m].lag
             if s.converged and s.model != "so" and np.isfinite(lag):
                 lags.append(f"{label} {1e3 * lag:.0f}")
         ax.set_xlim(first.t[0], first.t[-1])

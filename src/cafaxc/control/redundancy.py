@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
+from ..analysis.delays import MAX_LAG, ONSET_FRACTION, excitation_force_delay  # noqa: F401 (API)
 from ..equations.crossbridge import dm_kinetics, rate_scale
 from ..equations.elements import force_length, pe_force, se_strain
 from ..equations.hill import hill_force_velocity_factor
@@ -216,13 +217,11 @@ class JointSolution:
         """Σ moment arm × tendon force + reserve − moment at every node and coordinate, (N, C)."""
         return np.einsum("nmc,nm->nc", self.moment_arms, self.tendon_force) + self.reserves - self.moments
 
-    def delays(self, onset_fraction=0.5, max_lag=0.3):
-        """muscle -> (cross-correlation lag, onset-to-onset delay) from excitation to tendon force, s.
-
-        The lag maximises the correlation of the mean-removed excitation and force (force later: positive), searched
-        within ±``max_lag`` s on the node grid; the onset of each signal is its first upward crossing of
-        ``onset_fraction`` of the way from its minimum to its maximum (NaN when it never crosses).
-        """
+    def delays(self, onset_fraction=ONSET_FRACTION, max_lag=MAX_LAG):
+        """muscle -> `cafaxc.analysis.delays.Delay` from excitation to tendon force: the lag of their detrended
+        cross-correlation, searched over 0–``max_lag`` s (force after excitation), and the onset-to-onset delay at
+        ``onset_fraction`` of each range, s; each NaN with the reason where the window cannot tell it
+        (`cafaxc.analysis.delays.excitation_force_delay`)."""
         return {m: excitation_force_delay(self.t, self.excitation[:, k], self.tendon_force[:, k], onset_fraction,
                                           max_lag) for k, m in enumerate(self.muscles)}
 
@@ -329,30 +328,6 @@ def _violations(values, lower, upper, blocks, t, muscles, coordinates, start_row
             np.maximum.at(v, (np.repeat(np.arange(N), len(extra)), np.tile(extra, N)), g)
             add(kind, v)
     return ConstraintViolations(t, tuple(muscles), tuple(coordinates), out, balance)
-
-
-def onset(t, signal, fraction=0.5):
-    """First time (s, linear between samples) ``signal`` rises through ``fraction`` of its range; NaN if never."""
-    y = np.asarray(signal, float)
-    level = y.min() + fraction * (y.max() - y.min())
-    up = np.flatnonzero((y[:-1] < level) & (y[1:] >= level))
-    if y.max() <= y.min() or up.size == 0:
-        return float("nan")
-    i = up[0]
-    return float(t[i] + (level - y[i]) / (y[i + 1] - y[i]) * (t[i + 1] - t[i]))
-
-
-def excitation_force_delay(t, excitation, force, onset_fraction=0.5, max_lag=0.3):
-    """(cross-correlation lag, onset-to-onset delay) from an excitation to a force on uniform times ``t`` (s)."""
-    t = np.asarray(t, float)
-    dt = float(np.mean(np.diff(t)))
-    u = np.asarray(excitation, float) - np.mean(excitation)
-    f = np.asarray(force, float) - np.mean(force)
-    reach = min(int(max_lag / dt), u.size - 1)
-    lags = np.arange(-reach, reach + 1)
-    corr = [np.dot(u[max(0, -k):u.size - max(0, k)], f[max(0, k):f.size - max(0, -k)]) for k in lags]
-    lag = float(lags[int(np.argmax(corr))] * dt)
-    return lag, onset(t, force, onset_fraction) - onset(t, excitation, onset_fraction)
 
 
 # ---------------------------------------------------------------------------------------------- static optimization

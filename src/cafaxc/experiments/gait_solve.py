@@ -33,8 +33,8 @@ def solve_metrics(solution, controls_time, controls, window=None) -> dict:
     r = correlations(s.t, {m: s.excitation[:, k] for k, m in enumerate(s.muscles)}, controls_time, controls,
                      window=window)
     delays = s.delays()
-    return {"correlation": r, "lag": {m: d[0] for m, d in delays.items()},
-            "onset_delay": {m: d[1] for m, d in delays.items()}, "reserve_fraction": s.reserve_fraction()}
+    return {"correlation": r, "lag": {m: d.lag for m, d in delays.items()},
+            "onset_delay": {m: d.onset for m, d in delays.items()}, "reserve_fraction": s.reserve_fraction()}
 
 
 def _median(values):
@@ -105,6 +105,12 @@ def add_solve_section(exp, folder, *, muscles=MUSCLES, window=WINDOW, dt=DT, mod
         if model != "so":
             exp.metrics.append(Metric(f"{key}.median_lag_ms", f"joint solve {label}: median excitation-to-force "
                                       f"lag (cross-correlation){state}", "ms", 1e3 * _median(mt["lag"].values())))
+    undefined = [f"{lb} {m}: {d.lag_reason}" for lb, s in solutions.items() if s.model != "so"
+                 for m, d in s.delays().items() if d.lag_reason]
+    exp.notes.append("Excitation-to-force lag: the peak of the detrended cross-correlation of excitation and tendon "
+                     "force, force after excitation, searched over 0–300 ms and at most half the window; NaN where "
+                     "the window cannot tell it" + (f" ({'; '.join(undefined)})" if undefined else "") +
+                     " (cafaxc.analysis.delays, docs/guide/opensim.md).")
     shown = ", ".join(f"{lb} ({'converged' if s.converged else 'not converged, drawn dashed'})"
                       for lb, s in solutions.items())
     exp.notes.append(

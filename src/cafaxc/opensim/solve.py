@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from .rest_fibre import below_overlap, check_paths
+from ..analysis.delays import MAX_LAG, excitation_force_delay, varies
 from ..data import DataError
 from ..files import OutputError
 from ..parameters import ParameterError
@@ -138,10 +139,10 @@ class SolveResult:
             "t0": float(s.t[0]), "t1": float(s.t[-1]), "nodes": int(s.t.size),
             "reserve_rms": s.reserve_rms(), "reserve_fraction_of_moment_rms": s.reserve_fraction(),
             "moment_rms": {c: float(np.sqrt(np.mean(s.moments[:, j] ** 2))) for j, c in enumerate(s.coordinates)},
-            "delays": {m: ({"xcorr_lag_s": _finite(a), "onset_delay_s": _finite(b)}
-                           if _varies(s.excitation[:, k]) and _varies(s.tendon_force[:, k])
-                           else {"xcorr_lag_s": None, "onset_delay_s": None})
-                       for k, (m, (a, b)) in enumerate(delays.items())},
+            "delays": {m: {"xcorr_lag_s": _finite(d.lag), "xcorr_correlation": _finite(d.correlation),
+                           "onset_delay_s": _finite(d.onset), "xcorr_lag_reason": d.lag_reason or None,
+                           "onset_delay_reason": d.onset_reason or None} for m, d in delays.items()},
+            "delay_search_s": [0.0, MAX_LAG],
             "unspanned_coordinates": list(self.unspanned), "left_out_coordinates": list(self.left_out),
             "dependent_coordinates": list(self.dependent), "emg": self.emg,
             "inputs": {"model": self.model_path, "kinematics": self.kinematics_path, "moments": self.moments_path,
@@ -193,13 +194,6 @@ class SolveResult:
 
 def _finite(v):
     return float(v) if math.isfinite(v) else None
-
-
-def _varies(signal):
-    """Whether a signal changes over the window (beyond rounding: 1e-9 of its size); a lag or a correlation of one
-    that does not (an excitation resting at its lower bound) is undefined."""
-    x = np.asarray(signal, float)
-    return bool(np.ptp(x) > 1e-9 * max(float(np.abs(x).max()), 1e-300))
 
 
 def check_outputs(folder, overwrite):
@@ -662,11 +656,11 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         k = chosen.index(m)
         env = np.interp(solution.t, et, ev)
         u = solution.excitation[:, k]
-        defined = _varies(env) and _varies(u)  # else the correlation and the lag are undefined: None
-        lag, _ = redundancy.excitation_force_delay(solution.t, env, u)
+        defined = varies(env) and varies(u)  # else the correlation and the lag are undefined: None
+        delay = excitation_force_delay(solution.t, env, u, min_lag=-MAX_LAG)  # u after the envelope: positive
         report[m] = {"column": mapping[m], "scale": solution.emg_scale.get(m),
                      "correlation": float(np.corrcoef(env, u)[0, 1]) if defined else None,
-                     "lag_s": lag if defined else None}
+                     "lag_s": _finite(delay.lag) if defined else None, "lag_reason": delay.lag_reason or None}
     return SolveResult(solution, everything.path, str(kinematics), moments_label, unspanned, left_out,
                        geometry.dependent, report, {m: np.interp(solution.t, *envelopes[m]) for m in envelopes},
                        "" if external_loads is None else str(external_loads))
