@@ -753,7 +753,7 @@ def test_excitations_sto_is_read_by_opensim_as_a_control_set(tmp_path):
     np.testing.assert_allclose([controls[m] for m in s.muscles], s.excitation[k], rtol=1e-12, atol=1e-15)
 
 
-def test_cafaxc_lags_its_excitations_by_more_than_hill_on_the_walk(tmp_path):
+def test_cafaxc_and_cafac_lag_their_excitations_by_more_than_hill_on_the_walk(tmp_path):
     # the paper's point, on a short window of the walk (right stance 0.62-1.0 s, the three ankle muscles): CaFaXC's
     # force follows its excitation later than the Hill model's. Measured: lags 59, 64, 61 ms against 16, 21, 15 ms
     # (the page's nine muscles: CaFaXC 37-67 ms, median 52; Hill 4-29, median 17; the former metric gave CaFaXC a
@@ -767,6 +767,15 @@ def test_cafaxc_lags_its_excitations_by_more_than_hill_on_the_walk(tmp_path):
         c, h = cafaxc.solution.delays()[m], hill.solution.delays()[m]
         assert c.lag_reason == h.lag_reason == "" and min(c.correlation, h.correlation) > 0.8
         assert 0.0 < h.lag < c.lag - 0.03 and c.lag < 0.12, (m, c.lag, h.lag)
+    # CaFaC (calcium and facilitation on the Hill contraction; offered by the command since 24 Dec, it was
+    # solve_joints only): the facilitation stage alone lags the Hill model's force too (measured 38, 101, 52 ms)
+    out = tmp_path / "cafac"
+    assert main(_args(out, "--model", "cafac", "--muscles", ",".join(common["muscles"]), "--coordinates",
+                      "ankle_angle_r", "--t0", "0.62", "--t1", "1.0", "--dt", "0.02")) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["converged"] and summary["model"] == "cafac"
+    for m in common["muscles"]:
+        assert summary["delays"][m]["xcorr_lag_s"] > hill.solution.delays()[m].lag + 0.015, m
     cafaxc.write(tmp_path / "out")
     delays = json.loads((tmp_path / "out" / "summary.json").read_text())["delays"]
     assert delays["soleus_r"]["xcorr_lag_s"] == pytest.approx(cafaxc.solution.delays()["soleus_r"].lag)

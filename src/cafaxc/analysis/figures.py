@@ -420,7 +420,7 @@ def figure_opensim_tracking(exp, out_dir):
     return _save(fig, out_dir, "opensim_gait_tracking")
 
 
-SOLVE_COLOURS = {"so": "#ff7f0e", "opensim": "#8c564b"}  # beside MODEL_COLOURS
+SOLVE_COLOURS = {"so": "#ff7f0e", "opensim": "#8c564b", "cafac": "#17becf"}  # beside MODEL_COLOURS
 
 
 @_styled

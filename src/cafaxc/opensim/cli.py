@@ -101,7 +101,7 @@ def add_parser(sub, parser_class):
     tr.add_argument("--force", action="store_true", help="overwrite --out if it exists")
     tr.add_argument("--allow-unphysical", action="store_true", help=UNPHYSICAL_HELP)
     sv = osim_sub.add_parser("solve", help="the excitations every muscle needs for a motion, solved jointly at the "
-                             "joints (CaFaXC, Hill, DM, OpenSim's own classes or static optimization)")
+                             "joints (CaFaXC, Hill, DM, CaFaC, OpenSim's own classes or static optimization)")
     sv.add_argument("--osim", required=True, metavar="MODEL.osim", help="OpenSim model")
     sv.add_argument("--kinematics", required=True, metavar="IK.mot", help="coordinates (.mot/.sto)")
     loads = sv.add_mutually_exclusive_group(required=True)
@@ -110,8 +110,9 @@ def add_parser(sub, parser_class):
                        "own inverse dynamics of --kinematics (muscles excluded, cached)")
     sv.add_argument("--id-lowpass", type=float, metavar="HZ", help="with --external-loads: low-pass "
                     "cut-off of the coordinates in OpenSim's inverse dynamics (default 6 Hz; 0: no filtering)")
-    sv.add_argument("--model", choices=SOLVE_CHOICES, default="cafaxc", help="muscle model ('opensim': each muscle with its "
-                    "own OpenSim class), or 'so' for static optimization (default cafaxc)")
+    sv.add_argument("--model", choices=SOLVE_CHOICES, default="cafaxc", help="muscle model ('cafac': CaFaXC's "
+                    "calcium and facilitation on the Hill contraction; 'opensim': each muscle with its own OpenSim "
+                    "class), or 'so' for static optimization (default cafaxc)")
     sv.add_argument("--muscles", metavar="LIST", help="comma-separated muscle names (default: all, or those "
                     "spanning --coordinates)")
     sv.add_argument("--coordinates", metavar="LIST", help="comma-separated coordinates to balance (default: every "
@@ -144,7 +145,7 @@ def add_parser(sub, parser_class):
     return osim
 
 
-SOLVE_CHOICES = ("cafaxc", "hill", "dm", "opensim", "so")  # cafaxc.opensim.solve.SOLVE_MODELS (tested equal)
+SOLVE_CHOICES = ("cafaxc", "hill", "dm", "cafac", "opensim", "so")  # cafaxc.opensim.solve.SOLVE_MODELS (tested equal)
 
 
 def _solve(args):

@@ -42,7 +42,7 @@ from .track import MAX_NODES
 # "hill": the paper's Hill model through the same solver (implicit form, its kinks at zero force rounded in the
 # collocation: `cafaxc.control.redundancy.HILL_ROUNDING`; the 18-muscle cycle converges). An unconverged solve of any
 # model is reported as such: summary.json "converged": false, the command exits 1
-SOLVE_MODELS = ("cafaxc", "hill", "dm", "opensim", "so")
+SOLVE_MODELS = ("cafaxc", "hill", "dm", "cafac", "opensim", "so")
 # model -> (initial_activation, state_floors) of `solve` when they are not given: a window cut out of a measured
 # motion, so the muscles enter it active ("free" first node), and, for CaFaXC, the cross-bridge moments Q0, Q2 ≥ 0.
 # Measured on the 18-muscle gait cycle (0.62–1.85 s, nodes 0.02 s): the steady start converged in 1246 iterations
@@ -58,7 +58,7 @@ TOLERANCE = 1e-6  # IPOPT's convergence tolerance of a joint solve (`solve`'s de
 JOINT_SOLVE_FLAGS = {"cost": "--cost", "state_floors": "--state-floors", "formulation": "--formulation",
                      "initial_activation": "--initial-activation", "max_iterations": "--max-iterations"}
 RAW_EMG_MIN_RATE = 500.0  # Hz: raw surface EMG is recorded at 1-2 kHz; a slower file is most likely envelopes
-MODEL_LABELS = {"so": "static optimization", "cafaxc": "CaFaXC", "hill": "Hill", "dm": "DM",
+MODEL_LABELS = {"so": "static optimization", "cafaxc": "CaFaXC", "hill": "Hill", "dm": "DM", "cafac": "CaFaC",
                 "opensim": "OpenSim classes"}
 
 
@@ -427,7 +427,7 @@ def _check_model_options(model, cost, state_floors, formulation, initial_activat
     if native is not None and model != "opensim":
         raise ParameterError(f"'native' replaces the parameter sets of the muscles' OpenSim classes, which only model "
                              f"'opensim' uses; model '{model}' would ignore it: leave it out, or choose 'opensim'")
-    if model in ("hill", "opensim") and state_floors:
+    if model in ("hill", "cafac", "opensim") and state_floors:
         raise ParameterError(f"'state_floors' (--state-floors) bounds the cross-bridge moments Q0, Q2 of CaFaXC and DM; "
                              f"model '{model}' has none: leave it out")
 
@@ -500,8 +500,9 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         OpenSim ``ExternalLoads`` ``.xml`` instead of ``moments``: the moments are computed by OpenSim's own
         inverse dynamics of ``kinematics`` (`cafaxc.opensim.inverse_dynamics.inverse_dynamics`, child process,
         cached), the coordinates low-passed at ``id_lowpass`` Hz (None: unfiltered).
-    model : {"cafaxc", "hill", "dm", "opensim", "so"}
-        The muscle model of the joint solve, or static optimization. ``"opensim"``: each muscle with the cafaxc model
+    model : {"cafaxc", "hill", "dm", "cafac", "opensim", "so"}
+        The muscle model of the joint solve, or static optimization (``"cafac"``: CaFaXC's calcium and facilitation
+        on the Hill contraction, which separates the activation dynamics from the cross-bridge dynamics). ``"opensim"``: each muscle with the cafaxc model
         of its own OpenSim class and its parameter set from the file (`ImportedModel.native`), warm-started from the
         static optimization of its imported `MuscleParameters`.
     muscles : sequence of str, optional
