@@ -9,6 +9,7 @@ import pytest
 from cafaxc.cli import main
 from cafaxc.data import DataError, default_data_dir
 from cafaxc.opensim import opensim_available, read_storage, solve, write_storage
+from cafaxc.opensim.solve import OUTPUT_FILES
 from cafaxc.parameters import ParameterError
 
 DATA = default_data_dir()
@@ -557,7 +558,7 @@ def test_times_that_do_not_overlap_are_refused_before_opensim_computes_the_geome
               model="so", t0=0.8, t1=1.0, dt=1.0)
 
 
-def test_an_overwrite_stopped_midway_leaves_no_summary_of_the_previous_solve(tmp_path, monkeypatch):
+def test_a_write_stopped_midway_leaves_the_folder_as_it_was(tmp_path, monkeypatch):
     # --force wrote the files one by one over the old ones, the summary before the figure: stopped in the figure,
     # the folder held the new summary beside the old report (or, stopped earlier, the old summary beside new data)
     kwargs = dict(model="so", coordinates=["ankle_angle_r"])
@@ -576,12 +577,20 @@ def test_an_overwrite_stopped_midway_leaves_no_summary_of_the_previous_solve(tmp
     monkeypatch.setattr(matplotlib.figure.Figure, "savefig", stopped)
     with pytest.raises(KeyboardInterrupt):
         second.write(out, overwrite=True)
-    assert not (out / "summary.json").exists() and not (out / "report.png").exists()
-    assert read_storage(out / "excitations.sto").time[0] == pytest.approx(0.9)
+    # the new files are written aside first: stopped, the folder holds the previous solve whole, and nothing else
+    assert json.loads((out / "summary.json").read_text())["t0"] == pytest.approx(0.8)
+    assert read_storage(out / "excitations.sto").time[0] == pytest.approx(0.8)
+    assert sorted(p.name for p in out.iterdir()) == sorted(OUTPUT_FILES)
+    # a new folder stopped midway is not there at all (it held the files written so far, without a summary)
+    with pytest.raises(KeyboardInterrupt):
+        second.write(tmp_path / "new" / "out")
+    assert not (tmp_path / "new" / "out").exists() and list((tmp_path / "new").iterdir()) == []
     monkeypatch.undo()
     second.write(out, overwrite=True)
     assert json.loads((out / "summary.json").read_text())["t0"] == pytest.approx(0.9)
-    assert (out / "report.png").stat().st_size > 0
+    assert (out / "report.png").stat().st_size > 0 and sorted(p.name for p in out.iterdir()) == sorted(OUTPUT_FILES)
+    assert second.write(tmp_path / "new" / "out") == tmp_path / "new" / "out"
+    assert sorted(p.name for p in (tmp_path / "new" / "out").iterdir()) == sorted(OUTPUT_FILES)
 
 
 def test_an_emg_file_sampled_like_envelopes_is_a_warning(tmp_path):

@@ -168,27 +168,43 @@ class SolveResult:
 
     def write(self, folder, overwrite=False) -> Path:
         """Write `OUTPUT_FILES` into ``folder`` (``report.png``: `figure`); refused before anything is written if one
-        exists and not ``overwrite``. With ``overwrite`` the previous outputs are removed first and ``summary.json``
-        is written last, so that a write stopped midway (Ctrl-C, a full disk) never leaves the summary of one solve
-        beside the files of another."""
+        exists and not ``overwrite``. Every file is first written into a hidden folder beside them
+        (``.cafaxc-partial-*``, removed after), so that a write stopped midway (Ctrl-C, a full disk) leaves a new
+        folder absent and an existing one as it was. A new folder then appears whole (one rename); into an existing
+        one, with ``overwrite``, the previous outputs are removed (the summary first) and the new ones moved in with
+        ``summary.json`` last, so that no folder holds the summary of one solve beside the files of another."""
+        import shutil
+
+        from ..files import atomic_open, atomic_write
+
         folder = Path(folder)
         check_outputs(folder, overwrite)
         figure = self.figure()  # before anything is written
+        existed = folder.is_dir()
         try:
-            folder.mkdir(parents=True, exist_ok=True)
+            (folder if existed else folder.absolute().parent).mkdir(parents=True, exist_ok=True)
+            work = Path(tempfile.mkdtemp(prefix=".cafaxc-partial-", dir=folder if existed else folder.absolute().parent))
         except OSError as exc:
             raise OutputError(f"output folder '{folder}' cannot be made: {exc.strerror}") from None
-        for name in ("summary.json", *OUTPUT_FILES):  # the summary first: it says the folder is complete
-            (folder / name).unlink(missing_ok=True)
-        for quantity, name in (("excitation", "excitations.sto"), ("reserve", "reserves.sto"),
-                               ("activation", "activations.sto"), ("tendon_force", "tendon_forces.sto"),
-                               ("state", "states.sto")):
-            self.to_storage(folder / name, quantity, overwrite=True)
-        from ..files import atomic_open, atomic_write
-
-        with atomic_open(folder / "report.png", "wb") as fh:
-            figure.savefig(fh, format="png", dpi=150)
-        atomic_write(folder / "summary.json", json.dumps(self.summary(), indent=2) + "\n")
+        try:
+            for quantity, name in (("excitation", "excitations.sto"), ("reserve", "reserves.sto"),
+                                   ("activation", "activations.sto"), ("tendon_force", "tendon_forces.sto"),
+                                   ("state", "states.sto")):
+                self.to_storage(work / name, quantity)
+            with atomic_open(work / "report.png", "wb") as fh:
+                figure.savefig(fh, format="png", dpi=150)
+            atomic_write(work / "summary.json", json.dumps(self.summary(), indent=2) + "\n")
+            if not existed:
+                os.rename(work, folder)  # the whole folder at once
+                return folder
+            for name in ("summary.json", *OUTPUT_FILES):  # the summary first: it says the folder is complete
+                (folder / name).unlink(missing_ok=True)
+            for name in (*(n for n in OUTPUT_FILES if n != "summary.json"), "summary.json"):
+                os.replace(work / name, folder / name)
+            work.rmdir()
+        except BaseException:
+            shutil.rmtree(work, ignore_errors=True)
+            raise
         return folder
 
 
