@@ -64,6 +64,13 @@ def test_one_ankle_jointly_with_cafaxc_balances_every_node():
     assert set(r.summary()["delays"]) == set(s.muscles)
     frame = r.to_dataframe()
     assert list(frame.columns[:2]) == ["time", "gastroc_r|excitation"] and len(frame) == s.t.size
+    units = frame.attrs["units"]  # the column names are the .sto outputs'; their units beside them
+    assert set(units) == set(frame.columns) and units["time"] == "s" and units["soleus_r|tendon_force"] == "N"
+    assert units["ankle_angle_r|reserve"] == "N·m" and units["tib_ant_r|excitation"] == "-"
+    # one line each (a notebook cell ending in `r` printed every array of the solution: ~600 lines here)
+    for text in (repr(r), repr(s)):
+        assert "\n" not in text and len(text) < 400, text
+    assert repr(s).startswith("JointSolution(cafaxc, 3 muscles, 1 coordinate, 0.8-1.1 s, ") and "converged" in repr(s)
 
 
 def test_muscle_analysis_files_give_the_same_solution_as_opensim(tmp_path):

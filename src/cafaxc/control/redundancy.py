@@ -229,6 +229,16 @@ class JointSolution:
         """coordinate -> RMS of its reserve over the nodes (N·m)."""
         return {c: float(np.sqrt(np.mean(self.reserves[:, j] ** 2))) for j, c in enumerate(self.coordinates)}
 
+    def __repr__(self):  # one line: the arrays (thousands of numbers) stay in the attributes
+        fraction = self.reserve_fraction()
+        worst = max(fraction, key=fraction.get) if fraction else None
+        m, c = len(self.muscles), len(self.coordinates)
+        return (f"JointSolution({self.model}, {m} muscle{'s' * (m != 1)}, {c} coordinate{'s' * (c != 1)}, "
+                f"{self.t[0]:.4g}-{self.t[-1]:.4g} s, {self.t.size} nodes, "
+                + ("converged" if self.converged else "NOT converged") + f" ({self.status}, {self.iterations} "
+                "iterations)" + (f", largest reserve {100 * fraction[worst]:.2f} % of the ID RMS ({worst})"
+                                 if worst else "") + ")")
+
     def reserve_fraction(self):
         """coordinate -> RMS of its reserve as a fraction of the RMS of its joint moment."""
         return {c: float(np.sqrt(np.mean(self.reserves[:, j] ** 2)) / max(np.sqrt(np.mean(self.moments[:, j] ** 2)),

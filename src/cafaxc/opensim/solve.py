@@ -31,7 +31,7 @@ from ..data import DataError
 from ..files import OutputError
 from ..parameters import ParameterError
 from ..validation import is_number, to_float
-from .geometry import SPAN_THRESHOLD, geometry_from_opensim, read_moments
+from .geometry import SPAN_THRESHOLD, geometry_from_opensim, moment_column, read_moments
 from .inverse_dynamics import DEFAULT_LOWPASS_HZ, inverse_dynamics
 from .motion import _window
 from .osim import import_model
@@ -91,10 +91,15 @@ class SolveResult:
     emg: dict = field(default_factory=dict)
     emg_envelopes: dict = field(default_factory=dict)
     external_loads_path: str = ""
+    reserve_units: dict = field(default_factory=dict)  # coordinate -> "N·m", or "N" (its ID column is '<c>_force')
 
     @property
     def converged(self):
         return bool(self.solution.converged)
+
+    def __repr__(self):  # one line (the default printed every array of the solution)
+        return (f"SolveResult({self.solution!r}, model file '{self.model_path}', kinematics '{self.kinematics_path}'"
+                + (f", {len(self.unspanned)} coordinates unspanned" if self.unspanned else "") + ")")
 
     def to_storage(self, path, quantity="excitation", overwrite=False) -> Path:
         """Write one quantity as an OpenSim storage file: ``"excitation"`` (controls layout, a column per muscle),
@@ -116,17 +121,23 @@ class SolveResult:
                              comment=f"cafaxc opensim solve, model {s.model}, from {self.kinematics_path}")
 
     def to_dataframe(self):
-        """Wide pandas DataFrame: ``time``, then ``muscle|excitation``, ``muscle|activation``,
-        ``muscle|tendon_force`` and ``coordinate|reserve`` columns (requires pandas)."""
+        """Wide pandas DataFrame: ``time`` (s), then ``muscle|excitation``, ``muscle|activation`` (dimensionless),
+        ``muscle|tendon_force`` (N) and ``coordinate|reserve`` (N·m; N for a translational coordinate) columns, the
+        names those of the ``.sto`` outputs and of `cafaxc.opensim.run`'s frames; ``frame.attrs["units"]`` maps
+        each column to its unit (requires pandas)."""
         import pandas as pd
 
         s = self.solution
-        data = {"time": s.t}
+        data, units = {"time": s.t}, {"time": "s"}
         for k, m in enumerate(s.muscles):
             data.update({f"{m}|excitation": s.excitation[:, k], f"{m}|activation": s.activation[:, k],
                          f"{m}|tendon_force": s.tendon_force[:, k]})
+            units.update({f"{m}|excitation": "-", f"{m}|activation": "-", f"{m}|tendon_force": "N"})
         data.update({f"{c}|reserve": s.reserves[:, j] for j, c in enumerate(s.coordinates)})
-        return pd.DataFrame(data)
+        units.update({f"{c}|reserve": self.reserve_units.get(c, "N·m") for c in s.coordinates})
+        frame = pd.DataFrame(data)
+        frame.attrs["units"] = units
+        return frame
 
     def summary(self) -> dict:
         """What ``summary.json`` holds: convergence, IPOPT status, seconds, reserves per coordinate (RMS, N·m, and as
@@ -680,4 +691,5 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                      "lag_s": _finite(delay.lag) if defined else None, "lag_reason": delay.lag_reason or None}
     return SolveResult(solution, everything.path, str(kinematics), moments_label, unspanned, left_out,
                        geometry.dependent, report, {m: np.interp(solution.t, *envelopes[m]) for m in envelopes},
-                       "" if external_loads is None else str(external_loads))
+                       "" if external_loads is None else str(external_loads),
+                       {c: "N" if moment_column(moments, c).endswith("_force") else "N·m" for c in balanced})
