@@ -470,13 +470,17 @@ def test_a_path_warning_is_one_line_and_the_flag_it_names_exists(tmp_path, capsy
     ({"tolerance": 1e-3}, "'tolerance' is an option of the joint solve"),
     ({"ipopt_options": {"max_cpu_time": 60}}, "'ipopt_options' is an option of the joint solve"),
     ({"verbose": True}, "'verbose' is an option of the joint solve"),
+    # the inverse dynamics' filter with the moments given (the command refused --id-lowpass with --moments already)
+    ({"id_lowpass": 4.0}, "'id_lowpass' = 4.0 filters the coordinates of OpenSim's inverse dynamics "
+                          "(external_loads=...); the moments given are used as they are"),
+    ({"id_lowpass": None}, "'id_lowpass' = None filters the coordinates"),
     # OpenSim's class parameters with a model that does not run the classes
     ({"model": "cafaxc", "native": {}}, "'native' replaces the parameter sets of the muscles' OpenSim classes, which "
                                         "only model 'opensim' uses; model 'cafaxc' would ignore it"),
 ], ids=["no-muscle", "empty-name", "no-coordinate", "negative-weight", "nan-weight", "unknown-cost",
         "negative-tolerance", "bool-time", "misspelt-ipopt-option", "ipopt-value", "ipopt-solver", "ipopt-list",
         "so-cost", "so-floors", "so-start", "so-formulation", "hill-floors", "so-iterations", "so-tolerance",
-        "so-ipopt", "so-verbose", "cafaxc-native"])
+        "so-ipopt", "so-verbose", "lowpass-with-moments", "unfiltered-with-moments", "cafaxc-native"])
 def test_bad_python_arguments_are_one_sentence(change, message, monkeypatch):
     import sys
 

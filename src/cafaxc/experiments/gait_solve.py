@@ -108,7 +108,7 @@ def add_solve_section(exp, folder, *, muscles=MUSCLES, window=WINDOW, dt=DT, mod
     undefined = [f"{lb} {m}: {d.lag_reason}" for lb, s in solutions.items() if s.model != "so"
                  for m, d in s.delays().items() if d.lag_reason]
     exp.notes.append("Excitation-to-force lag: the peak of the detrended cross-correlation of excitation and tendon "
-                     "force, force after excitation, searched over 0–300 ms and at most half the window; NaN where "
+                     "force, force after excitation, searched over 0–300 ms and at most a third of the window; NaN where "
                      "the window cannot tell it" + (f" ({'; '.join(undefined)})" if undefined else "") +
                      " (cafaxc.analysis.delays, docs/guide/opensim.md).")
     shown = ", ".join(f"{lb} ({'converged' if s.converged else 'not converged, drawn dashed'})"

@@ -585,6 +585,9 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                              "ExternalLoads file for OpenSim's inverse dynamics (external_loads=...)")
     if (emg is None) != (emg_map is None):
         raise ParameterError("EMG tracking needs both the EMG file and the EMG map (muscle = column)")
+    if external_loads is None and id_lowpass != DEFAULT_LOWPASS_HZ:
+        raise ParameterError(f"'id_lowpass' = {id_lowpass!r} filters the coordinates of OpenSim's inverse dynamics "
+                             "(external_loads=...); the moments given are used as they are: leave it out")
     muscles, coordinates = _name_list(muscles, "muscles"), _name_list(coordinates, "coordinates")
     _check_arguments(muscles, coordinates, t0, t1, dt, MAX_ITERATIONS if max_iterations is None else max_iterations,
                      reserve_weight, TOLERANCE if tolerance is None else tolerance, cost, ipopt_options)
