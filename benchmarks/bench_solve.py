@@ -1,18 +1,24 @@
-"""The Gait10dof18musc gait cycle solved jointly at the joints (issue 17, Goals), beside MocoInverse in one run.
+"""The Gait10dof18musc gait cycle solved jointly at the joints, beside MocoInverse in one run.
 
-Run: ``python benchmarks/bench_solve.py [--data DIR] [--rows degroote_rigid,so,cafaxc,hill,millard,thelen] [--dt 0.02]
-[--max-seconds 300] [--moco MOCO.json | --skip-moco] [--save-moco MOCO.json] [--per-muscle] [--formulations]``.
+Run: ``python benchmarks/bench_solve.py [--data DIR]
+[--rows degroote_rigid,degroote_compliant,so,cafaxc,hill,millard,thelen] [--dt 0.02] [--max-seconds 300]
+[--moco MOCO.json | --skip-moco] [--moco-tendons rigid,compliant] [--save-moco MOCO.json] [--per-muscle]
+[--formulations]``.
 
-MocoInverse runs first and again last (the table takes the mean of the two wall times), in a child process (`_moco_inverse_child.py`: the opensim wheel's CasADi clashes with PyPI
-casadi), on the same model, motion, window (one right gait cycle, 0.62–1.85 s) and mesh spacing (``--dt``) as our
-rows, with its model processor's muscles: the 18 Millard muscles replaced by DeGroote–Fregly muscles, rigid
-tendons, passive fibre forces ignored, active force–length width × 1.5, reserves on every coordinate (ours: on the
-six coordinates the muscles span; the pelvis and lumbar coordinates no muscle spans are reported, not balanced). Then our
-solver (`cafaxc.opensim.solve`, moment arms from the OpenSim geometry cache filled by a first, untimed call) runs
-each row on the same 18 muscles and the ID moments:
+MocoInverse runs first and again last (the table takes the mean of the two wall times), in a child process
+(`_moco_inverse_child.py`: the opensim wheel's CasADi clashes with PyPI casadi), on the same model, motion, window
+(one right gait cycle, 0.62–1.85 s) and mesh spacing (``--dt``) as our rows, with its model processor's muscles:
+the 18 Millard muscles replaced by DeGroote–Fregly muscles, passive fibre forces ignored, active force–length
+width × 1.5, reserves on every coordinate (ours: on the six coordinates the muscles span; the pelvis and lumbar
+coordinates no muscle spans are reported, not balanced). It runs twice over (``--moco-tendons``): with rigid
+tendons, the MocoInverse example's setting and the goals' anchor, and with every tendon compliant (DeGroote's
+implicit tendon dynamics), the like-with-like anchor of the compliant rows. Then our solver
+(`cafaxc.opensim.solve`, moment arms from the OpenSim geometry cache filled by a first, untimed call) runs each row
+on the same 18 muscles and the ID moments:
 
-* ``degroote_rigid``: like with like, every muscle as MocoInverse's processor makes it (`moco_muscles`), solved
-  with ``model="opensim"`` (DeGroote's own equations, rigid tendon);
+* ``degroote_rigid``, ``degroote_compliant``: like with like, every muscle as MocoInverse's processor makes it
+  (`moco_muscles`), solved with ``model="opensim"`` (DeGroote's own equations; the rigid tendon, or the compliant
+  one in its implicit form);
 * ``so``: static optimization (ideal force generators at their force–length–velocity, rigid tendon, no dynamics);
 * ``cafaxc``, ``hill``: the paper's models with their compliant tendons (``solve``'s defaults: for CaFaXC a free
   first node and Q0, Q2 ≥ 0, `cafaxc.opensim.solve.MOTION_DEFAULTS`), each IPOPT call capped at ``--max-seconds``
@@ -26,11 +32,15 @@ each row on the same 18 muscles and the ID moments:
   the same muscles as Thelen2003Muscle, made by OpenSim (`cafaxc.opensim.forward.replace_muscles`, cached).
 
 The table: per row the wall time (set-up, warm start and IPOPT) and, in brackets, the CPU time of every thread of
-the process (MocoInverse's: of its ``solve``), which a busy machine inflates far less than the wall time; convergence, IPOPT iterations, the largest reserve
-as a fraction of its coordinate's ID RMS (muscle-spanned coordinates), MocoInverse's seconds and iterations, the
-ratio (MocoInverse seconds / ours) and the per-muscle correlation of our excitations with MocoInverse's on our
-nodes (median, range, the lowest muscle). Goals: CaFaXC ≥ 4× faster than MocoInverse, Hill ≥ 10×, static
-optimization ≤ 1 s, CaFaXC converged with reserves ≤ 2 % in ≤ 30 s.
+the process (MocoInverse's: of its ``solve``), which a busy machine inflates far less than the wall time;
+convergence, IPOPT iterations, the largest reserve as a fraction of its coordinate's ID RMS (muscle-spanned
+coordinates); for each MocoInverse run its seconds, iterations and the ratio (MocoInverse seconds / ours); and the
+per-muscle correlation of our excitations with those of the MocoInverse run of the same tendon (rigid rows and
+static optimization: rigid; the others: compliant) on our nodes (median, range, the lowest muscle). Goals, as the
+issue set them against MocoInverse with rigid tendons: CaFaXC ≥ 4× faster, Hill ≥ 10×, static optimization ≤ 1 s,
+CaFaXC converged with reserves ≤ 2 % in ≤ 30 s; the ratios to the compliant run are printed beside them. Note that
+MocoInverse stops at its own tolerance of 1e-3 with a limited-memory Hessian, ours at IPOPT's 1e-6 with the exact
+Hessian.
 """
 import argparse
 import json
@@ -52,6 +62,7 @@ HERE = Path(__file__).resolve().parent
 T0, T1 = 0.62, 1.85  # right heel strike to right heel strike (the first force plate's vertical force > 20 N)
 ROWS = {  # row -> (what the table calls it, the solve's model, its tendon)
     "degroote_rigid": ("DeGroote, MocoInverse's muscles", "opensim", "rigid (as MocoInverse)"),
+    "degroote_compliant": ("DeGroote, MocoInverse's muscles", "opensim", "compliant (as MocoInverse compliant)"),
     "so": ("static optimization", "so", "rigid, no dynamics"),
     "cafaxc": ("CaFaXC", "cafaxc", "compliant"),
     "hill": ("Hill (paper)", "hill", "compliant"),
@@ -59,24 +70,27 @@ ROWS = {  # row -> (what the table calls it, the solve's model, its tendon)
     "millard": ("Millard2012, the file's own", "opensim", "compliant, damped"),
     "thelen": ("Thelen2003 (OpenSim's replacement)", "opensim", "compliant"),
 }
-DEFAULT_ROWS = ("degroote_rigid", "so", "cafaxc", "hill", "millard", "thelen")
+DEFAULT_ROWS = ("degroote_rigid", "degroote_compliant", "so", "cafaxc", "hill", "millard", "thelen")
+MOCO_TENDONS = ("rigid", "compliant")
 
 
-def moco_muscles(imported):
+def moco_muscles(imported, rigid=True):
     """muscle -> DeGrooteParameters as MocoInverse's model processor makes them from the imported muscles (F_max,
-    ℓ_opt, ℓ_T0, α_opt, v_max and activation time constants of the file; rigid tendon, no passive force, width 1.5)."""
+    ℓ_opt, ℓ_T0, α_opt, v_max and activation time constants of the file; rigid tendon, or with ``rigid=False`` a
+    compliant one of DeGroote's default stiffness; no passive force, width 1.5)."""
     return {m: DeGrooteParameters(name=m, f_max=p.f_max, l_opt=p.l_opt, se_slack=p.se_slack, pennation=p.pennation,
                                   v_max=p.v_max, tau_act=p.tau_act, tau_deact=p.tau_deact, ignore_passive=True,
-                                  width_scale=1.5, rigid_tendon=True)
+                                  width_scale=1.5, rigid_tendon=rigid)
             for m, p in imported.native.items()}
 
 
-def run_moco(files, grf, mesh, cwd):
-    """MocoInverse's JSON (`_moco_inverse_child.py`) on the window, or None with the child's last message."""
+def run_moco(files, grf, mesh, cwd, tendon="rigid"):
+    """MocoInverse's JSON (`_moco_inverse_child.py`) on the window with ``tendon`` "rigid" or "compliant" tendons,
+    or None with the child's last message."""
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "moco.json"
         proc = subprocess.run([sys.executable, str(HERE / "_moco_inverse_child.py"), str(files[0]), str(files[1]),
-                               str(grf), str(T0), str(T1), str(mesh), str(out)],
+                               str(grf), str(T0), str(T1), str(mesh), str(out), tendon],
                               capture_output=True, text=True, cwd=str(cwd))
         if out.is_file():
             return json.loads(out.read_text())
@@ -97,6 +111,18 @@ def _ratio(value):
     return f"{value:.0f}" if value >= 10 else f"{value:.2g}"
 
 
+def anchor_of(row):
+    """The MocoInverse run a row is compared like with like: "rigid" for the rigid-tendon rows (and static
+    optimization, which has no tendon dynamics), "compliant" for the compliant ones."""
+    return "rigid" if row in ("degroote_rigid", "so") else "compliant"
+
+
+def load_moco(path):
+    """tendon -> MocoInverse JSON from ``path`` (written by ``--save-moco``; a single run's JSON is the rigid one)."""
+    data = json.loads(Path(path).read_text())
+    return data if "seconds" not in data else {data.get("tendon", "rigid"): data}
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--data", help="data directory (default: CAFAXC_DATA, then ../shared/data)")
@@ -104,8 +130,10 @@ def main():
                     f"(default {','.join(DEFAULT_ROWS)})")
     ap.add_argument("--dt", type=float, default=0.02, help="node spacing of our solve and MocoInverse's mesh, s")
     ap.add_argument("--max-seconds", type=float, default=300.0, help="CPU-time cap of each IPOPT call, s")
-    ap.add_argument("--moco", help="a MocoInverse JSON written by _moco_inverse_child.py (instead of running it)")
-    ap.add_argument("--save-moco", metavar="MOCO.json", help="write MocoInverse's JSON there (for --moco)")
+    ap.add_argument("--moco", help="MocoInverse's runs as written by --save-moco (instead of running them)")
+    ap.add_argument("--save-moco", metavar="MOCO.json", help="write MocoInverse's runs there (for --moco)")
+    ap.add_argument("--moco-tendons", default=",".join(MOCO_TENDONS),
+                    help="MocoInverse runs to make: rigid, compliant or both (default rigid,compliant)")
     ap.add_argument("--skip-moco", action="store_true")
     ap.add_argument("--per-muscle", action="store_true", help="also print each row's per-muscle correlations")
     ap.add_argument("--formulations", action="store_true",
@@ -116,24 +144,29 @@ def main():
     unknown = [r for r in rows if r not in ROWS]
     if unknown:
         raise SystemExit(f"--rows: unknown row '{unknown[0]}'; choose from {', '.join(ROWS)}")
+    tendons = args.moco_tendons.split(",")
+    if not tendons or any(t not in MOCO_TENDONS for t in tendons):
+        raise SystemExit(f"--moco-tendons: expected rigid, compliant or rigid,compliant, got {args.moco_tendons!r}")
     data = resolve_data_dir(args.data)
     if data is None:
         raise SystemExit("no data directory: pass --data DIR or set CAFAXC_DATA")
     gait = data / "opensim" / "gait10dof18musc"
     files = [gait / "subject01.osim", gait / "subject01_walk_IK.mot", gait / "subject01_walk_ID.sto"]
-    moco = None
+    grf = gait / "subject01_walk_grf.xml"
+    moco = {}
     if args.moco:
-        moco = json.loads(Path(args.moco).read_text())
+        moco = load_moco(args.moco)
     elif not args.skip_moco:
-        moco = run_moco(files, gait / "subject01_walk_grf.xml", args.dt, gait)
-        if moco and args.save_moco:
-            Path(args.save_moco).write_text(json.dumps(moco))
-    if moco:
-        print(f"MocoInverse: {moco['seconds']:.1f} s, {moco['status']}, {moco['iterations']} iterations",
-              file=sys.stderr, flush=True)
-    ran_moco = moco is not None and not args.moco
+        for tendon in tendons:
+            run = run_moco(files, grf, args.dt, gait, tendon)
+            if run:
+                moco[tendon] = run
+                print(f"MocoInverse, {tendon} tendons: {run['seconds']:.1f} s, {run['status']}, {run['iterations']} "
+                      "iterations", file=sys.stderr, flush=True)
+    ran_moco = bool(moco) and not args.moco
     solve(*files, model="so", t0=T0, t1=T1)  # fills the moment-arm cache (untimed), compiles the forward guess
-    natives = {"degroote_rigid": moco_muscles(import_model(files[0]))}
+    imported = import_model(files[0])
+    natives = {"degroote_rigid": moco_muscles(imported), "degroote_compliant": moco_muscles(imported, rigid=False)}
     if "thelen" in rows:  # made by OpenSim before any timing (cached)
         natives["thelen"] = import_model(replace_muscles(files[0], "Thelen2003Muscle")).native
     results = {}
@@ -144,7 +177,8 @@ def main():
                        ipopt_options={"max_cpu_time": args.max_seconds})
         seconds, cpu = time.perf_counter() - clock, time.process_time() - cpu
         s = result.solution
-        results[row] = (seconds, s, correlation_summary(s, moco) if moco else None, cpu)
+        anchor = moco.get(anchor_of(row))
+        results[row] = (seconds, s, correlation_summary(s, anchor) if anchor else None, cpu)
         print(f"{row}: {seconds:.2f} s ({cpu:.2f} s CPU), converged {result.converged} ({s.status}), {s.iterations} "
               f"iterations, largest reserve {100 * max(s.reserve_fraction().values()):.2f} % of ID RMS ("
               + ", ".join(f"{c} {100 * v:.2f}" for c, v in s.reserve_fraction().items()) + ")", file=sys.stderr,
@@ -152,49 +186,63 @@ def main():
     if args.formulations:
         formulation_rows(files, args.dt)
     if ran_moco:  # again after our rows: the anchor is the mean of the two (the machine's load drifts)
-        after = run_moco(files, gait / "subject01_walk_grf.xml", args.dt, gait)
-        if after:
-            print(f"MocoInverse again: {after['seconds']:.1f} s", file=sys.stderr)
-            moco["seconds_runs"] = [moco["seconds"], after["seconds"]]
-            moco["seconds"] = 0.5 * (moco["seconds"] + after["seconds"])
-            moco["cpu_seconds"] = 0.5 * (moco["cpu_seconds"] + after["cpu_seconds"])
+        for tendon, before in moco.items():
+            after = run_moco(files, grf, args.dt, gait, tendon)
+            if after:
+                print(f"MocoInverse, {tendon} tendons, again: {after['seconds']:.1f} s", file=sys.stderr)
+                before["seconds_runs"] = [before["seconds"], after["seconds"]]
+                before["seconds"] = 0.5 * (before["seconds"] + after["seconds"])
+                before["cpu_seconds"] = 0.5 * (before["cpu_seconds"] + after["cpu_seconds"])
+    if moco and args.save_moco:
+        Path(args.save_moco).write_text(json.dumps(moco))
+    anchors = "; ".join(f"MocoInverse with {t} tendons " + " and ".join(f"{v:.1f}" for v in m.get("seconds_runs",
+                        [m["seconds"]])) + " s" for t, m in moco.items())
     print(f"Gait10dof18musc, 18 muscles, one gait cycle {T0}–{T1} s, nodes / mesh every {args.dt} s; "
           f"each IPOPT call capped at {args.max_seconds:g} s CPU (the barrier fallback may make two a row)"
-          + (f"; MocoInverse {' and '.join(f'{v:.1f}' for v in moco['seconds_runs'])} s before and after our rows "
-             "(their mean in the table)" if moco and "seconds_runs" in moco else "") + "\n")
-    print("| workload | tendon | ours: s (CPU s) | iterations | converged | max reserve / ID RMS | MocoInverse: s "
-          "(CPU s) | iterations | × faster (in CPU) | excitation r vs MocoInverse: median [min–max] (lowest) |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+          + (f"; {anchors} (before and after our rows, their mean in the table)" if moco else "") + "\n")
+    columns = "".join(f" MocoInverse {t}: s (CPU s) | its | × faster (in CPU) |" for t in MOCO_TENDONS)
+    print(f"| workload | tendon | ours: s (CPU s) | iterations | converged | max reserve / ID RMS |{columns} "
+          "excitation r vs MocoInverse of the same tendon: median [min–max] (lowest) |")
+    print("|---|---|---|---|---|---|" + "---|---|---|" * len(MOCO_TENDONS) + "---|")
     for row, (seconds, s, corr, cpu) in results.items():
         label, _, tendon = ROWS[row]
         worst = 100 * max(s.reserve_fraction().values())
-        if moco:
-            m_cpu = moco.get("cpu_seconds")
-            m_cols = (f"{moco['seconds']:.1f}" + (f" ({m_cpu:.1f})" if m_cpu else "") + f" | {moco['iterations']} | "
-                      f"{_ratio(moco['seconds'] / seconds)}" + (f" ({_ratio(m_cpu / cpu)})" if m_cpu else ""))
-            c_col = f"{corr[0]:.2f} [{corr[1]:.2f}–{corr[2]:.2f}] ({corr[3]})" + ("" if s.converged else
-                                                                                 ", IPOPT's last iterate")
-        else:
-            m_cols, c_col = "– | – | –", "–"
+        m_cols = ""
+        for t in MOCO_TENDONS:
+            m = moco.get(t)
+            if m is None:
+                m_cols += " – | – | – |"
+                continue
+            m_cpu = m.get("cpu_seconds")
+            m_cols += (f" {m['seconds']:.1f}" + (f" ({m_cpu:.1f})" if m_cpu else "") + f" | {m['iterations']} | "
+                       f"{_ratio(m['seconds'] / seconds)}" + (f" ({_ratio(m_cpu / cpu)})" if m_cpu else "") + " |")
+        c_col = "–" if corr is None else (f"{corr[0]:.2f} [{corr[1]:.2f}–{corr[2]:.2f}] ({corr[3]})"
+                                         + ("" if s.converged else ", IPOPT's last iterate"))
         its = f"{s.iterations} bounded least squares" if s.model == "so" else str(s.iterations)
         print(f"| {label} | {tendon} | {seconds:.2f} ({cpu:.2f}) | {its} | {'yes' if s.converged else 'no: ' + s.status}"
-              f" | {worst:.2f} % | {m_cols} | {c_col} |")
+              f" | {worst:.2f} % |{m_cols} {c_col} |")
     goals = {"cafaxc": ("≥ 4× faster than MocoInverse", 4.0), "hill": ("≥ 10× faster than MocoInverse", 10.0)}
-    for row, (goal, factor) in goals.items():
-        if row in results and moco:
+    for row, (goal, factor) in goals.items():  # the issue's anchor: MocoInverse with rigid tendons
+        if row in results and "rigid" in moco:
             seconds, s, _, _ = results[row]
-            ratio = moco["seconds"] / seconds
+            ratio = moco["rigid"]["seconds"] / seconds
             met = "met" if s.converged and ratio >= factor else "missed"
-            print(f"\n{ROWS[row][0]}: {_ratio(ratio)}× MocoInverse's speed ({'converged' if s.converged else 'NOT converged'}"
-                  f"), goal {goal}: {met}")
+            also = (f"; {_ratio(moco['compliant']['seconds'] / seconds)}× MocoInverse's with compliant tendons"
+                    if "compliant" in moco else "")
+            print(f"\n{ROWS[row][0]}: {_ratio(ratio)}× MocoInverse's speed with rigid tendons ("
+                  f"{'converged' if s.converged else 'NOT converged'}), goal {goal}: {met}{also}")
     if "so" in results:
         print(f"\nstatic optimization: {results['so'][0]:.2f} s, goal ≤ 1 s: "
               f"{'met' if results['so'][0] <= 1.0 else 'missed'}")
     if moco and args.per_muscle:
         for row, (_, s, corr, _) in results.items():
-            print(f"\n{ROWS[row][0]}: per-muscle correlation with MocoInverse's excitations, mean u ours / theirs")
+            anchor = moco.get(anchor_of(row))
+            if anchor is None:
+                continue
+            print(f"\n{ROWS[row][0]}: per-muscle correlation with MocoInverse's excitations ({anchor_of(row)} "
+                  "tendons), mean u ours / theirs")
             for k, m in enumerate(s.muscles):
-                theirs = np.interp(s.t, moco["time"], moco["controls"][m])
+                theirs = np.interp(s.t, anchor["time"], anchor["controls"][m])
                 print(f"  {m:14s} r {corr[4][m]:6.3f}  mean u {s.excitation[:, k].mean():.3f} / {theirs.mean():.3f}")
 
 
