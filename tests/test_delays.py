@@ -9,6 +9,7 @@ import pytest
 from scipy.stats import exponnorm
 
 from cafaxc.analysis.delays import MAX_LAG, excitation_force_delay
+from cafaxc.analysis.timing import first_order  # x' = (u − x)/τ, exact for piecewise-linear u
 from cafaxc.parameters import ParameterError
 
 STANCE = np.arange(0.62, 1.0 + 1e-9, 0.02)  # the page's window: 0.38 s, nodes every 20 ms
@@ -21,19 +22,6 @@ def _pulse(t, centre, width):
 def _ramp_and_pulse(t):
     """Non-stationary over the stance window: a ramp of 0.8 per s under a pulse."""
     return 0.1 + 0.8 * (t - 0.62) + 0.4 * _pulse(t, 0.8, 0.05)
-
-
-def _first_order(t, u, tau, step=1e-5):
-    """x' = (u − x)/τ from x = u(t0), by the exact step of a piecewise-linear u on a fine grid, sampled at ``t``."""
-    fine = np.arange(t[0], t[-1] + step / 2, step)
-    uf = np.interp(fine, t, u)
-    x = np.empty_like(fine)
-    x[0] = uf[0]
-    e = math.exp(-step / tau)
-    for i in range(1, fine.size):  # exact for u linear over the step
-        slope = (uf[i] - uf[i - 1]) / step
-        x[i] = uf[i] - tau * slope + (x[i - 1] - uf[i - 1] + tau * slope) * e
-    return np.interp(t, fine, x)
 
 
 @pytest.mark.parametrize("delay", [0.02, 0.06, 0.1])
@@ -64,10 +52,10 @@ def test_a_first_order_lag_of_a_pulse_peaks_where_the_analytic_cross_correlation
     mode = grid[np.argmax(exponnorm.pdf(grid, tau / (math.sqrt(2) * sigma), scale=math.sqrt(2) * sigma))]
     t = np.arange(0.0, 1.2 + 1e-9, 0.01)
     u = 0.02 + 0.5 * _pulse(t, 0.5, sigma)
-    d = excitation_force_delay(t, u, _first_order(t, u, tau))
+    d = excitation_force_delay(t, u, first_order(t, u, tau))
     assert d.lag == pytest.approx(mode, abs=1e-3)  # mode 0.0390 s
     ramp = 0.4 * t
-    d_ramp = excitation_force_delay(t, u + ramp, _first_order(t, u + ramp, tau))
+    d_ramp = excitation_force_delay(t, u + ramp, first_order(t, u + ramp, tau))
     assert d_ramp.lag == pytest.approx(mode, abs=2e-3)
 
 

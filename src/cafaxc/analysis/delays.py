@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..parameters import ParameterError
+from .timing import parabola_peak_shift
 
 MAX_LAG = 0.3  # s: the longest excitation-to-force delay searched (physiological: force after excitation, 0–300 ms)
 MIN_CORRELATION = 0.5  # a weaker peak of the detrended cross-correlation is not a delay
@@ -138,10 +139,7 @@ def _searched_lag(t, dt, u, f, min_lag, max_lag, min_correlation, what):
                                     f"{1e3 * edge:.0f} ms)" + (": the force leads the excitation" if min_lag >= 0
                                                                 else ""))
         return math.nan, peak, f"no correlation peak within the lags searched: it still rises at {1e3 * edge:.0f} ms"
-    below, above = r[best - 1], r[best + 1]
-    curvature = below - 2 * peak + above
-    shift = 0.5 * (below - above) / curvature if curvature < 0 else 0.0
-    lag = float((lags[best] + shift) * dt)
+    lag = float((lags[best] + parabola_peak_shift(r[best - 1], peak, r[best + 1])) * dt)
     if lag < min_lag - 0.5 * dt or lag > max_lag + 0.5 * dt:
         return math.nan, peak, (f"the correlation peaks at {1e3 * lag:.0f} ms, outside the "
                                 f"{1e3 * min_lag:.0f}–{1e3 * max_lag:.0f} ms searched"

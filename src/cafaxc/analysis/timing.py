@@ -54,10 +54,14 @@ def cross_correlation_lag(t, reference, signal, max_lag=0.2):
     i = int(np.argmax(corr))
     if not 0 < i < lags.size - 1:  # no correlation peak inside ±max_lag: no lag to report
         return float("nan")
-    c0, c1, c2 = corr[i - 1], corr[i], corr[i + 1]
-    denom = c0 - 2 * c1 + c2
-    shift = 0.5 * (c0 - c2) / denom if denom < 0 else 0.0
-    return float((lags[i] + shift) * dt)
+    return float((lags[i] + parabola_peak_shift(corr[i - 1], corr[i], corr[i + 1])) * dt)
+
+
+def parabola_peak_shift(before, at, after) -> float:
+    """Where the parabola through three equally spaced values peaks, in samples from the middle one (in
+    [−0.5, 0.5] when the middle one is the largest; 0 when they do not curve down)."""
+    curvature = before - 2 * at + after
+    return float(0.5 * (before - after) / curvature) if curvature < 0 else 0.0
 
 
 def first_order(t, y, tau):
