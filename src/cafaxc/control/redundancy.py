@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
+from ..analysis.delays import MAX_LAG, ONSET_FRACTION, excitation_force_delay  # noqa: F401 (API)
 from ..equations.crossbridge import dm_kinetics, rate_scale
 from ..equations.elements import force_length, pe_force, se_strain
 from ..equations.hill import hill_force_velocity_factor
@@ -38,6 +39,7 @@ from ..models.stages import (dm_ce_force, dm_contraction_implicit, fibre_cosine,
 from ..parameters import MuscleParameters, ParameterError
 from ..settings import DEFAULT_SETTINGS, check_settings
 from .collocation import SWITCH_WIDTH, constraint_jacobian, hermite_simpson, solve
+from .feasibility import acceptable_checked
 
 COSTS = ("excitation2", "activation3")
 FORMULATIONS = ("implicit", "explicit")
@@ -62,8 +64,6 @@ FIBRE_UNITS = ("optimal", "tendon")
 # restoration failure (r → 0, Q0 < 0: the moment closure degenerate); 0.01 without the floors converged in 571
 # iterations, 0.01 with them in 155 and 0.001 with them in 118 (reserves 1.4 %, 3.9 %, 0.9 % of the ID RMS)
 FREE_START_FLOOR = 0.001
-ACCEPTABLE_STATUS = "Solved_To_Acceptable_Level"
-CONSTRAINT_TOLERANCE = 1e-4  # IPOPT's default constr_viol_tol: a converged joint solve's constraints hold to it
 RESERVE_WEIGHT = 1000.0  # weight of Σ (reserve / coordinate's ID RMS)² against Σ u² (both integrated over time)
 EMG_WEIGHT = 1.0  # weight of Σ (u − s·EMG)² in the cost when EMG is tracked
 # Weight of Σ (u_{i+1} − u_i)² / (number of intervals): with calcium rising in 2 ms and falling in 50 ms (τ_act ≪ node
@@ -238,19 +238,27 @@ class JointSolution:
         """Σ moment arm × tendon force + reserve − moment at every node and coordinate, (N, C)."""
         return np.einsum("nmc,nm->nc", self.moment_arms, self.tendon_force) + self.reserves - self.moments
 
-    def delays(self, onset_fraction=0.5, max_lag=0.3):
-        """muscle -> (cross-correlation lag, onset-to-onset delay) from excitation to tendon force, s.
-
-        The lag maximises the correlation of the mean-removed excitation and force (force later: positive), searched
-        within ±``max_lag`` s on the node grid; the onset of each signal is its first upward crossing of
-        ``onset_fraction`` of the way from its minimum to its maximum (NaN when it never crosses).
-        """
+    def delays(self, onset_fraction=ONSET_FRACTION, max_lag=MAX_LAG):
+        """muscle -> `cafaxc.analysis.delays.Delay` from excitation to tendon force: the lag of their detrended
+        cross-correlation, searched over 0–``max_lag`` s (force after excitation), and the onset-to-onset delay at
+        ``onset_fraction`` of each range, s; each NaN with the reason where the window cannot tell it
+        (`cafaxc.analysis.delays.excitation_force_delay`)."""
         return {m: excitation_force_delay(self.t, self.excitation[:, k], self.tendon_force[:, k], onset_fraction,
                                           max_lag) for k, m in enumerate(self.muscles)}
 
     def reserve_rms(self):
         """coordinate -> RMS of its reserve over the nodes (N·m)."""
         return {c: float(np.sqrt(np.mean(self.reserves[:, j] ** 2))) for j, c in enumerate(self.coordinates)}
+
+    def __repr__(self):  # one line: the arrays (thousands of numbers) stay in the attributes
+        fraction = self.reserve_fraction()
+        worst = max(fraction, key=fraction.get) if fraction else None
+        m, c = len(self.muscles), len(self.coordinates)
+        return (f"JointSolution({self.model}, {m} muscle{'s' * (m != 1)}, {c} coordinate{'s' * (c != 1)}, "
+                f"{self.t[0]:.4g}-{self.t[-1]:.4g} s, {self.t.size} nodes, "
+                + ("converged" if self.converged else "NOT converged") + f" ({self.status}, {self.iterations} "
+                "iterations)" + (f", largest reserve {100 * fraction[worst]:.2f} % of the ID RMS ({worst})"
+                                 if worst else "") + ")")
 
     def reserve_fraction(self):
         """coordinate -> RMS of its reserve as a fraction of the RMS of its joint moment."""
@@ -352,30 +360,6 @@ def _violations(values, lower, upper, blocks, t, muscles, coordinates, start_row
             np.maximum.at(v, (np.repeat(np.arange(N), len(extra)), np.tile(extra, N)), g)
             add(kind, v)
     return ConstraintViolations(t, tuple(muscles), tuple(coordinates), out, balance)
-
-
-def onset(t, signal, fraction=0.5):
-    """First time (s, linear between samples) ``signal`` rises through ``fraction`` of its range; NaN if never."""
-    y = np.asarray(signal, float)
-    level = y.min() + fraction * (y.max() - y.min())
-    up = np.flatnonzero((y[:-1] < level) & (y[1:] >= level))
-    if y.max() <= y.min() or up.size == 0:
-        return float("nan")
-    i = up[0]
-    return float(t[i] + (level - y[i]) / (y[i + 1] - y[i]) * (t[i + 1] - t[i]))
-
-
-def excitation_force_delay(t, excitation, force, onset_fraction=0.5, max_lag=0.3):
-    """(cross-correlation lag, onset-to-onset delay) from an excitation to a force on uniform times ``t`` (s)."""
-    t = np.asarray(t, float)
-    dt = float(np.mean(np.diff(t)))
-    u = np.asarray(excitation, float) - np.mean(excitation)
-    f = np.asarray(force, float) - np.mean(force)
-    reach = min(int(max_lag / dt), u.size - 1)
-    lags = np.arange(-reach, reach + 1)
-    corr = [np.dot(u[max(0, -k):u.size - max(0, k)], f[max(0, k):f.size - max(0, -k)]) for k in lags]
-    lag = float(lags[int(np.argmax(corr))] * dt)
-    return lag, onset(t, force, onset_fraction) - onset(t, excitation, onset_fraction)
 
 
 # ---------------------------------------------------------------------------------------------- static optimization
@@ -1041,10 +1025,7 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         sol, success, status, its, _ = solve(opti, max_iterations, tolerance, {**ipopt, "mu_strategy": strategy},
                                              verbose, construction == "expanded", jacobian)
         iterations += its
-        if success and status == ACCEPTABLE_STATUS:
-            limit = ipopt.get("constr_viol_tol", CONSTRAINT_TOLERANCE)
-            success = _feasible(sol, opti, limit)
-            status = status if success else f"{status} with constraints violated by more than {limit:g}"
+        success, status = acceptable_checked(sol, opti, success, status, ipopt)
         if success:
             break
     x = (np.array(sol.value(X)).reshape(n * M, N) * scale[:, None]).T.reshape(N, M, n)
@@ -1061,14 +1042,6 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     return JointSolution(t, name, tuple(problem.muscles), tuple(problem.coordinates), u, x[:, :, dyn.drive], x,
                          dyn.state_names, force, reserves, moments, arms, status, success, iterations,
                          time.perf_counter() - clock, scales, violations)
-
-
-def _feasible(sol, opti, tolerance):
-    """True when every constraint of the returned point holds to ``tolerance`` (IPOPT's ``constr_viol_tol``): the
-    test a solve stopped at IPOPT's acceptable level (whose own feasibility bound is 0.01) must pass to count as
-    converged."""
-    g, lower, upper = (np.asarray(sol.value(v), float).ravel() for v in (opti.g, opti.lbg, opti.ubg))
-    return float(np.max(np.maximum(np.maximum(lower - g, g - upper), 0.0), initial=0.0)) <= tolerance
 
 
 def _start_rows(dynamics, free):
