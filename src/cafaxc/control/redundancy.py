@@ -96,6 +96,12 @@ STATE_FLOORS = {"l_ce": 0.05, "Q0": 0.0, "Q2": 0.0}
 # 227 with p in [−1.5, 3.2], 177 with these; κ = 0 instead of 0.02: 800, unconverged (docs/guide/opensim.md)
 CLOSURE_MEAN = (-2.5, 7.0)
 CLOSURE_VARIANCE = 0.02
+# The mean bounds the joint solve imposes (None: the variance bound alone). With both, the ankle group converged
+# faster (177 iterations against 370), but on the walk's three ankle muscles over 0.62–1.0 s (dt 0.02 s,
+# tests/test_opensim_solve.py) they took IPOPT to a worse local optimum (cost 0.1139 against 0.1055, soleus_r's lag
+# 40 ms against 64 ms) although no bound was active there; the variance bound alone reaches the optimum of the
+# solve without bounds (cost 0.105479, 37 iterations against 40)
+CLOSURE_SOLVE_MEAN = None
 # Half-width (units of v_max ℓ_opt) over which the implicit form blends Thelen2003's force–velocity kink at isometric
 # (its slope doubles there, eq. 6): on the 18-muscle walk (Thelen muscles, one gait cycle, dt 0.02 s) IPOPT cycled
 # for 2000 iterations with the kink, converged in 577 with a width of 0.01 and in 366 with 0.002 (reserves ≤ 0.7 %
@@ -747,9 +753,9 @@ def closure_bounds(states, state_names, q_hat, mean=CLOSURE_MEAN, variance=CLOSU
 
     ``states``: scaled states (the NLP's: each moment divided by its Q̂), rows ``state_names`` per muscle, muscle
     after muscle (n·M rows, any number of columns, numeric or CasADi); ``q_hat`` (M, 3) each muscle's Q̂. Returns
-    three (M, columns) arrays, each ≥ 0 where the closure is defined: Q1/Q̂0 − p_lo Q0/Q̂0, p_hi Q0/Q̂0 − Q1/Q̂0 (the
-    mean p = Q1/Q0 within ``mean``), and (Q0 Q2 − Q1² − ``variance`` Q0²)/(Q̂0 Q̂2) (the variance
-    Q2/Q0 − p² ≥ ``variance``); see `CLOSURE_MEAN` for the measured range of exact trajectories.
+    (M, columns) arrays, each ≥ 0 where the closure is defined: Q1/Q̂0 − p_lo Q0/Q̂0 and p_hi Q0/Q̂0 − Q1/Q̂0 (the
+    mean p = Q1/Q0 within ``mean``; left out when ``mean`` is None), then (Q0 Q2 − Q1² − ``variance`` Q0²)/(Q̂0 Q̂2)
+    (the variance Q2/Q0 − p² ≥ ``variance``); see `CLOSURE_MEAN` for the measured range of exact trajectories.
     """
     n = len(state_names)
     q_hat = np.asarray(q_hat, float).reshape(-1, 3)
@@ -761,10 +767,11 @@ def closure_bounds(states, state_names, q_hat, mean=CLOSURE_MEAN, variance=CLOSU
         return ca.repmat(ca.DM(values), 1, columns) if isinstance(y0, (ca.MX, ca.SX, ca.DM)) else values[:, None]
 
     ratio = per_muscle(q_hat[:, 1] / q_hat[:, 0])  # Q1 in units of Q̂0
-    lo, hi = mean
+    lo, hi = mean if mean is not None else (None, None)
     cross = per_muscle(q_hat[:, 1] ** 2 / (q_hat[:, 0] * q_hat[:, 2]))
     spread = per_muscle(q_hat[:, 0] / q_hat[:, 2])
-    return (ratio * y1 - lo * y0, hi * y0 - ratio * y1, y0 * y2 - cross * y1 * y1 - variance * spread * y0 * y0)
+    spread_row = y0 * y2 - cross * y1 * y1 - variance * spread * y0 * y0
+    return (spread_row,) if mean is None else (ratio * y1 - lo * y0, hi * y0 - ratio * y1, spread_row)
 
 
 def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None, cost="excitation2", reserve_weight=RESERVE_WEIGHT,
@@ -816,8 +823,8 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         Also bound the cross-bridge moments Q0, Q2 ≥ 0 at the nodes (`STATE_FLOORS`; ℓ_M ≥ 0.05 ℓ_opt always).
     closure : bool, optional
         Keep every muscle's cross-bridge moments where the DM closure is defined, at the nodes and mid-points: the
-        mean bridge strain Q1/Q0 within `CLOSURE_MEAN` and the variance ≥ `CLOSURE_VARIANCE` (`closure_bounds`:
-        constraints every exact trajectory satisfies). Default: on for models with cross-bridge moments (CaFaXC,
+        variance Q2/Q0 − (Q1/Q0)² ≥ `CLOSURE_VARIANCE` (and the mean Q1/Q0 within `CLOSURE_SOLVE_MEAN` when that is
+        set; `closure_bounds`: constraints every exact trajectory satisfies). Default: on for models with cross-bridge moments (CaFaXC,
         DM); True for a model without them is refused.
     fibre_unit : {"optimal", "tendon"}
         The unit of the fibre-length variables (`collocation_scale`).
@@ -947,7 +954,9 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     opti.subject_to(ca.vec(X[bounded, :]) >= ca.vec(ca.repmat(ca.DM(lower[bounded]), 1, N)))
     mark("state floor", first, "states", np.array(bounded) // n)
     if closure:
-        for bound in closure_bounds(ca.horzcat(X, Xm), dyn.state_names, [p.q_hat for p in params]):
+        # the variance bound alone (`CLOSURE_SOLVE_MEAN`)
+        for bound in closure_bounds(ca.horzcat(X, Xm), dyn.state_names, [p.q_hat for p in params],
+                                    mean=CLOSURE_SOLVE_MEAN):
             first = opti.ng
             opti.subject_to(ca.vec(bound) >= 0)
             mark("closure", first, "both")
