@@ -27,10 +27,10 @@ on the same 18 muscles and the ID moments:
   barrier; 296 with one BLAS thread too), 86 s wall, 33.5 s CPU, largest reserve 0.28 % of the ID RMS; before its
   kinks at zero force were rounded in the collocation (`cafaxc.control.redundancy.HILL_ROUNDING`) 2 × 1000
   iterations, not converged.
-  The CaFaXC row with the closure's bounds (the default; ``--no-closure`` without them), 24 Dec late morning,
-  machine shared (``--rows cafaxc --skip-moco --max-seconds 150``): converged in 401 iterations (129.6 s CPU;
-  reserves ≤ 2.15 %) and in 398 with ``OPENBLAS_NUM_THREADS=1`` (121.7 s; ≤ 2.00 %); without them 284 (99.3 s;
-  ≤ 2.18 %) and 323 (77.3 s; ≤ 2.21 %).
+  The CaFaXC row with the closure's variance bound (the default; ``--no-closure`` without it), 24 Dec late
+  morning, machine shared (``--rows cafaxc --skip-moco --max-seconds 150``): converged in 322 iterations (106.7 s
+  CPU; reserves ≤ 2.15 %) and in 336 with ``OPENBLAS_NUM_THREADS=1`` (79.5 s; ≤ 2.15 %); without it 284 (81.0 s;
+  ≤ 2.18 %) and 323 (75.5 s; ≤ 2.21 %).
 * ``millard``, ``thelen``: OpenSim's own compliant classes with ``model="opensim"`` (the implicit form,
   `cafaxc.control.redundancy.class_dynamics`): the file's own Millard2012EquilibriumMuscle muscles (damped), and
   the same muscles as Thelen2003Muscle, made by OpenSim (`cafaxc.opensim.forward.replace_muscles`, cached).

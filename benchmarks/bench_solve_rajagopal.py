@@ -40,8 +40,9 @@ normalised fibre lengths).
 
 The closure's bounds (``--closure``, the default; `cafaxc.control.redundancy.closure_bounds`), measured 24 Dec late
 morning on a busy machine (CPU s): the ankle group (``--coordinates ankle_angle_r,subtalar_angle_r --dt 0.04
---max-iterations 400 --max-cpu 120``) converges in 177 iterations (22.1 CPU s; reserves 0.89 %, 1.49 %), against
-400 + 400 unconverged (88.5 CPU s) with ``--no-closure``; the hip group (``--coordinates
+--max-iterations 400 --max-cpu 120``) converges in 370 iterations with the variance bound (36.8 CPU s; reserves
+0.89 %, 1.48 %; 177 with the mean bounds too), against 400 + 400 unconverged (88.5 CPU s) with ``--no-closure``;
+the hip group (both bounds) (``--coordinates
 hip_flexion_r,hip_adduction_r,hip_rotation_r --ipopt mu_strategy=adaptive``) stays unconverged after 400 iterations
 (87.5 CPU s, balance 0.27 of the ID RMS at the stop, against 1.7 without the bounds); ``--fibre-unit tendon`` (the
 fibre length in units of min(l_opt, l_T0 eps_toe)) helped neither (docs/guide/opensim.md, "The closure's domain").
@@ -136,7 +137,7 @@ def main():
     ap.add_argument("--state-floors", action=argparse.BooleanOptionalAction, default=None,
                     help="cafaxc/dm: Q0, Q2 >= 0 at the nodes (default: the model's, solve.MOTION_DEFAULTS)")
     ap.add_argument("--closure", action=argparse.BooleanOptionalAction, default=None,
-                    help="cafaxc/dm: the cross-bridge moments kept where the DM closure is defined (default: on)")
+                    help="cafaxc/dm: the cross-bridge moments' variance bounded where the DM closure is defined (default: on)")
     ap.add_argument("--fibre-unit", choices=("optimal", "tendon"), default=None,
                     help="cafaxc/dm: the unit of the fibre-length variables (default: the solve's)")
     ap.add_argument("--initial-activation", choices=("steady", "free"), default=None,

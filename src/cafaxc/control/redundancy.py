@@ -76,10 +76,12 @@ SMOOTHING = 10.0
 # 1e7 times their scale, and the solve ends in a restoration failure. Floors on c and r too made the three-ankle-muscle
 # walk (tests/test_opensim_solve.py) stop at 1000 iterations; and the Q floors make the CaFaXC round trip
 # (tests/test_redundancy.py) stop at 1000 iterations, so they are an option (``state_floors``), off by default
-# (The closure's bounds below, on by default for CaFaXC and DM, imply the Q floors.)
+# (The closure's bounds below, on by default for CaFaXC and DM, keep Q0 and Q2 of one sign; with the mean bounds
+# they imply the Q floors.)
 STATE_FLOORS = {"l_ce": 0.05, "Q0": 0.0, "Q2": 0.0}
 # The domain of the DM closure (docs/model.md §7.4) kept by constraints that every exact trajectory satisfies
-# (``closure``, `closure_bounds`): at every node and mid-point the mean bridge strain p = Q1/Q0 within
+# (``closure``, `closure_bounds`; the solve imposes the variance bound, `CLOSURE_SOLVE_MEAN`): at every node and
+# mid-point the mean bridge strain p = Q1/Q0 within
 # CLOSURE_MEAN = (p_lo, p_hi), as p_lo Q0 ≤ Q1 ≤ p_hi Q0 (linear, so IPOPT's iterates satisfy it after a full step),
 # and the variance Q2/Q0 − p² ≥ CLOSURE_VARIANCE, as Q0 Q2 − Q1² ≥ CLOSURE_VARIANCE Q0² (a rotated cone: with the
 # mean bounds it implies Q0, Q2 ≥ 0). Measured (numba forward simulations, 24 Dec; the paper's rates, which every
@@ -93,7 +95,8 @@ STATE_FLOORS = {"l_ce": 0.05, "Q0": 0.0, "Q2": 0.0}
 # v_max): `solve` warns of those muscles (`cafaxc.opensim.rest_fibre.below_overlap`). Rajagopal's ankle group (11
 # muscles, dt 0.04 s): without the bounds 800 iterations unconverged (88.5 CPU s); the variance bound alone
 # converged in 370, the mean bounds alone in 768 (at a variance of −1.2: the closure outside its domain), both in
-# 227 with p in [−1.5, 3.2], 177 with these; κ = 0 instead of 0.02: 800, unconverged (docs/guide/opensim.md)
+# 227 with p in [−1.5, 3.2], 177 with these; κ = 0 instead of 0.02: 800, unconverged. The 18-muscle walk (dt 0.02 s):
+# 322 iterations with the variance bound (336 with one BLAS thread), 284 (323) without (docs/guide/opensim.md)
 CLOSURE_MEAN = (-2.5, 7.0)
 CLOSURE_VARIANCE = 0.02
 # The mean bounds the joint solve imposes (None: the variance bound alone). With both, the ankle group converged

@@ -131,8 +131,8 @@ def add_parser(sub, parser_class):
     sv.add_argument("--state-floors", action=argparse.BooleanOptionalAction, default=None, help="bound the "
                     "cross-bridge moments Q0, Q2 >= 0 at the nodes (CaFaXC, DM; default: on for cafaxc, off otherwise)")
     sv.add_argument("--closure", action=argparse.BooleanOptionalAction, default=None, help="keep the cross-bridge "
-                    "moments where the DM closure is defined: mean bridge strain Q1/Q0 and variance bounded at the "
-                    "nodes and mid-points (CaFaXC, DM; default: on)")
+                    "moments where the DM closure is defined: their variance Q2/Q0 - (Q1/Q0)^2 >= 0.02 at the nodes "
+                    "and mid-points (CaFaXC, DM; default: on)")
     sv.add_argument("--initial-activation", choices=("free", "steady"), default=None, help="first node: the "
                     "activation states chosen by the solve ('free': the muscles enter the window active) or in steady "
                     "state under the first excitation (default: free for cafaxc, steady otherwise)")

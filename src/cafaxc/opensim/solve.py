@@ -572,7 +572,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         `MOTION_DEFAULTS` (``"free"`` for CaFaXC, ``"steady"`` otherwise).
     closure : bool, optional
         As in `cafaxc.control.redundancy.solve_joints`: the cross-bridge moments kept where the DM closure is
-        defined (`redundancy.CLOSURE_MEAN`, `redundancy.CLOSURE_VARIANCE`). Default: on for CaFaXC and DM.
+        defined (variance ≥ `redundancy.CLOSURE_VARIANCE`). Default: on for CaFaXC and DM.
     fibre_unit : {"optimal", "tendon"}, optional
         As in `cafaxc.control.redundancy.solve_joints`: the unit of the fibre-length variables. Default:
         `MOTION_DEFAULTS`.
