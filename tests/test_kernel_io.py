@@ -29,10 +29,12 @@ def test_is_set_agrees_in_python_numba_and_casadi(flag, expected):
 
 def test_pack_writes_each_option_flag_as_one_or_zero():
     options = cafaxc.ModelOptions(maximal=True, no_tendon=False, fixed_overlap=0.8, hill_guard=False)
-    p = layout.pack(cafaxc.preset("human-quadriceps"), options, 1.0, cafaxc.NumericalSettings())
+    params = cafaxc.preset("human-quadriceps").replace(rigid_tendon=True)
+    p = layout.pack(params, options, 1.0, cafaxc.NumericalSettings())
     assert {slot: float(p[slot]) for slot in layout.FLAG_SLOTS} == {
-        layout.FIXED_OVERLAP: 1.0, layout.NO_TENDON: 0.0, layout.MAXIMAL: 1.0, layout.HILL_GUARD: 0.0}
-    assert [bool(is_set(p[slot])) for slot in layout.FLAG_SLOTS] == [True, False, True, False]
+        layout.FIXED_OVERLAP: 1.0, layout.NO_TENDON: 0.0, layout.MAXIMAL: 1.0, layout.HILL_GUARD: 0.0,
+        layout.RIGID_TENDON: 1.0}
+    assert [bool(is_set(p[slot])) for slot in layout.FLAG_SLOTS] == [True, False, True, False, True]
 
 
 def test_prepared_inputs_are_the_excitation_and_path_pieces():

@@ -52,6 +52,9 @@ _OPEN_UNIT = Check("in (0, 1)", lambda v, p: 0 < v < 1)
 _ABOVE_1 = Check("greater than 1", lambda v, p: v > 1)
 _ABOVE_PE_SLACK = Check("greater than pe_slack", lambda v, p: v > p.pe_slack)
 _PENNATION = Check("in [0, pi/2)", lambda v, p: 0 <= v < math.pi / 2)
+_SWITCH = Check("true or false", lambda v, p: True)  # a switch field: a bool, not a number (`SWITCH_FIELDS`)
+SWITCH_FIELDS = ("rigid_tendon",)
+"""`MuscleParameters` fields that are switches (bool), not numbers: read as `cafaxc.ops.is_set` by the stages."""
 
 
 @dataclass(frozen=True)
@@ -106,6 +109,10 @@ class MuscleParameters:
     # pennation (constant-thickness model of OpenSim's equilibrium muscles; 0: none, the paper's muscles)
     pennation: float = field(default=0.0, metadata={
         "unit": "rad", "doc": "pennation angle at optimal fibre length α_opt", "check": _PENNATION})
+    # tendon (docs/model.md §2.3; True: OpenSim's ignore_tendon_compliance, the fibre follows the path's geometry)
+    rigid_tendon: bool = field(default=False, metadata={
+        "unit": "", "doc": "rigid tendon: ℓ_M from the path (ℓ_MT − ℓ_T0 along it), the tendon force the fibre's",
+        "check": _SWITCH})
 
     def __post_init__(self):
         for f in fields(self):
@@ -114,6 +121,11 @@ class MuscleParameters:
                     raise ParameterError(f"parameter 'name' must be a string, got {self.name!r}")
                 continue
             value = getattr(self, f.name)
+            if f.name in SWITCH_FIELDS:
+                if not isinstance(value, bool) and not _is_bool(value):
+                    raise ParameterError(f"parameter '{f.name}' must be true or false, got {value!r}")
+                object.__setattr__(self, f.name, bool(value))
+                continue
             if not is_number(value):
                 raise ParameterError(f"parameter '{f.name}' must be a number, got {value!r}")
             value = to_float(value)
@@ -250,6 +262,10 @@ def _init(self, *args, **kwargs):
 
 _init.__doc__, _init.__signature__ = _generated_init.__doc__, inspect.signature(_generated_init)
 MuscleParameters.__init__ = _init
+
+
+def _is_bool(value):
+    return type(value).__name__ == "bool_"  # a NumPy bool
 
 
 def _satisfies(params, name, v, check):

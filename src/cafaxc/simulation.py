@@ -221,6 +221,12 @@ def prepare(model, params, excitation, mtu=None, duration=0.3, dt=0.001, t_out=N
     if segment and model.muscle_class is not None:
         raise ParameterError(f"model '{model.name}' runs on a prescribed MTU path (a joint angle, Ramp or "
                              "LengthTrajectory), not on a moving Segment")
+    rigid = model.muscle_class is None and params.rigid_tendon
+    if rigid and (segment or model.distribution):
+        raise ParameterError(f"parameter set '{params.name}' has a rigid tendon (rigid_tendon = true), which model "
+                             f"'{model.name}' runs only on a prescribed MTU path"
+                             + (" and not as the Huxley distribution" if model.distribution else
+                                ", not on a moving Segment"))
     p = params
     if segment:
         l_mt_start = mtu_length_at(p, mtu.start_angle(p))
@@ -232,6 +238,8 @@ def prepare(model, params, excitation, mtu=None, duration=0.3, dt=0.001, t_out=N
         seg_vec = np.zeros(3)
     if not allow_unphysical:
         check_start_length(p, l_mt_start, mtu.start_angle(p))
+    if rigid:
+        _check_rigid_path(p, m_pp, t_out)
     inputs = KernelInputs(u_pp.breaks, u_pp.coefficients, m_pp.breaks, m_pp.coefficients, seg_vec)
     packed = _memo(_pack, p, options, model, settings)
     if model.muscle_class is None:
@@ -606,8 +614,8 @@ def simulate_batch(model="cafaxc", params="human-quadriceps", excitation=None, m
     status, t_fail, stats = ends.status, ends.t_fail, ends.stats
     _blank_failures(x_out, status, t_fail, failures, base.model.name, lambda i: f"batch member {i}")
     failed = status != 0
-    if base.model.muscle_class is not None and not base.segment:
-        for i in np.flatnonzero(~failed):  # a class whose forces need v_MT (a rigid tendon): each member's path
+    if base.model.forces_with_velocity is not None and not base.segment:
+        for i in np.flatnonzero(~failed):  # a model whose forces need v_MT (a rigid tendon): each member's path
             member = dataclasses.replace(base, p=ps[i],
                                          mtu_length=Piecewise(base.mtu_length.breaks, mtu_coefficients[i]))
             forces[i] = member.velocity_forces(x_out[i], l_mt[i], forces[i])
@@ -620,6 +628,18 @@ def simulate_batch(model="cafaxc", params="human-quadriceps", excitation=None, m
     return BatchResult(base.model.name, base.t_out.copy(), base.excitation(base.t_out), states,
                        dict(zip(base.state_names, base.state_units)), forces[..., 0], forces[..., 1], forces[..., 2],
                        l_mt, stats, member_params, base.options, member_settings, (x_out, forces, l_mt))
+
+
+def _check_rigid_path(params, path, t_out):
+    """One sentence unless the MTU path ``path`` stays longer than the tendon slack length of a rigid tendon
+    (whose fibre is ℓ_MT − ℓ_T0 along it) at every output time and break."""
+    times = np.concatenate([np.asarray(t_out, float), path.breaks[(path.breaks >= 0) & (path.breaks <= t_out[-1])]])
+    lengths = np.asarray(path(times), float)
+    k = int(np.argmin(lengths))
+    if not lengths[k] > params.se_slack:
+        raise ParameterError(f"parameter set '{params.name}' has a rigid tendon of slack length {params.se_slack:.6g} "
+                             f"m, but the MTU path is {lengths[k]:.6g} m long at t = {times[k]:.6g} s; a rigid "
+                             "tendon needs an MTU longer than its tendon everywhere")
 
 
 def _batch_tables(out, base, m):

@@ -87,7 +87,7 @@ def symbolic_rhs(model, params="human-quadriceps", options=None, parameters_symb
     if model.q1_max(params) != params.q_hat[1]:
         raise ValueError(f"model '{model.name}' does not scale force by Q̂1; no sensitivity form for it")
     p_sym = ca.SX.sym("p", layout.SIZE)
-    p = [p_num[i] if i in layout.OPTION_SLOTS else p_sym[i] for i in range(layout.SIZE)]
+    p = [p_num[i] if i in layout.TRACE_CONSTANT_SLOTS else p_sym[i] for i in range(layout.SIZE)]
     flat = ca.Function("flat_rhs", [x, u, l_mt, v_mt, p_sym], [ca.vertcat(*model.rhs(x, p, u, l_mt, v_mt))])
     X, U, L, V = ca.MX.sym("x", model.n_states), ca.MX.sym("u"), ca.MX.sym("l_mt"), ca.MX.sym("v_mt")
     theta = ca.MX.sym("p", len(SENSITIVITY_PARAMETERS))

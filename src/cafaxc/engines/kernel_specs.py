@@ -156,7 +156,7 @@ def model_key(model):
     if known is not None and known[0] is model:
         return known[1]
     own = model.muscle_class
-    compiled_by_class = () if own is None else (own.velocity_forces, own.compiled_rest)
+    compiled_by_class = (model.velocity_forces,) if own is None else (own.velocity_forces, own.compiled_rest)
     try:
         key = (code_key(model.rhs, model.forces, model.kept, compiled_by_class, model.state_names,
                         model.activation_states, model.relaxations, model.closed_form_activation, model.distribution),
@@ -176,7 +176,7 @@ def model_kernels(model):
         return [_forces_kernel(model)]
     kernels = [*_segment_kernels(model, False), *_segment_kernels(model, True), _forces_kernel(model)]
     own = model.muscle_class
-    if own is not None and own.velocity_forces is not None:
+    if model.forces_with_velocity is not None:
         kernels.append(_velocity_forces_kernel(model))
     if own is not None and own.compiled_rest is not None:
         kernels.append(_rest_kernel(model))
@@ -304,7 +304,7 @@ def _forces_kernel(model):
 
 
 def _velocity_forces_kernel(model):
-    forces = model.muscle_class.velocity_forces
+    forces = model.forces_with_velocity
 
     def velocity_forces_table(x_out, p, l_mt, v_mt):
         out = np.empty((x_out.shape[0], 3))

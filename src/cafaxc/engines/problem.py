@@ -117,10 +117,9 @@ class EngineInput:
                       self.settings)
 
     def velocity_forces(self, x_out, l_mt, forces):
-        """``forces``, or for a muscle class whose forces need the MTU velocity (`MuscleClass.velocity_forces`) the
+        """``forces``, or for a model whose forces need the MTU velocity (`Model.needs_velocity`: a rigid tendon) the
         table (n_t, 3) in N recomputed with v_MT at the output times (right limits at the path's breaks)."""
-        muscle_class = self.model.muscle_class
-        if muscle_class is None or self.segment or not muscle_class.needs_velocity(self.p):
+        if self.segment or not self.model.needs_velocity(self.p):
             return forces
         from .compiled import velocity_forces_entry
 

@@ -15,7 +15,7 @@ from scipy.optimize import least_squares
 from ..analysis.metrics import r_squared, rise_normalised
 from ..protocols import Protocol
 from ..inputs import Pulse, Step
-from ..parameters import ParameterError, parameter_names, preset
+from ..parameters import SWITCH_FIELDS, ParameterError, parameter_names, preset
 from ..settings import DEFAULT_SETTINGS
 from ..engines.status import IntegrationError
 
@@ -200,7 +200,7 @@ def _check_free(base, free, bounds):
     if not free:
         raise ParameterError("no free parameters given; name at least one parameter to fit")
     for name in free:
-        if name not in names or name == "name":
+        if name not in names or name == "name" or name in SWITCH_FIELDS:
             raise ParameterError(f"cannot fit unknown or non-numeric parameter '{name}'")
     out = {}
     for name in free:

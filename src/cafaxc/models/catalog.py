@@ -15,9 +15,11 @@ from ..ops import register_jitable
 from . import layout
 from .layout import TAU_ACT, TAU_DEACT, TAU_DEF, TAU_FAC
 
+from .layout import RIGID_TENDON
+from ..ops import is_set, where
 from .stages import (
-    activation_stage, dm_ce_force, dm_contraction, facilitation_stage, hill_ce_force, hill_contraction,
-    pe_force_newton, se_force_newton,
+    activation_stage, dm_ce_force, dm_contraction, dm_tendon_force, facilitation_stage, fibre_length, hill_ce_force,
+    hill_contraction_any, hill_rigid_forces, pe_force_newton, se_force_newton,
 )
 
 
@@ -71,29 +73,48 @@ _CX_C, _CX_R, _CX_Q0, _CX_Q1, _CX_Q2, _CX_L = (state_index(CAFAXC_STATES, n)
 @register_jitable
 def hill_rhs(x, p, u, l_mt, v_mt):
     a, l_m = x[_HILL_A], x[_HILL_L]
-    return (activation_stage(u, a, p), hill_contraction(a, l_m, l_mt, p))
+    return (activation_stage(u, a, p), hill_contraction_any(a, l_m, l_mt, v_mt, p))
 
 
 @register_jitable
-def _hill_type_forces(l_m, p, l_mt):
-    return se_force_newton(l_mt, l_m, p), pe_force_newton(l_m, p), hill_ce_force(l_mt, l_m, p)
+def _hill_type_forces(a, l_state, p, l_mt, v_mt):
+    """(F_T, F_P, F_CE) in N of a Hill-type fibre driven by ``a``: of the tendon's strain, or on a rigid tendon the
+    fibre's force at the path's velocity ``v_mt`` (`hill_rigid_forces`)."""
+    l_m = fibre_length(l_state, l_mt, p)
+    f_t, f_pe, f_ce = hill_rigid_forces(a, l_m, v_mt, p, 0.0)
+    rigid = is_set(p[RIGID_TENDON])
+    return (where(rigid, f_t, se_force_newton(l_mt, l_state, p)), where(rigid, f_pe, pe_force_newton(l_state, p)),
+            where(rigid, f_ce, hill_ce_force(l_mt, l_state, p)))
+
+
+@register_jitable
+def hill_velocity_forces(x, p, l_mt, v_mt):
+    """(F_T, F_P, F_CE) in N of the Hill-type model at the path's velocity ``v_mt`` (m/s; a rigid tendon's need it)."""
+    return _hill_type_forces(x[_HILL_A], x[_HILL_L], p, l_mt, v_mt)
 
 
 @register_jitable
 def hill_forces(x, p, l_mt):
-    return _hill_type_forces(x[_HILL_L], p, l_mt)
+    """`hill_velocity_forces` with the path at rest (a rigid tendon's results are tabulated with its velocity)."""
+    return hill_velocity_forces(x, p, l_mt, 0.0)
 
 
 @uses_activation_stage
 @register_jitable
 def cafac_rhs(x, p, u, l_mt, v_mt):
     c, r, l_m = x[_CAFAC_C], x[_CAFAC_R], x[_CAFAC_L]
-    return (activation_stage(u, c, p), facilitation_stage(c, r, p), hill_contraction(r, l_m, l_mt, p))
+    return (activation_stage(u, c, p), facilitation_stage(c, r, p), hill_contraction_any(r, l_m, l_mt, v_mt, p))
+
+
+@register_jitable
+def cafac_velocity_forces(x, p, l_mt, v_mt):
+    """(F_T, F_P, F_CE) in N of CaFaC at the path's velocity ``v_mt`` (m/s), as `hill_velocity_forces`."""
+    return _hill_type_forces(x[_CAFAC_R], x[_CAFAC_L], p, l_mt, v_mt)
 
 
 @register_jitable
 def cafac_forces(x, p, l_mt):
-    return _hill_type_forces(x[_CAFAC_L], p, l_mt)
+    return cafac_velocity_forces(x, p, l_mt, 0.0)
 
 
 @uses_activation_stage
@@ -105,8 +126,10 @@ def dm_rhs(x, p, u, l_mt, v_mt):
 
 
 @register_jitable
-def _dm_type_forces(l_m, q1, p, l_mt):
-    return se_force_newton(l_mt, l_m, p), pe_force_newton(l_m, p), dm_ce_force(q1, p)
+def _dm_type_forces(l_state, q1, p, l_mt):
+    """(F_T, F_P, F_CE) in N of a DM-type fibre (F_T the fibre's on a rigid tendon, `dm_tendon_force`)."""
+    l_m = fibre_length(l_state, l_mt, p)
+    return dm_tendon_force(l_mt, l_m, q1, p), pe_force_newton(l_m, p), dm_ce_force(q1, p)
 
 
 @register_jitable
@@ -166,6 +189,11 @@ class Model:
         A model with parameters of its own (an OpenSim muscle class, docs/design.md §6): how its parameter set is
         resolved and packed, its rest state and its relaxation time constants. None: `MuscleParameters`, the
         flat vector of `cafaxc.models.layout` and the rest state of docs/model.md §10.
+    velocity_forces : callable or None
+        ``(x, p, l_mt, v_mt) -> (F_se, F_pe, F_ce)`` in N, for a model whose forces can depend on the MTU velocity
+        (m/s): the Hill-type models on a rigid tendon (``rigid_tendon``), whose fibre force is the force–velocity
+        relation's at the path's speed. Results are tabulated with it where `needs_velocity` holds. A muscle
+        class's are its own (`MuscleClass.velocity_forces`).
     """
 
     name: str
@@ -178,10 +206,24 @@ class Model:
     activation_states: tuple = ("a",)  # states driven by the excitation chain, set to u_min at rest
     distribution: bool = False  # integrated bin by bin (§9.4)
     muscle_class: object = None  # MuscleClass of a model with its own parameter type, or None
+    velocity_forces: Callable = None  # (x, p, l_mt, v_mt) -> forces, where they depend on v_MT (rigid Hill tendon)
 
     @property
     def n_states(self):
         return len(self.state_names)
+
+    @property
+    def forces_with_velocity(self):
+        """``(x, p, l_mt, v_mt) -> (F_se, F_pe, F_ce)`` in N, the forces at the MTU velocity (the class's own for a
+        muscle class), or None if the model's forces never depend on it."""
+        return self.velocity_forces if self.muscle_class is None else self.muscle_class.velocity_forces
+
+    def needs_velocity(self, p):
+        """True if the forces of the packed vector ``p`` depend on the MTU velocity (`forces_with_velocity`): a
+        rigid tendon of a Hill-type model (p[RIGID_TENDON]), or the class's own test for a muscle class."""
+        if self.muscle_class is not None:
+            return self.muscle_class.needs_velocity(p)
+        return self.velocity_forces is not None and bool(is_set(p[RIGID_TENDON]))
 
     @property
     def relaxations(self):
@@ -251,7 +293,8 @@ def _units(states):
 
 
 HILL = Model("hill", "Hill-type: activation + Hill force-velocity contraction (§9.1)",
-             _names(HILL_STATES), _units(HILL_STATES), hill_rhs, hill_forces, _dm_q1_max)
+             _names(HILL_STATES), _units(HILL_STATES), hill_rhs, hill_forces, _dm_q1_max,
+             velocity_forces=hill_velocity_forces)
 DM = Model("dm", "distribution-moment cross-bridge model: activation + DM contraction (§9.2)",
            _names(DM_STATES), _units(DM_STATES), dm_rhs, dm_forces, _dm_q1_max)
 CAFAXC = Model("cafaxc", "CaFaXC: calcium + facilitation + DM contraction (§9.3)",
@@ -259,7 +302,7 @@ CAFAXC = Model("cafaxc", "CaFaXC: calcium + facilitation + DM contraction (§9.3
                activation_states=_names(CALCIUM_FACILITATION))
 CAFAC = Model("cafac", "CaFaC: calcium + facilitation + Hill contraction (stages compose)",
               _names(CAFAC_STATES), _units(CAFAC_STATES), cafac_rhs, cafac_forces, _dm_q1_max,
-              activation_states=_names(CALCIUM_FACILITATION))
+              activation_states=_names(CALCIUM_FACILITATION), velocity_forces=cafac_velocity_forces)
 HUXLEY = Model("huxley", "full Huxley distribution with moving strain bins (§9.4); Q are its moments",
                _names(DM_STATES), _units(DM_STATES), None, dm_forces, _huxley_q1_max, distribution=True)
 

@@ -27,6 +27,8 @@ def fibre_equilibrium(params, l_mt, u_min=DEFAULT_SETTINGS.u_min):
     slack) and negative at ℓ_M → 0 (tendon carrying the whole MTU length), so a root exists; it is bracketed on
     (ℓ_P0, ℓ*) when the residual at the PE slack length ℓ_P0 is negative, else on (0, ℓ_P0], where the PE is
     slack and the tendon carries the active force alone.
+
+    On a rigid tendon (``params.rigid_tendon``) the fibre is the path's geometry, √((ℓ_MT − ℓ_T0)² + h²).
     """
     along = l_mt - params.se_slack  # fibre length along the tendon with the tendon at slack length
     h = params.pennation_height
@@ -36,6 +38,8 @@ def fibre_equilibrium(params, l_mt, u_min=DEFAULT_SETTINGS.u_min):
             f"parameter 'se_slack' ({params.se_slack} m) leaves no fibre length at MTU length {l_mt:.6g} m; "
             "expected se_slack shorter than the MTU"
         )
+    if params.rigid_tendon:  # the path's geometry, as `cafaxc.models.stages.fibre_length` computes it
+        return math.sqrt(along * along + h * h)
     pe_slack = params.pe_slack * params.l_opt
     if guess <= pe_slack:
         return guess

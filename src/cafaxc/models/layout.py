@@ -14,13 +14,13 @@ NAMES = (
     "PE_SLACK", "PE_MAX", "SE_SLACK", "SE_TOE_STRAIN", "SE_TOE_FORCE", "SE_STIFFNESS", "SE_SHAPE",
     "GAMMA", "MU", "F1", "G1", "G2", "G3", "TAU_ACT", "TAU_DEACT", "TAU_FAC", "TAU_DEF", "Q1_MAX",
     "FIXED_OVERLAP", "FIXED_OVERLAP_VALUE", "NO_TENDON", "MAXIMAL", "HILL_GUARD", "SWITCH_WIDTH", "L_MT0", "MOMENT_ARM",
-    "PENNATION_H", "PE_WIDTH", "SE_EXP_SHAPE",
+    "PENNATION_H", "PE_WIDTH", "SE_EXP_SHAPE", "RIGID_TENDON",
 )
 (F_MAX, L_OPT, FL_WIDTH, V_MAX, HILL_CURVATURE, HILL_ASYMPTOTE, HILL_SLOPE, U_MIN,
  PE_SLACK, PE_MAX, SE_SLACK, SE_TOE_STRAIN, SE_TOE_FORCE, SE_STIFFNESS, SE_SHAPE,
  GAMMA, MU, F1, G1, G2, G3, TAU_ACT, TAU_DEACT, TAU_FAC, TAU_DEF, Q1_MAX,
  FIXED_OVERLAP, FIXED_OVERLAP_VALUE, NO_TENDON, MAXIMAL, HILL_GUARD, SWITCH_WIDTH, L_MT0, MOMENT_ARM,
- PENNATION_H, PE_WIDTH, SE_EXP_SHAPE) = range(len(NAMES))
+ PENNATION_H, PE_WIDTH, SE_EXP_SHAPE, RIGID_TENDON) = range(len(NAMES))
 SIZE = len(NAMES)
 
 
@@ -32,6 +32,9 @@ FIELD_SLOTS = {
     "se_stiffness": SE_STIFFNESS, "mu": MU, "f1": F1, "g1": G1, "g2": G2, "g3": G3, "tau_act": TAU_ACT,
     "tau_deact": TAU_DEACT, "tau_fac": TAU_FAC, "tau_def": TAU_DEF, "moment_arm": MOMENT_ARM,
 }
+# Slots holding a MuscleParameters switch field (`cafaxc.parameters.SWITCH_FIELDS`) as 1.0 or 0.0: physiology, but
+# a switch like the options, so CasADi traces take them as numbers (`TRACE_CONSTANT_SLOTS`), never as parameters
+SWITCH_FIELD_SLOTS = {"rigid_tendon": RIGID_TENDON}
 SETTING_SLOTS = {"u_min": U_MIN}  # slots holding a NumericalSettings field as it is
 # σ, γ, Q1_max, ℓ_MT0, h = ℓ_opt sin α_opt and e^σ (computed once here: the right-hand side and the forces table
 # would evaluate exp(σ) at every call, since numba cannot hoist a read of p past the integrator's stores)
@@ -39,7 +42,9 @@ DERIVED_SLOTS = (SE_SHAPE, GAMMA, Q1_MAX, L_MT0, PENNATION_H, SE_EXP_SHAPE)
 OPTION_SLOTS = (FIXED_OVERLAP, FIXED_OVERLAP_VALUE, NO_TENDON, MAXIMAL, HILL_GUARD, SWITCH_WIDTH, PE_WIDTH)
 # The option switches among them: 1.0 set, 0.0 not, read as `cafaxc.ops.is_set` (p[MAXIMAL]) by every stage. They
 # are numbers of the vector, not compile-time constants, so that one compiled kernel serves every option.
-FLAG_SLOTS = (FIXED_OVERLAP, NO_TENDON, MAXIMAL, HILL_GUARD)
+FLAG_SLOTS = (FIXED_OVERLAP, NO_TENDON, MAXIMAL, HILL_GUARD, RIGID_TENDON)
+# Slots a CasADi trace holds as numbers (the options and the switch fields): the stages branch on them at trace time
+TRACE_CONSTANT_SLOTS = (*OPTION_SLOTS, *SWITCH_FIELD_SLOTS.values())
 
 
 def pack(params, options, q1_max, settings):
@@ -48,6 +53,8 @@ def pack(params, options, q1_max, settings):
     p = np.empty(SIZE)
     for name, slot in FIELD_SLOTS.items():
         p[slot] = getattr(params, name)
+    for name, slot in SWITCH_FIELD_SLOTS.items():
+        p[slot] = 1.0 if getattr(params, name) else 0.0
     for name, slot in SETTING_SLOTS.items():
         p[slot] = getattr(settings, name)
     p[SE_SHAPE], p[GAMMA], p[Q1_MAX], p[L_MT0] = params.se_shape, params.gamma, q1_max, params.l_mt0
@@ -62,7 +69,8 @@ def pack(params, options, q1_max, settings):
     p[PE_WIDTH] = options.pe_smoothing
     return p
 
-assert sorted((*FIELD_SLOTS.values(), *SETTING_SLOTS.values(), *DERIVED_SLOTS, *OPTION_SLOTS)) == list(range(SIZE)), "every slot once"
+assert sorted((*FIELD_SLOTS.values(), *SWITCH_FIELD_SLOTS.values(), *SETTING_SLOTS.values(), *DERIVED_SLOTS,
+               *OPTION_SLOTS)) == list(range(SIZE)), "every slot once"
 
 
 class ClassLayout:

@@ -12,12 +12,12 @@ from ..equations.elements import (force_length, pe_force, pe_stiffness, rounded_
                                   se_stiffness_given_exp)
 from ..equations.hill import hill_force_given_velocity, hill_velocity
 from ..equations.pennation import pennation_cosine, pennation_tan2
-from ..ops import fmax, is_set, where
+from ..ops import fmax, is_set, sqrt, where
 from .layout import (
     F1, F_MAX, FIXED_OVERLAP, FIXED_OVERLAP_VALUE, FL_WIDTH, G1, G2, G3, GAMMA, HILL_ASYMPTOTE, HILL_CURVATURE,
     HILL_GUARD, HILL_SLOPE, L_OPT, MAXIMAL, MU, NO_TENDON, PE_MAX, PE_SLACK, PE_WIDTH, PENNATION_H, Q1_MAX,
-    SE_EXP_SHAPE, SE_SHAPE, SE_SLACK, SE_STIFFNESS, SE_TOE_FORCE, SE_TOE_STRAIN, SWITCH_WIDTH, TAU_ACT, TAU_DEACT,
-    TAU_DEF, TAU_FAC, U_MIN, V_MAX,
+    RIGID_TENDON, SE_EXP_SHAPE, SE_SHAPE, SE_SLACK, SE_STIFFNESS, SE_TOE_FORCE, SE_TOE_STRAIN, SWITCH_WIDTH, TAU_ACT,
+    TAU_DEACT, TAU_DEF, TAU_FAC, U_MIN, V_MAX,
 )
 
 
@@ -61,6 +61,22 @@ def fibre_cosine(l_m, p):
 
 
 @register_jitable
+def fibre_length(l_state, l_mt, p):
+    """ℓ_M (m) the stages use: the fibre-length state ``l_state``, or on a rigid tendon (p[RIGID_TENDON] set) the
+    path's geometry √((ℓ_MT − ℓ_T0)² + h²), the fibre whose length along the tendon is ℓ_MT − ℓ_T0 (constant
+    thickness h; ℓ_MT − ℓ_T0 itself for h = 0). The state still integrates v_MT cos α and so follows it."""
+    along, h = l_mt - p[SE_SLACK], p[PENNATION_H]
+    return where(is_set(p[RIGID_TENDON]), sqrt(along * along + h * h), l_state)
+
+
+@register_jitable
+def rigid_fibre_velocity(l_m, v_mt, p):
+    """v_M = v_MT cos α (m/s) of a fibre of length ``l_m`` (m) on a rigid tendon, the path lengthening at ``v_mt``
+    (m/s): d√(along² + h²)/dt = (along/ℓ_M) d along/dt."""
+    return v_mt * fibre_cosine(l_m, p)
+
+
+@register_jitable
 def tendon_strain(l_mt, l_m, p):
     """ε_T = (ℓ_MT − ℓ_M cos α − ℓ_T0)/ℓ_T0 (§2.3 with the pennation stage)."""
     return (l_mt - l_m * fibre_cosine(l_m, p) - p[SE_SLACK]) / p[SE_SLACK]
@@ -98,8 +114,31 @@ def hill_fibre_rate(a, l_m, force, p):
 
 @register_jitable
 def hill_contraction(a, l_m, l_mt, p):
-    """dℓ_M/dt of the Hill-type model (§4.2)."""
+    """dℓ_M/dt of the Hill-type model on a compliant tendon (§4.2)."""
     return hill_fibre_rate(a, l_m, hill_ce_force(l_mt, l_m, p) / p[F_MAX], p)
+
+
+@register_jitable
+def hill_contraction_any(a, l_state, l_mt, v_mt, p):
+    """dℓ_M/dt of the Hill-type model: `hill_contraction` of the state, or on a rigid tendon v_MT cos α of the
+    path's geometry (`fibre_length`, `rigid_fibre_velocity`)."""
+    l_m = fibre_length(l_state, l_mt, p)
+    return where(is_set(p[RIGID_TENDON]), rigid_fibre_velocity(l_m, v_mt, p), hill_contraction(a, l_state, l_mt, p))
+
+
+@register_jitable
+def hill_rigid_forces(a, l_m, v_mt, p, clamp_width):
+    """(F_T, F_P, F_CE) in N of a Hill-type fibre of length ``l_m`` (m, the path's geometry) on a rigid tendon, the
+    path lengthening at ``v_mt`` (m/s): F_CE = F_max a y(ṽ_M) at ṽ_M = v_MT cos α/ℓ_opt (§4.1, the inverse of the
+    fibre rate: `hill_force_given_velocity`, over the switch width p[SWITCH_WIDTH]), at least 0 as the compliant
+    form's clamp (`rounded_clamp` over ``clamp_width`` F_max; 0: max(·, 0) exactly), and F_T = (F_CE + F_P) cos α."""
+    cos_a = fibre_cosine(l_m, p)
+    v_n = rigid_fibre_velocity(l_m, v_mt, p) / p[L_OPT]
+    y = hill_force_given_velocity(a, v_n, overlap(l_m, p), p[V_MAX], p[HILL_CURVATURE], p[HILL_ASYMPTOTE],
+                                  p[HILL_SLOPE], p[SWITCH_WIDTH])
+    f_ce = p[F_MAX] * rounded_clamp(fmax(a, 1e-12) * y, clamp_width)
+    f_pe = pe_force_newton(l_m, p)
+    return (f_ce + f_pe) * cos_a, f_pe, f_ce
 
 
 @register_jitable
@@ -123,7 +162,7 @@ def se_force_rounded(l_mt, l_m, p, slack_width):
 
 
 @register_jitable
-def hill_contraction_rounded(a, l_m, l_mt, v_n, p, slack_width, clamp_width):
+def hill_contraction_rounded(a, l_m, l_mt, v_mt, v_n, p, slack_width, clamp_width):
     """(dℓ_M/dt, residual) of the Hill-type model with the normalised fibre velocity ṽ_M = ``v_n`` (ℓ_opt/s) given,
     the implicit form of the joint solve (De Groote et al. 2016: no division by the activation): the force
     equilibrium F_CE/F_max − a·y(ṽ_M) (`hill_equilibrium`), zero exactly where `hill_contraction` gives
@@ -133,9 +172,13 @@ def hill_contraction_rounded(a, l_m, l_mt, v_n, p, slack_width, clamp_width):
 
     A fibre whose MTU shortens faster than its zero-load speed V f_L a^0.3 (knee extensors in late swing) slackens
     its tendon; the exact residual's derivatives jump where it does, and IPOPT's iterates straddling that point on
-    the gait cycle never converged (docs/guide/opensim.md)."""
+    the gait cycle never converged (docs/guide/opensim.md).
+
+    On a rigid tendon (p[RIGID_TENDON]) the residual is ṽ_M − v_MT cos α/ℓ_opt (1/s) of the path's geometry, the
+    force then following from the velocity (`hill_rigid_forces`); ``v_mt`` (m/s) is only read there."""
     force = hill_ce_force_rounded(l_mt, l_m, p, slack_width, clamp_width) / p[F_MAX]
-    return v_n * p[L_OPT], hill_equilibrium(a, l_m, v_n, force, p)
+    rigid = v_n - rigid_fibre_velocity(fibre_length(l_m, l_mt, p), v_mt, p) / p[L_OPT]
+    return v_n * p[L_OPT], where(is_set(p[RIGID_TENDON]), rigid, hill_equilibrium(a, l_m, v_n, force, p))
 
 
 @register_jitable
@@ -165,7 +208,9 @@ def dm_elements(l_m, l_mt, p):
 
 @register_jitable
 def dm_contraction(rho, q0, q1, q2, l_m, l_mt, v_mt, p):
-    """(dQ0, dQ1, dQ2, dℓ_M) of the DM cross-bridge stage driven by ρ (§7.1, §8, §9.2)."""
+    """(dQ0, dQ1, dQ2, dℓ_M) of the DM cross-bridge stage driven by ρ (§7.1, §8, §9.2); on a rigid tendon at the
+    path's geometry (`fibre_length`), moving with it."""
+    l_m = fibre_length(l_m, l_mt, p)
     f_l, k_se, k_pe, f_pe, cos_a = dm_elements(l_m, l_mt, p)
     return dm_contraction_given(rho, q0, q1, q2, l_m, v_mt, f_l, k_se, k_pe, f_pe, cos_a, p)
 
@@ -189,11 +234,12 @@ def dm_compatibility(rho, q0, q1, q2, l_m, v_mt, f_l, k_se, k_pe, f_pe, cos_a, p
 @register_jitable
 def dm_contraction_given(rho, q0, q1, q2, l_m, v_mt, f_l, k_se, k_pe, f_pe, cos_a, p):
     """`dm_contraction` given the elements at the fibre: overlap f_L, tendon stiffness k_SE and PE stiffness
-    k_PE (both in F_max per ℓ_opt), PE force f_PE (in F_max) and cos α (a muscle's own curves supply them)."""
+    k_PE (both in F_max per ℓ_opt), PE force f_PE (in F_max) and cos α (a muscle's own curves supply them). On a
+    rigid tendon (p[RIGID_TENDON]) the fibre moves with the path, ṽ_M = ṽ_MT cos α (``l_m`` its geometry)."""
     l_opt, gamma, no_tendon = p[L_OPT], p[GAMMA], p[NO_TENDON]
     psi0, psi1, psi2, numerator, stiffness = dm_compatibility(rho, q0, q1, q2, l_m, v_mt, f_l, k_se, k_pe, f_pe,
                                                               cos_a, p)
-    v_n = numerator / stiffness
+    v_n = where(is_set(p[RIGID_TENDON]), v_mt * cos_a / l_opt, numerator / stiffness)
     v_n = where(is_set(no_tendon), v_mt / l_opt, v_n)  # §8 no-tendon variant, with v_M = v_MT (§16 B6)
     dq0, dq1, dq2 = dm_moment_rates(psi0, psi1, psi2, q0, q1, v_n / gamma)
     return dq0, dq1, dq2, v_n * l_opt
@@ -205,12 +251,15 @@ def dm_contraction_implicit(rho, q0, q1, q2, l_m, l_mt, v_mt, v_n, p):
     given: the moment rates at that velocity and the force-rate compatibility as a residual, stiffness × ṽ_M −
     numerator (F_max/s; ṽ_M − ṽ_MT without a tendon), zero exactly where `dm_contraction` gives the same ṽ_M.
     The implicit form of the joint solve: no division by the stiffness, which vanishes for an inactive fibre
-    (Q0 → 0) on a slack tendon below its PE slack length."""
+    (Q0 → 0) on a slack tendon below its PE slack length. On a rigid tendon (p[RIGID_TENDON]) the fibre is the
+    path's geometry (`fibre_length`) and the residual ṽ_M − ṽ_MT cos α (1/s)."""
     l_opt, gamma, no_tendon = p[L_OPT], p[GAMMA], p[NO_TENDON]
+    l_m = fibre_length(l_m, l_mt, p)
     f_l, k_se, k_pe, f_pe, cos_a = dm_elements(l_m, l_mt, p)
     psi0, psi1, psi2, numerator, stiffness = dm_compatibility(rho, q0, q1, q2, l_m, v_mt, f_l, k_se, k_pe, f_pe,
                                                               cos_a, p)
-    residual = where(is_set(no_tendon), v_n - v_mt / l_opt, stiffness * v_n - numerator)
+    compliant = where(is_set(p[RIGID_TENDON]), v_n - v_mt * cos_a / l_opt, stiffness * v_n - numerator)
+    residual = where(is_set(no_tendon), v_n - v_mt / l_opt, compliant)
     dq0, dq1, dq2 = dm_moment_rates(psi0, psi1, psi2, q0, q1, v_n / gamma)
     return dq0, dq1, dq2, v_n * l_opt, residual
 
@@ -219,3 +268,11 @@ def dm_contraction_implicit(rho, q0, q1, q2, l_m, l_mt, v_mt, v_n, p):
 def dm_ce_force(q1, p):
     """F_CE = Q1/δ = F_max Q1/Q1_max in N (§5.5)."""
     return p[F_MAX] * q1 / p[Q1_MAX]
+
+
+@register_jitable
+def dm_tendon_force(l_mt, l_m, q1, p):
+    """F_T in N of the DM-type models: the tendon's (§2.3) at fibre length ``l_m`` (m), or on a rigid tendon the
+    fibre's (F_CE + F_P) cos α (``l_m`` then the path's geometry, `fibre_length`)."""
+    rigid = (dm_ce_force(q1, p) + pe_force_newton(l_m, p)) * fibre_cosine(l_m, p)
+    return where(is_set(p[RIGID_TENDON]), rigid, se_force_newton(l_mt, l_m, p))

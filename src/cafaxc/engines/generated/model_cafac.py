@@ -32,14 +32,14 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'engines/dopri.py': 'db61a4d4bedbf45d',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
     'engines/kernel_io.py': '62f226ac8d0d3090',
-    'engines/kernel_specs.py': '74fba935a1a86878',
+    'engines/kernel_specs.py': 'b925187518475d1f',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/elements.py': '280df46dd6b4e2cc',
     'equations/hill.py': '7b8dae89ca682e49',
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
-    'models/catalog.py': 'caac419be6409e0d',
-    'models/stages.py': 'a581580b27960eea',
+    'models/catalog.py': 'b5f8c4952c8d9593',
+    'models/stages.py': 'f8eb504d9652fb88',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)
@@ -53,6 +53,7 @@ HILL_ASYMPTOTE = 5
 HILL_CURVATURE = 4
 HILL_GUARD = 30
 HILL_SLOPE = 6
+ISO_FLOOR = 1e-09
 L_MT0 = 32
 L_OPT = 1
 MAXIMAL = 29
@@ -64,9 +65,11 @@ PENNATION_H = 34
 PE_MAX = 9
 PE_SLACK = 8
 PE_WIDTH = 35
+POLE_MARGIN = 0.9
 RELAX_GAP = 1e-14
 RELAX_STABLE = 3.0
 RELAX_STEP = 1.0
+RIGID_TENDON = 37
 SE_EXP_SHAPE = 36
 SE_SHAPE = 14
 SE_SLACK = 10
@@ -352,66 +355,145 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
     for i__25 in range(x_out__25.shape[0]):
         x__26 = x_out__25[i__25]
         l_mt__26 = l_mt__23[i__25]
-        l_m__27 = x__26[_CAFAC_L]
-        f_max__28, toe_strain__28, toe_force__28, stiffness__28, shape__28, exp_shape__28 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__31 = p__25[PENNATION_H]
-        s__31 = height__31 / l_m__27
-        return__31 = sqrt(fmax(1.0 - s__31 * s__31, MIN_COSINE * MIN_COSINE))
-        return__30 = return__31
-        return__29 = (l_mt__26 - l_m__27 * return__30 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__28 = return__29
-        toe__32 = toe_force__28 / (exp_shape__28 - 1.0) * (exp(shape__28 * fmin(eps__28, toe_strain__28) / toe_strain__28) - 1.0)
-        linear__32 = toe_force__28 + stiffness__28 * (eps__28 - toe_strain__28)
-        return__32 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__28, toe__32, linear__32))
-        return__28 = f_max__28 * return__32
-        l_opt__34 = p__25[L_OPT]
-        f_max__34 = p__25[F_MAX]
-        slack__34 = p__25[PE_SLACK]
-        max_length__34 = p__25[PE_MAX]
-        width__34 = p__25[PE_WIDTH]
-        return__35 = f_max__34 / ipow((max_length__34 - slack__34) * l_opt__34, 2)
-        k0__34 = return__35
-        d__34 = l_m__27 - slack__34 * l_opt__34
-        if width__34 > 0.0:
-            w__34 = width__34 * l_opt__34
-            ds__34 = 0.5 * (d__34 + sqrt(d__34 * d__34 + w__34 * w__34))
-            return__34 = k0__34 * ds__34 * ds__34
+        a__28 = x__26[_CAFAC_R]
+        l_state__28 = x__26[_CAFAC_L]
+        along__29, h__29 = (l_mt__26 - p__25[SE_SLACK], p__25[PENNATION_H])
+        flag__30 = p__25[RIGID_TENDON]
+        return__30 = flag__30 > 0.5
+        return__29 = where(return__30, sqrt(along__29 * along__29 + h__29 * h__29), l_state__28)
+        l_m__28 = return__29
+        height__33 = p__25[PENNATION_H]
+        s__33 = height__33 / l_m__28
+        return__33 = sqrt(fmax(1.0 - s__33 * s__33, MIN_COSINE * MIN_COSINE))
+        return__32 = return__33
+        cos_a__31 = return__32
+        height__36 = p__25[PENNATION_H]
+        s__36 = height__36 / l_m__28
+        return__36 = sqrt(fmax(1.0 - s__36 * s__36, MIN_COSINE * MIN_COSINE))
+        return__35 = return__36
+        return__34 = 0.0 * return__35
+        v_n__31 = return__34 / p__25[L_OPT]
+        flag__38 = p__25[FIXED_OVERLAP]
+        return__38 = flag__38 > 0.5
+        value__39 = p__25[FIXED_OVERLAP_VALUE]
+        l_opt__40 = p__25[L_OPT]
+        width__40 = p__25[FL_WIDTH]
+        lam__40 = l_m__28 / l_opt__40
+        return__40 = where(fabs(lam__40 - 1.0) <= width__40, 1.0 - ipow(lam__40 - 1.0, 2) / ipow(width__40, 2), 0.0)
+        return__37 = where(return__38, value__39, return__40)
+        a__41 = a__28
+        v_max__41 = p__25[V_MAX]
+        curvature__41 = p__25[HILL_CURVATURE]
+        asymptote__41 = p__25[HILL_ASYMPTOTE]
+        slope_factor__41 = p__25[HILL_SLOPE]
+        switch_width__41 = p__25[SWITCH_WIDTH]
+        a__41 = fmax(a__41, 1e-12)
+        f_i__41 = fmax(return__37, ISO_FLOOR)
+        curv_a__41 = curvature__41 * a__41 ** (-ACTIVATION_EXPONENT)
+        ce__41 = v_max__41 * curvature__41 * ipow(f_i__41, 2) * ipow(asymptote__41 - 1.0, 2) / (slope_factor__41 * (f_i__41 + curv_a__41))
+        if switch_width__41 > 0.0:
+            v_c__41 = fmin(v_n__31, POLE_MARGIN * v_max__41 * curvature__41)
+            v_e__41 = fmax(v_n__31, -POLE_MARGIN * ce__41 / (f_i__41 * (asymptote__41 - 1.0)))
         else:
-            return__34 = where(d__34 > 0.0, k0__34 * d__34 * d__34, 0.0)
-        return__33 = return__34
-        f_max__37, toe_strain__37, toe_force__37, stiffness__37, shape__37, exp_shape__37 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__40 = p__25[PENNATION_H]
-        s__40 = height__40 / l_m__27
-        return__40 = sqrt(fmax(1.0 - s__40 * s__40, MIN_COSINE * MIN_COSINE))
-        return__39 = return__40
-        return__38 = (l_mt__26 - l_m__27 * return__39 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__37 = return__38
-        toe__41 = toe_force__37 / (exp_shape__37 - 1.0) * (exp(shape__37 * fmin(eps__37, toe_strain__37) / toe_strain__37) - 1.0)
-        linear__41 = toe_force__37 + stiffness__37 * (eps__37 - toe_strain__37)
-        return__41 = where(eps__37 <= 0.0, 0.0, where(eps__37 < toe_strain__37, toe__41, linear__41))
-        return__37 = f_max__37 * return__41
-        height__43 = p__25[PENNATION_H]
-        s__43 = height__43 / l_m__27
-        return__43 = sqrt(fmax(1.0 - s__43 * s__43, MIN_COSINE * MIN_COSINE))
-        return__42 = return__43
-        value__44 = return__37 / return__42
-        l_opt__46 = p__25[L_OPT]
-        f_max__46 = p__25[F_MAX]
-        slack__46 = p__25[PE_SLACK]
-        max_length__46 = p__25[PE_MAX]
-        width__46 = p__25[PE_WIDTH]
-        return__47 = f_max__46 / ipow((max_length__46 - slack__46) * l_opt__46, 2)
-        k0__46 = return__47
-        d__46 = l_m__27 - slack__46 * l_opt__46
-        if width__46 > 0.0:
-            w__46 = width__46 * l_opt__46
-            ds__46 = 0.5 * (d__46 + sqrt(d__46 * d__46 + w__46 * w__46))
-            return__46 = k0__46 * ds__46 * ds__46
+            v_c__41 = fmin(v_n__31, 0.0)
+            v_e__41 = fmax(v_n__31, 0.0)
+        conc__41 = (v_max__41 * curvature__41 * f_i__41 + v_c__41 * curv_a__41) / (v_max__41 * curvature__41 - v_c__41)
+        ecc__41 = f_i__41 * asymptote__41 - 1.0 / (v_e__41 / ce__41 + 1.0 / (f_i__41 * (asymptote__41 - 1.0)))
+        if switch_width__41 > 0.0:
+            return__41 = conc__41 + (ecc__41 - conc__41) * 0.5 * (1.0 + tanh(v_n__31 / (switch_width__41 * curvature__41 * v_max__41)))
         else:
-            return__46 = where(d__46 > 0.0, k0__46 * d__46 * d__46, 0.0)
-        return__45 = return__46
-        return__36 = fmax(value__44 - return__45, 0.0)
-        return__27 = (return__28, return__33, return__36)
+            return__41 = where(v_n__31 < 0.0, conc__41, ecc__41)
+        y__31 = return__41
+        value__42 = p__25[F_MAX]
+        x__43 = fmax(a__28, 1e-12) * y__31
+        if 0.0 > 0.0:
+            return__43 = 0.5 * (x__43 + sqrt(x__43 * x__43 + 0.0 * 0.0))
+        else:
+            return__43 = fmax(x__43, 0.0)
+        f_ce__31 = value__42 * return__43
+        l_opt__45 = p__25[L_OPT]
+        f_max__45 = p__25[F_MAX]
+        slack__45 = p__25[PE_SLACK]
+        max_length__45 = p__25[PE_MAX]
+        width__45 = p__25[PE_WIDTH]
+        return__46 = f_max__45 / ipow((max_length__45 - slack__45) * l_opt__45, 2)
+        k0__45 = return__46
+        d__45 = l_m__28 - slack__45 * l_opt__45
+        if width__45 > 0.0:
+            w__45 = width__45 * l_opt__45
+            ds__45 = 0.5 * (d__45 + sqrt(d__45 * d__45 + w__45 * w__45))
+            return__45 = k0__45 * ds__45 * ds__45
+        else:
+            return__45 = where(d__45 > 0.0, k0__45 * d__45 * d__45, 0.0)
+        return__44 = return__45
+        f_pe__31 = return__44
+        return__31 = ((f_ce__31 + f_pe__31) * cos_a__31, f_pe__31, f_ce__31)
+        f_t__28, f_pe__28, f_ce__28 = return__31
+        flag__47 = p__25[RIGID_TENDON]
+        return__47 = flag__47 > 0.5
+        rigid__28 = return__47
+        f_max__48, toe_strain__48, toe_force__48, stiffness__48, shape__48, exp_shape__48 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__51 = p__25[PENNATION_H]
+        s__51 = height__51 / l_state__28
+        return__51 = sqrt(fmax(1.0 - s__51 * s__51, MIN_COSINE * MIN_COSINE))
+        return__50 = return__51
+        return__49 = (l_mt__26 - l_state__28 * return__50 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__48 = return__49
+        toe__52 = toe_force__48 / (exp_shape__48 - 1.0) * (exp(shape__48 * fmin(eps__48, toe_strain__48) / toe_strain__48) - 1.0)
+        linear__52 = toe_force__48 + stiffness__48 * (eps__48 - toe_strain__48)
+        return__52 = where(eps__48 <= 0.0, 0.0, where(eps__48 < toe_strain__48, toe__52, linear__52))
+        return__48 = f_max__48 * return__52
+        value__53 = where(rigid__28, f_t__28, return__48)
+        l_opt__55 = p__25[L_OPT]
+        f_max__55 = p__25[F_MAX]
+        slack__55 = p__25[PE_SLACK]
+        max_length__55 = p__25[PE_MAX]
+        width__55 = p__25[PE_WIDTH]
+        return__56 = f_max__55 / ipow((max_length__55 - slack__55) * l_opt__55, 2)
+        k0__55 = return__56
+        d__55 = l_state__28 - slack__55 * l_opt__55
+        if width__55 > 0.0:
+            w__55 = width__55 * l_opt__55
+            ds__55 = 0.5 * (d__55 + sqrt(d__55 * d__55 + w__55 * w__55))
+            return__55 = k0__55 * ds__55 * ds__55
+        else:
+            return__55 = where(d__55 > 0.0, k0__55 * d__55 * d__55, 0.0)
+        return__54 = return__55
+        value__57 = where(rigid__28, f_pe__28, return__54)
+        f_max__59, toe_strain__59, toe_force__59, stiffness__59, shape__59, exp_shape__59 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__62 = p__25[PENNATION_H]
+        s__62 = height__62 / l_state__28
+        return__62 = sqrt(fmax(1.0 - s__62 * s__62, MIN_COSINE * MIN_COSINE))
+        return__61 = return__62
+        return__60 = (l_mt__26 - l_state__28 * return__61 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__59 = return__60
+        toe__63 = toe_force__59 / (exp_shape__59 - 1.0) * (exp(shape__59 * fmin(eps__59, toe_strain__59) / toe_strain__59) - 1.0)
+        linear__63 = toe_force__59 + stiffness__59 * (eps__59 - toe_strain__59)
+        return__63 = where(eps__59 <= 0.0, 0.0, where(eps__59 < toe_strain__59, toe__63, linear__63))
+        return__59 = f_max__59 * return__63
+        height__65 = p__25[PENNATION_H]
+        s__65 = height__65 / l_state__28
+        return__65 = sqrt(fmax(1.0 - s__65 * s__65, MIN_COSINE * MIN_COSINE))
+        return__64 = return__65
+        value__66 = return__59 / return__64
+        l_opt__68 = p__25[L_OPT]
+        f_max__68 = p__25[F_MAX]
+        slack__68 = p__25[PE_SLACK]
+        max_length__68 = p__25[PE_MAX]
+        width__68 = p__25[PE_WIDTH]
+        return__69 = f_max__68 / ipow((max_length__68 - slack__68) * l_opt__68, 2)
+        k0__68 = return__69
+        d__68 = l_state__28 - slack__68 * l_opt__68
+        if width__68 > 0.0:
+            w__68 = width__68 * l_opt__68
+            ds__68 = 0.5 * (d__68 + sqrt(d__68 * d__68 + w__68 * w__68))
+            return__68 = k0__68 * ds__68 * ds__68
+        else:
+            return__68 = where(d__68 > 0.0, k0__68 * d__68 * d__68, 0.0)
+        return__67 = return__68
+        return__58 = fmax(value__66 - return__67, 0.0)
+        return__28 = (value__53, value__57, where(rigid__28, f_ce__28, return__58))
+        return__27 = return__28
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -478,68 +560,81 @@ def system_cafac_rhs(t, t_lo, x, p, inp, out):
         return__15 = where(diff__15 > 0.0, tau_rise__13, tau_fall__13)
     return__13 = value__14 / return__15
     return__12 = return__13
-    f_max__18, toe_strain__18, toe_force__18, stiffness__18, shape__18, exp_shape__18 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
-    height__21 = p[PENNATION_H]
-    s__21 = height__21 / l_m__5
-    return__21 = sqrt(fmax(1.0 - s__21 * s__21, MIN_COSINE * MIN_COSINE))
-    return__20 = return__21
-    return__19 = (l_mt - l_m__5 * return__20 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__18 = return__19
-    toe__22 = toe_force__18 / (exp_shape__18 - 1.0) * (exp(shape__18 * fmin(eps__18, toe_strain__18) / toe_strain__18) - 1.0)
-    linear__22 = toe_force__18 + stiffness__18 * (eps__18 - toe_strain__18)
-    return__22 = where(eps__18 <= 0.0, 0.0, where(eps__18 < toe_strain__18, toe__22, linear__22))
-    return__18 = f_max__18 * return__22
-    height__24 = p[PENNATION_H]
-    s__24 = height__24 / l_m__5
-    return__24 = sqrt(fmax(1.0 - s__24 * s__24, MIN_COSINE * MIN_COSINE))
-    return__23 = return__24
-    value__25 = return__18 / return__23
-    l_opt__27 = p[L_OPT]
-    f_max__27 = p[F_MAX]
-    slack__27 = p[PE_SLACK]
-    max_length__27 = p[PE_MAX]
-    width__27 = p[PE_WIDTH]
-    return__28 = f_max__27 / ipow((max_length__27 - slack__27) * l_opt__27, 2)
-    k0__27 = return__28
-    d__27 = l_m__5 - slack__27 * l_opt__27
-    if width__27 > 0.0:
-        w__27 = width__27 * l_opt__27
-        ds__27 = 0.5 * (d__27 + sqrt(d__27 * d__27 + w__27 * w__27))
-        return__27 = k0__27 * ds__27 * ds__27
+    along__17, h__17 = (l_mt - p[SE_SLACK], p[PENNATION_H])
+    flag__18 = p[RIGID_TENDON]
+    return__18 = flag__18 > 0.5
+    return__17 = where(return__18, sqrt(along__17 * along__17 + h__17 * h__17), l_m__5)
+    l_m__16 = return__17
+    flag__19 = p[RIGID_TENDON]
+    return__19 = flag__19 > 0.5
+    height__22 = p[PENNATION_H]
+    s__22 = height__22 / l_m__16
+    return__22 = sqrt(fmax(1.0 - s__22 * s__22, MIN_COSINE * MIN_COSINE))
+    return__21 = return__22
+    return__20 = v_mt * return__21
+    f_max__25, toe_strain__25, toe_force__25, stiffness__25, shape__25, exp_shape__25 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__28 = p[PENNATION_H]
+    s__28 = height__28 / l_m__5
+    return__28 = sqrt(fmax(1.0 - s__28 * s__28, MIN_COSINE * MIN_COSINE))
+    return__27 = return__28
+    return__26 = (l_mt - l_m__5 * return__27 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__25 = return__26
+    toe__29 = toe_force__25 / (exp_shape__25 - 1.0) * (exp(shape__25 * fmin(eps__25, toe_strain__25) / toe_strain__25) - 1.0)
+    linear__29 = toe_force__25 + stiffness__25 * (eps__25 - toe_strain__25)
+    return__29 = where(eps__25 <= 0.0, 0.0, where(eps__25 < toe_strain__25, toe__29, linear__29))
+    return__25 = f_max__25 * return__29
+    height__31 = p[PENNATION_H]
+    s__31 = height__31 / l_m__5
+    return__31 = sqrt(fmax(1.0 - s__31 * s__31, MIN_COSINE * MIN_COSINE))
+    return__30 = return__31
+    value__32 = return__25 / return__30
+    l_opt__34 = p[L_OPT]
+    f_max__34 = p[F_MAX]
+    slack__34 = p[PE_SLACK]
+    max_length__34 = p[PE_MAX]
+    width__34 = p[PE_WIDTH]
+    return__35 = f_max__34 / ipow((max_length__34 - slack__34) * l_opt__34, 2)
+    k0__34 = return__35
+    d__34 = l_m__5 - slack__34 * l_opt__34
+    if width__34 > 0.0:
+        w__34 = width__34 * l_opt__34
+        ds__34 = 0.5 * (d__34 + sqrt(d__34 * d__34 + w__34 * w__34))
+        return__34 = k0__34 * ds__34 * ds__34
     else:
-        return__27 = where(d__27 > 0.0, k0__27 * d__27 * d__27, 0.0)
-    return__26 = return__27
-    return__17 = fmax(value__25 - return__26, 0.0)
-    force__29 = return__17 / p[F_MAX]
-    v_max__29, guarded__29 = (p[V_MAX], p[HILL_GUARD])
-    curvature__29, asymptote__29, slope__29 = (p[HILL_CURVATURE], p[HILL_ASYMPTOTE], p[HILL_SLOPE])
-    flag__31 = p[FIXED_OVERLAP]
-    return__31 = flag__31 > 0.5
-    value__32 = p[FIXED_OVERLAP_VALUE]
-    l_opt__33 = p[L_OPT]
-    width__33 = p[FL_WIDTH]
-    lam__33 = l_m__5 / l_opt__33
-    return__33 = where(fabs(lam__33 - 1.0) <= width__33, 1.0 - ipow(lam__33 - 1.0, 2) / ipow(width__33, 2), 0.0)
-    return__30 = where(return__31, value__32, return__33)
-    a__34 = r__5
-    a__34 = fmax(a__34, 1e-12)
-    curv_a__34 = curvature__29 * a__34 ** (-ACTIVATION_EXPONENT)
-    y_raw__34 = force__29 / a__34
-    return__35 = guarded__29 > 0.5
-    if return__35:
-        y__34 = fmin(y_raw__34, return__30 * asymptote__29 * (1.0 - ECCENTRIC_GUARD))
+        return__34 = where(d__34 > 0.0, k0__34 * d__34 * d__34, 0.0)
+    return__33 = return__34
+    return__24 = fmax(value__32 - return__33, 0.0)
+    force__36 = return__24 / p[F_MAX]
+    v_max__36, guarded__36 = (p[V_MAX], p[HILL_GUARD])
+    curvature__36, asymptote__36, slope__36 = (p[HILL_CURVATURE], p[HILL_ASYMPTOTE], p[HILL_SLOPE])
+    flag__38 = p[FIXED_OVERLAP]
+    return__38 = flag__38 > 0.5
+    value__39 = p[FIXED_OVERLAP_VALUE]
+    l_opt__40 = p[L_OPT]
+    width__40 = p[FL_WIDTH]
+    lam__40 = l_m__5 / l_opt__40
+    return__40 = where(fabs(lam__40 - 1.0) <= width__40, 1.0 - ipow(lam__40 - 1.0, 2) / ipow(width__40, 2), 0.0)
+    return__37 = where(return__38, value__39, return__40)
+    a__41 = r__5
+    a__41 = fmax(a__41, 1e-12)
+    curv_a__41 = curvature__36 * a__41 ** (-ACTIVATION_EXPONENT)
+    y_raw__41 = force__36 / a__41
+    return__42 = guarded__36 > 0.5
+    if return__42:
+        y__41 = fmin(y_raw__41, return__37 * asymptote__36 * (1.0 - ECCENTRIC_GUARD))
     else:
-        y__34 = y_raw__34
-    vc__34 = v_max__29 * curvature__29 * (y__34 - return__30) / (y__34 + curv_a__34)
-    safe_iso__34 = where(return__30 > 0.0, return__30, 1.0)
-    ce__34 = v_max__29 * curvature__29 * ipow(safe_iso__34, 2) * ipow(asymptote__29 - 1.0, 2) / (slope__29 * (safe_iso__34 + curv_a__34))
-    gap__34 = safe_iso__34 * asymptote__29 - y__34
-    ecc__34 = ce__34 * (1.0 / where(gap__34 != 0.0, gap__34, 1e-300) - 1.0 / (safe_iso__34 * (asymptote__29 - 1.0)))
-    v__34 = where(vc__34 < 0.0, vc__34, where(y__34 == return__30, 0.0, ecc__34))
-    return__34 = where(return__30 > 0.0, v__34, 0.0)
-    v__29 = return__34
-    return__29 = v__29 * p[L_OPT]
-    return__16 = return__29
+        y__41 = y_raw__41
+    vc__41 = v_max__36 * curvature__36 * (y__41 - return__37) / (y__41 + curv_a__41)
+    safe_iso__41 = where(return__37 > 0.0, return__37, 1.0)
+    ce__41 = v_max__36 * curvature__36 * ipow(safe_iso__41, 2) * ipow(asymptote__36 - 1.0, 2) / (slope__36 * (safe_iso__41 + curv_a__41))
+    gap__41 = safe_iso__41 * asymptote__36 - y__41
+    ecc__41 = ce__41 * (1.0 / where(gap__41 != 0.0, gap__41, 1e-300) - 1.0 / (safe_iso__41 * (asymptote__36 - 1.0)))
+    v__41 = where(vc__41 < 0.0, vc__41, where(y__41 == return__37, 0.0, ecc__41))
+    return__41 = where(return__37 > 0.0, v__41, 0.0)
+    v__36 = return__41
+    return__36 = v__36 * p[L_OPT]
+    return__23 = return__36
+    return__16 = where(return__19, return__20, return__23)
     return__5 = (return__6, return__12, return__16)
     d = return__5
     for i in range(len(d)):
@@ -815,66 +910,145 @@ def dopri5_finish_cafac_prescribed(x0, t_out, segments, smooth, p, inp, rtol, at
     for i__25 in range(x_out__25.shape[0]):
         x__26 = x_out__25[i__25]
         l_mt__26 = l_mt__23[i__25]
-        l_m__27 = x__26[_CAFAC_L]
-        f_max__28, toe_strain__28, toe_force__28, stiffness__28, shape__28, exp_shape__28 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__31 = p__25[PENNATION_H]
-        s__31 = height__31 / l_m__27
-        return__31 = sqrt(fmax(1.0 - s__31 * s__31, MIN_COSINE * MIN_COSINE))
-        return__30 = return__31
-        return__29 = (l_mt__26 - l_m__27 * return__30 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__28 = return__29
-        toe__32 = toe_force__28 / (exp_shape__28 - 1.0) * (exp(shape__28 * fmin(eps__28, toe_strain__28) / toe_strain__28) - 1.0)
-        linear__32 = toe_force__28 + stiffness__28 * (eps__28 - toe_strain__28)
-        return__32 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__28, toe__32, linear__32))
-        return__28 = f_max__28 * return__32
-        l_opt__34 = p__25[L_OPT]
-        f_max__34 = p__25[F_MAX]
-        slack__34 = p__25[PE_SLACK]
-        max_length__34 = p__25[PE_MAX]
-        width__34 = p__25[PE_WIDTH]
-        return__35 = f_max__34 / ipow((max_length__34 - slack__34) * l_opt__34, 2)
-        k0__34 = return__35
-        d__34 = l_m__27 - slack__34 * l_opt__34
-        if width__34 > 0.0:
-            w__34 = width__34 * l_opt__34
-            ds__34 = 0.5 * (d__34 + sqrt(d__34 * d__34 + w__34 * w__34))
-            return__34 = k0__34 * ds__34 * ds__34
+        a__28 = x__26[_CAFAC_R]
+        l_state__28 = x__26[_CAFAC_L]
+        along__29, h__29 = (l_mt__26 - p__25[SE_SLACK], p__25[PENNATION_H])
+        flag__30 = p__25[RIGID_TENDON]
+        return__30 = flag__30 > 0.5
+        return__29 = where(return__30, sqrt(along__29 * along__29 + h__29 * h__29), l_state__28)
+        l_m__28 = return__29
+        height__33 = p__25[PENNATION_H]
+        s__33 = height__33 / l_m__28
+        return__33 = sqrt(fmax(1.0 - s__33 * s__33, MIN_COSINE * MIN_COSINE))
+        return__32 = return__33
+        cos_a__31 = return__32
+        height__36 = p__25[PENNATION_H]
+        s__36 = height__36 / l_m__28
+        return__36 = sqrt(fmax(1.0 - s__36 * s__36, MIN_COSINE * MIN_COSINE))
+        return__35 = return__36
+        return__34 = 0.0 * return__35
+        v_n__31 = return__34 / p__25[L_OPT]
+        flag__38 = p__25[FIXED_OVERLAP]
+        return__38 = flag__38 > 0.5
+        value__39 = p__25[FIXED_OVERLAP_VALUE]
+        l_opt__40 = p__25[L_OPT]
+        width__40 = p__25[FL_WIDTH]
+        lam__40 = l_m__28 / l_opt__40
+        return__40 = where(fabs(lam__40 - 1.0) <= width__40, 1.0 - ipow(lam__40 - 1.0, 2) / ipow(width__40, 2), 0.0)
+        return__37 = where(return__38, value__39, return__40)
+        a__41 = a__28
+        v_max__41 = p__25[V_MAX]
+        curvature__41 = p__25[HILL_CURVATURE]
+        asymptote__41 = p__25[HILL_ASYMPTOTE]
+        slope_factor__41 = p__25[HILL_SLOPE]
+        switch_width__41 = p__25[SWITCH_WIDTH]
+        a__41 = fmax(a__41, 1e-12)
+        f_i__41 = fmax(return__37, ISO_FLOOR)
+        curv_a__41 = curvature__41 * a__41 ** (-ACTIVATION_EXPONENT)
+        ce__41 = v_max__41 * curvature__41 * ipow(f_i__41, 2) * ipow(asymptote__41 - 1.0, 2) / (slope_factor__41 * (f_i__41 + curv_a__41))
+        if switch_width__41 > 0.0:
+            v_c__41 = fmin(v_n__31, POLE_MARGIN * v_max__41 * curvature__41)
+            v_e__41 = fmax(v_n__31, -POLE_MARGIN * ce__41 / (f_i__41 * (asymptote__41 - 1.0)))
         else:
-            return__34 = where(d__34 > 0.0, k0__34 * d__34 * d__34, 0.0)
-        return__33 = return__34
-        f_max__37, toe_strain__37, toe_force__37, stiffness__37, shape__37, exp_shape__37 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__40 = p__25[PENNATION_H]
-        s__40 = height__40 / l_m__27
-        return__40 = sqrt(fmax(1.0 - s__40 * s__40, MIN_COSINE * MIN_COSINE))
-        return__39 = return__40
-        return__38 = (l_mt__26 - l_m__27 * return__39 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__37 = return__38
-        toe__41 = toe_force__37 / (exp_shape__37 - 1.0) * (exp(shape__37 * fmin(eps__37, toe_strain__37) / toe_strain__37) - 1.0)
-        linear__41 = toe_force__37 + stiffness__37 * (eps__37 - toe_strain__37)
-        return__41 = where(eps__37 <= 0.0, 0.0, where(eps__37 < toe_strain__37, toe__41, linear__41))
-        return__37 = f_max__37 * return__41
-        height__43 = p__25[PENNATION_H]
-        s__43 = height__43 / l_m__27
-        return__43 = sqrt(fmax(1.0 - s__43 * s__43, MIN_COSINE * MIN_COSINE))
-        return__42 = return__43
-        value__44 = return__37 / return__42
-        l_opt__46 = p__25[L_OPT]
-        f_max__46 = p__25[F_MAX]
-        slack__46 = p__25[PE_SLACK]
-        max_length__46 = p__25[PE_MAX]
-        width__46 = p__25[PE_WIDTH]
-        return__47 = f_max__46 / ipow((max_length__46 - slack__46) * l_opt__46, 2)
-        k0__46 = return__47
-        d__46 = l_m__27 - slack__46 * l_opt__46
-        if width__46 > 0.0:
-            w__46 = width__46 * l_opt__46
-            ds__46 = 0.5 * (d__46 + sqrt(d__46 * d__46 + w__46 * w__46))
-            return__46 = k0__46 * ds__46 * ds__46
+            v_c__41 = fmin(v_n__31, 0.0)
+            v_e__41 = fmax(v_n__31, 0.0)
+        conc__41 = (v_max__41 * curvature__41 * f_i__41 + v_c__41 * curv_a__41) / (v_max__41 * curvature__41 - v_c__41)
+        ecc__41 = f_i__41 * asymptote__41 - 1.0 / (v_e__41 / ce__41 + 1.0 / (f_i__41 * (asymptote__41 - 1.0)))
+        if switch_width__41 > 0.0:
+            return__41 = conc__41 + (ecc__41 - conc__41) * 0.5 * (1.0 + tanh(v_n__31 / (switch_width__41 * curvature__41 * v_max__41)))
         else:
-            return__46 = where(d__46 > 0.0, k0__46 * d__46 * d__46, 0.0)
-        return__45 = return__46
-        return__36 = fmax(value__44 - return__45, 0.0)
-        return__27 = (return__28, return__33, return__36)
+            return__41 = where(v_n__31 < 0.0, conc__41, ecc__41)
+        y__31 = return__41
+        value__42 = p__25[F_MAX]
+        x__43 = fmax(a__28, 1e-12) * y__31
+        if 0.0 > 0.0:
+            return__43 = 0.5 * (x__43 + sqrt(x__43 * x__43 + 0.0 * 0.0))
+        else:
+            return__43 = fmax(x__43, 0.0)
+        f_ce__31 = value__42 * return__43
+        l_opt__45 = p__25[L_OPT]
+        f_max__45 = p__25[F_MAX]
+        slack__45 = p__25[PE_SLACK]
+        max_length__45 = p__25[PE_MAX]
+        width__45 = p__25[PE_WIDTH]
+        return__46 = f_max__45 / ipow((max_length__45 - slack__45) * l_opt__45, 2)
+        k0__45 = return__46
+        d__45 = l_m__28 - slack__45 * l_opt__45
+        if width__45 > 0.0:
+            w__45 = width__45 * l_opt__45
+            ds__45 = 0.5 * (d__45 + sqrt(d__45 * d__45 + w__45 * w__45))
+            return__45 = k0__45 * ds__45 * ds__45
+        else:
+            return__45 = where(d__45 > 0.0, k0__45 * d__45 * d__45, 0.0)
+        return__44 = return__45
+        f_pe__31 = return__44
+        return__31 = ((f_ce__31 + f_pe__31) * cos_a__31, f_pe__31, f_ce__31)
+        f_t__28, f_pe__28, f_ce__28 = return__31
+        flag__47 = p__25[RIGID_TENDON]
+        return__47 = flag__47 > 0.5
+        rigid__28 = return__47
+        f_max__48, toe_strain__48, toe_force__48, stiffness__48, shape__48, exp_shape__48 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__51 = p__25[PENNATION_H]
+        s__51 = height__51 / l_state__28
+        return__51 = sqrt(fmax(1.0 - s__51 * s__51, MIN_COSINE * MIN_COSINE))
+        return__50 = return__51
+        return__49 = (l_mt__26 - l_state__28 * return__50 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__48 = return__49
+        toe__52 = toe_force__48 / (exp_shape__48 - 1.0) * (exp(shape__48 * fmin(eps__48, toe_strain__48) / toe_strain__48) - 1.0)
+        linear__52 = toe_force__48 + stiffness__48 * (eps__48 - toe_strain__48)
+        return__52 = where(eps__48 <= 0.0, 0.0, where(eps__48 < toe_strain__48, toe__52, linear__52))
+        return__48 = f_max__48 * return__52
+        value__53 = where(rigid__28, f_t__28, return__48)
+        l_opt__55 = p__25[L_OPT]
+        f_max__55 = p__25[F_MAX]
+        slack__55 = p__25[PE_SLACK]
+        max_length__55 = p__25[PE_MAX]
+        width__55 = p__25[PE_WIDTH]
+        return__56 = f_max__55 / ipow((max_length__55 - slack__55) * l_opt__55, 2)
+        k0__55 = return__56
+        d__55 = l_state__28 - slack__55 * l_opt__55
+        if width__55 > 0.0:
+            w__55 = width__55 * l_opt__55
+            ds__55 = 0.5 * (d__55 + sqrt(d__55 * d__55 + w__55 * w__55))
+            return__55 = k0__55 * ds__55 * ds__55
+        else:
+            return__55 = where(d__55 > 0.0, k0__55 * d__55 * d__55, 0.0)
+        return__54 = return__55
+        value__57 = where(rigid__28, f_pe__28, return__54)
+        f_max__59, toe_strain__59, toe_force__59, stiffness__59, shape__59, exp_shape__59 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__62 = p__25[PENNATION_H]
+        s__62 = height__62 / l_state__28
+        return__62 = sqrt(fmax(1.0 - s__62 * s__62, MIN_COSINE * MIN_COSINE))
+        return__61 = return__62
+        return__60 = (l_mt__26 - l_state__28 * return__61 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__59 = return__60
+        toe__63 = toe_force__59 / (exp_shape__59 - 1.0) * (exp(shape__59 * fmin(eps__59, toe_strain__59) / toe_strain__59) - 1.0)
+        linear__63 = toe_force__59 + stiffness__59 * (eps__59 - toe_strain__59)
+        return__63 = where(eps__59 <= 0.0, 0.0, where(eps__59 < toe_strain__59, toe__63, linear__63))
+        return__59 = f_max__59 * return__63
+        height__65 = p__25[PENNATION_H]
+        s__65 = height__65 / l_state__28
+        return__65 = sqrt(fmax(1.0 - s__65 * s__65, MIN_COSINE * MIN_COSINE))
+        return__64 = return__65
+        value__66 = return__59 / return__64
+        l_opt__68 = p__25[L_OPT]
+        f_max__68 = p__25[F_MAX]
+        slack__68 = p__25[PE_SLACK]
+        max_length__68 = p__25[PE_MAX]
+        width__68 = p__25[PE_WIDTH]
+        return__69 = f_max__68 / ipow((max_length__68 - slack__68) * l_opt__68, 2)
+        k0__68 = return__69
+        d__68 = l_state__28 - slack__68 * l_opt__68
+        if width__68 > 0.0:
+            w__68 = width__68 * l_opt__68
+            ds__68 = 0.5 * (d__68 + sqrt(d__68 * d__68 + w__68 * w__68))
+            return__68 = k0__68 * ds__68 * ds__68
+        else:
+            return__68 = where(d__68 > 0.0, k0__68 * d__68 * d__68, 0.0)
+        return__67 = return__68
+        return__58 = fmax(value__66 - return__67, 0.0)
+        return__28 = (value__53, value__57, where(rigid__28, f_ce__28, return__58))
+        return__27 = return__28
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -1165,66 +1339,145 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
     for i__25 in range(x_out__25.shape[0]):
         x__26 = x_out__25[i__25]
         l_mt__26 = l_mt__23[i__25]
-        l_m__27 = x__26[_CAFAC_L]
-        f_max__28, toe_strain__28, toe_force__28, stiffness__28, shape__28, exp_shape__28 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__31 = p__25[PENNATION_H]
-        s__31 = height__31 / l_m__27
-        return__31 = sqrt(fmax(1.0 - s__31 * s__31, MIN_COSINE * MIN_COSINE))
-        return__30 = return__31
-        return__29 = (l_mt__26 - l_m__27 * return__30 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__28 = return__29
-        toe__32 = toe_force__28 / (exp_shape__28 - 1.0) * (exp(shape__28 * fmin(eps__28, toe_strain__28) / toe_strain__28) - 1.0)
-        linear__32 = toe_force__28 + stiffness__28 * (eps__28 - toe_strain__28)
-        return__32 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__28, toe__32, linear__32))
-        return__28 = f_max__28 * return__32
-        l_opt__34 = p__25[L_OPT]
-        f_max__34 = p__25[F_MAX]
-        slack__34 = p__25[PE_SLACK]
-        max_length__34 = p__25[PE_MAX]
-        width__34 = p__25[PE_WIDTH]
-        return__35 = f_max__34 / ipow((max_length__34 - slack__34) * l_opt__34, 2)
-        k0__34 = return__35
-        d__34 = l_m__27 - slack__34 * l_opt__34
-        if width__34 > 0.0:
-            w__34 = width__34 * l_opt__34
-            ds__34 = 0.5 * (d__34 + sqrt(d__34 * d__34 + w__34 * w__34))
-            return__34 = k0__34 * ds__34 * ds__34
+        a__28 = x__26[_CAFAC_R]
+        l_state__28 = x__26[_CAFAC_L]
+        along__29, h__29 = (l_mt__26 - p__25[SE_SLACK], p__25[PENNATION_H])
+        flag__30 = p__25[RIGID_TENDON]
+        return__30 = flag__30 > 0.5
+        return__29 = where(return__30, sqrt(along__29 * along__29 + h__29 * h__29), l_state__28)
+        l_m__28 = return__29
+        height__33 = p__25[PENNATION_H]
+        s__33 = height__33 / l_m__28
+        return__33 = sqrt(fmax(1.0 - s__33 * s__33, MIN_COSINE * MIN_COSINE))
+        return__32 = return__33
+        cos_a__31 = return__32
+        height__36 = p__25[PENNATION_H]
+        s__36 = height__36 / l_m__28
+        return__36 = sqrt(fmax(1.0 - s__36 * s__36, MIN_COSINE * MIN_COSINE))
+        return__35 = return__36
+        return__34 = 0.0 * return__35
+        v_n__31 = return__34 / p__25[L_OPT]
+        flag__38 = p__25[FIXED_OVERLAP]
+        return__38 = flag__38 > 0.5
+        value__39 = p__25[FIXED_OVERLAP_VALUE]
+        l_opt__40 = p__25[L_OPT]
+        width__40 = p__25[FL_WIDTH]
+        lam__40 = l_m__28 / l_opt__40
+        return__40 = where(fabs(lam__40 - 1.0) <= width__40, 1.0 - ipow(lam__40 - 1.0, 2) / ipow(width__40, 2), 0.0)
+        return__37 = where(return__38, value__39, return__40)
+        a__41 = a__28
+        v_max__41 = p__25[V_MAX]
+        curvature__41 = p__25[HILL_CURVATURE]
+        asymptote__41 = p__25[HILL_ASYMPTOTE]
+        slope_factor__41 = p__25[HILL_SLOPE]
+        switch_width__41 = p__25[SWITCH_WIDTH]
+        a__41 = fmax(a__41, 1e-12)
+        f_i__41 = fmax(return__37, ISO_FLOOR)
+        curv_a__41 = curvature__41 * a__41 ** (-ACTIVATION_EXPONENT)
+        ce__41 = v_max__41 * curvature__41 * ipow(f_i__41, 2) * ipow(asymptote__41 - 1.0, 2) / (slope_factor__41 * (f_i__41 + curv_a__41))
+        if switch_width__41 > 0.0:
+            v_c__41 = fmin(v_n__31, POLE_MARGIN * v_max__41 * curvature__41)
+            v_e__41 = fmax(v_n__31, -POLE_MARGIN * ce__41 / (f_i__41 * (asymptote__41 - 1.0)))
         else:
-            return__34 = where(d__34 > 0.0, k0__34 * d__34 * d__34, 0.0)
-        return__33 = return__34
-        f_max__37, toe_strain__37, toe_force__37, stiffness__37, shape__37, exp_shape__37 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__40 = p__25[PENNATION_H]
-        s__40 = height__40 / l_m__27
-        return__40 = sqrt(fmax(1.0 - s__40 * s__40, MIN_COSINE * MIN_COSINE))
-        return__39 = return__40
-        return__38 = (l_mt__26 - l_m__27 * return__39 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__37 = return__38
-        toe__41 = toe_force__37 / (exp_shape__37 - 1.0) * (exp(shape__37 * fmin(eps__37, toe_strain__37) / toe_strain__37) - 1.0)
-        linear__41 = toe_force__37 + stiffness__37 * (eps__37 - toe_strain__37)
-        return__41 = where(eps__37 <= 0.0, 0.0, where(eps__37 < toe_strain__37, toe__41, linear__41))
-        return__37 = f_max__37 * return__41
-        height__43 = p__25[PENNATION_H]
-        s__43 = height__43 / l_m__27
-        return__43 = sqrt(fmax(1.0 - s__43 * s__43, MIN_COSINE * MIN_COSINE))
-        return__42 = return__43
-        value__44 = return__37 / return__42
-        l_opt__46 = p__25[L_OPT]
-        f_max__46 = p__25[F_MAX]
-        slack__46 = p__25[PE_SLACK]
-        max_length__46 = p__25[PE_MAX]
-        width__46 = p__25[PE_WIDTH]
-        return__47 = f_max__46 / ipow((max_length__46 - slack__46) * l_opt__46, 2)
-        k0__46 = return__47
-        d__46 = l_m__27 - slack__46 * l_opt__46
-        if width__46 > 0.0:
-            w__46 = width__46 * l_opt__46
-            ds__46 = 0.5 * (d__46 + sqrt(d__46 * d__46 + w__46 * w__46))
-            return__46 = k0__46 * ds__46 * ds__46
+            v_c__41 = fmin(v_n__31, 0.0)
+            v_e__41 = fmax(v_n__31, 0.0)
+        conc__41 = (v_max__41 * curvature__41 * f_i__41 + v_c__41 * curv_a__41) / (v_max__41 * curvature__41 - v_c__41)
+        ecc__41 = f_i__41 * asymptote__41 - 1.0 / (v_e__41 / ce__41 + 1.0 / (f_i__41 * (asymptote__41 - 1.0)))
+        if switch_width__41 > 0.0:
+            return__41 = conc__41 + (ecc__41 - conc__41) * 0.5 * (1.0 + tanh(v_n__31 / (switch_width__41 * curvature__41 * v_max__41)))
         else:
-            return__46 = where(d__46 > 0.0, k0__46 * d__46 * d__46, 0.0)
-        return__45 = return__46
-        return__36 = fmax(value__44 - return__45, 0.0)
-        return__27 = (return__28, return__33, return__36)
+            return__41 = where(v_n__31 < 0.0, conc__41, ecc__41)
+        y__31 = return__41
+        value__42 = p__25[F_MAX]
+        x__43 = fmax(a__28, 1e-12) * y__31
+        if 0.0 > 0.0:
+            return__43 = 0.5 * (x__43 + sqrt(x__43 * x__43 + 0.0 * 0.0))
+        else:
+            return__43 = fmax(x__43, 0.0)
+        f_ce__31 = value__42 * return__43
+        l_opt__45 = p__25[L_OPT]
+        f_max__45 = p__25[F_MAX]
+        slack__45 = p__25[PE_SLACK]
+        max_length__45 = p__25[PE_MAX]
+        width__45 = p__25[PE_WIDTH]
+        return__46 = f_max__45 / ipow((max_length__45 - slack__45) * l_opt__45, 2)
+        k0__45 = return__46
+        d__45 = l_m__28 - slack__45 * l_opt__45
+        if width__45 > 0.0:
+            w__45 = width__45 * l_opt__45
+            ds__45 = 0.5 * (d__45 + sqrt(d__45 * d__45 + w__45 * w__45))
+            return__45 = k0__45 * ds__45 * ds__45
+        else:
+            return__45 = where(d__45 > 0.0, k0__45 * d__45 * d__45, 0.0)
+        return__44 = return__45
+        f_pe__31 = return__44
+        return__31 = ((f_ce__31 + f_pe__31) * cos_a__31, f_pe__31, f_ce__31)
+        f_t__28, f_pe__28, f_ce__28 = return__31
+        flag__47 = p__25[RIGID_TENDON]
+        return__47 = flag__47 > 0.5
+        rigid__28 = return__47
+        f_max__48, toe_strain__48, toe_force__48, stiffness__48, shape__48, exp_shape__48 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__51 = p__25[PENNATION_H]
+        s__51 = height__51 / l_state__28
+        return__51 = sqrt(fmax(1.0 - s__51 * s__51, MIN_COSINE * MIN_COSINE))
+        return__50 = return__51
+        return__49 = (l_mt__26 - l_state__28 * return__50 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__48 = return__49
+        toe__52 = toe_force__48 / (exp_shape__48 - 1.0) * (exp(shape__48 * fmin(eps__48, toe_strain__48) / toe_strain__48) - 1.0)
+        linear__52 = toe_force__48 + stiffness__48 * (eps__48 - toe_strain__48)
+        return__52 = where(eps__48 <= 0.0, 0.0, where(eps__48 < toe_strain__48, toe__52, linear__52))
+        return__48 = f_max__48 * return__52
+        value__53 = where(rigid__28, f_t__28, return__48)
+        l_opt__55 = p__25[L_OPT]
+        f_max__55 = p__25[F_MAX]
+        slack__55 = p__25[PE_SLACK]
+        max_length__55 = p__25[PE_MAX]
+        width__55 = p__25[PE_WIDTH]
+        return__56 = f_max__55 / ipow((max_length__55 - slack__55) * l_opt__55, 2)
+        k0__55 = return__56
+        d__55 = l_state__28 - slack__55 * l_opt__55
+        if width__55 > 0.0:
+            w__55 = width__55 * l_opt__55
+            ds__55 = 0.5 * (d__55 + sqrt(d__55 * d__55 + w__55 * w__55))
+            return__55 = k0__55 * ds__55 * ds__55
+        else:
+            return__55 = where(d__55 > 0.0, k0__55 * d__55 * d__55, 0.0)
+        return__54 = return__55
+        value__57 = where(rigid__28, f_pe__28, return__54)
+        f_max__59, toe_strain__59, toe_force__59, stiffness__59, shape__59, exp_shape__59 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__62 = p__25[PENNATION_H]
+        s__62 = height__62 / l_state__28
+        return__62 = sqrt(fmax(1.0 - s__62 * s__62, MIN_COSINE * MIN_COSINE))
+        return__61 = return__62
+        return__60 = (l_mt__26 - l_state__28 * return__61 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__59 = return__60
+        toe__63 = toe_force__59 / (exp_shape__59 - 1.0) * (exp(shape__59 * fmin(eps__59, toe_strain__59) / toe_strain__59) - 1.0)
+        linear__63 = toe_force__59 + stiffness__59 * (eps__59 - toe_strain__59)
+        return__63 = where(eps__59 <= 0.0, 0.0, where(eps__59 < toe_strain__59, toe__63, linear__63))
+        return__59 = f_max__59 * return__63
+        height__65 = p__25[PENNATION_H]
+        s__65 = height__65 / l_state__28
+        return__65 = sqrt(fmax(1.0 - s__65 * s__65, MIN_COSINE * MIN_COSINE))
+        return__64 = return__65
+        value__66 = return__59 / return__64
+        l_opt__68 = p__25[L_OPT]
+        f_max__68 = p__25[F_MAX]
+        slack__68 = p__25[PE_SLACK]
+        max_length__68 = p__25[PE_MAX]
+        width__68 = p__25[PE_WIDTH]
+        return__69 = f_max__68 / ipow((max_length__68 - slack__68) * l_opt__68, 2)
+        k0__68 = return__69
+        d__68 = l_state__28 - slack__68 * l_opt__68
+        if width__68 > 0.0:
+            w__68 = width__68 * l_opt__68
+            ds__68 = 0.5 * (d__68 + sqrt(d__68 * d__68 + w__68 * w__68))
+            return__68 = k0__68 * ds__68 * ds__68
+        else:
+            return__68 = where(d__68 > 0.0, k0__68 * d__68 * d__68, 0.0)
+        return__67 = return__68
+        return__58 = fmax(value__66 - return__67, 0.0)
+        return__28 = (value__53, value__57, where(rigid__28, f_ce__28, return__58))
+        return__27 = return__28
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -1282,92 +1535,105 @@ def segment_system_cafac_rhs(t, t_lo, x, p, inp, out):
         return__14 = where(diff__14 > 0.0, tau_rise__12, tau_fall__12)
     return__12 = value__13 / return__14
     return__11 = return__12
-    f_max__17, toe_strain__17, toe_force__17, stiffness__17, shape__17, exp_shape__17 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
-    height__20 = p[PENNATION_H]
-    s__20 = height__20 / l_m__4
-    return__20 = sqrt(fmax(1.0 - s__20 * s__20, MIN_COSINE * MIN_COSINE))
-    return__19 = return__20
-    return__18 = (l_mt - l_m__4 * return__19 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__17 = return__18
-    toe__21 = toe_force__17 / (exp_shape__17 - 1.0) * (exp(shape__17 * fmin(eps__17, toe_strain__17) / toe_strain__17) - 1.0)
-    linear__21 = toe_force__17 + stiffness__17 * (eps__17 - toe_strain__17)
-    return__21 = where(eps__17 <= 0.0, 0.0, where(eps__17 < toe_strain__17, toe__21, linear__21))
-    return__17 = f_max__17 * return__21
-    height__23 = p[PENNATION_H]
-    s__23 = height__23 / l_m__4
-    return__23 = sqrt(fmax(1.0 - s__23 * s__23, MIN_COSINE * MIN_COSINE))
-    return__22 = return__23
-    value__24 = return__17 / return__22
-    l_opt__26 = p[L_OPT]
-    f_max__26 = p[F_MAX]
-    slack__26 = p[PE_SLACK]
-    max_length__26 = p[PE_MAX]
-    width__26 = p[PE_WIDTH]
-    return__27 = f_max__26 / ipow((max_length__26 - slack__26) * l_opt__26, 2)
-    k0__26 = return__27
-    d__26 = l_m__4 - slack__26 * l_opt__26
-    if width__26 > 0.0:
-        w__26 = width__26 * l_opt__26
-        ds__26 = 0.5 * (d__26 + sqrt(d__26 * d__26 + w__26 * w__26))
-        return__26 = k0__26 * ds__26 * ds__26
+    along__16, h__16 = (l_mt - p[SE_SLACK], p[PENNATION_H])
+    flag__17 = p[RIGID_TENDON]
+    return__17 = flag__17 > 0.5
+    return__16 = where(return__17, sqrt(along__16 * along__16 + h__16 * h__16), l_m__4)
+    l_m__15 = return__16
+    flag__18 = p[RIGID_TENDON]
+    return__18 = flag__18 > 0.5
+    height__21 = p[PENNATION_H]
+    s__21 = height__21 / l_m__15
+    return__21 = sqrt(fmax(1.0 - s__21 * s__21, MIN_COSINE * MIN_COSINE))
+    return__20 = return__21
+    return__19 = v_mt * return__20
+    f_max__24, toe_strain__24, toe_force__24, stiffness__24, shape__24, exp_shape__24 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__27 = p[PENNATION_H]
+    s__27 = height__27 / l_m__4
+    return__27 = sqrt(fmax(1.0 - s__27 * s__27, MIN_COSINE * MIN_COSINE))
+    return__26 = return__27
+    return__25 = (l_mt - l_m__4 * return__26 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__24 = return__25
+    toe__28 = toe_force__24 / (exp_shape__24 - 1.0) * (exp(shape__24 * fmin(eps__24, toe_strain__24) / toe_strain__24) - 1.0)
+    linear__28 = toe_force__24 + stiffness__24 * (eps__24 - toe_strain__24)
+    return__28 = where(eps__24 <= 0.0, 0.0, where(eps__24 < toe_strain__24, toe__28, linear__28))
+    return__24 = f_max__24 * return__28
+    height__30 = p[PENNATION_H]
+    s__30 = height__30 / l_m__4
+    return__30 = sqrt(fmax(1.0 - s__30 * s__30, MIN_COSINE * MIN_COSINE))
+    return__29 = return__30
+    value__31 = return__24 / return__29
+    l_opt__33 = p[L_OPT]
+    f_max__33 = p[F_MAX]
+    slack__33 = p[PE_SLACK]
+    max_length__33 = p[PE_MAX]
+    width__33 = p[PE_WIDTH]
+    return__34 = f_max__33 / ipow((max_length__33 - slack__33) * l_opt__33, 2)
+    k0__33 = return__34
+    d__33 = l_m__4 - slack__33 * l_opt__33
+    if width__33 > 0.0:
+        w__33 = width__33 * l_opt__33
+        ds__33 = 0.5 * (d__33 + sqrt(d__33 * d__33 + w__33 * w__33))
+        return__33 = k0__33 * ds__33 * ds__33
     else:
-        return__26 = where(d__26 > 0.0, k0__26 * d__26 * d__26, 0.0)
-    return__25 = return__26
-    return__16 = fmax(value__24 - return__25, 0.0)
-    force__28 = return__16 / p[F_MAX]
-    v_max__28, guarded__28 = (p[V_MAX], p[HILL_GUARD])
-    curvature__28, asymptote__28, slope__28 = (p[HILL_CURVATURE], p[HILL_ASYMPTOTE], p[HILL_SLOPE])
-    flag__30 = p[FIXED_OVERLAP]
-    return__30 = flag__30 > 0.5
-    value__31 = p[FIXED_OVERLAP_VALUE]
-    l_opt__32 = p[L_OPT]
-    width__32 = p[FL_WIDTH]
-    lam__32 = l_m__4 / l_opt__32
-    return__32 = where(fabs(lam__32 - 1.0) <= width__32, 1.0 - ipow(lam__32 - 1.0, 2) / ipow(width__32, 2), 0.0)
-    return__29 = where(return__30, value__31, return__32)
-    a__33 = r__4
-    a__33 = fmax(a__33, 1e-12)
-    curv_a__33 = curvature__28 * a__33 ** (-ACTIVATION_EXPONENT)
-    y_raw__33 = force__28 / a__33
-    return__34 = guarded__28 > 0.5
-    if return__34:
-        y__33 = fmin(y_raw__33, return__29 * asymptote__28 * (1.0 - ECCENTRIC_GUARD))
+        return__33 = where(d__33 > 0.0, k0__33 * d__33 * d__33, 0.0)
+    return__32 = return__33
+    return__23 = fmax(value__31 - return__32, 0.0)
+    force__35 = return__23 / p[F_MAX]
+    v_max__35, guarded__35 = (p[V_MAX], p[HILL_GUARD])
+    curvature__35, asymptote__35, slope__35 = (p[HILL_CURVATURE], p[HILL_ASYMPTOTE], p[HILL_SLOPE])
+    flag__37 = p[FIXED_OVERLAP]
+    return__37 = flag__37 > 0.5
+    value__38 = p[FIXED_OVERLAP_VALUE]
+    l_opt__39 = p[L_OPT]
+    width__39 = p[FL_WIDTH]
+    lam__39 = l_m__4 / l_opt__39
+    return__39 = where(fabs(lam__39 - 1.0) <= width__39, 1.0 - ipow(lam__39 - 1.0, 2) / ipow(width__39, 2), 0.0)
+    return__36 = where(return__37, value__38, return__39)
+    a__40 = r__4
+    a__40 = fmax(a__40, 1e-12)
+    curv_a__40 = curvature__35 * a__40 ** (-ACTIVATION_EXPONENT)
+    y_raw__40 = force__35 / a__40
+    return__41 = guarded__35 > 0.5
+    if return__41:
+        y__40 = fmin(y_raw__40, return__36 * asymptote__35 * (1.0 - ECCENTRIC_GUARD))
     else:
-        y__33 = y_raw__33
-    vc__33 = v_max__28 * curvature__28 * (y__33 - return__29) / (y__33 + curv_a__33)
-    safe_iso__33 = where(return__29 > 0.0, return__29, 1.0)
-    ce__33 = v_max__28 * curvature__28 * ipow(safe_iso__33, 2) * ipow(asymptote__28 - 1.0, 2) / (slope__28 * (safe_iso__33 + curv_a__33))
-    gap__33 = safe_iso__33 * asymptote__28 - y__33
-    ecc__33 = ce__33 * (1.0 / where(gap__33 != 0.0, gap__33, 1e-300) - 1.0 / (safe_iso__33 * (asymptote__28 - 1.0)))
-    v__33 = where(vc__33 < 0.0, vc__33, where(y__33 == return__29, 0.0, ecc__33))
-    return__33 = where(return__29 > 0.0, v__33, 0.0)
-    v__28 = return__33
-    return__28 = v__28 * p[L_OPT]
-    return__15 = return__28
+        y__40 = y_raw__40
+    vc__40 = v_max__35 * curvature__35 * (y__40 - return__36) / (y__40 + curv_a__40)
+    safe_iso__40 = where(return__36 > 0.0, return__36, 1.0)
+    ce__40 = v_max__35 * curvature__35 * ipow(safe_iso__40, 2) * ipow(asymptote__35 - 1.0, 2) / (slope__35 * (safe_iso__40 + curv_a__40))
+    gap__40 = safe_iso__40 * asymptote__35 - y__40
+    ecc__40 = ce__40 * (1.0 / where(gap__40 != 0.0, gap__40, 1e-300) - 1.0 / (safe_iso__40 * (asymptote__35 - 1.0)))
+    v__40 = where(vc__40 < 0.0, vc__40, where(y__40 == return__36, 0.0, ecc__40))
+    return__40 = where(return__36 > 0.0, v__40, 0.0)
+    v__35 = return__40
+    return__35 = v__35 * p[L_OPT]
+    return__22 = return__35
+    return__15 = where(return__18, return__19, return__22)
     return__4 = (return__5, return__11, return__15)
     d = return__4
     for i in range(len(d)):
         out[i] = d[i]
-    l_m__35 = x[n_muscle - 1]
-    f_max__35, toe_strain__35, toe_force__35, stiffness__35, shape__35, exp_shape__35 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
-    height__38 = p[PENNATION_H]
-    s__38 = height__38 / l_m__35
-    return__38 = sqrt(fmax(1.0 - s__38 * s__38, MIN_COSINE * MIN_COSINE))
-    return__37 = return__38
-    return__36 = (l_mt - l_m__35 * return__37 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__35 = return__36
-    toe__39 = toe_force__35 / (exp_shape__35 - 1.0) * (exp(shape__35 * fmin(eps__35, toe_strain__35) / toe_strain__35) - 1.0)
-    linear__39 = toe_force__35 + stiffness__35 * (eps__35 - toe_strain__35)
-    return__39 = where(eps__35 <= 0.0, 0.0, where(eps__35 < toe_strain__35, toe__39, linear__39))
-    return__35 = f_max__35 * return__39
-    f_se = return__35
+    l_m__42 = x[n_muscle - 1]
+    f_max__42, toe_strain__42, toe_force__42, stiffness__42, shape__42, exp_shape__42 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__45 = p[PENNATION_H]
+    s__45 = height__45 / l_m__42
+    return__45 = sqrt(fmax(1.0 - s__45 * s__45, MIN_COSINE * MIN_COSINE))
+    return__44 = return__45
+    return__43 = (l_mt - l_m__42 * return__44 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__42 = return__43
+    toe__46 = toe_force__42 / (exp_shape__42 - 1.0) * (exp(shape__42 * fmin(eps__42, toe_strain__42) / toe_strain__42) - 1.0)
+    linear__46 = toe_force__42 + stiffness__42 * (eps__42 - toe_strain__42)
+    return__46 = where(eps__42 <= 0.0, 0.0, where(eps__42 < toe_strain__42, toe__46, linear__46))
+    return__42 = f_max__42 * return__46
+    f_se = return__42
     out[n_muscle] = omega
-    moment_arm__40 = p[MOMENT_ARM]
-    inertia__40 = seg[0]
-    gravity_moment__40 = seg[1]
-    hang_angle__40 = seg[2]
-    return__40 = (-moment_arm__40 * f_se + gravity_moment__40 * sin(hang_angle__40 - angle)) / inertia__40
-    out[n_muscle + 1] = return__40
+    moment_arm__47 = p[MOMENT_ARM]
+    inertia__47 = seg[0]
+    gravity_moment__47 = seg[1]
+    hang_angle__47 = seg[2]
+    return__47 = (-moment_arm__47 * f_se + gravity_moment__47 * sin(hang_angle__47 - angle)) / inertia__47
+    out[n_muscle + 1] = return__47
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
@@ -1639,66 +1905,145 @@ def dopri5_finish_cafac_segment(x0, t_out, segments, smooth, p, inp, rtol, atol,
     for i__25 in range(x_out__25.shape[0]):
         x__26 = x_out__25[i__25]
         l_mt__26 = l_mt__23[i__25]
-        l_m__27 = x__26[_CAFAC_L]
-        f_max__28, toe_strain__28, toe_force__28, stiffness__28, shape__28, exp_shape__28 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__31 = p__25[PENNATION_H]
-        s__31 = height__31 / l_m__27
-        return__31 = sqrt(fmax(1.0 - s__31 * s__31, MIN_COSINE * MIN_COSINE))
-        return__30 = return__31
-        return__29 = (l_mt__26 - l_m__27 * return__30 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__28 = return__29
-        toe__32 = toe_force__28 / (exp_shape__28 - 1.0) * (exp(shape__28 * fmin(eps__28, toe_strain__28) / toe_strain__28) - 1.0)
-        linear__32 = toe_force__28 + stiffness__28 * (eps__28 - toe_strain__28)
-        return__32 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__28, toe__32, linear__32))
-        return__28 = f_max__28 * return__32
-        l_opt__34 = p__25[L_OPT]
-        f_max__34 = p__25[F_MAX]
-        slack__34 = p__25[PE_SLACK]
-        max_length__34 = p__25[PE_MAX]
-        width__34 = p__25[PE_WIDTH]
-        return__35 = f_max__34 / ipow((max_length__34 - slack__34) * l_opt__34, 2)
-        k0__34 = return__35
-        d__34 = l_m__27 - slack__34 * l_opt__34
-        if width__34 > 0.0:
-            w__34 = width__34 * l_opt__34
-            ds__34 = 0.5 * (d__34 + sqrt(d__34 * d__34 + w__34 * w__34))
-            return__34 = k0__34 * ds__34 * ds__34
+        a__28 = x__26[_CAFAC_R]
+        l_state__28 = x__26[_CAFAC_L]
+        along__29, h__29 = (l_mt__26 - p__25[SE_SLACK], p__25[PENNATION_H])
+        flag__30 = p__25[RIGID_TENDON]
+        return__30 = flag__30 > 0.5
+        return__29 = where(return__30, sqrt(along__29 * along__29 + h__29 * h__29), l_state__28)
+        l_m__28 = return__29
+        height__33 = p__25[PENNATION_H]
+        s__33 = height__33 / l_m__28
+        return__33 = sqrt(fmax(1.0 - s__33 * s__33, MIN_COSINE * MIN_COSINE))
+        return__32 = return__33
+        cos_a__31 = return__32
+        height__36 = p__25[PENNATION_H]
+        s__36 = height__36 / l_m__28
+        return__36 = sqrt(fmax(1.0 - s__36 * s__36, MIN_COSINE * MIN_COSINE))
+        return__35 = return__36
+        return__34 = 0.0 * return__35
+        v_n__31 = return__34 / p__25[L_OPT]
+        flag__38 = p__25[FIXED_OVERLAP]
+        return__38 = flag__38 > 0.5
+        value__39 = p__25[FIXED_OVERLAP_VALUE]
+        l_opt__40 = p__25[L_OPT]
+        width__40 = p__25[FL_WIDTH]
+        lam__40 = l_m__28 / l_opt__40
+        return__40 = where(fabs(lam__40 - 1.0) <= width__40, 1.0 - ipow(lam__40 - 1.0, 2) / ipow(width__40, 2), 0.0)
+        return__37 = where(return__38, value__39, return__40)
+        a__41 = a__28
+        v_max__41 = p__25[V_MAX]
+        curvature__41 = p__25[HILL_CURVATURE]
+        asymptote__41 = p__25[HILL_ASYMPTOTE]
+        slope_factor__41 = p__25[HILL_SLOPE]
+        switch_width__41 = p__25[SWITCH_WIDTH]
+        a__41 = fmax(a__41, 1e-12)
+        f_i__41 = fmax(return__37, ISO_FLOOR)
+        curv_a__41 = curvature__41 * a__41 ** (-ACTIVATION_EXPONENT)
+        ce__41 = v_max__41 * curvature__41 * ipow(f_i__41, 2) * ipow(asymptote__41 - 1.0, 2) / (slope_factor__41 * (f_i__41 + curv_a__41))
+        if switch_width__41 > 0.0:
+            v_c__41 = fmin(v_n__31, POLE_MARGIN * v_max__41 * curvature__41)
+            v_e__41 = fmax(v_n__31, -POLE_MARGIN * ce__41 / (f_i__41 * (asymptote__41 - 1.0)))
         else:
-            return__34 = where(d__34 > 0.0, k0__34 * d__34 * d__34, 0.0)
-        return__33 = return__34
-        f_max__37, toe_strain__37, toe_force__37, stiffness__37, shape__37, exp_shape__37 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__40 = p__25[PENNATION_H]
-        s__40 = height__40 / l_m__27
-        return__40 = sqrt(fmax(1.0 - s__40 * s__40, MIN_COSINE * MIN_COSINE))
-        return__39 = return__40
-        return__38 = (l_mt__26 - l_m__27 * return__39 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__37 = return__38
-        toe__41 = toe_force__37 / (exp_shape__37 - 1.0) * (exp(shape__37 * fmin(eps__37, toe_strain__37) / toe_strain__37) - 1.0)
-        linear__41 = toe_force__37 + stiffness__37 * (eps__37 - toe_strain__37)
-        return__41 = where(eps__37 <= 0.0, 0.0, where(eps__37 < toe_strain__37, toe__41, linear__41))
-        return__37 = f_max__37 * return__41
-        height__43 = p__25[PENNATION_H]
-        s__43 = height__43 / l_m__27
-        return__43 = sqrt(fmax(1.0 - s__43 * s__43, MIN_COSINE * MIN_COSINE))
-        return__42 = return__43
-        value__44 = return__37 / return__42
-        l_opt__46 = p__25[L_OPT]
-        f_max__46 = p__25[F_MAX]
-        slack__46 = p__25[PE_SLACK]
-        max_length__46 = p__25[PE_MAX]
-        width__46 = p__25[PE_WIDTH]
-        return__47 = f_max__46 / ipow((max_length__46 - slack__46) * l_opt__46, 2)
-        k0__46 = return__47
-        d__46 = l_m__27 - slack__46 * l_opt__46
-        if width__46 > 0.0:
-            w__46 = width__46 * l_opt__46
-            ds__46 = 0.5 * (d__46 + sqrt(d__46 * d__46 + w__46 * w__46))
-            return__46 = k0__46 * ds__46 * ds__46
+            v_c__41 = fmin(v_n__31, 0.0)
+            v_e__41 = fmax(v_n__31, 0.0)
+        conc__41 = (v_max__41 * curvature__41 * f_i__41 + v_c__41 * curv_a__41) / (v_max__41 * curvature__41 - v_c__41)
+        ecc__41 = f_i__41 * asymptote__41 - 1.0 / (v_e__41 / ce__41 + 1.0 / (f_i__41 * (asymptote__41 - 1.0)))
+        if switch_width__41 > 0.0:
+            return__41 = conc__41 + (ecc__41 - conc__41) * 0.5 * (1.0 + tanh(v_n__31 / (switch_width__41 * curvature__41 * v_max__41)))
         else:
-            return__46 = where(d__46 > 0.0, k0__46 * d__46 * d__46, 0.0)
-        return__45 = return__46
-        return__36 = fmax(value__44 - return__45, 0.0)
-        return__27 = (return__28, return__33, return__36)
+            return__41 = where(v_n__31 < 0.0, conc__41, ecc__41)
+        y__31 = return__41
+        value__42 = p__25[F_MAX]
+        x__43 = fmax(a__28, 1e-12) * y__31
+        if 0.0 > 0.0:
+            return__43 = 0.5 * (x__43 + sqrt(x__43 * x__43 + 0.0 * 0.0))
+        else:
+            return__43 = fmax(x__43, 0.0)
+        f_ce__31 = value__42 * return__43
+        l_opt__45 = p__25[L_OPT]
+        f_max__45 = p__25[F_MAX]
+        slack__45 = p__25[PE_SLACK]
+        max_length__45 = p__25[PE_MAX]
+        width__45 = p__25[PE_WIDTH]
+        return__46 = f_max__45 / ipow((max_length__45 - slack__45) * l_opt__45, 2)
+        k0__45 = return__46
+        d__45 = l_m__28 - slack__45 * l_opt__45
+        if width__45 > 0.0:
+            w__45 = width__45 * l_opt__45
+            ds__45 = 0.5 * (d__45 + sqrt(d__45 * d__45 + w__45 * w__45))
+            return__45 = k0__45 * ds__45 * ds__45
+        else:
+            return__45 = where(d__45 > 0.0, k0__45 * d__45 * d__45, 0.0)
+        return__44 = return__45
+        f_pe__31 = return__44
+        return__31 = ((f_ce__31 + f_pe__31) * cos_a__31, f_pe__31, f_ce__31)
+        f_t__28, f_pe__28, f_ce__28 = return__31
+        flag__47 = p__25[RIGID_TENDON]
+        return__47 = flag__47 > 0.5
+        rigid__28 = return__47
+        f_max__48, toe_strain__48, toe_force__48, stiffness__48, shape__48, exp_shape__48 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__51 = p__25[PENNATION_H]
+        s__51 = height__51 / l_state__28
+        return__51 = sqrt(fmax(1.0 - s__51 * s__51, MIN_COSINE * MIN_COSINE))
+        return__50 = return__51
+        return__49 = (l_mt__26 - l_state__28 * return__50 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__48 = return__49
+        toe__52 = toe_force__48 / (exp_shape__48 - 1.0) * (exp(shape__48 * fmin(eps__48, toe_strain__48) / toe_strain__48) - 1.0)
+        linear__52 = toe_force__48 + stiffness__48 * (eps__48 - toe_strain__48)
+        return__52 = where(eps__48 <= 0.0, 0.0, where(eps__48 < toe_strain__48, toe__52, linear__52))
+        return__48 = f_max__48 * return__52
+        value__53 = where(rigid__28, f_t__28, return__48)
+        l_opt__55 = p__25[L_OPT]
+        f_max__55 = p__25[F_MAX]
+        slack__55 = p__25[PE_SLACK]
+        max_length__55 = p__25[PE_MAX]
+        width__55 = p__25[PE_WIDTH]
+        return__56 = f_max__55 / ipow((max_length__55 - slack__55) * l_opt__55, 2)
+        k0__55 = return__56
+        d__55 = l_state__28 - slack__55 * l_opt__55
+        if width__55 > 0.0:
+            w__55 = width__55 * l_opt__55
+            ds__55 = 0.5 * (d__55 + sqrt(d__55 * d__55 + w__55 * w__55))
+            return__55 = k0__55 * ds__55 * ds__55
+        else:
+            return__55 = where(d__55 > 0.0, k0__55 * d__55 * d__55, 0.0)
+        return__54 = return__55
+        value__57 = where(rigid__28, f_pe__28, return__54)
+        f_max__59, toe_strain__59, toe_force__59, stiffness__59, shape__59, exp_shape__59 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__62 = p__25[PENNATION_H]
+        s__62 = height__62 / l_state__28
+        return__62 = sqrt(fmax(1.0 - s__62 * s__62, MIN_COSINE * MIN_COSINE))
+        return__61 = return__62
+        return__60 = (l_mt__26 - l_state__28 * return__61 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__59 = return__60
+        toe__63 = toe_force__59 / (exp_shape__59 - 1.0) * (exp(shape__59 * fmin(eps__59, toe_strain__59) / toe_strain__59) - 1.0)
+        linear__63 = toe_force__59 + stiffness__59 * (eps__59 - toe_strain__59)
+        return__63 = where(eps__59 <= 0.0, 0.0, where(eps__59 < toe_strain__59, toe__63, linear__63))
+        return__59 = f_max__59 * return__63
+        height__65 = p__25[PENNATION_H]
+        s__65 = height__65 / l_state__28
+        return__65 = sqrt(fmax(1.0 - s__65 * s__65, MIN_COSINE * MIN_COSINE))
+        return__64 = return__65
+        value__66 = return__59 / return__64
+        l_opt__68 = p__25[L_OPT]
+        f_max__68 = p__25[F_MAX]
+        slack__68 = p__25[PE_SLACK]
+        max_length__68 = p__25[PE_MAX]
+        width__68 = p__25[PE_WIDTH]
+        return__69 = f_max__68 / ipow((max_length__68 - slack__68) * l_opt__68, 2)
+        k0__68 = return__69
+        d__68 = l_state__28 - slack__68 * l_opt__68
+        if width__68 > 0.0:
+            w__68 = width__68 * l_opt__68
+            ds__68 = 0.5 * (d__68 + sqrt(d__68 * d__68 + w__68 * w__68))
+            return__68 = k0__68 * ds__68 * ds__68
+        else:
+            return__68 = where(d__68 > 0.0, k0__68 * d__68 * d__68, 0.0)
+        return__67 = return__68
+        return__58 = fmax(value__66 - return__67, 0.0)
+        return__28 = (value__53, value__57, where(rigid__28, f_ce__28, return__58))
+        return__27 = return__28
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -1745,67 +2090,297 @@ def forces_table(x_out, p, l_mt):
     for i__1 in range(x_out__1.shape[0]):
         x__2 = x_out__1[i__1]
         l_mt__2 = l_mt[i__1]
-        l_m__3 = x__2[_CAFAC_L]
-        f_max__4, toe_strain__4, toe_force__4, stiffness__4, shape__4, exp_shape__4 = (p__1[F_MAX], p__1[SE_TOE_STRAIN], p__1[SE_TOE_FORCE], p__1[SE_STIFFNESS], p__1[SE_SHAPE], p__1[SE_EXP_SHAPE])
-        height__7 = p__1[PENNATION_H]
-        s__7 = height__7 / l_m__3
-        return__7 = sqrt(fmax(1.0 - s__7 * s__7, MIN_COSINE * MIN_COSINE))
-        return__6 = return__7
-        return__5 = (l_mt__2 - l_m__3 * return__6 - p__1[SE_SLACK]) / p__1[SE_SLACK]
-        eps__4 = return__5
-        toe__8 = toe_force__4 / (exp_shape__4 - 1.0) * (exp(shape__4 * fmin(eps__4, toe_strain__4) / toe_strain__4) - 1.0)
-        linear__8 = toe_force__4 + stiffness__4 * (eps__4 - toe_strain__4)
-        return__8 = where(eps__4 <= 0.0, 0.0, where(eps__4 < toe_strain__4, toe__8, linear__8))
-        return__4 = f_max__4 * return__8
-        l_opt__10 = p__1[L_OPT]
-        f_max__10 = p__1[F_MAX]
-        slack__10 = p__1[PE_SLACK]
-        max_length__10 = p__1[PE_MAX]
-        width__10 = p__1[PE_WIDTH]
-        return__11 = f_max__10 / ipow((max_length__10 - slack__10) * l_opt__10, 2)
-        k0__10 = return__11
-        d__10 = l_m__3 - slack__10 * l_opt__10
-        if width__10 > 0.0:
-            w__10 = width__10 * l_opt__10
-            ds__10 = 0.5 * (d__10 + sqrt(d__10 * d__10 + w__10 * w__10))
-            return__10 = k0__10 * ds__10 * ds__10
+        a__4 = x__2[_CAFAC_R]
+        l_state__4 = x__2[_CAFAC_L]
+        along__5, h__5 = (l_mt__2 - p__1[SE_SLACK], p__1[PENNATION_H])
+        flag__6 = p__1[RIGID_TENDON]
+        return__6 = flag__6 > 0.5
+        return__5 = where(return__6, sqrt(along__5 * along__5 + h__5 * h__5), l_state__4)
+        l_m__4 = return__5
+        height__9 = p__1[PENNATION_H]
+        s__9 = height__9 / l_m__4
+        return__9 = sqrt(fmax(1.0 - s__9 * s__9, MIN_COSINE * MIN_COSINE))
+        return__8 = return__9
+        cos_a__7 = return__8
+        height__12 = p__1[PENNATION_H]
+        s__12 = height__12 / l_m__4
+        return__12 = sqrt(fmax(1.0 - s__12 * s__12, MIN_COSINE * MIN_COSINE))
+        return__11 = return__12
+        return__10 = 0.0 * return__11
+        v_n__7 = return__10 / p__1[L_OPT]
+        flag__14 = p__1[FIXED_OVERLAP]
+        return__14 = flag__14 > 0.5
+        value__15 = p__1[FIXED_OVERLAP_VALUE]
+        l_opt__16 = p__1[L_OPT]
+        width__16 = p__1[FL_WIDTH]
+        lam__16 = l_m__4 / l_opt__16
+        return__16 = where(fabs(lam__16 - 1.0) <= width__16, 1.0 - ipow(lam__16 - 1.0, 2) / ipow(width__16, 2), 0.0)
+        return__13 = where(return__14, value__15, return__16)
+        a__17 = a__4
+        v_max__17 = p__1[V_MAX]
+        curvature__17 = p__1[HILL_CURVATURE]
+        asymptote__17 = p__1[HILL_ASYMPTOTE]
+        slope_factor__17 = p__1[HILL_SLOPE]
+        switch_width__17 = p__1[SWITCH_WIDTH]
+        a__17 = fmax(a__17, 1e-12)
+        f_i__17 = fmax(return__13, ISO_FLOOR)
+        curv_a__17 = curvature__17 * a__17 ** (-ACTIVATION_EXPONENT)
+        ce__17 = v_max__17 * curvature__17 * ipow(f_i__17, 2) * ipow(asymptote__17 - 1.0, 2) / (slope_factor__17 * (f_i__17 + curv_a__17))
+        if switch_width__17 > 0.0:
+            v_c__17 = fmin(v_n__7, POLE_MARGIN * v_max__17 * curvature__17)
+            v_e__17 = fmax(v_n__7, -POLE_MARGIN * ce__17 / (f_i__17 * (asymptote__17 - 1.0)))
         else:
-            return__10 = where(d__10 > 0.0, k0__10 * d__10 * d__10, 0.0)
-        return__9 = return__10
-        f_max__13, toe_strain__13, toe_force__13, stiffness__13, shape__13, exp_shape__13 = (p__1[F_MAX], p__1[SE_TOE_STRAIN], p__1[SE_TOE_FORCE], p__1[SE_STIFFNESS], p__1[SE_SHAPE], p__1[SE_EXP_SHAPE])
-        height__16 = p__1[PENNATION_H]
-        s__16 = height__16 / l_m__3
-        return__16 = sqrt(fmax(1.0 - s__16 * s__16, MIN_COSINE * MIN_COSINE))
-        return__15 = return__16
-        return__14 = (l_mt__2 - l_m__3 * return__15 - p__1[SE_SLACK]) / p__1[SE_SLACK]
-        eps__13 = return__14
-        toe__17 = toe_force__13 / (exp_shape__13 - 1.0) * (exp(shape__13 * fmin(eps__13, toe_strain__13) / toe_strain__13) - 1.0)
-        linear__17 = toe_force__13 + stiffness__13 * (eps__13 - toe_strain__13)
-        return__17 = where(eps__13 <= 0.0, 0.0, where(eps__13 < toe_strain__13, toe__17, linear__17))
-        return__13 = f_max__13 * return__17
-        height__19 = p__1[PENNATION_H]
-        s__19 = height__19 / l_m__3
-        return__19 = sqrt(fmax(1.0 - s__19 * s__19, MIN_COSINE * MIN_COSINE))
-        return__18 = return__19
-        value__20 = return__13 / return__18
-        l_opt__22 = p__1[L_OPT]
-        f_max__22 = p__1[F_MAX]
-        slack__22 = p__1[PE_SLACK]
-        max_length__22 = p__1[PE_MAX]
-        width__22 = p__1[PE_WIDTH]
-        return__23 = f_max__22 / ipow((max_length__22 - slack__22) * l_opt__22, 2)
-        k0__22 = return__23
-        d__22 = l_m__3 - slack__22 * l_opt__22
-        if width__22 > 0.0:
-            w__22 = width__22 * l_opt__22
-            ds__22 = 0.5 * (d__22 + sqrt(d__22 * d__22 + w__22 * w__22))
-            return__22 = k0__22 * ds__22 * ds__22
+            v_c__17 = fmin(v_n__7, 0.0)
+            v_e__17 = fmax(v_n__7, 0.0)
+        conc__17 = (v_max__17 * curvature__17 * f_i__17 + v_c__17 * curv_a__17) / (v_max__17 * curvature__17 - v_c__17)
+        ecc__17 = f_i__17 * asymptote__17 - 1.0 / (v_e__17 / ce__17 + 1.0 / (f_i__17 * (asymptote__17 - 1.0)))
+        if switch_width__17 > 0.0:
+            return__17 = conc__17 + (ecc__17 - conc__17) * 0.5 * (1.0 + tanh(v_n__7 / (switch_width__17 * curvature__17 * v_max__17)))
         else:
-            return__22 = where(d__22 > 0.0, k0__22 * d__22 * d__22, 0.0)
-        return__21 = return__22
-        return__12 = fmax(value__20 - return__21, 0.0)
-        return__3 = (return__4, return__9, return__12)
+            return__17 = where(v_n__7 < 0.0, conc__17, ecc__17)
+        y__7 = return__17
+        value__18 = p__1[F_MAX]
+        x__19 = fmax(a__4, 1e-12) * y__7
+        if 0.0 > 0.0:
+            return__19 = 0.5 * (x__19 + sqrt(x__19 * x__19 + 0.0 * 0.0))
+        else:
+            return__19 = fmax(x__19, 0.0)
+        f_ce__7 = value__18 * return__19
+        l_opt__21 = p__1[L_OPT]
+        f_max__21 = p__1[F_MAX]
+        slack__21 = p__1[PE_SLACK]
+        max_length__21 = p__1[PE_MAX]
+        width__21 = p__1[PE_WIDTH]
+        return__22 = f_max__21 / ipow((max_length__21 - slack__21) * l_opt__21, 2)
+        k0__21 = return__22
+        d__21 = l_m__4 - slack__21 * l_opt__21
+        if width__21 > 0.0:
+            w__21 = width__21 * l_opt__21
+            ds__21 = 0.5 * (d__21 + sqrt(d__21 * d__21 + w__21 * w__21))
+            return__21 = k0__21 * ds__21 * ds__21
+        else:
+            return__21 = where(d__21 > 0.0, k0__21 * d__21 * d__21, 0.0)
+        return__20 = return__21
+        f_pe__7 = return__20
+        return__7 = ((f_ce__7 + f_pe__7) * cos_a__7, f_pe__7, f_ce__7)
+        f_t__4, f_pe__4, f_ce__4 = return__7
+        flag__23 = p__1[RIGID_TENDON]
+        return__23 = flag__23 > 0.5
+        rigid__4 = return__23
+        f_max__24, toe_strain__24, toe_force__24, stiffness__24, shape__24, exp_shape__24 = (p__1[F_MAX], p__1[SE_TOE_STRAIN], p__1[SE_TOE_FORCE], p__1[SE_STIFFNESS], p__1[SE_SHAPE], p__1[SE_EXP_SHAPE])
+        height__27 = p__1[PENNATION_H]
+        s__27 = height__27 / l_state__4
+        return__27 = sqrt(fmax(1.0 - s__27 * s__27, MIN_COSINE * MIN_COSINE))
+        return__26 = return__27
+        return__25 = (l_mt__2 - l_state__4 * return__26 - p__1[SE_SLACK]) / p__1[SE_SLACK]
+        eps__24 = return__25
+        toe__28 = toe_force__24 / (exp_shape__24 - 1.0) * (exp(shape__24 * fmin(eps__24, toe_strain__24) / toe_strain__24) - 1.0)
+        linear__28 = toe_force__24 + stiffness__24 * (eps__24 - toe_strain__24)
+        return__28 = where(eps__24 <= 0.0, 0.0, where(eps__24 < toe_strain__24, toe__28, linear__28))
+        return__24 = f_max__24 * return__28
+        value__29 = where(rigid__4, f_t__4, return__24)
+        l_opt__31 = p__1[L_OPT]
+        f_max__31 = p__1[F_MAX]
+        slack__31 = p__1[PE_SLACK]
+        max_length__31 = p__1[PE_MAX]
+        width__31 = p__1[PE_WIDTH]
+        return__32 = f_max__31 / ipow((max_length__31 - slack__31) * l_opt__31, 2)
+        k0__31 = return__32
+        d__31 = l_state__4 - slack__31 * l_opt__31
+        if width__31 > 0.0:
+            w__31 = width__31 * l_opt__31
+            ds__31 = 0.5 * (d__31 + sqrt(d__31 * d__31 + w__31 * w__31))
+            return__31 = k0__31 * ds__31 * ds__31
+        else:
+            return__31 = where(d__31 > 0.0, k0__31 * d__31 * d__31, 0.0)
+        return__30 = return__31
+        value__33 = where(rigid__4, f_pe__4, return__30)
+        f_max__35, toe_strain__35, toe_force__35, stiffness__35, shape__35, exp_shape__35 = (p__1[F_MAX], p__1[SE_TOE_STRAIN], p__1[SE_TOE_FORCE], p__1[SE_STIFFNESS], p__1[SE_SHAPE], p__1[SE_EXP_SHAPE])
+        height__38 = p__1[PENNATION_H]
+        s__38 = height__38 / l_state__4
+        return__38 = sqrt(fmax(1.0 - s__38 * s__38, MIN_COSINE * MIN_COSINE))
+        return__37 = return__38
+        return__36 = (l_mt__2 - l_state__4 * return__37 - p__1[SE_SLACK]) / p__1[SE_SLACK]
+        eps__35 = return__36
+        toe__39 = toe_force__35 / (exp_shape__35 - 1.0) * (exp(shape__35 * fmin(eps__35, toe_strain__35) / toe_strain__35) - 1.0)
+        linear__39 = toe_force__35 + stiffness__35 * (eps__35 - toe_strain__35)
+        return__39 = where(eps__35 <= 0.0, 0.0, where(eps__35 < toe_strain__35, toe__39, linear__39))
+        return__35 = f_max__35 * return__39
+        height__41 = p__1[PENNATION_H]
+        s__41 = height__41 / l_state__4
+        return__41 = sqrt(fmax(1.0 - s__41 * s__41, MIN_COSINE * MIN_COSINE))
+        return__40 = return__41
+        value__42 = return__35 / return__40
+        l_opt__44 = p__1[L_OPT]
+        f_max__44 = p__1[F_MAX]
+        slack__44 = p__1[PE_SLACK]
+        max_length__44 = p__1[PE_MAX]
+        width__44 = p__1[PE_WIDTH]
+        return__45 = f_max__44 / ipow((max_length__44 - slack__44) * l_opt__44, 2)
+        k0__44 = return__45
+        d__44 = l_state__4 - slack__44 * l_opt__44
+        if width__44 > 0.0:
+            w__44 = width__44 * l_opt__44
+            ds__44 = 0.5 * (d__44 + sqrt(d__44 * d__44 + w__44 * w__44))
+            return__44 = k0__44 * ds__44 * ds__44
+        else:
+            return__44 = where(d__44 > 0.0, k0__44 * d__44 * d__44, 0.0)
+        return__43 = return__44
+        return__34 = fmax(value__42 - return__43, 0.0)
+        return__4 = (value__29, value__33, where(rigid__4, f_ce__4, return__34))
+        return__3 = return__4
         return__2 = return__3
         f__1 = return__2
         out[i__1, 0], out[i__1, 1], out[i__1, 2] = (f__1[0], f__1[1], f__1[2])
+    return out
+
+
+@_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
+def velocity_forces_table(x_out, p, l_mt, v_mt):
+    out = empty((x_out.shape[0], 3))
+    for i in range(x_out.shape[0]):
+        x__1 = x_out[i]
+        l_mt__1 = l_mt[i]
+        v_mt__1 = v_mt[i]
+        a__2 = x__1[_CAFAC_R]
+        l_state__2 = x__1[_CAFAC_L]
+        along__3, h__3 = (l_mt__1 - p[SE_SLACK], p[PENNATION_H])
+        flag__4 = p[RIGID_TENDON]
+        return__4 = flag__4 > 0.5
+        return__3 = where(return__4, sqrt(along__3 * along__3 + h__3 * h__3), l_state__2)
+        l_m__2 = return__3
+        height__7 = p[PENNATION_H]
+        s__7 = height__7 / l_m__2
+        return__7 = sqrt(fmax(1.0 - s__7 * s__7, MIN_COSINE * MIN_COSINE))
+        return__6 = return__7
+        cos_a__5 = return__6
+        height__10 = p[PENNATION_H]
+        s__10 = height__10 / l_m__2
+        return__10 = sqrt(fmax(1.0 - s__10 * s__10, MIN_COSINE * MIN_COSINE))
+        return__9 = return__10
+        return__8 = v_mt__1 * return__9
+        v_n__5 = return__8 / p[L_OPT]
+        flag__12 = p[FIXED_OVERLAP]
+        return__12 = flag__12 > 0.5
+        value__13 = p[FIXED_OVERLAP_VALUE]
+        l_opt__14 = p[L_OPT]
+        width__14 = p[FL_WIDTH]
+        lam__14 = l_m__2 / l_opt__14
+        return__14 = where(fabs(lam__14 - 1.0) <= width__14, 1.0 - ipow(lam__14 - 1.0, 2) / ipow(width__14, 2), 0.0)
+        return__11 = where(return__12, value__13, return__14)
+        a__15 = a__2
+        v_max__15 = p[V_MAX]
+        curvature__15 = p[HILL_CURVATURE]
+        asymptote__15 = p[HILL_ASYMPTOTE]
+        slope_factor__15 = p[HILL_SLOPE]
+        switch_width__15 = p[SWITCH_WIDTH]
+        a__15 = fmax(a__15, 1e-12)
+        f_i__15 = fmax(return__11, ISO_FLOOR)
+        curv_a__15 = curvature__15 * a__15 ** (-ACTIVATION_EXPONENT)
+        ce__15 = v_max__15 * curvature__15 * ipow(f_i__15, 2) * ipow(asymptote__15 - 1.0, 2) / (slope_factor__15 * (f_i__15 + curv_a__15))
+        if switch_width__15 > 0.0:
+            v_c__15 = fmin(v_n__5, POLE_MARGIN * v_max__15 * curvature__15)
+            v_e__15 = fmax(v_n__5, -POLE_MARGIN * ce__15 / (f_i__15 * (asymptote__15 - 1.0)))
+        else:
+            v_c__15 = fmin(v_n__5, 0.0)
+            v_e__15 = fmax(v_n__5, 0.0)
+        conc__15 = (v_max__15 * curvature__15 * f_i__15 + v_c__15 * curv_a__15) / (v_max__15 * curvature__15 - v_c__15)
+        ecc__15 = f_i__15 * asymptote__15 - 1.0 / (v_e__15 / ce__15 + 1.0 / (f_i__15 * (asymptote__15 - 1.0)))
+        if switch_width__15 > 0.0:
+            return__15 = conc__15 + (ecc__15 - conc__15) * 0.5 * (1.0 + tanh(v_n__5 / (switch_width__15 * curvature__15 * v_max__15)))
+        else:
+            return__15 = where(v_n__5 < 0.0, conc__15, ecc__15)
+        y__5 = return__15
+        value__16 = p[F_MAX]
+        x__17 = fmax(a__2, 1e-12) * y__5
+        if 0.0 > 0.0:
+            return__17 = 0.5 * (x__17 + sqrt(x__17 * x__17 + 0.0 * 0.0))
+        else:
+            return__17 = fmax(x__17, 0.0)
+        f_ce__5 = value__16 * return__17
+        l_opt__19 = p[L_OPT]
+        f_max__19 = p[F_MAX]
+        slack__19 = p[PE_SLACK]
+        max_length__19 = p[PE_MAX]
+        width__19 = p[PE_WIDTH]
+        return__20 = f_max__19 / ipow((max_length__19 - slack__19) * l_opt__19, 2)
+        k0__19 = return__20
+        d__19 = l_m__2 - slack__19 * l_opt__19
+        if width__19 > 0.0:
+            w__19 = width__19 * l_opt__19
+            ds__19 = 0.5 * (d__19 + sqrt(d__19 * d__19 + w__19 * w__19))
+            return__19 = k0__19 * ds__19 * ds__19
+        else:
+            return__19 = where(d__19 > 0.0, k0__19 * d__19 * d__19, 0.0)
+        return__18 = return__19
+        f_pe__5 = return__18
+        return__5 = ((f_ce__5 + f_pe__5) * cos_a__5, f_pe__5, f_ce__5)
+        f_t__2, f_pe__2, f_ce__2 = return__5
+        flag__21 = p[RIGID_TENDON]
+        return__21 = flag__21 > 0.5
+        rigid__2 = return__21
+        f_max__22, toe_strain__22, toe_force__22, stiffness__22, shape__22, exp_shape__22 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+        height__25 = p[PENNATION_H]
+        s__25 = height__25 / l_state__2
+        return__25 = sqrt(fmax(1.0 - s__25 * s__25, MIN_COSINE * MIN_COSINE))
+        return__24 = return__25
+        return__23 = (l_mt__1 - l_state__2 * return__24 - p[SE_SLACK]) / p[SE_SLACK]
+        eps__22 = return__23
+        toe__26 = toe_force__22 / (exp_shape__22 - 1.0) * (exp(shape__22 * fmin(eps__22, toe_strain__22) / toe_strain__22) - 1.0)
+        linear__26 = toe_force__22 + stiffness__22 * (eps__22 - toe_strain__22)
+        return__26 = where(eps__22 <= 0.0, 0.0, where(eps__22 < toe_strain__22, toe__26, linear__26))
+        return__22 = f_max__22 * return__26
+        value__27 = where(rigid__2, f_t__2, return__22)
+        l_opt__29 = p[L_OPT]
+        f_max__29 = p[F_MAX]
+        slack__29 = p[PE_SLACK]
+        max_length__29 = p[PE_MAX]
+        width__29 = p[PE_WIDTH]
+        return__30 = f_max__29 / ipow((max_length__29 - slack__29) * l_opt__29, 2)
+        k0__29 = return__30
+        d__29 = l_state__2 - slack__29 * l_opt__29
+        if width__29 > 0.0:
+            w__29 = width__29 * l_opt__29
+            ds__29 = 0.5 * (d__29 + sqrt(d__29 * d__29 + w__29 * w__29))
+            return__29 = k0__29 * ds__29 * ds__29
+        else:
+            return__29 = where(d__29 > 0.0, k0__29 * d__29 * d__29, 0.0)
+        return__28 = return__29
+        value__31 = where(rigid__2, f_pe__2, return__28)
+        f_max__33, toe_strain__33, toe_force__33, stiffness__33, shape__33, exp_shape__33 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+        height__36 = p[PENNATION_H]
+        s__36 = height__36 / l_state__2
+        return__36 = sqrt(fmax(1.0 - s__36 * s__36, MIN_COSINE * MIN_COSINE))
+        return__35 = return__36
+        return__34 = (l_mt__1 - l_state__2 * return__35 - p[SE_SLACK]) / p[SE_SLACK]
+        eps__33 = return__34
+        toe__37 = toe_force__33 / (exp_shape__33 - 1.0) * (exp(shape__33 * fmin(eps__33, toe_strain__33) / toe_strain__33) - 1.0)
+        linear__37 = toe_force__33 + stiffness__33 * (eps__33 - toe_strain__33)
+        return__37 = where(eps__33 <= 0.0, 0.0, where(eps__33 < toe_strain__33, toe__37, linear__37))
+        return__33 = f_max__33 * return__37
+        height__39 = p[PENNATION_H]
+        s__39 = height__39 / l_state__2
+        return__39 = sqrt(fmax(1.0 - s__39 * s__39, MIN_COSINE * MIN_COSINE))
+        return__38 = return__39
+        value__40 = return__33 / return__38
+        l_opt__42 = p[L_OPT]
+        f_max__42 = p[F_MAX]
+        slack__42 = p[PE_SLACK]
+        max_length__42 = p[PE_MAX]
+        width__42 = p[PE_WIDTH]
+        return__43 = f_max__42 / ipow((max_length__42 - slack__42) * l_opt__42, 2)
+        k0__42 = return__43
+        d__42 = l_state__2 - slack__42 * l_opt__42
+        if width__42 > 0.0:
+            w__42 = width__42 * l_opt__42
+            ds__42 = 0.5 * (d__42 + sqrt(d__42 * d__42 + w__42 * w__42))
+            return__42 = k0__42 * ds__42 * ds__42
+        else:
+            return__42 = where(d__42 > 0.0, k0__42 * d__42 * d__42, 0.0)
+        return__41 = return__42
+        return__32 = fmax(value__40 - return__41, 0.0)
+        return__2 = (value__27, value__31, where(rigid__2, f_ce__2, return__32))
+        return__1 = return__2
+        f = return__1
+        out[i, 0], out[i, 1], out[i, 2] = (f[0], f[1], f[2])
     return out

@@ -33,7 +33,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'engines/dopri.py': 'db61a4d4bedbf45d',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
     'engines/kernel_io.py': '62f226ac8d0d3090',
-    'engines/kernel_specs.py': '74fba935a1a86878',
+    'engines/kernel_specs.py': 'b925187518475d1f',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/bezier.py': '14ebdd2e79caa5e5',
     'equations/compatibility.py': '42ac115ccb4c64e7',
@@ -43,13 +43,13 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'c015f66f789e0266',
-    'models/own_curves.py': '752d9da85205a55c',
-    'models/stages.py': 'a581580b27960eea',
+    'models/own_curves.py': 'ece82570f0cf654c',
+    'models/stages.py': 'f8eb504d9652fb88',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)
-ACTIVE_SHAPE = 38
-AFL = 42
+ACTIVE_SHAPE = 39
+AFL = 43
 B11 = 0.8150671134243542
 B12 = 0.433004984392647
 B13 = 0.1
@@ -65,8 +65,8 @@ B43 = 0.0
 BEZIER = 0.0
 BISECTIONS = 3
 F1 = 17
-FAMILY = 37
-FPE = 108
+FAMILY = 38
+FPE = 109
 F_MAX = 0
 G1 = 18
 G2 = 19
@@ -83,15 +83,16 @@ MU = 16
 NOT_FINITE = 2
 NO_TENDON = 28
 OK = 0
-PASSIVE_SHAPE = 40
+PASSIVE_SHAPE = 41
 PASSIVE_SHAPE_g1 = 4.0
-PASSIVE_STRAIN = 39
+PASSIVE_STRAIN = 40
 PENNATION_H = 34
 Q0_FLOOR = 1e-06
 Q1_MAX = 25
 RELAX_GAP = 1e-14
 RELAX_STABLE = 3.0
 RELAX_STEP = 1.0
+RIGID_TENDON = 37
 SE_EXP_SHAPE = 36
 SE_SHAPE = 14
 SE_SLACK = 10
@@ -109,10 +110,10 @@ TAU_FAC = 23
 TENDON_C1 = 0.2
 TENDON_C2 = 1.0
 TENDON_C3 = 0.2
-TENDON_SHAPE = 41
+TENDON_SHAPE = 42
 TENDON_TOE_FORCE = 0.33
 TENDON_TOE_SHAPE = 3.0
-TFL = 138
+TFL = 139
 THELEN = 1.0
 TOO_MANY_STEPS = 3
 U_MIN = 7
@@ -684,38 +685,40 @@ def system_own_cafaxc_rhs(t, t_lo, x, p, inp, out):
     numerator__28, stiffness__28 = return__35
     return__28 = (psi0__28, psi1__28, psi2__28, numerator__28, stiffness__28)
     psi0__27, psi1__27, psi2__27, numerator__27, stiffness__27 = return__28
-    v_n__27 = numerator__27 / stiffness__27
-    return__36 = no_tendon__27 > 0.5
-    v_n__27 = where(return__36, v_mt / l_opt__27, v_n__27)
-    w__37 = v_n__27 / gamma__27
-    return__37 = (psi0__27, psi1__27 + w__37 * q0__5, psi2__27 + 2.0 * w__37 * q1__5)
-    dq0__27, dq1__27, dq2__27 = return__37
+    flag__36 = p[RIGID_TENDON]
+    return__36 = flag__36 > 0.5
+    v_n__27 = where(return__36, v_mt * cos_a__5 / l_opt__27, numerator__27 / stiffness__27)
+    return__37 = no_tendon__27 > 0.5
+    v_n__27 = where(return__37, v_mt / l_opt__27, v_n__27)
+    w__38 = v_n__27 / gamma__27
+    return__38 = (psi0__27, psi1__27 + w__38 * q0__5, psi2__27 + 2.0 * w__38 * q1__5)
+    dq0__27, dq1__27, dq2__27 = return__38
     return__27 = (dq0__27, dq1__27, dq2__27, v_n__27 * l_opt__27)
     dq0__5, dq1__5, dq2__5, dl__5 = return__27
-    u_min__38, tau_act__38, tau_deact__38, width__38, maximal__38 = (p[U_MIN], p[TAU_ACT], p[TAU_DEACT], p[SWITCH_WIDTH], p[MAXIMAL])
-    return__39 = fmax(u, u_min__38)
-    value__41 = return__39 - c__5
-    diff__42 = return__39 - c__5
-    if width__38 > 0.0:
-        return__42 = tau_deact__38 + (tau_act__38 - tau_deact__38) * 0.5 * (1.0 + tanh(diff__42 / width__38))
+    u_min__39, tau_act__39, tau_deact__39, width__39, maximal__39 = (p[U_MIN], p[TAU_ACT], p[TAU_DEACT], p[SWITCH_WIDTH], p[MAXIMAL])
+    return__40 = fmax(u, u_min__39)
+    value__42 = return__40 - c__5
+    diff__43 = return__40 - c__5
+    if width__39 > 0.0:
+        return__43 = tau_deact__39 + (tau_act__39 - tau_deact__39) * 0.5 * (1.0 + tanh(diff__43 / width__39))
     else:
-        return__42 = where(diff__42 > 0.0, tau_act__38, tau_deact__38)
-    return__40 = value__41 / return__42
-    rate__38 = return__40
-    return__43 = maximal__38 > 0.5
-    return__38 = where(return__43, 0.0, rate__38)
-    tau_rise__45 = p[TAU_FAC]
-    tau_fall__45 = p[TAU_DEF]
-    switch_width__45 = p[SWITCH_WIDTH]
-    value__46 = c__5 - r__5
-    diff__47 = c__5 - r__5
-    if switch_width__45 > 0.0:
-        return__47 = tau_fall__45 + (tau_rise__45 - tau_fall__45) * 0.5 * (1.0 + tanh(diff__47 / switch_width__45))
+        return__43 = where(diff__43 > 0.0, tau_act__39, tau_deact__39)
+    return__41 = value__42 / return__43
+    rate__39 = return__41
+    return__44 = maximal__39 > 0.5
+    return__39 = where(return__44, 0.0, rate__39)
+    tau_rise__46 = p[TAU_FAC]
+    tau_fall__46 = p[TAU_DEF]
+    switch_width__46 = p[SWITCH_WIDTH]
+    value__47 = c__5 - r__5
+    diff__48 = c__5 - r__5
+    if switch_width__46 > 0.0:
+        return__48 = tau_fall__46 + (tau_rise__46 - tau_fall__46) * 0.5 * (1.0 + tanh(diff__48 / switch_width__46))
     else:
-        return__47 = where(diff__47 > 0.0, tau_rise__45, tau_fall__45)
-    return__45 = value__46 / return__47
-    return__44 = return__45
-    return__5 = (return__38, return__44, dq0__5, dq1__5, dq2__5, dl__5)
+        return__48 = where(diff__48 > 0.0, tau_rise__46, tau_fall__46)
+    return__46 = value__47 / return__48
+    return__45 = return__46
+    return__5 = (return__39, return__45, dq0__5, dq1__5, dq2__5, dl__5)
     d = return__5
     for i in range(len(d)):
         out[i] = d[i]
@@ -1641,61 +1644,63 @@ def segment_system_own_cafaxc_rhs(t, t_lo, x, p, inp, out):
     numerator__27, stiffness__27 = return__34
     return__27 = (psi0__27, psi1__27, psi2__27, numerator__27, stiffness__27)
     psi0__26, psi1__26, psi2__26, numerator__26, stiffness__26 = return__27
-    v_n__26 = numerator__26 / stiffness__26
-    return__35 = no_tendon__26 > 0.5
-    v_n__26 = where(return__35, v_mt / l_opt__26, v_n__26)
-    w__36 = v_n__26 / gamma__26
-    return__36 = (psi0__26, psi1__26 + w__36 * q0__4, psi2__26 + 2.0 * w__36 * q1__4)
-    dq0__26, dq1__26, dq2__26 = return__36
+    flag__35 = p[RIGID_TENDON]
+    return__35 = flag__35 > 0.5
+    v_n__26 = where(return__35, v_mt * cos_a__4 / l_opt__26, numerator__26 / stiffness__26)
+    return__36 = no_tendon__26 > 0.5
+    v_n__26 = where(return__36, v_mt / l_opt__26, v_n__26)
+    w__37 = v_n__26 / gamma__26
+    return__37 = (psi0__26, psi1__26 + w__37 * q0__4, psi2__26 + 2.0 * w__37 * q1__4)
+    dq0__26, dq1__26, dq2__26 = return__37
     return__26 = (dq0__26, dq1__26, dq2__26, v_n__26 * l_opt__26)
     dq0__4, dq1__4, dq2__4, dl__4 = return__26
-    u_min__37, tau_act__37, tau_deact__37, width__37, maximal__37 = (p[U_MIN], p[TAU_ACT], p[TAU_DEACT], p[SWITCH_WIDTH], p[MAXIMAL])
-    return__38 = fmax(u, u_min__37)
-    value__40 = return__38 - c__4
-    diff__41 = return__38 - c__4
-    if width__37 > 0.0:
-        return__41 = tau_deact__37 + (tau_act__37 - tau_deact__37) * 0.5 * (1.0 + tanh(diff__41 / width__37))
+    u_min__38, tau_act__38, tau_deact__38, width__38, maximal__38 = (p[U_MIN], p[TAU_ACT], p[TAU_DEACT], p[SWITCH_WIDTH], p[MAXIMAL])
+    return__39 = fmax(u, u_min__38)
+    value__41 = return__39 - c__4
+    diff__42 = return__39 - c__4
+    if width__38 > 0.0:
+        return__42 = tau_deact__38 + (tau_act__38 - tau_deact__38) * 0.5 * (1.0 + tanh(diff__42 / width__38))
     else:
-        return__41 = where(diff__41 > 0.0, tau_act__37, tau_deact__37)
-    return__39 = value__40 / return__41
-    rate__37 = return__39
-    return__42 = maximal__37 > 0.5
-    return__37 = where(return__42, 0.0, rate__37)
-    tau_rise__44 = p[TAU_FAC]
-    tau_fall__44 = p[TAU_DEF]
-    switch_width__44 = p[SWITCH_WIDTH]
-    value__45 = c__4 - r__4
-    diff__46 = c__4 - r__4
-    if switch_width__44 > 0.0:
-        return__46 = tau_fall__44 + (tau_rise__44 - tau_fall__44) * 0.5 * (1.0 + tanh(diff__46 / switch_width__44))
+        return__42 = where(diff__42 > 0.0, tau_act__38, tau_deact__38)
+    return__40 = value__41 / return__42
+    rate__38 = return__40
+    return__43 = maximal__38 > 0.5
+    return__38 = where(return__43, 0.0, rate__38)
+    tau_rise__45 = p[TAU_FAC]
+    tau_fall__45 = p[TAU_DEF]
+    switch_width__45 = p[SWITCH_WIDTH]
+    value__46 = c__4 - r__4
+    diff__47 = c__4 - r__4
+    if switch_width__45 > 0.0:
+        return__47 = tau_fall__45 + (tau_rise__45 - tau_fall__45) * 0.5 * (1.0 + tanh(diff__47 / switch_width__45))
     else:
-        return__46 = where(diff__46 > 0.0, tau_rise__44, tau_fall__44)
-    return__44 = value__45 / return__46
-    return__43 = return__44
-    return__4 = (return__37, return__43, dq0__4, dq1__4, dq2__4, dl__4)
+        return__47 = where(diff__47 > 0.0, tau_rise__45, tau_fall__45)
+    return__45 = value__46 / return__47
+    return__44 = return__45
+    return__4 = (return__38, return__44, dq0__4, dq1__4, dq2__4, dl__4)
     d = return__4
     for i in range(len(d)):
         out[i] = d[i]
-    l_m__47 = x[n_muscle - 1]
-    f_max__47, toe_strain__47, toe_force__47, stiffness__47, shape__47, exp_shape__47 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
-    height__50 = p[PENNATION_H]
-    s__50 = height__50 / l_m__47
-    return__50 = sqrt(fmax(1.0 - s__50 * s__50, MIN_COSINE * MIN_COSINE))
-    return__49 = return__50
-    return__48 = (l_mt - l_m__47 * return__49 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__47 = return__48
-    toe__51 = toe_force__47 / (exp_shape__47 - 1.0) * (exp(shape__47 * fmin(eps__47, toe_strain__47) / toe_strain__47) - 1.0)
-    linear__51 = toe_force__47 + stiffness__47 * (eps__47 - toe_strain__47)
-    return__51 = where(eps__47 <= 0.0, 0.0, where(eps__47 < toe_strain__47, toe__51, linear__51))
-    return__47 = f_max__47 * return__51
-    f_se = return__47
+    l_m__48 = x[n_muscle - 1]
+    f_max__48, toe_strain__48, toe_force__48, stiffness__48, shape__48, exp_shape__48 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__51 = p[PENNATION_H]
+    s__51 = height__51 / l_m__48
+    return__51 = sqrt(fmax(1.0 - s__51 * s__51, MIN_COSINE * MIN_COSINE))
+    return__50 = return__51
+    return__49 = (l_mt - l_m__48 * return__50 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__48 = return__49
+    toe__52 = toe_force__48 / (exp_shape__48 - 1.0) * (exp(shape__48 * fmin(eps__48, toe_strain__48) / toe_strain__48) - 1.0)
+    linear__52 = toe_force__48 + stiffness__48 * (eps__48 - toe_strain__48)
+    return__52 = where(eps__48 <= 0.0, 0.0, where(eps__48 < toe_strain__48, toe__52, linear__52))
+    return__48 = f_max__48 * return__52
+    f_se = return__48
     out[n_muscle] = omega
-    moment_arm__52 = p[MOMENT_ARM]
-    inertia__52 = seg[0]
-    gravity_moment__52 = seg[1]
-    hang_angle__52 = seg[2]
-    return__52 = (-moment_arm__52 * f_se + gravity_moment__52 * sin(hang_angle__52 - angle)) / inertia__52
-    out[n_muscle + 1] = return__52
+    moment_arm__53 = p[MOMENT_ARM]
+    inertia__53 = seg[0]
+    gravity_moment__53 = seg[1]
+    hang_angle__53 = seg[2]
+    return__53 = (-moment_arm__53 * f_se + gravity_moment__53 * sin(hang_angle__53 - angle)) / inertia__53
+    out[n_muscle + 1] = return__53
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')

@@ -32,14 +32,14 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'engines/dopri.py': 'db61a4d4bedbf45d',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
     'engines/kernel_io.py': '62f226ac8d0d3090',
-    'engines/kernel_specs.py': '74fba935a1a86878',
+    'engines/kernel_specs.py': 'b925187518475d1f',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/elements.py': '280df46dd6b4e2cc',
     'equations/hill.py': '7b8dae89ca682e49',
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
-    'models/catalog.py': 'caac419be6409e0d',
-    'models/stages.py': 'a581580b27960eea',
+    'models/catalog.py': 'b5f8c4952c8d9593',
+    'models/stages.py': 'f8eb504d9652fb88',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)
@@ -53,6 +53,7 @@ HILL_ASYMPTOTE = 5
 HILL_CURVATURE = 4
 HILL_GUARD = 30
 HILL_SLOPE = 6
+ISO_FLOOR = 1e-09
 L_MT0 = 32
 L_OPT = 1
 MAXIMAL = 29
@@ -64,9 +65,11 @@ PENNATION_H = 34
 PE_MAX = 9
 PE_SLACK = 8
 PE_WIDTH = 35
+POLE_MARGIN = 0.9
 RELAX_GAP = 1e-14
 RELAX_STABLE = 3.0
 RELAX_STEP = 1.0
+RIGID_TENDON = 37
 SE_EXP_SHAPE = 36
 SE_SHAPE = 14
 SE_SLACK = 10
@@ -349,66 +352,145 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
     for i__25 in range(x_out__25.shape[0]):
         x__26 = x_out__25[i__25]
         l_mt__26 = l_mt__23[i__25]
-        l_m__27 = x__26[_HILL_L]
-        f_max__28, toe_strain__28, toe_force__28, stiffness__28, shape__28, exp_shape__28 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__31 = p__25[PENNATION_H]
-        s__31 = height__31 / l_m__27
-        return__31 = sqrt(fmax(1.0 - s__31 * s__31, MIN_COSINE * MIN_COSINE))
-        return__30 = return__31
-        return__29 = (l_mt__26 - l_m__27 * return__30 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__28 = return__29
-        toe__32 = toe_force__28 / (exp_shape__28 - 1.0) * (exp(shape__28 * fmin(eps__28, toe_strain__28) / toe_strain__28) - 1.0)
-        linear__32 = toe_force__28 + stiffness__28 * (eps__28 - toe_strain__28)
-        return__32 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__28, toe__32, linear__32))
-        return__28 = f_max__28 * return__32
-        l_opt__34 = p__25[L_OPT]
-        f_max__34 = p__25[F_MAX]
-        slack__34 = p__25[PE_SLACK]
-        max_length__34 = p__25[PE_MAX]
-        width__34 = p__25[PE_WIDTH]
-        return__35 = f_max__34 / ipow((max_length__34 - slack__34) * l_opt__34, 2)
-        k0__34 = return__35
-        d__34 = l_m__27 - slack__34 * l_opt__34
-        if width__34 > 0.0:
-            w__34 = width__34 * l_opt__34
-            ds__34 = 0.5 * (d__34 + sqrt(d__34 * d__34 + w__34 * w__34))
-            return__34 = k0__34 * ds__34 * ds__34
+        a__28 = x__26[_HILL_A]
+        l_state__28 = x__26[_HILL_L]
+        along__29, h__29 = (l_mt__26 - p__25[SE_SLACK], p__25[PENNATION_H])
+        flag__30 = p__25[RIGID_TENDON]
+        return__30 = flag__30 > 0.5
+        return__29 = where(return__30, sqrt(along__29 * along__29 + h__29 * h__29), l_state__28)
+        l_m__28 = return__29
+        height__33 = p__25[PENNATION_H]
+        s__33 = height__33 / l_m__28
+        return__33 = sqrt(fmax(1.0 - s__33 * s__33, MIN_COSINE * MIN_COSINE))
+        return__32 = return__33
+        cos_a__31 = return__32
+        height__36 = p__25[PENNATION_H]
+        s__36 = height__36 / l_m__28
+        return__36 = sqrt(fmax(1.0 - s__36 * s__36, MIN_COSINE * MIN_COSINE))
+        return__35 = return__36
+        return__34 = 0.0 * return__35
+        v_n__31 = return__34 / p__25[L_OPT]
+        flag__38 = p__25[FIXED_OVERLAP]
+        return__38 = flag__38 > 0.5
+        value__39 = p__25[FIXED_OVERLAP_VALUE]
+        l_opt__40 = p__25[L_OPT]
+        width__40 = p__25[FL_WIDTH]
+        lam__40 = l_m__28 / l_opt__40
+        return__40 = where(fabs(lam__40 - 1.0) <= width__40, 1.0 - ipow(lam__40 - 1.0, 2) / ipow(width__40, 2), 0.0)
+        return__37 = where(return__38, value__39, return__40)
+        a__41 = a__28
+        v_max__41 = p__25[V_MAX]
+        curvature__41 = p__25[HILL_CURVATURE]
+        asymptote__41 = p__25[HILL_ASYMPTOTE]
+        slope_factor__41 = p__25[HILL_SLOPE]
+        switch_width__41 = p__25[SWITCH_WIDTH]
+        a__41 = fmax(a__41, 1e-12)
+        f_i__41 = fmax(return__37, ISO_FLOOR)
+        curv_a__41 = curvature__41 * a__41 ** (-ACTIVATION_EXPONENT)
+        ce__41 = v_max__41 * curvature__41 * ipow(f_i__41, 2) * ipow(asymptote__41 - 1.0, 2) / (slope_factor__41 * (f_i__41 + curv_a__41))
+        if switch_width__41 > 0.0:
+            v_c__41 = fmin(v_n__31, POLE_MARGIN * v_max__41 * curvature__41)
+            v_e__41 = fmax(v_n__31, -POLE_MARGIN * ce__41 / (f_i__41 * (asymptote__41 - 1.0)))
         else:
-            return__34 = where(d__34 > 0.0, k0__34 * d__34 * d__34, 0.0)
-        return__33 = return__34
-        f_max__37, toe_strain__37, toe_force__37, stiffness__37, shape__37, exp_shape__37 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__40 = p__25[PENNATION_H]
-        s__40 = height__40 / l_m__27
-        return__40 = sqrt(fmax(1.0 - s__40 * s__40, MIN_COSINE * MIN_COSINE))
-        return__39 = return__40
-        return__38 = (l_mt__26 - l_m__27 * return__39 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__37 = return__38
-        toe__41 = toe_force__37 / (exp_shape__37 - 1.0) * (exp(shape__37 * fmin(eps__37, toe_strain__37) / toe_strain__37) - 1.0)
-        linear__41 = toe_force__37 + stiffness__37 * (eps__37 - toe_strain__37)
-        return__41 = where(eps__37 <= 0.0, 0.0, where(eps__37 < toe_strain__37, toe__41, linear__41))
-        return__37 = f_max__37 * return__41
-        height__43 = p__25[PENNATION_H]
-        s__43 = height__43 / l_m__27
-        return__43 = sqrt(fmax(1.0 - s__43 * s__43, MIN_COSINE * MIN_COSINE))
-        return__42 = return__43
-        value__44 = return__37 / return__42
-        l_opt__46 = p__25[L_OPT]
-        f_max__46 = p__25[F_MAX]
-        slack__46 = p__25[PE_SLACK]
-        max_length__46 = p__25[PE_MAX]
-        width__46 = p__25[PE_WIDTH]
-        return__47 = f_max__46 / ipow((max_length__46 - slack__46) * l_opt__46, 2)
-        k0__46 = return__47
-        d__46 = l_m__27 - slack__46 * l_opt__46
-        if width__46 > 0.0:
-            w__46 = width__46 * l_opt__46
-            ds__46 = 0.5 * (d__46 + sqrt(d__46 * d__46 + w__46 * w__46))
-            return__46 = k0__46 * ds__46 * ds__46
+            v_c__41 = fmin(v_n__31, 0.0)
+            v_e__41 = fmax(v_n__31, 0.0)
+        conc__41 = (v_max__41 * curvature__41 * f_i__41 + v_c__41 * curv_a__41) / (v_max__41 * curvature__41 - v_c__41)
+        ecc__41 = f_i__41 * asymptote__41 - 1.0 / (v_e__41 / ce__41 + 1.0 / (f_i__41 * (asymptote__41 - 1.0)))
+        if switch_width__41 > 0.0:
+            return__41 = conc__41 + (ecc__41 - conc__41) * 0.5 * (1.0 + tanh(v_n__31 / (switch_width__41 * curvature__41 * v_max__41)))
         else:
-            return__46 = where(d__46 > 0.0, k0__46 * d__46 * d__46, 0.0)
-        return__45 = return__46
-        return__36 = fmax(value__44 - return__45, 0.0)
-        return__27 = (return__28, return__33, return__36)
+            return__41 = where(v_n__31 < 0.0, conc__41, ecc__41)
+        y__31 = return__41
+        value__42 = p__25[F_MAX]
+        x__43 = fmax(a__28, 1e-12) * y__31
+        if 0.0 > 0.0:
+            return__43 = 0.5 * (x__43 + sqrt(x__43 * x__43 + 0.0 * 0.0))
+        else:
+            return__43 = fmax(x__43, 0.0)
+        f_ce__31 = value__42 * return__43
+        l_opt__45 = p__25[L_OPT]
+        f_max__45 = p__25[F_MAX]
+        slack__45 = p__25[PE_SLACK]
+        max_length__45 = p__25[PE_MAX]
+        width__45 = p__25[PE_WIDTH]
+        return__46 = f_max__45 / ipow((max_length__45 - slack__45) * l_opt__45, 2)
+        k0__45 = return__46
+        d__45 = l_m__28 - slack__45 * l_opt__45
+        if width__45 > 0.0:
+            w__45 = width__45 * l_opt__45
+            ds__45 = 0.5 * (d__45 + sqrt(d__45 * d__45 + w__45 * w__45))
+            return__45 = k0__45 * ds__45 * ds__45
+        else:
+            return__45 = where(d__45 > 0.0, k0__45 * d__45 * d__45, 0.0)
+        return__44 = return__45
+        f_pe__31 = return__44
+        return__31 = ((f_ce__31 + f_pe__31) * cos_a__31, f_pe__31, f_ce__31)
+        f_t__28, f_pe__28, f_ce__28 = return__31
+        flag__47 = p__25[RIGID_TENDON]
+        return__47 = flag__47 > 0.5
+        rigid__28 = return__47
+        f_max__48, toe_strain__48, toe_force__48, stiffness__48, shape__48, exp_shape__48 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__51 = p__25[PENNATION_H]
+        s__51 = height__51 / l_state__28
+        return__51 = sqrt(fmax(1.0 - s__51 * s__51, MIN_COSINE * MIN_COSINE))
+        return__50 = return__51
+        return__49 = (l_mt__26 - l_state__28 * return__50 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__48 = return__49
+        toe__52 = toe_force__48 / (exp_shape__48 - 1.0) * (exp(shape__48 * fmin(eps__48, toe_strain__48) / toe_strain__48) - 1.0)
+        linear__52 = toe_force__48 + stiffness__48 * (eps__48 - toe_strain__48)
+        return__52 = where(eps__48 <= 0.0, 0.0, where(eps__48 < toe_strain__48, toe__52, linear__52))
+        return__48 = f_max__48 * return__52
+        value__53 = where(rigid__28, f_t__28, return__48)
+        l_opt__55 = p__25[L_OPT]
+        f_max__55 = p__25[F_MAX]
+        slack__55 = p__25[PE_SLACK]
+        max_length__55 = p__25[PE_MAX]
+        width__55 = p__25[PE_WIDTH]
+        return__56 = f_max__55 / ipow((max_length__55 - slack__55) * l_opt__55, 2)
+        k0__55 = return__56
+        d__55 = l_state__28 - slack__55 * l_opt__55
+        if width__55 > 0.0:
+            w__55 = width__55 * l_opt__55
+            ds__55 = 0.5 * (d__55 + sqrt(d__55 * d__55 + w__55 * w__55))
+            return__55 = k0__55 * ds__55 * ds__55
+        else:
+            return__55 = where(d__55 > 0.0, k0__55 * d__55 * d__55, 0.0)
+        return__54 = return__55
+        value__57 = where(rigid__28, f_pe__28, return__54)
+        f_max__59, toe_strain__59, toe_force__59, stiffness__59, shape__59, exp_shape__59 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__62 = p__25[PENNATION_H]
+        s__62 = height__62 / l_state__28
+        return__62 = sqrt(fmax(1.0 - s__62 * s__62, MIN_COSINE * MIN_COSINE))
+        return__61 = return__62
+        return__60 = (l_mt__26 - l_state__28 * return__61 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__59 = return__60
+        toe__63 = toe_force__59 / (exp_shape__59 - 1.0) * (exp(shape__59 * fmin(eps__59, toe_strain__59) / toe_strain__59) - 1.0)
+        linear__63 = toe_force__59 + stiffness__59 * (eps__59 - toe_strain__59)
+        return__63 = where(eps__59 <= 0.0, 0.0, where(eps__59 < toe_strain__59, toe__63, linear__63))
+        return__59 = f_max__59 * return__63
+        height__65 = p__25[PENNATION_H]
+        s__65 = height__65 / l_state__28
+        return__65 = sqrt(fmax(1.0 - s__65 * s__65, MIN_COSINE * MIN_COSINE))
+        return__64 = return__65
+        value__66 = return__59 / return__64
+        l_opt__68 = p__25[L_OPT]
+        f_max__68 = p__25[F_MAX]
+        slack__68 = p__25[PE_SLACK]
+        max_length__68 = p__25[PE_MAX]
+        width__68 = p__25[PE_WIDTH]
+        return__69 = f_max__68 / ipow((max_length__68 - slack__68) * l_opt__68, 2)
+        k0__68 = return__69
+        d__68 = l_state__28 - slack__68 * l_opt__68
+        if width__68 > 0.0:
+            w__68 = width__68 * l_opt__68
+            ds__68 = 0.5 * (d__68 + sqrt(d__68 * d__68 + w__68 * w__68))
+            return__68 = k0__68 * ds__68 * ds__68
+        else:
+            return__68 = where(d__68 > 0.0, k0__68 * d__68 * d__68, 0.0)
+        return__67 = return__68
+        return__58 = fmax(value__66 - return__67, 0.0)
+        return__28 = (value__53, value__57, where(rigid__28, f_ce__28, return__58))
+        return__27 = return__28
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -464,68 +546,81 @@ def system_hill_rhs(t, t_lo, x, p, inp, out):
     rate__6 = return__8
     return__11 = maximal__6 > 0.5
     return__6 = where(return__11, 0.0, rate__6)
-    f_max__14, toe_strain__14, toe_force__14, stiffness__14, shape__14, exp_shape__14 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
-    height__17 = p[PENNATION_H]
-    s__17 = height__17 / l_m__5
-    return__17 = sqrt(fmax(1.0 - s__17 * s__17, MIN_COSINE * MIN_COSINE))
-    return__16 = return__17
-    return__15 = (l_mt - l_m__5 * return__16 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__14 = return__15
-    toe__18 = toe_force__14 / (exp_shape__14 - 1.0) * (exp(shape__14 * fmin(eps__14, toe_strain__14) / toe_strain__14) - 1.0)
-    linear__18 = toe_force__14 + stiffness__14 * (eps__14 - toe_strain__14)
-    return__18 = where(eps__14 <= 0.0, 0.0, where(eps__14 < toe_strain__14, toe__18, linear__18))
-    return__14 = f_max__14 * return__18
-    height__20 = p[PENNATION_H]
-    s__20 = height__20 / l_m__5
-    return__20 = sqrt(fmax(1.0 - s__20 * s__20, MIN_COSINE * MIN_COSINE))
-    return__19 = return__20
-    value__21 = return__14 / return__19
-    l_opt__23 = p[L_OPT]
-    f_max__23 = p[F_MAX]
-    slack__23 = p[PE_SLACK]
-    max_length__23 = p[PE_MAX]
-    width__23 = p[PE_WIDTH]
-    return__24 = f_max__23 / ipow((max_length__23 - slack__23) * l_opt__23, 2)
-    k0__23 = return__24
-    d__23 = l_m__5 - slack__23 * l_opt__23
-    if width__23 > 0.0:
-        w__23 = width__23 * l_opt__23
-        ds__23 = 0.5 * (d__23 + sqrt(d__23 * d__23 + w__23 * w__23))
-        return__23 = k0__23 * ds__23 * ds__23
+    along__13, h__13 = (l_mt - p[SE_SLACK], p[PENNATION_H])
+    flag__14 = p[RIGID_TENDON]
+    return__14 = flag__14 > 0.5
+    return__13 = where(return__14, sqrt(along__13 * along__13 + h__13 * h__13), l_m__5)
+    l_m__12 = return__13
+    flag__15 = p[RIGID_TENDON]
+    return__15 = flag__15 > 0.5
+    height__18 = p[PENNATION_H]
+    s__18 = height__18 / l_m__12
+    return__18 = sqrt(fmax(1.0 - s__18 * s__18, MIN_COSINE * MIN_COSINE))
+    return__17 = return__18
+    return__16 = v_mt * return__17
+    f_max__21, toe_strain__21, toe_force__21, stiffness__21, shape__21, exp_shape__21 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__24 = p[PENNATION_H]
+    s__24 = height__24 / l_m__5
+    return__24 = sqrt(fmax(1.0 - s__24 * s__24, MIN_COSINE * MIN_COSINE))
+    return__23 = return__24
+    return__22 = (l_mt - l_m__5 * return__23 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__21 = return__22
+    toe__25 = toe_force__21 / (exp_shape__21 - 1.0) * (exp(shape__21 * fmin(eps__21, toe_strain__21) / toe_strain__21) - 1.0)
+    linear__25 = toe_force__21 + stiffness__21 * (eps__21 - toe_strain__21)
+    return__25 = where(eps__21 <= 0.0, 0.0, where(eps__21 < toe_strain__21, toe__25, linear__25))
+    return__21 = f_max__21 * return__25
+    height__27 = p[PENNATION_H]
+    s__27 = height__27 / l_m__5
+    return__27 = sqrt(fmax(1.0 - s__27 * s__27, MIN_COSINE * MIN_COSINE))
+    return__26 = return__27
+    value__28 = return__21 / return__26
+    l_opt__30 = p[L_OPT]
+    f_max__30 = p[F_MAX]
+    slack__30 = p[PE_SLACK]
+    max_length__30 = p[PE_MAX]
+    width__30 = p[PE_WIDTH]
+    return__31 = f_max__30 / ipow((max_length__30 - slack__30) * l_opt__30, 2)
+    k0__30 = return__31
+    d__30 = l_m__5 - slack__30 * l_opt__30
+    if width__30 > 0.0:
+        w__30 = width__30 * l_opt__30
+        ds__30 = 0.5 * (d__30 + sqrt(d__30 * d__30 + w__30 * w__30))
+        return__30 = k0__30 * ds__30 * ds__30
     else:
-        return__23 = where(d__23 > 0.0, k0__23 * d__23 * d__23, 0.0)
-    return__22 = return__23
-    return__13 = fmax(value__21 - return__22, 0.0)
-    force__25 = return__13 / p[F_MAX]
-    v_max__25, guarded__25 = (p[V_MAX], p[HILL_GUARD])
-    curvature__25, asymptote__25, slope__25 = (p[HILL_CURVATURE], p[HILL_ASYMPTOTE], p[HILL_SLOPE])
-    flag__27 = p[FIXED_OVERLAP]
-    return__27 = flag__27 > 0.5
-    value__28 = p[FIXED_OVERLAP_VALUE]
-    l_opt__29 = p[L_OPT]
-    width__29 = p[FL_WIDTH]
-    lam__29 = l_m__5 / l_opt__29
-    return__29 = where(fabs(lam__29 - 1.0) <= width__29, 1.0 - ipow(lam__29 - 1.0, 2) / ipow(width__29, 2), 0.0)
-    return__26 = where(return__27, value__28, return__29)
-    a__30 = a__5
-    a__30 = fmax(a__30, 1e-12)
-    curv_a__30 = curvature__25 * a__30 ** (-ACTIVATION_EXPONENT)
-    y_raw__30 = force__25 / a__30
-    return__31 = guarded__25 > 0.5
-    if return__31:
-        y__30 = fmin(y_raw__30, return__26 * asymptote__25 * (1.0 - ECCENTRIC_GUARD))
+        return__30 = where(d__30 > 0.0, k0__30 * d__30 * d__30, 0.0)
+    return__29 = return__30
+    return__20 = fmax(value__28 - return__29, 0.0)
+    force__32 = return__20 / p[F_MAX]
+    v_max__32, guarded__32 = (p[V_MAX], p[HILL_GUARD])
+    curvature__32, asymptote__32, slope__32 = (p[HILL_CURVATURE], p[HILL_ASYMPTOTE], p[HILL_SLOPE])
+    flag__34 = p[FIXED_OVERLAP]
+    return__34 = flag__34 > 0.5
+    value__35 = p[FIXED_OVERLAP_VALUE]
+    l_opt__36 = p[L_OPT]
+    width__36 = p[FL_WIDTH]
+    lam__36 = l_m__5 / l_opt__36
+    return__36 = where(fabs(lam__36 - 1.0) <= width__36, 1.0 - ipow(lam__36 - 1.0, 2) / ipow(width__36, 2), 0.0)
+    return__33 = where(return__34, value__35, return__36)
+    a__37 = a__5
+    a__37 = fmax(a__37, 1e-12)
+    curv_a__37 = curvature__32 * a__37 ** (-ACTIVATION_EXPONENT)
+    y_raw__37 = force__32 / a__37
+    return__38 = guarded__32 > 0.5
+    if return__38:
+        y__37 = fmin(y_raw__37, return__33 * asymptote__32 * (1.0 - ECCENTRIC_GUARD))
     else:
-        y__30 = y_raw__30
-    vc__30 = v_max__25 * curvature__25 * (y__30 - return__26) / (y__30 + curv_a__30)
-    safe_iso__30 = where(return__26 > 0.0, return__26, 1.0)
-    ce__30 = v_max__25 * curvature__25 * ipow(safe_iso__30, 2) * ipow(asymptote__25 - 1.0, 2) / (slope__25 * (safe_iso__30 + curv_a__30))
-    gap__30 = safe_iso__30 * asymptote__25 - y__30
-    ecc__30 = ce__30 * (1.0 / where(gap__30 != 0.0, gap__30, 1e-300) - 1.0 / (safe_iso__30 * (asymptote__25 - 1.0)))
-    v__30 = where(vc__30 < 0.0, vc__30, where(y__30 == return__26, 0.0, ecc__30))
-    return__30 = where(return__26 > 0.0, v__30, 0.0)
-    v__25 = return__30
-    return__25 = v__25 * p[L_OPT]
-    return__12 = return__25
+        y__37 = y_raw__37
+    vc__37 = v_max__32 * curvature__32 * (y__37 - return__33) / (y__37 + curv_a__37)
+    safe_iso__37 = where(return__33 > 0.0, return__33, 1.0)
+    ce__37 = v_max__32 * curvature__32 * ipow(safe_iso__37, 2) * ipow(asymptote__32 - 1.0, 2) / (slope__32 * (safe_iso__37 + curv_a__37))
+    gap__37 = safe_iso__37 * asymptote__32 - y__37
+    ecc__37 = ce__37 * (1.0 / where(gap__37 != 0.0, gap__37, 1e-300) - 1.0 / (safe_iso__37 * (asymptote__32 - 1.0)))
+    v__37 = where(vc__37 < 0.0, vc__37, where(y__37 == return__33, 0.0, ecc__37))
+    return__37 = where(return__33 > 0.0, v__37, 0.0)
+    v__32 = return__37
+    return__32 = v__32 * p[L_OPT]
+    return__19 = return__32
+    return__12 = where(return__15, return__16, return__19)
     return__5 = (return__6, return__12)
     d = return__5
     for i in range(len(d)):
@@ -801,66 +896,145 @@ def dopri5_finish_hill_prescribed(x0, t_out, segments, smooth, p, inp, rtol, ato
     for i__25 in range(x_out__25.shape[0]):
         x__26 = x_out__25[i__25]
         l_mt__26 = l_mt__23[i__25]
-        l_m__27 = x__26[_HILL_L]
-        f_max__28, toe_strain__28, toe_force__28, stiffness__28, shape__28, exp_shape__28 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__31 = p__25[PENNATION_H]
-        s__31 = height__31 / l_m__27
-        return__31 = sqrt(fmax(1.0 - s__31 * s__31, MIN_COSINE * MIN_COSINE))
-        return__30 = return__31
-        return__29 = (l_mt__26 - l_m__27 * return__30 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__28 = return__29
-        toe__32 = toe_force__28 / (exp_shape__28 - 1.0) * (exp(shape__28 * fmin(eps__28, toe_strain__28) / toe_strain__28) - 1.0)
-        linear__32 = toe_force__28 + stiffness__28 * (eps__28 - toe_strain__28)
-        return__32 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__28, toe__32, linear__32))
-        return__28 = f_max__28 * return__32
-        l_opt__34 = p__25[L_OPT]
-        f_max__34 = p__25[F_MAX]
-        slack__34 = p__25[PE_SLACK]
-        max_length__34 = p__25[PE_MAX]
-        width__34 = p__25[PE_WIDTH]
-        return__35 = f_max__34 / ipow((max_length__34 - slack__34) * l_opt__34, 2)
-        k0__34 = return__35
-        d__34 = l_m__27 - slack__34 * l_opt__34
-        if width__34 > 0.0:
-            w__34 = width__34 * l_opt__34
-            ds__34 = 0.5 * (d__34 + sqrt(d__34 * d__34 + w__34 * w__34))
-            return__34 = k0__34 * ds__34 * ds__34
+        a__28 = x__26[_HILL_A]
+        l_state__28 = x__26[_HILL_L]
+        along__29, h__29 = (l_mt__26 - p__25[SE_SLACK], p__25[PENNATION_H])
+        flag__30 = p__25[RIGID_TENDON]
+        return__30 = flag__30 > 0.5
+        return__29 = where(return__30, sqrt(along__29 * along__29 + h__29 * h__29), l_state__28)
+        l_m__28 = return__29
+        height__33 = p__25[PENNATION_H]
+        s__33 = height__33 / l_m__28
+        return__33 = sqrt(fmax(1.0 - s__33 * s__33, MIN_COSINE * MIN_COSINE))
+        return__32 = return__33
+        cos_a__31 = return__32
+        height__36 = p__25[PENNATION_H]
+        s__36 = height__36 / l_m__28
+        return__36 = sqrt(fmax(1.0 - s__36 * s__36, MIN_COSINE * MIN_COSINE))
+        return__35 = return__36
+        return__34 = 0.0 * return__35
+        v_n__31 = return__34 / p__25[L_OPT]
+        flag__38 = p__25[FIXED_OVERLAP]
+        return__38 = flag__38 > 0.5
+        value__39 = p__25[FIXED_OVERLAP_VALUE]
+        l_opt__40 = p__25[L_OPT]
+        width__40 = p__25[FL_WIDTH]
+        lam__40 = l_m__28 / l_opt__40
+        return__40 = where(fabs(lam__40 - 1.0) <= width__40, 1.0 - ipow(lam__40 - 1.0, 2) / ipow(width__40, 2), 0.0)
+        return__37 = where(return__38, value__39, return__40)
+        a__41 = a__28
+        v_max__41 = p__25[V_MAX]
+        curvature__41 = p__25[HILL_CURVATURE]
+        asymptote__41 = p__25[HILL_ASYMPTOTE]
+        slope_factor__41 = p__25[HILL_SLOPE]
+        switch_width__41 = p__25[SWITCH_WIDTH]
+        a__41 = fmax(a__41, 1e-12)
+        f_i__41 = fmax(return__37, ISO_FLOOR)
+        curv_a__41 = curvature__41 * a__41 ** (-ACTIVATION_EXPONENT)
+        ce__41 = v_max__41 * curvature__41 * ipow(f_i__41, 2) * ipow(asymptote__41 - 1.0, 2) / (slope_factor__41 * (f_i__41 + curv_a__41))
+        if switch_width__41 > 0.0:
+            v_c__41 = fmin(v_n__31, POLE_MARGIN * v_max__41 * curvature__41)
+            v_e__41 = fmax(v_n__31, -POLE_MARGIN * ce__41 / (f_i__41 * (asymptote__41 - 1.0)))
         else:
-            return__34 = where(d__34 > 0.0, k0__34 * d__34 * d__34, 0.0)
-        return__33 = return__34
-        f_max__37, toe_strain__37, toe_force__37, stiffness__37, shape__37, exp_shape__37 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__40 = p__25[PENNATION_H]
-        s__40 = height__40 / l_m__27
-        return__40 = sqrt(fmax(1.0 - s__40 * s__40, MIN_COSINE * MIN_COSINE))
-        return__39 = return__40
-        return__38 = (l_mt__26 - l_m__27 * return__39 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__37 = return__38
-        toe__41 = toe_force__37 / (exp_shape__37 - 1.0) * (exp(shape__37 * fmin(eps__37, toe_strain__37) / toe_strain__37) - 1.0)
-        linear__41 = toe_force__37 + stiffness__37 * (eps__37 - toe_strain__37)
-        return__41 = where(eps__37 <= 0.0, 0.0, where(eps__37 < toe_strain__37, toe__41, linear__41))
-        return__37 = f_max__37 * return__41
-        height__43 = p__25[PENNATION_H]
-        s__43 = height__43 / l_m__27
-        return__43 = sqrt(fmax(1.0 - s__43 * s__43, MIN_COSINE * MIN_COSINE))
-        return__42 = return__43
-        value__44 = return__37 / return__42
-        l_opt__46 = p__25[L_OPT]
-        f_max__46 = p__25[F_MAX]
-        slack__46 = p__25[PE_SLACK]
-        max_length__46 = p__25[PE_MAX]
-        width__46 = p__25[PE_WIDTH]
-        return__47 = f_max__46 / ipow((max_length__46 - slack__46) * l_opt__46, 2)
-        k0__46 = return__47
-        d__46 = l_m__27 - slack__46 * l_opt__46
-        if width__46 > 0.0:
-            w__46 = width__46 * l_opt__46
-            ds__46 = 0.5 * (d__46 + sqrt(d__46 * d__46 + w__46 * w__46))
-            return__46 = k0__46 * ds__46 * ds__46
+            v_c__41 = fmin(v_n__31, 0.0)
+            v_e__41 = fmax(v_n__31, 0.0)
+        conc__41 = (v_max__41 * curvature__41 * f_i__41 + v_c__41 * curv_a__41) / (v_max__41 * curvature__41 - v_c__41)
+        ecc__41 = f_i__41 * asymptote__41 - 1.0 / (v_e__41 / ce__41 + 1.0 / (f_i__41 * (asymptote__41 - 1.0)))
+        if switch_width__41 > 0.0:
+            return__41 = conc__41 + (ecc__41 - conc__41) * 0.5 * (1.0 + tanh(v_n__31 / (switch_width__41 * curvature__41 * v_max__41)))
         else:
-            return__46 = where(d__46 > 0.0, k0__46 * d__46 * d__46, 0.0)
-        return__45 = return__46
-        return__36 = fmax(value__44 - return__45, 0.0)
-        return__27 = (return__28, return__33, return__36)
+            return__41 = where(v_n__31 < 0.0, conc__41, ecc__41)
+        y__31 = return__41
+        value__42 = p__25[F_MAX]
+        x__43 = fmax(a__28, 1e-12) * y__31
+        if 0.0 > 0.0:
+            return__43 = 0.5 * (x__43 + sqrt(x__43 * x__43 + 0.0 * 0.0))
+        else:
+            return__43 = fmax(x__43, 0.0)
+        f_ce__31 = value__42 * return__43
+        l_opt__45 = p__25[L_OPT]
+        f_max__45 = p__25[F_MAX]
+        slack__45 = p__25[PE_SLACK]
+        max_length__45 = p__25[PE_MAX]
+        width__45 = p__25[PE_WIDTH]
+        return__46 = f_max__45 / ipow((max_length__45 - slack__45) * l_opt__45, 2)
+        k0__45 = return__46
+        d__45 = l_m__28 - slack__45 * l_opt__45
+        if width__45 > 0.0:
+            w__45 = width__45 * l_opt__45
+            ds__45 = 0.5 * (d__45 + sqrt(d__45 * d__45 + w__45 * w__45))
+            return__45 = k0__45 * ds__45 * ds__45
+        else:
+            return__45 = where(d__45 > 0.0, k0__45 * d__45 * d__45, 0.0)
+        return__44 = return__45
+        f_pe__31 = return__44
+        return__31 = ((f_ce__31 + f_pe__31) * cos_a__31, f_pe__31, f_ce__31)
+        f_t__28, f_pe__28, f_ce__28 = return__31
+        flag__47 = p__25[RIGID_TENDON]
+        return__47 = flag__47 > 0.5
+        rigid__28 = return__47
+        f_max__48, toe_strain__48, toe_force__48, stiffness__48, shape__48, exp_shape__48 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__51 = p__25[PENNATION_H]
+        s__51 = height__51 / l_state__28
+        return__51 = sqrt(fmax(1.0 - s__51 * s__51, MIN_COSINE * MIN_COSINE))
+        return__50 = return__51
+        return__49 = (l_mt__26 - l_state__28 * return__50 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__48 = return__49
+        toe__52 = toe_force__48 / (exp_shape__48 - 1.0) * (exp(shape__48 * fmin(eps__48, toe_strain__48) / toe_strain__48) - 1.0)
+        linear__52 = toe_force__48 + stiffness__48 * (eps__48 - toe_strain__48)
+        return__52 = where(eps__48 <= 0.0, 0.0, where(eps__48 < toe_strain__48, toe__52, linear__52))
+        return__48 = f_max__48 * return__52
+        value__53 = where(rigid__28, f_t__28, return__48)
+        l_opt__55 = p__25[L_OPT]
+        f_max__55 = p__25[F_MAX]
+        slack__55 = p__25[PE_SLACK]
+        max_length__55 = p__25[PE_MAX]
+        width__55 = p__25[PE_WIDTH]
+        return__56 = f_max__55 / ipow((max_length__55 - slack__55) * l_opt__55, 2)
+        k0__55 = return__56
+        d__55 = l_state__28 - slack__55 * l_opt__55
+        if width__55 > 0.0:
+            w__55 = width__55 * l_opt__55
+            ds__55 = 0.5 * (d__55 + sqrt(d__55 * d__55 + w__55 * w__55))
+            return__55 = k0__55 * ds__55 * ds__55
+        else:
+            return__55 = where(d__55 > 0.0, k0__55 * d__55 * d__55, 0.0)
+        return__54 = return__55
+        value__57 = where(rigid__28, f_pe__28, return__54)
+        f_max__59, toe_strain__59, toe_force__59, stiffness__59, shape__59, exp_shape__59 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__62 = p__25[PENNATION_H]
+        s__62 = height__62 / l_state__28
+        return__62 = sqrt(fmax(1.0 - s__62 * s__62, MIN_COSINE * MIN_COSINE))
+        return__61 = return__62
+        return__60 = (l_mt__26 - l_state__28 * return__61 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__59 = return__60
+        toe__63 = toe_force__59 / (exp_shape__59 - 1.0) * (exp(shape__59 * fmin(eps__59, toe_strain__59) / toe_strain__59) - 1.0)
+        linear__63 = toe_force__59 + stiffness__59 * (eps__59 - toe_strain__59)
+        return__63 = where(eps__59 <= 0.0, 0.0, where(eps__59 < toe_strain__59, toe__63, linear__63))
+        return__59 = f_max__59 * return__63
+        height__65 = p__25[PENNATION_H]
+        s__65 = height__65 / l_state__28
+        return__65 = sqrt(fmax(1.0 - s__65 * s__65, MIN_COSINE * MIN_COSINE))
+        return__64 = return__65
+        value__66 = return__59 / return__64
+        l_opt__68 = p__25[L_OPT]
+        f_max__68 = p__25[F_MAX]
+        slack__68 = p__25[PE_SLACK]
+        max_length__68 = p__25[PE_MAX]
+        width__68 = p__25[PE_WIDTH]
+        return__69 = f_max__68 / ipow((max_length__68 - slack__68) * l_opt__68, 2)
+        k0__68 = return__69
+        d__68 = l_state__28 - slack__68 * l_opt__68
+        if width__68 > 0.0:
+            w__68 = width__68 * l_opt__68
+            ds__68 = 0.5 * (d__68 + sqrt(d__68 * d__68 + w__68 * w__68))
+            return__68 = k0__68 * ds__68 * ds__68
+        else:
+            return__68 = where(d__68 > 0.0, k0__68 * d__68 * d__68, 0.0)
+        return__67 = return__68
+        return__58 = fmax(value__66 - return__67, 0.0)
+        return__28 = (value__53, value__57, where(rigid__28, f_ce__28, return__58))
+        return__27 = return__28
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -1151,66 +1325,145 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
     for i__25 in range(x_out__25.shape[0]):
         x__26 = x_out__25[i__25]
         l_mt__26 = l_mt__23[i__25]
-        l_m__27 = x__26[_HILL_L]
-        f_max__28, toe_strain__28, toe_force__28, stiffness__28, shape__28, exp_shape__28 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__31 = p__25[PENNATION_H]
-        s__31 = height__31 / l_m__27
-        return__31 = sqrt(fmax(1.0 - s__31 * s__31, MIN_COSINE * MIN_COSINE))
-        return__30 = return__31
-        return__29 = (l_mt__26 - l_m__27 * return__30 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__28 = return__29
-        toe__32 = toe_force__28 / (exp_shape__28 - 1.0) * (exp(shape__28 * fmin(eps__28, toe_strain__28) / toe_strain__28) - 1.0)
-        linear__32 = toe_force__28 + stiffness__28 * (eps__28 - toe_strain__28)
-        return__32 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__28, toe__32, linear__32))
-        return__28 = f_max__28 * return__32
-        l_opt__34 = p__25[L_OPT]
-        f_max__34 = p__25[F_MAX]
-        slack__34 = p__25[PE_SLACK]
-        max_length__34 = p__25[PE_MAX]
-        width__34 = p__25[PE_WIDTH]
-        return__35 = f_max__34 / ipow((max_length__34 - slack__34) * l_opt__34, 2)
-        k0__34 = return__35
-        d__34 = l_m__27 - slack__34 * l_opt__34
-        if width__34 > 0.0:
-            w__34 = width__34 * l_opt__34
-            ds__34 = 0.5 * (d__34 + sqrt(d__34 * d__34 + w__34 * w__34))
-            return__34 = k0__34 * ds__34 * ds__34
+        a__28 = x__26[_HILL_A]
+        l_state__28 = x__26[_HILL_L]
+        along__29, h__29 = (l_mt__26 - p__25[SE_SLACK], p__25[PENNATION_H])
+        flag__30 = p__25[RIGID_TENDON]
+        return__30 = flag__30 > 0.5
+        return__29 = where(return__30, sqrt(along__29 * along__29 + h__29 * h__29), l_state__28)
+        l_m__28 = return__29
+        height__33 = p__25[PENNATION_H]
+        s__33 = height__33 / l_m__28
+        return__33 = sqrt(fmax(1.0 - s__33 * s__33, MIN_COSINE * MIN_COSINE))
+        return__32 = return__33
+        cos_a__31 = return__32
+        height__36 = p__25[PENNATION_H]
+        s__36 = height__36 / l_m__28
+        return__36 = sqrt(fmax(1.0 - s__36 * s__36, MIN_COSINE * MIN_COSINE))
+        return__35 = return__36
+        return__34 = 0.0 * return__35
+        v_n__31 = return__34 / p__25[L_OPT]
+        flag__38 = p__25[FIXED_OVERLAP]
+        return__38 = flag__38 > 0.5
+        value__39 = p__25[FIXED_OVERLAP_VALUE]
+        l_opt__40 = p__25[L_OPT]
+        width__40 = p__25[FL_WIDTH]
+        lam__40 = l_m__28 / l_opt__40
+        return__40 = where(fabs(lam__40 - 1.0) <= width__40, 1.0 - ipow(lam__40 - 1.0, 2) / ipow(width__40, 2), 0.0)
+        return__37 = where(return__38, value__39, return__40)
+        a__41 = a__28
+        v_max__41 = p__25[V_MAX]
+        curvature__41 = p__25[HILL_CURVATURE]
+        asymptote__41 = p__25[HILL_ASYMPTOTE]
+        slope_factor__41 = p__25[HILL_SLOPE]
+        switch_width__41 = p__25[SWITCH_WIDTH]
+        a__41 = fmax(a__41, 1e-12)
+        f_i__41 = fmax(return__37, ISO_FLOOR)
+        curv_a__41 = curvature__41 * a__41 ** (-ACTIVATION_EXPONENT)
+        ce__41 = v_max__41 * curvature__41 * ipow(f_i__41, 2) * ipow(asymptote__41 - 1.0, 2) / (slope_factor__41 * (f_i__41 + curv_a__41))
+        if switch_width__41 > 0.0:
+            v_c__41 = fmin(v_n__31, POLE_MARGIN * v_max__41 * curvature__41)
+            v_e__41 = fmax(v_n__31, -POLE_MARGIN * ce__41 / (f_i__41 * (asymptote__41 - 1.0)))
         else:
-            return__34 = where(d__34 > 0.0, k0__34 * d__34 * d__34, 0.0)
-        return__33 = return__34
-        f_max__37, toe_strain__37, toe_force__37, stiffness__37, shape__37, exp_shape__37 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__40 = p__25[PENNATION_H]
-        s__40 = height__40 / l_m__27
-        return__40 = sqrt(fmax(1.0 - s__40 * s__40, MIN_COSINE * MIN_COSINE))
-        return__39 = return__40
-        return__38 = (l_mt__26 - l_m__27 * return__39 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__37 = return__38
-        toe__41 = toe_force__37 / (exp_shape__37 - 1.0) * (exp(shape__37 * fmin(eps__37, toe_strain__37) / toe_strain__37) - 1.0)
-        linear__41 = toe_force__37 + stiffness__37 * (eps__37 - toe_strain__37)
-        return__41 = where(eps__37 <= 0.0, 0.0, where(eps__37 < toe_strain__37, toe__41, linear__41))
-        return__37 = f_max__37 * return__41
-        height__43 = p__25[PENNATION_H]
-        s__43 = height__43 / l_m__27
-        return__43 = sqrt(fmax(1.0 - s__43 * s__43, MIN_COSINE * MIN_COSINE))
-        return__42 = return__43
-        value__44 = return__37 / return__42
-        l_opt__46 = p__25[L_OPT]
-        f_max__46 = p__25[F_MAX]
-        slack__46 = p__25[PE_SLACK]
-        max_length__46 = p__25[PE_MAX]
-        width__46 = p__25[PE_WIDTH]
-        return__47 = f_max__46 / ipow((max_length__46 - slack__46) * l_opt__46, 2)
-        k0__46 = return__47
-        d__46 = l_m__27 - slack__46 * l_opt__46
-        if width__46 > 0.0:
-            w__46 = width__46 * l_opt__46
-            ds__46 = 0.5 * (d__46 + sqrt(d__46 * d__46 + w__46 * w__46))
-            return__46 = k0__46 * ds__46 * ds__46
+            v_c__41 = fmin(v_n__31, 0.0)
+            v_e__41 = fmax(v_n__31, 0.0)
+        conc__41 = (v_max__41 * curvature__41 * f_i__41 + v_c__41 * curv_a__41) / (v_max__41 * curvature__41 - v_c__41)
+        ecc__41 = f_i__41 * asymptote__41 - 1.0 / (v_e__41 / ce__41 + 1.0 / (f_i__41 * (asymptote__41 - 1.0)))
+        if switch_width__41 > 0.0:
+            return__41 = conc__41 + (ecc__41 - conc__41) * 0.5 * (1.0 + tanh(v_n__31 / (switch_width__41 * curvature__41 * v_max__41)))
         else:
-            return__46 = where(d__46 > 0.0, k0__46 * d__46 * d__46, 0.0)
-        return__45 = return__46
-        return__36 = fmax(value__44 - return__45, 0.0)
-        return__27 = (return__28, return__33, return__36)
+            return__41 = where(v_n__31 < 0.0, conc__41, ecc__41)
+        y__31 = return__41
+        value__42 = p__25[F_MAX]
+        x__43 = fmax(a__28, 1e-12) * y__31
+        if 0.0 > 0.0:
+            return__43 = 0.5 * (x__43 + sqrt(x__43 * x__43 + 0.0 * 0.0))
+        else:
+            return__43 = fmax(x__43, 0.0)
+        f_ce__31 = value__42 * return__43
+        l_opt__45 = p__25[L_OPT]
+        f_max__45 = p__25[F_MAX]
+        slack__45 = p__25[PE_SLACK]
+        max_length__45 = p__25[PE_MAX]
+        width__45 = p__25[PE_WIDTH]
+        return__46 = f_max__45 / ipow((max_length__45 - slack__45) * l_opt__45, 2)
+        k0__45 = return__46
+        d__45 = l_m__28 - slack__45 * l_opt__45
+        if width__45 > 0.0:
+            w__45 = width__45 * l_opt__45
+            ds__45 = 0.5 * (d__45 + sqrt(d__45 * d__45 + w__45 * w__45))
+            return__45 = k0__45 * ds__45 * ds__45
+        else:
+            return__45 = where(d__45 > 0.0, k0__45 * d__45 * d__45, 0.0)
+        return__44 = return__45
+        f_pe__31 = return__44
+        return__31 = ((f_ce__31 + f_pe__31) * cos_a__31, f_pe__31, f_ce__31)
+        f_t__28, f_pe__28, f_ce__28 = return__31
+        flag__47 = p__25[RIGID_TENDON]
+        return__47 = flag__47 > 0.5
+        rigid__28 = return__47
+        f_max__48, toe_strain__48, toe_force__48, stiffness__48, shape__48, exp_shape__48 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__51 = p__25[PENNATION_H]
+        s__51 = height__51 / l_state__28
+        return__51 = sqrt(fmax(1.0 - s__51 * s__51, MIN_COSINE * MIN_COSINE))
+        return__50 = return__51
+        return__49 = (l_mt__26 - l_state__28 * return__50 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__48 = return__49
+        toe__52 = toe_force__48 / (exp_shape__48 - 1.0) * (exp(shape__48 * fmin(eps__48, toe_strain__48) / toe_strain__48) - 1.0)
+        linear__52 = toe_force__48 + stiffness__48 * (eps__48 - toe_strain__48)
+        return__52 = where(eps__48 <= 0.0, 0.0, where(eps__48 < toe_strain__48, toe__52, linear__52))
+        return__48 = f_max__48 * return__52
+        value__53 = where(rigid__28, f_t__28, return__48)
+        l_opt__55 = p__25[L_OPT]
+        f_max__55 = p__25[F_MAX]
+        slack__55 = p__25[PE_SLACK]
+        max_length__55 = p__25[PE_MAX]
+        width__55 = p__25[PE_WIDTH]
+        return__56 = f_max__55 / ipow((max_length__55 - slack__55) * l_opt__55, 2)
+        k0__55 = return__56
+        d__55 = l_state__28 - slack__55 * l_opt__55
+        if width__55 > 0.0:
+            w__55 = width__55 * l_opt__55
+            ds__55 = 0.5 * (d__55 + sqrt(d__55 * d__55 + w__55 * w__55))
+            return__55 = k0__55 * ds__55 * ds__55
+        else:
+            return__55 = where(d__55 > 0.0, k0__55 * d__55 * d__55, 0.0)
+        return__54 = return__55
+        value__57 = where(rigid__28, f_pe__28, return__54)
+        f_max__59, toe_strain__59, toe_force__59, stiffness__59, shape__59, exp_shape__59 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__62 = p__25[PENNATION_H]
+        s__62 = height__62 / l_state__28
+        return__62 = sqrt(fmax(1.0 - s__62 * s__62, MIN_COSINE * MIN_COSINE))
+        return__61 = return__62
+        return__60 = (l_mt__26 - l_state__28 * return__61 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__59 = return__60
+        toe__63 = toe_force__59 / (exp_shape__59 - 1.0) * (exp(shape__59 * fmin(eps__59, toe_strain__59) / toe_strain__59) - 1.0)
+        linear__63 = toe_force__59 + stiffness__59 * (eps__59 - toe_strain__59)
+        return__63 = where(eps__59 <= 0.0, 0.0, where(eps__59 < toe_strain__59, toe__63, linear__63))
+        return__59 = f_max__59 * return__63
+        height__65 = p__25[PENNATION_H]
+        s__65 = height__65 / l_state__28
+        return__65 = sqrt(fmax(1.0 - s__65 * s__65, MIN_COSINE * MIN_COSINE))
+        return__64 = return__65
+        value__66 = return__59 / return__64
+        l_opt__68 = p__25[L_OPT]
+        f_max__68 = p__25[F_MAX]
+        slack__68 = p__25[PE_SLACK]
+        max_length__68 = p__25[PE_MAX]
+        width__68 = p__25[PE_WIDTH]
+        return__69 = f_max__68 / ipow((max_length__68 - slack__68) * l_opt__68, 2)
+        k0__68 = return__69
+        d__68 = l_state__28 - slack__68 * l_opt__68
+        if width__68 > 0.0:
+            w__68 = width__68 * l_opt__68
+            ds__68 = 0.5 * (d__68 + sqrt(d__68 * d__68 + w__68 * w__68))
+            return__68 = k0__68 * ds__68 * ds__68
+        else:
+            return__68 = where(d__68 > 0.0, k0__68 * d__68 * d__68, 0.0)
+        return__67 = return__68
+        return__58 = fmax(value__66 - return__67, 0.0)
+        return__28 = (value__53, value__57, where(rigid__28, f_ce__28, return__58))
+        return__27 = return__28
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -1257,92 +1510,105 @@ def segment_system_hill_rhs(t, t_lo, x, p, inp, out):
     rate__5 = return__7
     return__10 = maximal__5 > 0.5
     return__5 = where(return__10, 0.0, rate__5)
-    f_max__13, toe_strain__13, toe_force__13, stiffness__13, shape__13, exp_shape__13 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
-    height__16 = p[PENNATION_H]
-    s__16 = height__16 / l_m__4
-    return__16 = sqrt(fmax(1.0 - s__16 * s__16, MIN_COSINE * MIN_COSINE))
-    return__15 = return__16
-    return__14 = (l_mt - l_m__4 * return__15 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__13 = return__14
-    toe__17 = toe_force__13 / (exp_shape__13 - 1.0) * (exp(shape__13 * fmin(eps__13, toe_strain__13) / toe_strain__13) - 1.0)
-    linear__17 = toe_force__13 + stiffness__13 * (eps__13 - toe_strain__13)
-    return__17 = where(eps__13 <= 0.0, 0.0, where(eps__13 < toe_strain__13, toe__17, linear__17))
-    return__13 = f_max__13 * return__17
-    height__19 = p[PENNATION_H]
-    s__19 = height__19 / l_m__4
-    return__19 = sqrt(fmax(1.0 - s__19 * s__19, MIN_COSINE * MIN_COSINE))
-    return__18 = return__19
-    value__20 = return__13 / return__18
-    l_opt__22 = p[L_OPT]
-    f_max__22 = p[F_MAX]
-    slack__22 = p[PE_SLACK]
-    max_length__22 = p[PE_MAX]
-    width__22 = p[PE_WIDTH]
-    return__23 = f_max__22 / ipow((max_length__22 - slack__22) * l_opt__22, 2)
-    k0__22 = return__23
-    d__22 = l_m__4 - slack__22 * l_opt__22
-    if width__22 > 0.0:
-        w__22 = width__22 * l_opt__22
-        ds__22 = 0.5 * (d__22 + sqrt(d__22 * d__22 + w__22 * w__22))
-        return__22 = k0__22 * ds__22 * ds__22
+    along__12, h__12 = (l_mt - p[SE_SLACK], p[PENNATION_H])
+    flag__13 = p[RIGID_TENDON]
+    return__13 = flag__13 > 0.5
+    return__12 = where(return__13, sqrt(along__12 * along__12 + h__12 * h__12), l_m__4)
+    l_m__11 = return__12
+    flag__14 = p[RIGID_TENDON]
+    return__14 = flag__14 > 0.5
+    height__17 = p[PENNATION_H]
+    s__17 = height__17 / l_m__11
+    return__17 = sqrt(fmax(1.0 - s__17 * s__17, MIN_COSINE * MIN_COSINE))
+    return__16 = return__17
+    return__15 = v_mt * return__16
+    f_max__20, toe_strain__20, toe_force__20, stiffness__20, shape__20, exp_shape__20 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__23 = p[PENNATION_H]
+    s__23 = height__23 / l_m__4
+    return__23 = sqrt(fmax(1.0 - s__23 * s__23, MIN_COSINE * MIN_COSINE))
+    return__22 = return__23
+    return__21 = (l_mt - l_m__4 * return__22 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__20 = return__21
+    toe__24 = toe_force__20 / (exp_shape__20 - 1.0) * (exp(shape__20 * fmin(eps__20, toe_strain__20) / toe_strain__20) - 1.0)
+    linear__24 = toe_force__20 + stiffness__20 * (eps__20 - toe_strain__20)
+    return__24 = where(eps__20 <= 0.0, 0.0, where(eps__20 < toe_strain__20, toe__24, linear__24))
+    return__20 = f_max__20 * return__24
+    height__26 = p[PENNATION_H]
+    s__26 = height__26 / l_m__4
+    return__26 = sqrt(fmax(1.0 - s__26 * s__26, MIN_COSINE * MIN_COSINE))
+    return__25 = return__26
+    value__27 = return__20 / return__25
+    l_opt__29 = p[L_OPT]
+    f_max__29 = p[F_MAX]
+    slack__29 = p[PE_SLACK]
+    max_length__29 = p[PE_MAX]
+    width__29 = p[PE_WIDTH]
+    return__30 = f_max__29 / ipow((max_length__29 - slack__29) * l_opt__29, 2)
+    k0__29 = return__30
+    d__29 = l_m__4 - slack__29 * l_opt__29
+    if width__29 > 0.0:
+        w__29 = width__29 * l_opt__29
+        ds__29 = 0.5 * (d__29 + sqrt(d__29 * d__29 + w__29 * w__29))
+        return__29 = k0__29 * ds__29 * ds__29
     else:
-        return__22 = where(d__22 > 0.0, k0__22 * d__22 * d__22, 0.0)
-    return__21 = return__22
-    return__12 = fmax(value__20 - return__21, 0.0)
-    force__24 = return__12 / p[F_MAX]
-    v_max__24, guarded__24 = (p[V_MAX], p[HILL_GUARD])
-    curvature__24, asymptote__24, slope__24 = (p[HILL_CURVATURE], p[HILL_ASYMPTOTE], p[HILL_SLOPE])
-    flag__26 = p[FIXED_OVERLAP]
-    return__26 = flag__26 > 0.5
-    value__27 = p[FIXED_OVERLAP_VALUE]
-    l_opt__28 = p[L_OPT]
-    width__28 = p[FL_WIDTH]
-    lam__28 = l_m__4 / l_opt__28
-    return__28 = where(fabs(lam__28 - 1.0) <= width__28, 1.0 - ipow(lam__28 - 1.0, 2) / ipow(width__28, 2), 0.0)
-    return__25 = where(return__26, value__27, return__28)
-    a__29 = a__4
-    a__29 = fmax(a__29, 1e-12)
-    curv_a__29 = curvature__24 * a__29 ** (-ACTIVATION_EXPONENT)
-    y_raw__29 = force__24 / a__29
-    return__30 = guarded__24 > 0.5
-    if return__30:
-        y__29 = fmin(y_raw__29, return__25 * asymptote__24 * (1.0 - ECCENTRIC_GUARD))
+        return__29 = where(d__29 > 0.0, k0__29 * d__29 * d__29, 0.0)
+    return__28 = return__29
+    return__19 = fmax(value__27 - return__28, 0.0)
+    force__31 = return__19 / p[F_MAX]
+    v_max__31, guarded__31 = (p[V_MAX], p[HILL_GUARD])
+    curvature__31, asymptote__31, slope__31 = (p[HILL_CURVATURE], p[HILL_ASYMPTOTE], p[HILL_SLOPE])
+    flag__33 = p[FIXED_OVERLAP]
+    return__33 = flag__33 > 0.5
+    value__34 = p[FIXED_OVERLAP_VALUE]
+    l_opt__35 = p[L_OPT]
+    width__35 = p[FL_WIDTH]
+    lam__35 = l_m__4 / l_opt__35
+    return__35 = where(fabs(lam__35 - 1.0) <= width__35, 1.0 - ipow(lam__35 - 1.0, 2) / ipow(width__35, 2), 0.0)
+    return__32 = where(return__33, value__34, return__35)
+    a__36 = a__4
+    a__36 = fmax(a__36, 1e-12)
+    curv_a__36 = curvature__31 * a__36 ** (-ACTIVATION_EXPONENT)
+    y_raw__36 = force__31 / a__36
+    return__37 = guarded__31 > 0.5
+    if return__37:
+        y__36 = fmin(y_raw__36, return__32 * asymptote__31 * (1.0 - ECCENTRIC_GUARD))
     else:
-        y__29 = y_raw__29
-    vc__29 = v_max__24 * curvature__24 * (y__29 - return__25) / (y__29 + curv_a__29)
-    safe_iso__29 = where(return__25 > 0.0, return__25, 1.0)
-    ce__29 = v_max__24 * curvature__24 * ipow(safe_iso__29, 2) * ipow(asymptote__24 - 1.0, 2) / (slope__24 * (safe_iso__29 + curv_a__29))
-    gap__29 = safe_iso__29 * asymptote__24 - y__29
-    ecc__29 = ce__29 * (1.0 / where(gap__29 != 0.0, gap__29, 1e-300) - 1.0 / (safe_iso__29 * (asymptote__24 - 1.0)))
-    v__29 = where(vc__29 < 0.0, vc__29, where(y__29 == return__25, 0.0, ecc__29))
-    return__29 = where(return__25 > 0.0, v__29, 0.0)
-    v__24 = return__29
-    return__24 = v__24 * p[L_OPT]
-    return__11 = return__24
+        y__36 = y_raw__36
+    vc__36 = v_max__31 * curvature__31 * (y__36 - return__32) / (y__36 + curv_a__36)
+    safe_iso__36 = where(return__32 > 0.0, return__32, 1.0)
+    ce__36 = v_max__31 * curvature__31 * ipow(safe_iso__36, 2) * ipow(asymptote__31 - 1.0, 2) / (slope__31 * (safe_iso__36 + curv_a__36))
+    gap__36 = safe_iso__36 * asymptote__31 - y__36
+    ecc__36 = ce__36 * (1.0 / where(gap__36 != 0.0, gap__36, 1e-300) - 1.0 / (safe_iso__36 * (asymptote__31 - 1.0)))
+    v__36 = where(vc__36 < 0.0, vc__36, where(y__36 == return__32, 0.0, ecc__36))
+    return__36 = where(return__32 > 0.0, v__36, 0.0)
+    v__31 = return__36
+    return__31 = v__31 * p[L_OPT]
+    return__18 = return__31
+    return__11 = where(return__14, return__15, return__18)
     return__4 = (return__5, return__11)
     d = return__4
     for i in range(len(d)):
         out[i] = d[i]
-    l_m__31 = x[n_muscle - 1]
-    f_max__31, toe_strain__31, toe_force__31, stiffness__31, shape__31, exp_shape__31 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
-    height__34 = p[PENNATION_H]
-    s__34 = height__34 / l_m__31
-    return__34 = sqrt(fmax(1.0 - s__34 * s__34, MIN_COSINE * MIN_COSINE))
-    return__33 = return__34
-    return__32 = (l_mt - l_m__31 * return__33 - p[SE_SLACK]) / p[SE_SLACK]
-    eps__31 = return__32
-    toe__35 = toe_force__31 / (exp_shape__31 - 1.0) * (exp(shape__31 * fmin(eps__31, toe_strain__31) / toe_strain__31) - 1.0)
-    linear__35 = toe_force__31 + stiffness__31 * (eps__31 - toe_strain__31)
-    return__35 = where(eps__31 <= 0.0, 0.0, where(eps__31 < toe_strain__31, toe__35, linear__35))
-    return__31 = f_max__31 * return__35
-    f_se = return__31
+    l_m__38 = x[n_muscle - 1]
+    f_max__38, toe_strain__38, toe_force__38, stiffness__38, shape__38, exp_shape__38 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+    height__41 = p[PENNATION_H]
+    s__41 = height__41 / l_m__38
+    return__41 = sqrt(fmax(1.0 - s__41 * s__41, MIN_COSINE * MIN_COSINE))
+    return__40 = return__41
+    return__39 = (l_mt - l_m__38 * return__40 - p[SE_SLACK]) / p[SE_SLACK]
+    eps__38 = return__39
+    toe__42 = toe_force__38 / (exp_shape__38 - 1.0) * (exp(shape__38 * fmin(eps__38, toe_strain__38) / toe_strain__38) - 1.0)
+    linear__42 = toe_force__38 + stiffness__38 * (eps__38 - toe_strain__38)
+    return__42 = where(eps__38 <= 0.0, 0.0, where(eps__38 < toe_strain__38, toe__42, linear__42))
+    return__38 = f_max__38 * return__42
+    f_se = return__38
     out[n_muscle] = omega
-    moment_arm__36 = p[MOMENT_ARM]
-    inertia__36 = seg[0]
-    gravity_moment__36 = seg[1]
-    hang_angle__36 = seg[2]
-    return__36 = (-moment_arm__36 * f_se + gravity_moment__36 * sin(hang_angle__36 - angle)) / inertia__36
-    out[n_muscle + 1] = return__36
+    moment_arm__43 = p[MOMENT_ARM]
+    inertia__43 = seg[0]
+    gravity_moment__43 = seg[1]
+    hang_angle__43 = seg[2]
+    return__43 = (-moment_arm__43 * f_se + gravity_moment__43 * sin(hang_angle__43 - angle)) / inertia__43
+    out[n_muscle + 1] = return__43
 
 
 @_numba.njit(cache=True, parallel=True, nogil=True, error_model='numpy')
@@ -1614,66 +1880,145 @@ def dopri5_finish_hill_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, 
     for i__25 in range(x_out__25.shape[0]):
         x__26 = x_out__25[i__25]
         l_mt__26 = l_mt__23[i__25]
-        l_m__27 = x__26[_HILL_L]
-        f_max__28, toe_strain__28, toe_force__28, stiffness__28, shape__28, exp_shape__28 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__31 = p__25[PENNATION_H]
-        s__31 = height__31 / l_m__27
-        return__31 = sqrt(fmax(1.0 - s__31 * s__31, MIN_COSINE * MIN_COSINE))
-        return__30 = return__31
-        return__29 = (l_mt__26 - l_m__27 * return__30 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__28 = return__29
-        toe__32 = toe_force__28 / (exp_shape__28 - 1.0) * (exp(shape__28 * fmin(eps__28, toe_strain__28) / toe_strain__28) - 1.0)
-        linear__32 = toe_force__28 + stiffness__28 * (eps__28 - toe_strain__28)
-        return__32 = where(eps__28 <= 0.0, 0.0, where(eps__28 < toe_strain__28, toe__32, linear__32))
-        return__28 = f_max__28 * return__32
-        l_opt__34 = p__25[L_OPT]
-        f_max__34 = p__25[F_MAX]
-        slack__34 = p__25[PE_SLACK]
-        max_length__34 = p__25[PE_MAX]
-        width__34 = p__25[PE_WIDTH]
-        return__35 = f_max__34 / ipow((max_length__34 - slack__34) * l_opt__34, 2)
-        k0__34 = return__35
-        d__34 = l_m__27 - slack__34 * l_opt__34
-        if width__34 > 0.0:
-            w__34 = width__34 * l_opt__34
-            ds__34 = 0.5 * (d__34 + sqrt(d__34 * d__34 + w__34 * w__34))
-            return__34 = k0__34 * ds__34 * ds__34
+        a__28 = x__26[_HILL_A]
+        l_state__28 = x__26[_HILL_L]
+        along__29, h__29 = (l_mt__26 - p__25[SE_SLACK], p__25[PENNATION_H])
+        flag__30 = p__25[RIGID_TENDON]
+        return__30 = flag__30 > 0.5
+        return__29 = where(return__30, sqrt(along__29 * along__29 + h__29 * h__29), l_state__28)
+        l_m__28 = return__29
+        height__33 = p__25[PENNATION_H]
+        s__33 = height__33 / l_m__28
+        return__33 = sqrt(fmax(1.0 - s__33 * s__33, MIN_COSINE * MIN_COSINE))
+        return__32 = return__33
+        cos_a__31 = return__32
+        height__36 = p__25[PENNATION_H]
+        s__36 = height__36 / l_m__28
+        return__36 = sqrt(fmax(1.0 - s__36 * s__36, MIN_COSINE * MIN_COSINE))
+        return__35 = return__36
+        return__34 = 0.0 * return__35
+        v_n__31 = return__34 / p__25[L_OPT]
+        flag__38 = p__25[FIXED_OVERLAP]
+        return__38 = flag__38 > 0.5
+        value__39 = p__25[FIXED_OVERLAP_VALUE]
+        l_opt__40 = p__25[L_OPT]
+        width__40 = p__25[FL_WIDTH]
+        lam__40 = l_m__28 / l_opt__40
+        return__40 = where(fabs(lam__40 - 1.0) <= width__40, 1.0 - ipow(lam__40 - 1.0, 2) / ipow(width__40, 2), 0.0)
+        return__37 = where(return__38, value__39, return__40)
+        a__41 = a__28
+        v_max__41 = p__25[V_MAX]
+        curvature__41 = p__25[HILL_CURVATURE]
+        asymptote__41 = p__25[HILL_ASYMPTOTE]
+        slope_factor__41 = p__25[HILL_SLOPE]
+        switch_width__41 = p__25[SWITCH_WIDTH]
+        a__41 = fmax(a__41, 1e-12)
+        f_i__41 = fmax(return__37, ISO_FLOOR)
+        curv_a__41 = curvature__41 * a__41 ** (-ACTIVATION_EXPONENT)
+        ce__41 = v_max__41 * curvature__41 * ipow(f_i__41, 2) * ipow(asymptote__41 - 1.0, 2) / (slope_factor__41 * (f_i__41 + curv_a__41))
+        if switch_width__41 > 0.0:
+            v_c__41 = fmin(v_n__31, POLE_MARGIN * v_max__41 * curvature__41)
+            v_e__41 = fmax(v_n__31, -POLE_MARGIN * ce__41 / (f_i__41 * (asymptote__41 - 1.0)))
         else:
-            return__34 = where(d__34 > 0.0, k0__34 * d__34 * d__34, 0.0)
-        return__33 = return__34
-        f_max__37, toe_strain__37, toe_force__37, stiffness__37, shape__37, exp_shape__37 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__40 = p__25[PENNATION_H]
-        s__40 = height__40 / l_m__27
-        return__40 = sqrt(fmax(1.0 - s__40 * s__40, MIN_COSINE * MIN_COSINE))
-        return__39 = return__40
-        return__38 = (l_mt__26 - l_m__27 * return__39 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__37 = return__38
-        toe__41 = toe_force__37 / (exp_shape__37 - 1.0) * (exp(shape__37 * fmin(eps__37, toe_strain__37) / toe_strain__37) - 1.0)
-        linear__41 = toe_force__37 + stiffness__37 * (eps__37 - toe_strain__37)
-        return__41 = where(eps__37 <= 0.0, 0.0, where(eps__37 < toe_strain__37, toe__41, linear__41))
-        return__37 = f_max__37 * return__41
-        height__43 = p__25[PENNATION_H]
-        s__43 = height__43 / l_m__27
-        return__43 = sqrt(fmax(1.0 - s__43 * s__43, MIN_COSINE * MIN_COSINE))
-        return__42 = return__43
-        value__44 = return__37 / return__42
-        l_opt__46 = p__25[L_OPT]
-        f_max__46 = p__25[F_MAX]
-        slack__46 = p__25[PE_SLACK]
-        max_length__46 = p__25[PE_MAX]
-        width__46 = p__25[PE_WIDTH]
-        return__47 = f_max__46 / ipow((max_length__46 - slack__46) * l_opt__46, 2)
-        k0__46 = return__47
-        d__46 = l_m__27 - slack__46 * l_opt__46
-        if width__46 > 0.0:
-            w__46 = width__46 * l_opt__46
-            ds__46 = 0.5 * (d__46 + sqrt(d__46 * d__46 + w__46 * w__46))
-            return__46 = k0__46 * ds__46 * ds__46
+            v_c__41 = fmin(v_n__31, 0.0)
+            v_e__41 = fmax(v_n__31, 0.0)
+        conc__41 = (v_max__41 * curvature__41 * f_i__41 + v_c__41 * curv_a__41) / (v_max__41 * curvature__41 - v_c__41)
+        ecc__41 = f_i__41 * asymptote__41 - 1.0 / (v_e__41 / ce__41 + 1.0 / (f_i__41 * (asymptote__41 - 1.0)))
+        if switch_width__41 > 0.0:
+            return__41 = conc__41 + (ecc__41 - conc__41) * 0.5 * (1.0 + tanh(v_n__31 / (switch_width__41 * curvature__41 * v_max__41)))
         else:
-            return__46 = where(d__46 > 0.0, k0__46 * d__46 * d__46, 0.0)
-        return__45 = return__46
-        return__36 = fmax(value__44 - return__45, 0.0)
-        return__27 = (return__28, return__33, return__36)
+            return__41 = where(v_n__31 < 0.0, conc__41, ecc__41)
+        y__31 = return__41
+        value__42 = p__25[F_MAX]
+        x__43 = fmax(a__28, 1e-12) * y__31
+        if 0.0 > 0.0:
+            return__43 = 0.5 * (x__43 + sqrt(x__43 * x__43 + 0.0 * 0.0))
+        else:
+            return__43 = fmax(x__43, 0.0)
+        f_ce__31 = value__42 * return__43
+        l_opt__45 = p__25[L_OPT]
+        f_max__45 = p__25[F_MAX]
+        slack__45 = p__25[PE_SLACK]
+        max_length__45 = p__25[PE_MAX]
+        width__45 = p__25[PE_WIDTH]
+        return__46 = f_max__45 / ipow((max_length__45 - slack__45) * l_opt__45, 2)
+        k0__45 = return__46
+        d__45 = l_m__28 - slack__45 * l_opt__45
+        if width__45 > 0.0:
+            w__45 = width__45 * l_opt__45
+            ds__45 = 0.5 * (d__45 + sqrt(d__45 * d__45 + w__45 * w__45))
+            return__45 = k0__45 * ds__45 * ds__45
+        else:
+            return__45 = where(d__45 > 0.0, k0__45 * d__45 * d__45, 0.0)
+        return__44 = return__45
+        f_pe__31 = return__44
+        return__31 = ((f_ce__31 + f_pe__31) * cos_a__31, f_pe__31, f_ce__31)
+        f_t__28, f_pe__28, f_ce__28 = return__31
+        flag__47 = p__25[RIGID_TENDON]
+        return__47 = flag__47 > 0.5
+        rigid__28 = return__47
+        f_max__48, toe_strain__48, toe_force__48, stiffness__48, shape__48, exp_shape__48 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__51 = p__25[PENNATION_H]
+        s__51 = height__51 / l_state__28
+        return__51 = sqrt(fmax(1.0 - s__51 * s__51, MIN_COSINE * MIN_COSINE))
+        return__50 = return__51
+        return__49 = (l_mt__26 - l_state__28 * return__50 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__48 = return__49
+        toe__52 = toe_force__48 / (exp_shape__48 - 1.0) * (exp(shape__48 * fmin(eps__48, toe_strain__48) / toe_strain__48) - 1.0)
+        linear__52 = toe_force__48 + stiffness__48 * (eps__48 - toe_strain__48)
+        return__52 = where(eps__48 <= 0.0, 0.0, where(eps__48 < toe_strain__48, toe__52, linear__52))
+        return__48 = f_max__48 * return__52
+        value__53 = where(rigid__28, f_t__28, return__48)
+        l_opt__55 = p__25[L_OPT]
+        f_max__55 = p__25[F_MAX]
+        slack__55 = p__25[PE_SLACK]
+        max_length__55 = p__25[PE_MAX]
+        width__55 = p__25[PE_WIDTH]
+        return__56 = f_max__55 / ipow((max_length__55 - slack__55) * l_opt__55, 2)
+        k0__55 = return__56
+        d__55 = l_state__28 - slack__55 * l_opt__55
+        if width__55 > 0.0:
+            w__55 = width__55 * l_opt__55
+            ds__55 = 0.5 * (d__55 + sqrt(d__55 * d__55 + w__55 * w__55))
+            return__55 = k0__55 * ds__55 * ds__55
+        else:
+            return__55 = where(d__55 > 0.0, k0__55 * d__55 * d__55, 0.0)
+        return__54 = return__55
+        value__57 = where(rigid__28, f_pe__28, return__54)
+        f_max__59, toe_strain__59, toe_force__59, stiffness__59, shape__59, exp_shape__59 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__62 = p__25[PENNATION_H]
+        s__62 = height__62 / l_state__28
+        return__62 = sqrt(fmax(1.0 - s__62 * s__62, MIN_COSINE * MIN_COSINE))
+        return__61 = return__62
+        return__60 = (l_mt__26 - l_state__28 * return__61 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__59 = return__60
+        toe__63 = toe_force__59 / (exp_shape__59 - 1.0) * (exp(shape__59 * fmin(eps__59, toe_strain__59) / toe_strain__59) - 1.0)
+        linear__63 = toe_force__59 + stiffness__59 * (eps__59 - toe_strain__59)
+        return__63 = where(eps__59 <= 0.0, 0.0, where(eps__59 < toe_strain__59, toe__63, linear__63))
+        return__59 = f_max__59 * return__63
+        height__65 = p__25[PENNATION_H]
+        s__65 = height__65 / l_state__28
+        return__65 = sqrt(fmax(1.0 - s__65 * s__65, MIN_COSINE * MIN_COSINE))
+        return__64 = return__65
+        value__66 = return__59 / return__64
+        l_opt__68 = p__25[L_OPT]
+        f_max__68 = p__25[F_MAX]
+        slack__68 = p__25[PE_SLACK]
+        max_length__68 = p__25[PE_MAX]
+        width__68 = p__25[PE_WIDTH]
+        return__69 = f_max__68 / ipow((max_length__68 - slack__68) * l_opt__68, 2)
+        k0__68 = return__69
+        d__68 = l_state__28 - slack__68 * l_opt__68
+        if width__68 > 0.0:
+            w__68 = width__68 * l_opt__68
+            ds__68 = 0.5 * (d__68 + sqrt(d__68 * d__68 + w__68 * w__68))
+            return__68 = k0__68 * ds__68 * ds__68
+        else:
+            return__68 = where(d__68 > 0.0, k0__68 * d__68 * d__68, 0.0)
+        return__67 = return__68
+        return__58 = fmax(value__66 - return__67, 0.0)
+        return__28 = (value__53, value__57, where(rigid__28, f_ce__28, return__58))
+        return__27 = return__28
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -1720,67 +2065,297 @@ def forces_table(x_out, p, l_mt):
     for i__1 in range(x_out__1.shape[0]):
         x__2 = x_out__1[i__1]
         l_mt__2 = l_mt[i__1]
-        l_m__3 = x__2[_HILL_L]
-        f_max__4, toe_strain__4, toe_force__4, stiffness__4, shape__4, exp_shape__4 = (p__1[F_MAX], p__1[SE_TOE_STRAIN], p__1[SE_TOE_FORCE], p__1[SE_STIFFNESS], p__1[SE_SHAPE], p__1[SE_EXP_SHAPE])
-        height__7 = p__1[PENNATION_H]
-        s__7 = height__7 / l_m__3
-        return__7 = sqrt(fmax(1.0 - s__7 * s__7, MIN_COSINE * MIN_COSINE))
-        return__6 = return__7
-        return__5 = (l_mt__2 - l_m__3 * return__6 - p__1[SE_SLACK]) / p__1[SE_SLACK]
-        eps__4 = return__5
-        toe__8 = toe_force__4 / (exp_shape__4 - 1.0) * (exp(shape__4 * fmin(eps__4, toe_strain__4) / toe_strain__4) - 1.0)
-        linear__8 = toe_force__4 + stiffness__4 * (eps__4 - toe_strain__4)
-        return__8 = where(eps__4 <= 0.0, 0.0, where(eps__4 < toe_strain__4, toe__8, linear__8))
-        return__4 = f_max__4 * return__8
-        l_opt__10 = p__1[L_OPT]
-        f_max__10 = p__1[F_MAX]
-        slack__10 = p__1[PE_SLACK]
-        max_length__10 = p__1[PE_MAX]
-        width__10 = p__1[PE_WIDTH]
-        return__11 = f_max__10 / ipow((max_length__10 - slack__10) * l_opt__10, 2)
-        k0__10 = return__11
-        d__10 = l_m__3 - slack__10 * l_opt__10
-        if width__10 > 0.0:
-            w__10 = width__10 * l_opt__10
-            ds__10 = 0.5 * (d__10 + sqrt(d__10 * d__10 + w__10 * w__10))
-            return__10 = k0__10 * ds__10 * ds__10
+        a__4 = x__2[_HILL_A]
+        l_state__4 = x__2[_HILL_L]
+        along__5, h__5 = (l_mt__2 - p__1[SE_SLACK], p__1[PENNATION_H])
+        flag__6 = p__1[RIGID_TENDON]
+        return__6 = flag__6 > 0.5
+        return__5 = where(return__6, sqrt(along__5 * along__5 + h__5 * h__5), l_state__4)
+        l_m__4 = return__5
+        height__9 = p__1[PENNATION_H]
+        s__9 = height__9 / l_m__4
+        return__9 = sqrt(fmax(1.0 - s__9 * s__9, MIN_COSINE * MIN_COSINE))
+        return__8 = return__9
+        cos_a__7 = return__8
+        height__12 = p__1[PENNATION_H]
+        s__12 = height__12 / l_m__4
+        return__12 = sqrt(fmax(1.0 - s__12 * s__12, MIN_COSINE * MIN_COSINE))
+        return__11 = return__12
+        return__10 = 0.0 * return__11
+        v_n__7 = return__10 / p__1[L_OPT]
+        flag__14 = p__1[FIXED_OVERLAP]
+        return__14 = flag__14 > 0.5
+        value__15 = p__1[FIXED_OVERLAP_VALUE]
+        l_opt__16 = p__1[L_OPT]
+        width__16 = p__1[FL_WIDTH]
+        lam__16 = l_m__4 / l_opt__16
+        return__16 = where(fabs(lam__16 - 1.0) <= width__16, 1.0 - ipow(lam__16 - 1.0, 2) / ipow(width__16, 2), 0.0)
+        return__13 = where(return__14, value__15, return__16)
+        a__17 = a__4
+        v_max__17 = p__1[V_MAX]
+        curvature__17 = p__1[HILL_CURVATURE]
+        asymptote__17 = p__1[HILL_ASYMPTOTE]
+        slope_factor__17 = p__1[HILL_SLOPE]
+        switch_width__17 = p__1[SWITCH_WIDTH]
+        a__17 = fmax(a__17, 1e-12)
+        f_i__17 = fmax(return__13, ISO_FLOOR)
+        curv_a__17 = curvature__17 * a__17 ** (-ACTIVATION_EXPONENT)
+        ce__17 = v_max__17 * curvature__17 * ipow(f_i__17, 2) * ipow(asymptote__17 - 1.0, 2) / (slope_factor__17 * (f_i__17 + curv_a__17))
+        if switch_width__17 > 0.0:
+            v_c__17 = fmin(v_n__7, POLE_MARGIN * v_max__17 * curvature__17)
+            v_e__17 = fmax(v_n__7, -POLE_MARGIN * ce__17 / (f_i__17 * (asymptote__17 - 1.0)))
         else:
-            return__10 = where(d__10 > 0.0, k0__10 * d__10 * d__10, 0.0)
-        return__9 = return__10
-        f_max__13, toe_strain__13, toe_force__13, stiffness__13, shape__13, exp_shape__13 = (p__1[F_MAX], p__1[SE_TOE_STRAIN], p__1[SE_TOE_FORCE], p__1[SE_STIFFNESS], p__1[SE_SHAPE], p__1[SE_EXP_SHAPE])
-        height__16 = p__1[PENNATION_H]
-        s__16 = height__16 / l_m__3
-        return__16 = sqrt(fmax(1.0 - s__16 * s__16, MIN_COSINE * MIN_COSINE))
-        return__15 = return__16
-        return__14 = (l_mt__2 - l_m__3 * return__15 - p__1[SE_SLACK]) / p__1[SE_SLACK]
-        eps__13 = return__14
-        toe__17 = toe_force__13 / (exp_shape__13 - 1.0) * (exp(shape__13 * fmin(eps__13, toe_strain__13) / toe_strain__13) - 1.0)
-        linear__17 = toe_force__13 + stiffness__13 * (eps__13 - toe_strain__13)
-        return__17 = where(eps__13 <= 0.0, 0.0, where(eps__13 < toe_strain__13, toe__17, linear__17))
-        return__13 = f_max__13 * return__17
-        height__19 = p__1[PENNATION_H]
-        s__19 = height__19 / l_m__3
-        return__19 = sqrt(fmax(1.0 - s__19 * s__19, MIN_COSINE * MIN_COSINE))
-        return__18 = return__19
-        value__20 = return__13 / return__18
-        l_opt__22 = p__1[L_OPT]
-        f_max__22 = p__1[F_MAX]
-        slack__22 = p__1[PE_SLACK]
-        max_length__22 = p__1[PE_MAX]
-        width__22 = p__1[PE_WIDTH]
-        return__23 = f_max__22 / ipow((max_length__22 - slack__22) * l_opt__22, 2)
-        k0__22 = return__23
-        d__22 = l_m__3 - slack__22 * l_opt__22
-        if width__22 > 0.0:
-            w__22 = width__22 * l_opt__22
-            ds__22 = 0.5 * (d__22 + sqrt(d__22 * d__22 + w__22 * w__22))
-            return__22 = k0__22 * ds__22 * ds__22
+            v_c__17 = fmin(v_n__7, 0.0)
+            v_e__17 = fmax(v_n__7, 0.0)
+        conc__17 = (v_max__17 * curvature__17 * f_i__17 + v_c__17 * curv_a__17) / (v_max__17 * curvature__17 - v_c__17)
+        ecc__17 = f_i__17 * asymptote__17 - 1.0 / (v_e__17 / ce__17 + 1.0 / (f_i__17 * (asymptote__17 - 1.0)))
+        if switch_width__17 > 0.0:
+            return__17 = conc__17 + (ecc__17 - conc__17) * 0.5 * (1.0 + tanh(v_n__7 / (switch_width__17 * curvature__17 * v_max__17)))
         else:
-            return__22 = where(d__22 > 0.0, k0__22 * d__22 * d__22, 0.0)
-        return__21 = return__22
-        return__12 = fmax(value__20 - return__21, 0.0)
-        return__3 = (return__4, return__9, return__12)
+            return__17 = where(v_n__7 < 0.0, conc__17, ecc__17)
+        y__7 = return__17
+        value__18 = p__1[F_MAX]
+        x__19 = fmax(a__4, 1e-12) * y__7
+        if 0.0 > 0.0:
+            return__19 = 0.5 * (x__19 + sqrt(x__19 * x__19 + 0.0 * 0.0))
+        else:
+            return__19 = fmax(x__19, 0.0)
+        f_ce__7 = value__18 * return__19
+        l_opt__21 = p__1[L_OPT]
+        f_max__21 = p__1[F_MAX]
+        slack__21 = p__1[PE_SLACK]
+        max_length__21 = p__1[PE_MAX]
+        width__21 = p__1[PE_WIDTH]
+        return__22 = f_max__21 / ipow((max_length__21 - slack__21) * l_opt__21, 2)
+        k0__21 = return__22
+        d__21 = l_m__4 - slack__21 * l_opt__21
+        if width__21 > 0.0:
+            w__21 = width__21 * l_opt__21
+            ds__21 = 0.5 * (d__21 + sqrt(d__21 * d__21 + w__21 * w__21))
+            return__21 = k0__21 * ds__21 * ds__21
+        else:
+            return__21 = where(d__21 > 0.0, k0__21 * d__21 * d__21, 0.0)
+        return__20 = return__21
+        f_pe__7 = return__20
+        return__7 = ((f_ce__7 + f_pe__7) * cos_a__7, f_pe__7, f_ce__7)
+        f_t__4, f_pe__4, f_ce__4 = return__7
+        flag__23 = p__1[RIGID_TENDON]
+        return__23 = flag__23 > 0.5
+        rigid__4 = return__23
+        f_max__24, toe_strain__24, toe_force__24, stiffness__24, shape__24, exp_shape__24 = (p__1[F_MAX], p__1[SE_TOE_STRAIN], p__1[SE_TOE_FORCE], p__1[SE_STIFFNESS], p__1[SE_SHAPE], p__1[SE_EXP_SHAPE])
+        height__27 = p__1[PENNATION_H]
+        s__27 = height__27 / l_state__4
+        return__27 = sqrt(fmax(1.0 - s__27 * s__27, MIN_COSINE * MIN_COSINE))
+        return__26 = return__27
+        return__25 = (l_mt__2 - l_state__4 * return__26 - p__1[SE_SLACK]) / p__1[SE_SLACK]
+        eps__24 = return__25
+        toe__28 = toe_force__24 / (exp_shape__24 - 1.0) * (exp(shape__24 * fmin(eps__24, toe_strain__24) / toe_strain__24) - 1.0)
+        linear__28 = toe_force__24 + stiffness__24 * (eps__24 - toe_strain__24)
+        return__28 = where(eps__24 <= 0.0, 0.0, where(eps__24 < toe_strain__24, toe__28, linear__28))
+        return__24 = f_max__24 * return__28
+        value__29 = where(rigid__4, f_t__4, return__24)
+        l_opt__31 = p__1[L_OPT]
+        f_max__31 = p__1[F_MAX]
+        slack__31 = p__1[PE_SLACK]
+        max_length__31 = p__1[PE_MAX]
+        width__31 = p__1[PE_WIDTH]
+        return__32 = f_max__31 / ipow((max_length__31 - slack__31) * l_opt__31, 2)
+        k0__31 = return__32
+        d__31 = l_state__4 - slack__31 * l_opt__31
+        if width__31 > 0.0:
+            w__31 = width__31 * l_opt__31
+            ds__31 = 0.5 * (d__31 + sqrt(d__31 * d__31 + w__31 * w__31))
+            return__31 = k0__31 * ds__31 * ds__31
+        else:
+            return__31 = where(d__31 > 0.0, k0__31 * d__31 * d__31, 0.0)
+        return__30 = return__31
+        value__33 = where(rigid__4, f_pe__4, return__30)
+        f_max__35, toe_strain__35, toe_force__35, stiffness__35, shape__35, exp_shape__35 = (p__1[F_MAX], p__1[SE_TOE_STRAIN], p__1[SE_TOE_FORCE], p__1[SE_STIFFNESS], p__1[SE_SHAPE], p__1[SE_EXP_SHAPE])
+        height__38 = p__1[PENNATION_H]
+        s__38 = height__38 / l_state__4
+        return__38 = sqrt(fmax(1.0 - s__38 * s__38, MIN_COSINE * MIN_COSINE))
+        return__37 = return__38
+        return__36 = (l_mt__2 - l_state__4 * return__37 - p__1[SE_SLACK]) / p__1[SE_SLACK]
+        eps__35 = return__36
+        toe__39 = toe_force__35 / (exp_shape__35 - 1.0) * (exp(shape__35 * fmin(eps__35, toe_strain__35) / toe_strain__35) - 1.0)
+        linear__39 = toe_force__35 + stiffness__35 * (eps__35 - toe_strain__35)
+        return__39 = where(eps__35 <= 0.0, 0.0, where(eps__35 < toe_strain__35, toe__39, linear__39))
+        return__35 = f_max__35 * return__39
+        height__41 = p__1[PENNATION_H]
+        s__41 = height__41 / l_state__4
+        return__41 = sqrt(fmax(1.0 - s__41 * s__41, MIN_COSINE * MIN_COSINE))
+        return__40 = return__41
+        value__42 = return__35 / return__40
+        l_opt__44 = p__1[L_OPT]
+        f_max__44 = p__1[F_MAX]
+        slack__44 = p__1[PE_SLACK]
+        max_length__44 = p__1[PE_MAX]
+        width__44 = p__1[PE_WIDTH]
+        return__45 = f_max__44 / ipow((max_length__44 - slack__44) * l_opt__44, 2)
+        k0__44 = return__45
+        d__44 = l_state__4 - slack__44 * l_opt__44
+        if width__44 > 0.0:
+            w__44 = width__44 * l_opt__44
+            ds__44 = 0.5 * (d__44 + sqrt(d__44 * d__44 + w__44 * w__44))
+            return__44 = k0__44 * ds__44 * ds__44
+        else:
+            return__44 = where(d__44 > 0.0, k0__44 * d__44 * d__44, 0.0)
+        return__43 = return__44
+        return__34 = fmax(value__42 - return__43, 0.0)
+        return__4 = (value__29, value__33, where(rigid__4, f_ce__4, return__34))
+        return__3 = return__4
         return__2 = return__3
         f__1 = return__2
         out[i__1, 0], out[i__1, 1], out[i__1, 2] = (f__1[0], f__1[1], f__1[2])
+    return out
+
+
+@_numba.njit(cache=True, parallel=False, nogil=True, error_model='numpy')
+def velocity_forces_table(x_out, p, l_mt, v_mt):
+    out = empty((x_out.shape[0], 3))
+    for i in range(x_out.shape[0]):
+        x__1 = x_out[i]
+        l_mt__1 = l_mt[i]
+        v_mt__1 = v_mt[i]
+        a__2 = x__1[_HILL_A]
+        l_state__2 = x__1[_HILL_L]
+        along__3, h__3 = (l_mt__1 - p[SE_SLACK], p[PENNATION_H])
+        flag__4 = p[RIGID_TENDON]
+        return__4 = flag__4 > 0.5
+        return__3 = where(return__4, sqrt(along__3 * along__3 + h__3 * h__3), l_state__2)
+        l_m__2 = return__3
+        height__7 = p[PENNATION_H]
+        s__7 = height__7 / l_m__2
+        return__7 = sqrt(fmax(1.0 - s__7 * s__7, MIN_COSINE * MIN_COSINE))
+        return__6 = return__7
+        cos_a__5 = return__6
+        height__10 = p[PENNATION_H]
+        s__10 = height__10 / l_m__2
+        return__10 = sqrt(fmax(1.0 - s__10 * s__10, MIN_COSINE * MIN_COSINE))
+        return__9 = return__10
+        return__8 = v_mt__1 * return__9
+        v_n__5 = return__8 / p[L_OPT]
+        flag__12 = p[FIXED_OVERLAP]
+        return__12 = flag__12 > 0.5
+        value__13 = p[FIXED_OVERLAP_VALUE]
+        l_opt__14 = p[L_OPT]
+        width__14 = p[FL_WIDTH]
+        lam__14 = l_m__2 / l_opt__14
+        return__14 = where(fabs(lam__14 - 1.0) <= width__14, 1.0 - ipow(lam__14 - 1.0, 2) / ipow(width__14, 2), 0.0)
+        return__11 = where(return__12, value__13, return__14)
+        a__15 = a__2
+        v_max__15 = p[V_MAX]
+        curvature__15 = p[HILL_CURVATURE]
+        asymptote__15 = p[HILL_ASYMPTOTE]
+        slope_factor__15 = p[HILL_SLOPE]
+        switch_width__15 = p[SWITCH_WIDTH]
+        a__15 = fmax(a__15, 1e-12)
+        f_i__15 = fmax(return__11, ISO_FLOOR)
+        curv_a__15 = curvature__15 * a__15 ** (-ACTIVATION_EXPONENT)
+        ce__15 = v_max__15 * curvature__15 * ipow(f_i__15, 2) * ipow(asymptote__15 - 1.0, 2) / (slope_factor__15 * (f_i__15 + curv_a__15))
+        if switch_width__15 > 0.0:
+            v_c__15 = fmin(v_n__5, POLE_MARGIN * v_max__15 * curvature__15)
+            v_e__15 = fmax(v_n__5, -POLE_MARGIN * ce__15 / (f_i__15 * (asymptote__15 - 1.0)))
+        else:
+            v_c__15 = fmin(v_n__5, 0.0)
+            v_e__15 = fmax(v_n__5, 0.0)
+        conc__15 = (v_max__15 * curvature__15 * f_i__15 + v_c__15 * curv_a__15) / (v_max__15 * curvature__15 - v_c__15)
+        ecc__15 = f_i__15 * asymptote__15 - 1.0 / (v_e__15 / ce__15 + 1.0 / (f_i__15 * (asymptote__15 - 1.0)))
+        if switch_width__15 > 0.0:
+            return__15 = conc__15 + (ecc__15 - conc__15) * 0.5 * (1.0 + tanh(v_n__5 / (switch_width__15 * curvature__15 * v_max__15)))
+        else:
+            return__15 = where(v_n__5 < 0.0, conc__15, ecc__15)
+        y__5 = return__15
+        value__16 = p[F_MAX]
+        x__17 = fmax(a__2, 1e-12) * y__5
+        if 0.0 > 0.0:
+            return__17 = 0.5 * (x__17 + sqrt(x__17 * x__17 + 0.0 * 0.0))
+        else:
+            return__17 = fmax(x__17, 0.0)
+        f_ce__5 = value__16 * return__17
+        l_opt__19 = p[L_OPT]
+        f_max__19 = p[F_MAX]
+        slack__19 = p[PE_SLACK]
+        max_length__19 = p[PE_MAX]
+        width__19 = p[PE_WIDTH]
+        return__20 = f_max__19 / ipow((max_length__19 - slack__19) * l_opt__19, 2)
+        k0__19 = return__20
+        d__19 = l_m__2 - slack__19 * l_opt__19
+        if width__19 > 0.0:
+            w__19 = width__19 * l_opt__19
+            ds__19 = 0.5 * (d__19 + sqrt(d__19 * d__19 + w__19 * w__19))
+            return__19 = k0__19 * ds__19 * ds__19
+        else:
+            return__19 = where(d__19 > 0.0, k0__19 * d__19 * d__19, 0.0)
+        return__18 = return__19
+        f_pe__5 = return__18
+        return__5 = ((f_ce__5 + f_pe__5) * cos_a__5, f_pe__5, f_ce__5)
+        f_t__2, f_pe__2, f_ce__2 = return__5
+        flag__21 = p[RIGID_TENDON]
+        return__21 = flag__21 > 0.5
+        rigid__2 = return__21
+        f_max__22, toe_strain__22, toe_force__22, stiffness__22, shape__22, exp_shape__22 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+        height__25 = p[PENNATION_H]
+        s__25 = height__25 / l_state__2
+        return__25 = sqrt(fmax(1.0 - s__25 * s__25, MIN_COSINE * MIN_COSINE))
+        return__24 = return__25
+        return__23 = (l_mt__1 - l_state__2 * return__24 - p[SE_SLACK]) / p[SE_SLACK]
+        eps__22 = return__23
+        toe__26 = toe_force__22 / (exp_shape__22 - 1.0) * (exp(shape__22 * fmin(eps__22, toe_strain__22) / toe_strain__22) - 1.0)
+        linear__26 = toe_force__22 + stiffness__22 * (eps__22 - toe_strain__22)
+        return__26 = where(eps__22 <= 0.0, 0.0, where(eps__22 < toe_strain__22, toe__26, linear__26))
+        return__22 = f_max__22 * return__26
+        value__27 = where(rigid__2, f_t__2, return__22)
+        l_opt__29 = p[L_OPT]
+        f_max__29 = p[F_MAX]
+        slack__29 = p[PE_SLACK]
+        max_length__29 = p[PE_MAX]
+        width__29 = p[PE_WIDTH]
+        return__30 = f_max__29 / ipow((max_length__29 - slack__29) * l_opt__29, 2)
+        k0__29 = return__30
+        d__29 = l_state__2 - slack__29 * l_opt__29
+        if width__29 > 0.0:
+            w__29 = width__29 * l_opt__29
+            ds__29 = 0.5 * (d__29 + sqrt(d__29 * d__29 + w__29 * w__29))
+            return__29 = k0__29 * ds__29 * ds__29
+        else:
+            return__29 = where(d__29 > 0.0, k0__29 * d__29 * d__29, 0.0)
+        return__28 = return__29
+        value__31 = where(rigid__2, f_pe__2, return__28)
+        f_max__33, toe_strain__33, toe_force__33, stiffness__33, shape__33, exp_shape__33 = (p[F_MAX], p[SE_TOE_STRAIN], p[SE_TOE_FORCE], p[SE_STIFFNESS], p[SE_SHAPE], p[SE_EXP_SHAPE])
+        height__36 = p[PENNATION_H]
+        s__36 = height__36 / l_state__2
+        return__36 = sqrt(fmax(1.0 - s__36 * s__36, MIN_COSINE * MIN_COSINE))
+        return__35 = return__36
+        return__34 = (l_mt__1 - l_state__2 * return__35 - p[SE_SLACK]) / p[SE_SLACK]
+        eps__33 = return__34
+        toe__37 = toe_force__33 / (exp_shape__33 - 1.0) * (exp(shape__33 * fmin(eps__33, toe_strain__33) / toe_strain__33) - 1.0)
+        linear__37 = toe_force__33 + stiffness__33 * (eps__33 - toe_strain__33)
+        return__37 = where(eps__33 <= 0.0, 0.0, where(eps__33 < toe_strain__33, toe__37, linear__37))
+        return__33 = f_max__33 * return__37
+        height__39 = p[PENNATION_H]
+        s__39 = height__39 / l_state__2
+        return__39 = sqrt(fmax(1.0 - s__39 * s__39, MIN_COSINE * MIN_COSINE))
+        return__38 = return__39
+        value__40 = return__33 / return__38
+        l_opt__42 = p[L_OPT]
+        f_max__42 = p[F_MAX]
+        slack__42 = p[PE_SLACK]
+        max_length__42 = p[PE_MAX]
+        width__42 = p[PE_WIDTH]
+        return__43 = f_max__42 / ipow((max_length__42 - slack__42) * l_opt__42, 2)
+        k0__42 = return__43
+        d__42 = l_state__2 - slack__42 * l_opt__42
+        if width__42 > 0.0:
+            w__42 = width__42 * l_opt__42
+            ds__42 = 0.5 * (d__42 + sqrt(d__42 * d__42 + w__42 * w__42))
+            return__42 = k0__42 * ds__42 * ds__42
+        else:
+            return__42 = where(d__42 > 0.0, k0__42 * d__42 * d__42, 0.0)
+        return__41 = return__42
+        return__32 = fmax(value__40 - return__41, 0.0)
+        return__2 = (value__27, value__31, where(rigid__2, f_ce__2, return__32))
+        return__1 = return__2
+        f = return__1
+        out[i, 0], out[i, 1], out[i, 2] = (f[0], f[1], f[2])
     return out

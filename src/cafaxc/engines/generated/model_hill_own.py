@@ -31,7 +31,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'engines/dopri.py': 'db61a4d4bedbf45d',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
     'engines/kernel_io.py': '62f226ac8d0d3090',
-    'engines/kernel_specs.py': '74fba935a1a86878',
+    'engines/kernel_specs.py': 'b925187518475d1f',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/bezier.py': '14ebdd2e79caa5e5',
     'equations/degroote.py': '12a41e18673773f2',
@@ -40,14 +40,14 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'c015f66f789e0266',
-    'models/own_curves.py': '752d9da85205a55c',
-    'models/stages.py': 'a581580b27960eea',
+    'models/own_curves.py': 'ece82570f0cf654c',
+    'models/stages.py': 'f8eb504d9652fb88',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)
 ACTIVATION_EXPONENT = 0.3
-ACTIVE_SHAPE = 38
-AFL = 42
+ACTIVE_SHAPE = 39
+AFL = 43
 B11 = 0.8150671134243542
 B12 = 0.433004984392647
 B13 = 0.1
@@ -63,8 +63,8 @@ B43 = 0.0
 BEZIER = 0.0
 BISECTIONS = 3
 ECCENTRIC_GUARD = 0.001
-FAMILY = 37
-FPE = 108
+FAMILY = 38
+FPE = 109
 F_MAX = 0
 HALLEY_STEPS = 2
 HILL_ASYMPTOTE = 5
@@ -79,9 +79,9 @@ MIN_NORM_FIBRE_LENGTH = 0.2
 MOMENT_ARM = 33
 NOT_FINITE = 2
 OK = 0
-PASSIVE_SHAPE = 40
+PASSIVE_SHAPE = 41
 PASSIVE_SHAPE_g1 = 4.0
-PASSIVE_STRAIN = 39
+PASSIVE_STRAIN = 40
 PENNATION_H = 34
 RELAX_GAP = 1e-14
 RELAX_STABLE = 3.0
@@ -101,10 +101,10 @@ TAU_DEACT = 22
 TENDON_C1 = 0.2
 TENDON_C2 = 1.0
 TENDON_C3 = 0.2
-TENDON_SHAPE = 41
+TENDON_SHAPE = 42
 TENDON_TOE_FORCE = 0.33
 TENDON_TOE_SHAPE = 3.0
-TFL = 138
+TFL = 139
 THELEN = 1.0
 TOO_MANY_STEPS = 3
 U_MIN = 7

@@ -31,7 +31,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'engines/dopri.py': 'db61a4d4bedbf45d',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
     'engines/kernel_io.py': '62f226ac8d0d3090',
-    'engines/kernel_specs.py': '74fba935a1a86878',
+    'engines/kernel_specs.py': 'b925187518475d1f',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/bezier.py': '14ebdd2e79caa5e5',
     'equations/elements.py': '280df46dd6b4e2cc',
@@ -39,21 +39,21 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/segment.py': '398a76edbdbe882d',
     'models/class_parameters.py': '9a74caa5ce180903',
     'models/millard.py': 'd4f3ebdab5e8d1bc',
-    'models/stages.py': 'a581580b27960eea',
+    'models/stages.py': 'f8eb504d9652fb88',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)
-AFL = 44
-A_MIN = 37
+AFL = 45
+A_MIN = 38
 BISECTIONS = 3
-DAMPED = 39
-DAMPING = 38
-FPE = 218
-FV = 110
-FV_INV = 164
+DAMPED = 40
+DAMPING = 39
+FPE = 219
+FV = 111
+FV_INV = 165
 F_MAX = 0
 HALLEY_STEPS = 2
-L_MIN = 41
+L_MIN = 42
 L_MT0 = 32
 L_OPT = 1
 MAXIMAL = 29
@@ -65,7 +65,7 @@ PENNATION_H = 34
 RELAX_GAP = 1e-14
 RELAX_STABLE = 3.0
 RELAX_STEP = 1.0
-RIGID = 40
+RIGID = 41
 SE_EXP_SHAPE = 36
 SE_SHAPE = 14
 SE_SLACK = 10
@@ -78,7 +78,7 @@ SWITCH_TRIES = 3
 SWITCH_WIDTH = 31
 TAU_ACT = 21
 TAU_DEACT = 22
-TFL = 248
+TFL = 249
 TOO_MANY_STEPS = 3
 V_MAX = 3
 _A = _np.array([[0.0, 0.0, 0.0, 0.0, 0.0, 0.0], [0.2, 0.0, 0.0, 0.0, 0.0, 0.0], [0.075, 0.225, 0.0, 0.0, 0.0, 0.0], [0.9777777777777777, -3.7333333333333334, 3.5555555555555554, 0.0, 0.0, 0.0], [2.9525986892242035, -11.595793324188385, 9.822892851699436, -0.2908093278463649, 0.0, 0.0], [2.8462752525252526, -10.757575757575758, 8.906422717743473, 0.2784090909090909, -0.2735313036020583, 0.0], [0.09114583333333333, 0.0, 0.44923629829290207, 0.6510416666666666, -0.322376179245283, 0.13095238095238096]], _np.float64)
@@ -88,7 +88,7 @@ _E = _np.array([-0.0012326388888888888, 0.0, 0.0042527702905061394, -0.036979166
 _P = _np.array([[1.0, -2.8535800653862835, 3.0717434641059005, -1.1270175653862835], [0.0, 0.0, 0.0, 0.0], [0.0, 4.023133379230305, -6.249321565289, 2.675424484351598], [0.0, -3.7324019615885042, 10.068970589843675, -5.685526961588504], [0.0, 2.5548038301849423, -6.399112377351017, 3.5219323679207912], [0.0, -1.3744241142186024, 3.272657752246729, -1.7672812570757455], [0.0, 1.3824689317781436, -3.764937863556287, 2.382468931778144]], _np.float64)
 n = 2
 n_muscle = 2
-relax = _np.array([[0, 42, 43]], _np.int64)
+relax = _np.array([[0, 43, 44]], _np.int64)
 segment = False
 segment_1 = True
 steps = 64

@@ -30,31 +30,31 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'engines/dopri.py': 'db61a4d4bedbf45d',
     'engines/flatten.py': 'e7072c2d3adfcbd7',
     'engines/kernel_io.py': '62f226ac8d0d3090',
-    'engines/kernel_specs.py': '74fba935a1a86878',
+    'engines/kernel_specs.py': 'b925187518475d1f',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/elements.py': '280df46dd6b4e2cc',
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'c015f66f789e0266',
     'models/class_parameters.py': '9a74caa5ce180903',
-    'models/stages.py': 'a581580b27960eea',
+    'models/stages.py': 'f8eb504d9652fb88',
     'models/thelen.py': '7d480950ca15a993',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)
-AF = 42
-A_MIN = 37
-FLEN = 43
-FV_THRESHOLD = 44
+AF = 43
+A_MIN = 38
+FLEN = 44
+FV_THRESHOLD = 45
 F_MAX = 0
-K_ACTIVE = 40
-K_PASSIVE = 41
-L_MIN = 45
+K_ACTIVE = 41
+K_PASSIVE = 42
+L_MIN = 46
 L_MT0 = 32
 L_OPT = 1
 MAXIMAL = 29
-MAX_MUSCLE_STRAIN = 39
-MAX_TENDON_STRAIN = 38
+MAX_MUSCLE_STRAIN = 40
+MAX_TENDON_STRAIN = 39
 MIN_COSINE = 0.1
 MOMENT_ARM = 33
 NOT_FINITE = 2
@@ -86,7 +86,7 @@ _E = _np.array([-0.0012326388888888888, 0.0, 0.0042527702905061394, -0.036979166
 _P = _np.array([[1.0, -2.8535800653862835, 3.0717434641059005, -1.1270175653862835], [0.0, 0.0, 0.0, 0.0], [0.0, 4.023133379230305, -6.249321565289, 2.675424484351598], [0.0, -3.7324019615885042, 10.068970589843675, -5.685526961588504], [0.0, 2.5548038301849423, -6.399112377351017, 3.5219323679207912], [0.0, -1.3744241142186024, 3.272657752246729, -1.7672812570757455], [0.0, 1.3824689317781436, -3.764937863556287, 2.382468931778144]], _np.float64)
 n = 2
 n_muscle = 2
-relax = _np.array([[0, 46, 47]], _np.int64)
+relax = _np.array([[0, 47, 48]], _np.int64)
 segment = False
 segment_1 = True
 steps = 128

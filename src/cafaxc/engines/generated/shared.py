@@ -29,14 +29,14 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'engines/flatten.py': 'e7072c2d3adfcbd7',
     'engines/huxley.py': '1271cc4d84b459d1',
     'engines/kernel_io.py': '62f226ac8d0d3090',
-    'engines/kernel_specs.py': '74fba935a1a86878',
+    'engines/kernel_specs.py': 'b925187518475d1f',
     'equations/activation.py': '7923c538ddcbc012',
     'equations/crossbridge.py': '6115e80faab17eb3',
     'equations/elements.py': '280df46dd6b4e2cc',
     'equations/energetics.py': 'c06448fe62324294',
     'equations/hill.py': '7b8dae89ca682e49',
     'equations/pennation.py': '31fead14f3417535',
-    'models/stages.py': 'a581580b27960eea',
+    'models/stages.py': 'f8eb504d9652fb88',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)
