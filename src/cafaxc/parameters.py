@@ -265,7 +265,7 @@ MuscleParameters.__init__ = _init
 
 
 def _is_bool(value):
-    return type(value).__name__ == "bool_"  # a NumPy bool
+    return type(value).__module__ == "numpy" and type(value).__name__ in ("bool_", "bool")  # a NumPy bool
 
 
 def _satisfies(params, name, v, check):

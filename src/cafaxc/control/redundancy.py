@@ -32,9 +32,9 @@ from ..models import get_model
 from ..models import layout
 from ..models.catalog import MODELS
 from ..models.options import ModelOptions
-from ..models.stages import (dm_ce_force, dm_contraction_implicit, fibre_cosine, hill_ce_force_rounded,
-                             hill_contraction_rounded, hill_fibre_rate, overlap, pe_force_newton, se_force_newton,
-                             se_force_rounded)
+from ..models.stages import (dm_ce_force, dm_contraction_implicit, fibre_cosine, fibre_length, hill_ce_force_rounded,
+                             hill_contraction_rounded, hill_fibre_rate, hill_rigid_forces, overlap, pe_force_newton,
+                             se_force_newton, se_force_rounded)
 from ..parameters import MuscleParameters, ParameterError
 from ..settings import DEFAULT_SETTINGS, check_settings
 from .collocation import SWITCH_WIDTH, constraint_jacobian, hermite_simpson, solve
@@ -487,7 +487,8 @@ class MuscleDynamics:
         return len(self.state_names)
 
 
-def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HILL_ROUNDING) -> MuscleDynamics:
+def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HILL_ROUNDING,
+                rigid_tendon=False) -> MuscleDynamics:
     """`MuscleDynamics` of a `cafaxc.models.Model` (or its name) with the project's one set of equations.
 
     The right-hand side and the tendon force are the model's own (`Model.rhs`, `Model.forces`), traced on CasADi
@@ -500,6 +501,12 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
     force equilibrium), its two kinks at zero force rounded: ``hill_rounding`` = (tendon slack width in strain, CE
     clamp width in F_max), `HILL_ROUNDING` by default, (0, 0) the exact kinks
     (`cafaxc.models.stages.hill_contraction_rounded`). The simulation engines never round them.
+
+    ``rigid_tendon`` fixes the tendon at trace time (the `MuscleParameters` switch, one dynamics object per value;
+    ``pack`` refuses a parameter set of the other kind): the fibre is the path's geometry and moves with it
+    (`cafaxc.models.stages.fibre_length`), the tendon force is the fibre's, (F_CE + F_P) cos α (for the Hill-type
+    models F_CE = a F_max y(v_MT cos α/ℓ_opt), its clamp at 0 rounded as above), the contraction residual of the
+    implicit form ṽ_M − v_MT cos α/ℓ_opt and the start's fibre residual (ℓ_M − geometry)/ℓ_opt.
     """
     model = get_model(model)
     if model.rhs is None:
@@ -510,36 +517,48 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
     names = tuple(model.state_names)
     chain = [names.index(s) for s in model.activation_states]
     i_l = names.index("l_ce")
-    option_values = layout.pack(_any_params(), options, 1.0, settings)
+    rigid = bool(rigid_tendon)
+    option_values = layout.pack(_any_params().replace(rigid_tendon=rigid), options, 1.0, settings)
 
     def pack(params):
+        if bool(params.rigid_tendon) != rigid:
+            raise ParameterError(f"muscle parameters '{params.name}' have a {_tendon_kind(params.rigid_tendon)} "
+                                 f"tendon; these {model.name} dynamics were built for a {_tendon_kind(rigid)} one "
+                                 "(dynamics_of(..., rigid_tendon=...))")
         return layout.pack(params, options, model.q1_max(params), settings)
 
     x, u, l_mt, v_mt = ca.SX.sym("x", len(names)), ca.SX.sym("u"), ca.SX.sym("l_mt"), ca.SX.sym("v_mt")
     p_sym = ca.SX.sym("p", layout.SIZE)
-    p = [float(option_values[i]) if i in layout.OPTION_SLOTS else p_sym[i] for i in range(layout.SIZE)]
+    p = [float(option_values[i]) if i in layout.TRACE_CONSTANT_SLOTS else p_sym[i] for i in range(layout.SIZE)]
     hill_type = "Q1" not in names and model.muscle_class is None  # hill, cafac: the stage of models/stages.py
     slack_width, clamp_width = hill_rounding
     explicit = list(model.rhs(x, p, u, l_mt, v_mt))
     exact = ca.Function(f"{model.name}_rhs", [x, u, l_mt, v_mt, p_sym], [ca.vertcat(*explicit)])
-    if hill_type:  # the explicit form's fibre rate at the rounded CE force, as the implicit form's residual has it
+    geometry_mismatch = (x[i_l] - fibre_length(x[i_l], l_mt, p)) / p[layout.L_OPT]  # a rigid tendon's fibre residual
+    if hill_type and not rigid:  # the explicit form's fibre rate at the rounded CE force, as the implicit form's has it
         force = hill_ce_force_rounded(l_mt, x[i_l], p, slack_width, clamp_width) / p[layout.F_MAX]
         explicit[i_l] = hill_fibre_rate(x[chain[-1]], x[i_l], force, p)
     rhs = ca.Function(f"{model.name}_rhs", [x, u, l_mt, v_mt, p_sym], [ca.vertcat(*explicit)]) if hill_type else exact
-    tendon_force = (se_force_rounded(l_mt, x[i_l], p, slack_width) if hill_type else model.forces(x, p, l_mt)[0])
+    if hill_type and rigid:
+        tendon_force = hill_rigid_forces(x[chain[-1]], fibre_length(x[i_l], l_mt, p), v_mt, p, clamp_width)[0]
+    elif hill_type:
+        tendon_force = se_force_rounded(l_mt, x[i_l], p, slack_width)
+    else:
+        tendon_force = model.forces(x, p, l_mt)[0]
     tendon = ca.Function(f"{model.name}_tendon", [x, l_mt, v_mt, p_sym], [tendon_force])
     residual = [x[chain[0]] - u] + [x[b] - x[a] for a, b in zip(chain, chain[1:])]
     if "Q1" in names:
         q = [x[names.index(s)] for s in ("Q0", "Q1", "Q2")]
-        rho, l_m = x[chain[-1]], x[i_l]
+        rho, l_m = x[chain[-1]], fibre_length(x[i_l], l_mt, p)
         s = rate_scale(rho, p[layout.MU])
         residual += [psi / p[layout.Q1_MAX] for psi in dm_kinetics(*q, rho * overlap(l_m, p), s * p[layout.F1],
                                                                    s * p[layout.G1], s * p[layout.G2],
                                                                    s * p[layout.G3])]
         fibre = (dm_ce_force(q[1], p) + pe_force_newton(l_m, p)) * fibre_cosine(l_m, p)
-        residual.append((se_force_newton(l_mt, l_m, p) - fibre) / p[layout.F_MAX])
+        residual.append(geometry_mismatch if rigid else (se_force_newton(l_mt, l_m, p) - fibre) / p[layout.F_MAX])
     if hill_type:  # the Hill-type contraction driven by the last activation state: the fibre in isometric equilibrium
-        residual.append(hill_contraction_rounded(x[chain[-1]], x[i_l], l_mt, 0.0, p, slack_width, clamp_width)[1])
+        residual.append(geometry_mismatch if rigid else hill_contraction_rounded(
+            x[chain[-1]], x[i_l], l_mt, v_mt, 0.0, p, slack_width, clamp_width)[1])
     start = ca.Function(f"{model.name}_start", [x, u, l_mt, v_mt, p_sym], [ca.vertcat(*residual)])
     # the implicit form (fibre velocity given) of the contraction driven by the last activation state
     w = ca.SX.sym("w")
@@ -548,7 +567,8 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
         *contraction, mismatch = dm_contraction_implicit(x[chain[-1]], *q, l_m, l_mt, v_mt, w, p)
         rates = dict(zip(("Q0", "Q1", "Q2", "l_ce"), contraction))
     elif hill_type:  # the Hill-type stage: the force equilibrium a residual
-        fibre_rate, mismatch = hill_contraction_rounded(x[chain[-1]], x[i_l], l_mt, w, p, slack_width, clamp_width)
+        fibre_rate, mismatch = hill_contraction_rounded(x[chain[-1]], x[i_l], l_mt, v_mt, w, p, slack_width,
+                                                        clamp_width)
         rates = {"l_ce": fibre_rate}
     given = None if rates is None else ca.Function(
         f"{model.name}_given_velocity", [x, u, l_mt, v_mt, w, p_sym],
@@ -640,7 +660,8 @@ def class_dynamics(params, settings=DEFAULT_SETTINGS, switch_width=SWITCH_WIDTH,
 def muscle_dynamics(problem, model, options=None, settings=DEFAULT_SETTINGS):
     """One `MuscleDynamics` per muscle of ``problem``: ``model`` a model (name, `Model` or `MuscleDynamics`) for
     all, a sequence of them (one per muscle), or ``"opensim"``: each muscle with its own OpenSim class
-    (`class_dynamics` of its parameter set). Muscles of one model share one object."""
+    (`class_dynamics` of its parameter set). Muscles of one model and one kind of tendon (``rigid_tendon``) share
+    one object."""
     m = len(problem.muscles)
     if isinstance(model, str) and model == "opensim":
         return [class_dynamics(p, settings) for p in problem.params]
@@ -648,14 +669,23 @@ def muscle_dynamics(problem, model, options=None, settings=DEFAULT_SETTINGS):
     if len(models) != m:
         raise ParameterError(f"'model' must name one model per muscle ({m}), got {len(models)}")
     built = {}
-    for entry in models:
-        if not isinstance(entry, MuscleDynamics) and id(entry) not in built:
-            built[id(entry)] = dynamics_of(entry, options, settings)
-    out = [entry if isinstance(entry, MuscleDynamics) else built[id(entry)] for entry in models]
+    out = []
+    for entry, params in zip(models, problem.params):
+        if isinstance(entry, MuscleDynamics):
+            out.append(entry)
+            continue
+        key = (id(entry), bool(getattr(params, "rigid_tendon", False)))  # the tendon is fixed at trace time
+        if key not in built:
+            built[key] = dynamics_of(entry, options, settings, rigid_tendon=key[1])
+        out.append(built[key])
     if len({d.state_names for d in out}) > 1:
         raise ParameterError("the muscles of one joint solve must have models with the same states, got "
                              + ", ".join(sorted({f"{d.name} {d.state_names}" for d in out})))
     return out
+
+
+def _tendon_kind(rigid):
+    return "rigid" if rigid else "compliant"
 
 
 def _any_params():
@@ -809,6 +839,7 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     l_m, v_m, _, _ = problem.at(tm)
     params = problem.params
     packed = [d.pack(p) for d, p in zip(dynamics, params)]
+    _check_rigid_paths(problem, params, np.concatenate([l_n, l_m]), np.concatenate([v_n, v_m]))
     scale = np.concatenate([d.scale(p) for d, p in zip(dynamics, params)])
     f_all, force_all, start_all, free_start_all, *given = _stacked(dynamics, packed, construction == "mapped")
     if formulation is None:
@@ -978,6 +1009,20 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     return JointSolution(t, name, tuple(problem.muscles), tuple(problem.coordinates), u, x[:, :, dyn.drive], x,
                          dyn.state_names, force, reserves, moments, arms, status, success, iterations,
                          time.perf_counter() - clock, scales, violations)
+
+
+def _check_rigid_paths(problem, params, lengths, speeds):
+    """One sentence unless every muscle on a rigid tendon (`MuscleParameters.rigid_tendon`) keeps a fibre along its
+    path (ℓ_MT > ℓ_T0) moving slower than v_max ℓ_opt (the implicit form's bound of its velocity, which a rigid
+    fibre cannot leave) at the nodes and mid-points ``lengths``, ``speeds`` ((2N−1, M), m and m/s)."""
+    for k, p in enumerate(params):
+        if not getattr(p, "rigid_tendon", False) or not isinstance(p, MuscleParameters):
+            continue
+        _, v_m, _ = rigid_tendon_fibre(p, lengths[:, k], speeds[:, k])
+        fastest = float(np.max(np.abs(v_m))) / p.l_opt
+        if not fastest < p.v_max:
+            raise ParameterError(f"muscle '{problem.muscles[k]}' has a rigid tendon, and its path moves its fibre at "
+                                 f"{fastest:.4g} ℓ_opt/s, beyond its v_max ({p.v_max:.4g} ℓ_opt/s)")
 
 
 def _feasible(sol, opti, tolerance):
