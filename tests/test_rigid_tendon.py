@@ -154,3 +154,107 @@ def test_bad_rigid_tendon_runs_are_one_sentence():
     short = cafaxc.Ramp(velocity=-0.3, duration=0.5, angle=90.0)  # 0.15 m shorter: below the tendon's 0.205 m
     with pytest.raises(ParameterError, match=r"rigid tendon of slack length 0\.205 m, but the MTU path is"):
         cafaxc.simulate("cafaxc", RIGID, 0.5, short, duration=0.5)
+
+
+# ---- the import: ignore_tendon_compliance honoured, with an override -----------------------------------------
+
+FLAGGED = """\
+<?xml version="1.0" encoding="UTF-8" ?>
+<OpenSimDocument Version="40000">
+  <Model name="flags">
+    <ForceSet><objects>
+      <Millard2012EquilibriumMuscle name="short_r">
+        <max_isometric_force>900</max_isometric_force>
+        <optimal_fiber_length>0.068</optimal_fiber_length>
+        <tendon_slack_length>0.016</tendon_slack_length>
+        <ignore_tendon_compliance>true</ignore_tendon_compliance>
+      </Millard2012EquilibriumMuscle>
+      <DeGrooteFregly2016Muscle name="long_r">
+        <max_isometric_force>500</max_isometric_force>
+        <ignore_tendon_compliance>false</ignore_tendon_compliance>
+      </DeGrooteFregly2016Muscle>
+      <Millard2012EquilibriumMuscle name="unflagged_r">
+        <max_isometric_force>700</max_isometric_force>
+      </Millard2012EquilibriumMuscle>
+    </objects></ForceSet>
+  </Model>
+</OpenSimDocument>
+"""
+
+
+def _flagged(tmp_path, text=FLAGGED):
+    path = tmp_path / "flags.osim"
+    path.write_text(text)
+    return path
+
+
+def test_the_import_honours_ignore_tendon_compliance_unless_told_otherwise(tmp_path):
+    from cafaxc.opensim import import_model
+
+    osim = _flagged(tmp_path)
+    rigid = {m: p.rigid_tendon for m, p in import_model(osim).muscles.items()}
+    assert rigid == {"short_r": True, "long_r": False, "unflagged_r": False}
+    for tendons, expected in (("compliant", False), ("rigid", True)):
+        model = import_model(osim, tendons=tendons)
+        assert {p.rigid_tendon for p in model.muscles.values()} == {expected}
+        # OpenSim's own classes keep the file's flag, and the file's flag is kept with the provenance
+        assert model.native["short_r"].rigid_tendon and not model.native["long_r"].rigid_tendon
+        assert model.info["short_r"]["ignore_tendon_compliance"] is True
+        assert model.info["unflagged_r"]["ignore_tendon_compliance"] is False
+    over = tmp_path / "over.toml"
+    over.write_text("[muscles.short_r]\nrigid_tendon = false\n")
+    assert not import_model(osim, overrides=over).muscles["short_r"].rigid_tendon  # the override file wins
+    with pytest.raises(ParameterError, match="'tendons' must be one of file, compliant, rigid .* got 'stiff'"):
+        import_model(osim, tendons="stiff")
+    with pytest.raises(cafaxc.data.DataError,
+                       match="muscle 'short_r': property <ignore_tendon_compliance> must be true or false"):
+        import_model(_flagged(tmp_path, FLAGGED.replace(">true<", ">yes<")))
+
+
+def test_the_cli_writes_the_tendons_it_was_told(tmp_path, capsys):
+    from cafaxc.cli import main
+
+    osim = _flagged(tmp_path)
+    for tendons, expected in ((None, [True, False, False]), ("rigid", [True] * 3), ("compliant", [False] * 3)):
+        out = tmp_path / f"{tendons}.toml"
+        extra = [] if tendons is None else ["--tendons", tendons]
+        assert main(["opensim", "import", str(osim), "--out", str(out), *extra]) == 0
+        assert [p.rigid_tendon for p in cafaxc.load_muscles(out).values()] == expected
+    capsys.readouterr()
+    with pytest.raises(SystemExit):
+        main(["opensim", "import", str(osim), "--out", str(tmp_path / "x.toml"), "--tendons", "stiff"])
+    assert "invalid choice: 'stiff'" in capsys.readouterr().err
+
+
+def test_runs_that_need_a_compliant_tendon_say_so(tmp_path):
+    from cafaxc.opensim import run
+    from cafaxc.opensim.track import track_muscles
+
+    osim = _flagged(tmp_path)
+    with pytest.raises(ParameterError, match=r"muscle 'short_r' has a rigid tendon \(ignore_tendon_compliance in "
+                                             r".*which the Huxley distribution does not run: pass "
+                                             r"tendons='compliant'"):
+        run(osim, excitations=tmp_path / "unused.sto", model_kind="huxley")  # refused before any file is read
+    params = {"short_r": cafaxc.opensim.import_model(osim).muscles["short_r"]}
+    with pytest.raises(ParameterError, match="muscle 'short_r' has a rigid tendon; force tracking"):
+        track_muscles(params, T, {"short_r": np.full(T.size, 0.09)}, T, {"short_r": np.full(T.size, 100.0)})
+
+
+RAJAGOPAL = (cafaxc.data.default_data_dir() or Path("/nonexistent")) / "opensim" / "rajagopal2016" / "Rajagopal2016.osim"
+
+
+@pytest.mark.skipif(not RAJAGOPAL.is_file(), reason="Rajagopal 2016 model not available")
+def test_rajagopals_rigid_tendons_are_its_hip_muscles():
+    from cafaxc.opensim import import_model
+
+    model = import_model(RAJAGOPAL)
+    rigid = sorted(m for m, p in model.muscles.items() if p.rigid_tendon)
+    assert len(rigid) == 34
+    right = [m for m in rigid if m.endswith("_r")]
+    assert right == sorted(f"{m}_r" for m in ("addbrev", "addmagDist", "addmagMid", "addmagProx", "bfsh", "glmax1",
+                                                "glmax2", "glmax3", "glmed1", "glmed2", "glmed3", "glmin1", "glmin2",
+                                                "grac", "iliacus", "psoas", "sart"))
+    assert sorted(m[:-2] for m in rigid if m.endswith("_l")) == sorted(m[:-2] for m in right)  # both legs alike
+    glmin1 = model.muscles["glmin1_r"]
+    assert (glmin1.se_slack, glmin1.l_opt) == pytest.approx((0.016, 0.068), abs=5e-4)
+    assert all(model.native[m].rigid_tendon for m in rigid)

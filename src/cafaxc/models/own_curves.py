@@ -137,8 +137,9 @@ def pack(params, options, settings):
     """Today's vector of the base (`cafaxc.models.layout.pack`), then the family's slots or curve blocks; a rigid
     tendon is not a form of the own curves (one sentence)."""
     if params.base.rigid_tendon:
-        raise ParameterError(f"muscle '{params.base.name}': the own-curve models run a compliant tendon on its own "
-                             "curve; set rigid_tendon = false on the base, or run the model without own curves")
+        raise ParameterError(f"muscle '{params.base.name}' has a rigid tendon, and the own-curve models run a "
+                             "compliant one on its own curve: set rigid_tendon = false on the base (an OpenSim "
+                             "import: tendons='compliant')")
     p = np.zeros(LAYOUT.size)
     p[:layout.SIZE] = layout.pack(params.base, options, params.base.q_hat[1], settings)
     CURVE_FAMILIES[type(params.curves)](params.curves, p)

@@ -46,6 +46,15 @@ def _printing_warnings(function, *args, **kwargs):
                 print(f"cafaxc: warning: {w.message}", file=sys.stderr)
 
 
+def _tendons_argument(parser):
+    from .osim import TENDONS
+
+    parser.add_argument("--tendons", choices=TENDONS, default="file",
+                        help="tendons of the cafaxc, hill and dm muscles: 'file' (default) each muscle's "
+                             "ignore_tendon_compliance, 'compliant' or 'rigid' every one (OpenSim's own classes "
+                             "keep the file's)")
+
+
 def add_parser(sub, parser_class):
     """Add the ``opensim`` command with its ``import``, ``run``, ``track`` and ``solve`` subcommands to an argparse
     subparsers object."""
@@ -59,6 +68,7 @@ def add_parser(sub, parser_class):
     imp.add_argument("--base", default="human-quadriceps", help="preset for the fields OpenSim does not define")
     imp.add_argument("--muscles", metavar="LIST", help="comma-separated muscle names (default: all)")
     imp.add_argument("--overrides", metavar="FILE.toml", help="[default] and [muscles.NAME] field overrides")
+    _tendons_argument(imp)
     imp.add_argument("--force", action="store_true", help="overwrite --out if it exists")
     run = osim_sub.add_parser("run", help="simulate every muscle of a model over a motion; write forces")
     run.add_argument("--osim", required=True, metavar="MODEL.osim", help="OpenSim model")
@@ -74,6 +84,7 @@ def add_parser(sub, parser_class):
     run.add_argument("--start", type=float, metavar="S", help="window start in s")
     run.add_argument("--end", type=float, metavar="S", help="window end in s")
     run.add_argument("--base", default="human-quadriceps", help="preset for the fields OpenSim does not define")
+    _tendons_argument(run)
     run.add_argument("--params", metavar="MUSCLES.toml", help="muscle parameters written by 'cafaxc opensim "
                      "import' (default: import --osim with --base)")
     run.add_argument("--all", action="store_true", help="write every quantity (muscle|quantity columns), "
@@ -137,6 +148,7 @@ def add_parser(sub, parser_class):
                     "compliant classes) or given by the right-hand side (explicit; OpenSim's classes with a rigid "
                     "tendon have only this form)")
     sv.add_argument("--base", default="human-quadriceps", help="preset for the fields OpenSim does not define")
+    _tendons_argument(sv)
     sv.add_argument("--out", required=True, metavar="DIR", help="output folder (excitations.sto, reserves.sto, "
                     "activations.sto, tendon_forces.sto, states.sto, summary.json, report.png)")
     sv.add_argument("--force", action="store_true", help="overwrite the outputs in --out")
@@ -165,7 +177,7 @@ def _solve(args):
         muscles=_names(args.muscles),
         coordinates=_names(args.coordinates, "--coordinates", "coordinate", "knee_angle_r,ankle_angle_r"),
         emg=args.emg, emg_map=args.emg_map, t0=args.t0, t1=args.t1, dt=args.dt, cost=args.cost or "excitation2",
-        base=args.base, max_iterations=args.max_iterations, state_floors=args.state_floors,
+        base=args.base, tendons=args.tendons, max_iterations=args.max_iterations, state_floors=args.state_floors,
         initial_activation=args.initial_activation, formulation=args.formulation, id_lowpass=lowpass,
         allow_unphysical=args.allow_unphysical)
     result.write(args.out, overwrite=args.force)
@@ -204,7 +216,9 @@ def _track(args):
     _check_out(args, args.osim, args.kinematics, args.forces, args.lengths)
     if args.workers is not None and args.workers < 1:
         raise ParameterError(f"--workers must be a positive integer, got {args.workers}")
-    model = _printing_warnings(import_model, args.osim, args.base, _names(args.muscles))
+    # force tracking collocates the compliant tendon's own force: the file's ignore_tendon_compliance is not a form
+    # of it (track_muscles refuses rigid tendons)
+    model = _printing_warnings(import_model, args.osim, args.base, _names(args.muscles), tendons="compliant")
     names = list(model.muscles)
     forces = read_storage(args.forces)
     for m in names:
@@ -243,7 +257,7 @@ def _run(args):
     if args.params:
         from ..parameters import load_muscles
 
-        model = _printing_warnings(import_model, args.osim, args.base, muscles)
+        model = _printing_warnings(import_model, args.osim, args.base, muscles, tendons=args.tendons)
         loaded = load_muscles(args.params)
         for m in list(model.muscles):
             if m not in loaded:
@@ -253,7 +267,7 @@ def _run(args):
         model = args.osim
     result = _printing_warnings(run, model, args.kinematics, args.excitations, args.model, muscles, args.start,
                                 args.end, lengths=args.lengths, base=args.base, curves=args.curves,
-                                allow_unphysical=args.allow_unphysical)
+                                tendons=args.tendons, allow_unphysical=args.allow_unphysical)
     result.to_sto(args.out, None if args.all else "tendon_force", overwrite=args.force)
     print(f"wrote {args.model} {'outputs' if args.all else 'tendon forces'} of {len(result.muscles)} muscles, "
           f"{result.time[0]:.4g}–{result.time[-1]:.4g} s, to {args.out}", file=sys.stderr)
@@ -264,7 +278,8 @@ def _import(args):
     from .osim import import_model
 
     _check_out(args, args.model, args.overrides)
-    model = _printing_warnings(import_model, args.model, args.base, _names(args.muscles), args.overrides)
+    model = _printing_warnings(import_model, args.model, args.base, _names(args.muscles), args.overrides,
+                               tendons=args.tendons)
     model.to_toml(args.out, overwrite=args.force)
     print(f"wrote {len(model.muscles)} muscles ({', '.join(model.muscles)}) to {args.out}", file=sys.stderr)
     return 0

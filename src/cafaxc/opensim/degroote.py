@@ -16,8 +16,7 @@ from ..equations.degroote import degroote_fibre_velocity, degroote_force_velocit
 from ..models.degroote import DeGrooteParameters
 from ..parameters import ParameterError
 from .classes import COMMON_PROPERTIES, OpenSimClass, checked_parameters, own_curves_with, register_class
-from .millard import _flag
-from .osim import _number
+from .osim import _flag, _number
 
 # XML property -> DeGrooteParameters field
 PROPERTIES = {

@@ -13,7 +13,7 @@ from ..data import DataError
 from ..models.millard import MillardParameters, force_velocity_curve
 from ..parameters import ParameterError
 from .classes import COMMON_PROPERTIES, OpenSimClass, own_curves_with, register_class
-from .osim import _number
+from .osim import _flag, _number
 
 # XML property (under the muscle element, or under its curve element) -> MillardParameters field
 MUSCLE_PROPERTIES = {
@@ -33,17 +33,6 @@ CURVE_PROPERTIES = {
                                         "norm_force_at_toe_end", "curviness")),
 }
 DEFAULTS = MillardParameters()
-
-
-def _flag(element, prop, path, muscle, default):
-    node = element.find(prop)
-    if node is None or node.text is None or not node.text.strip():
-        return default
-    text = node.text.strip().lower()
-    if text not in ("true", "false"):
-        raise DataError(f"model file '{path}', muscle '{muscle}': property <{prop}> must be true or false, got "
-                        f"{node.text.strip()!r}")
-    return text == "true"
 
 
 def read_millard(element, path, muscle):

@@ -11,6 +11,7 @@ at the excitation floor, fibre in equilibrium with the first path length); the o
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 import threading
@@ -29,7 +30,7 @@ from .excitations import Excitations, excitations_from
 from .rest_fibre import check_paths
 from .lengths import MuscleLengths, check_kinematics, lengths_from_opensim, lengths_from_storage
 from .classes import MODEL_KINDS, class_models, registered_classes
-from .osim import ImportedModel, import_model
+from .osim import ImportedModel, import_model, tendon_choice
 from .storage import Storage, read_storage, write_storage
 
 # output quantity -> (state name per model kind, or a derived column), unit
@@ -161,16 +162,30 @@ def _crop(time, values, t0, t1, kind):
     return t, v
 
 
-def _resolve_model(model, muscles, base, overrides):
+def _resolve_model(model, muscles, base, overrides, tendons="file"):
+    """(ImportedModel, muscle names): ``model`` imported with ``tendons`` (`import_model`), or an imported model
+    whose paper-model tendons ``tendons`` sets unless it is ``"file"`` (then they stay as imported)."""
+    tendon_choice(tendons)
     if isinstance(model, ImportedModel):
         if muscles is not None:
             unknown = [m for m in muscles if m not in model.muscles]
             if unknown:
                 raise ParameterError(f"muscle '{unknown[0]}' is not in the imported model '{model.path}'")
-            return model, list(muscles)
-        return model, list(model.muscles)
-    imported = import_model(model, base, muscles, overrides)
+        if tendons != "file":
+            model = dataclasses.replace(model, muscles={m: p.replace(rigid_tendon=tendons == "rigid")
+                                                        for m, p in model.muscles.items()})
+        return model, list(model.muscles) if muscles is None else list(muscles)
+    imported = import_model(model, base, muscles, overrides, tendons)
     return imported, list(imported.muscles)
+
+
+def _compliant_only(imported, names, what):
+    """One sentence if a muscle of ``names`` has a rigid tendon, which ``what`` does not run."""
+    rigid = [m for m in names if imported.muscles[m].rigid_tendon]
+    if rigid:
+        raise ParameterError(f"muscle '{rigid[0]}' has a rigid tendon (ignore_tendon_compliance in "
+                             f"'{imported.path}'{f' and {len(rigid) - 1} more' if len(rigid) > 1 else ''}), which "
+                             f"{what} does not run: pass tendons='compliant' (--tendons compliant)")
 
 
 def _simulate_one(model_kind, params, exc, mtu, t_out, rtol, atol, settings):
@@ -226,7 +241,8 @@ def _simulate_all(model_kind, names, jobs, t_out, rtol, atol, workers, settings,
 
 def run(model, kinematics=None, excitations=None, model_kind="cafaxc", muscles=None, start=None, end=None, *,
         lengths=None, base="human-quadriceps", overrides=None, rtol=1e-6, atol=1e-9, workers=None,
-        cache_dir=None, settings=DEFAULT_SETTINGS, curves="cafaxc", allow_unphysical=False) -> OpenSimRun:
+        cache_dir=None, settings=DEFAULT_SETTINGS, curves="cafaxc", tendons="file",
+        allow_unphysical=False) -> OpenSimRun:
     """Simulate every (or the chosen) muscle of an OpenSim model over a motion.
 
     Parameters
@@ -259,6 +275,10 @@ def run(model, kinematics=None, excitations=None, model_kind="cafaxc", muscles=N
         imported parameters); ``"own"`` the muscle's own OpenSim curves (active force–length, passive, tendon)
         and cross-bridge rates fitted to its own force–velocity curve (models ``cafaxc_own``, ``hill_own``;
         docs/guide/opensim.md).
+    tendons : {"file", "compliant", "rigid"}, default "file"
+        The tendons of the paper's models (`import_model`): each muscle's ``ignore_tendon_compliance`` (for an
+        `ImportedModel`: as imported), or every one compliant or rigid. The Huxley kind and the own curves run
+        compliant tendons only (a rigid one is one sentence); OpenSim's classes keep the file's.
     allow_unphysical : bool, default False
         A muscle whose resting fibre (MTU length minus tendon slack length) leaves [0.5, 2] ℓ_opt in the window
         runs either way (OpenSim runs it); False warns, naming the muscle, the time and the value
@@ -279,7 +299,9 @@ def run(model, kinematics=None, excitations=None, model_kind="cafaxc", muscles=N
     _solver_settings(rtol, atol, None, 2_000_000, allow_unphysical)
     if isinstance(muscles, str):
         muscles = [s.strip() for s in muscles.split(",") if s.strip()]
-    imported, names = _resolve_model(model, muscles, base, overrides)
+    imported, names = _resolve_model(model, muscles, base, overrides, tendons)
+    if model_kind == "huxley" or curves == "own":
+        _compliant_only(imported, names, "the Huxley distribution" if model_kind == "huxley" else "curves='own'")
     exc = excitations_from(excitations, names)
     kin = None
     if kinematics is not None:

@@ -183,6 +183,17 @@ def _number(element, prop, path, muscle, default):
     return value
 
 
+def _flag(element, prop, path, muscle, default):
+    node = element.find(prop)
+    if node is None or node.text is None or not node.text.strip():
+        return default
+    text = node.text.strip().lower()
+    if text not in ("true", "false"):
+        raise DataError(f"model file '{path}', muscle '{muscle}': property <{prop}> must be true or false, got "
+                        f"{node.text.strip()!r}")
+    return text == "true"
+
+
 def _sub_number(element, child, prop, path, muscle, default):
     node = element.find(child)
     return default if node is None else _number(node, prop, path, muscle, default)
@@ -337,7 +348,20 @@ def _read_overrides(path, names):
     return default, per
 
 
-def import_model(path, base="human-quadriceps", muscles=None, overrides=None) -> ImportedModel:
+TENDONS = ("file", "compliant", "rigid")
+"""Choices of `import_model`'s ``tendons`` (``--tendons`` of ``cafaxc opensim``): each muscle's own
+``ignore_tendon_compliance``, or every tendon compliant, or every tendon rigid."""
+
+
+def tendon_choice(tendons):
+    """``tendons`` checked against `TENDONS`; one sentence naming the choices otherwise."""
+    if not isinstance(tendons, str) or tendons not in TENDONS:
+        raise ParameterError(f"'tendons' must be one of {', '.join(TENDONS)} (each muscle's "
+                             f"ignore_tendon_compliance, all compliant, all rigid), got {tendons!r}")
+    return tendons
+
+
+def import_model(path, base="human-quadriceps", muscles=None, overrides=None, tendons="file") -> ImportedModel:
     """Read an ``.osim`` file into one `MuscleParameters` per muscle.
 
     Parameters
@@ -350,6 +374,12 @@ def import_model(path, base="human-quadriceps", muscles=None, overrides=None) ->
         Muscles to import (default: all, in file order).
     overrides : path-like, optional
         TOML file: ``[default]`` fields for every muscle, ``[muscles.NAME]`` fields for one muscle.
+    tendons : {"file", "compliant", "rigid"}
+        The paper's models' tendons (`MuscleParameters.rigid_tendon`): ``"file"`` (default) honours each muscle's
+        ``ignore_tendon_compliance`` (Rajagopal 2016 marks 34 of its 80 muscles so), ``"compliant"`` or ``"rigid"``
+        sets every one; an override file's ``rigid_tendon`` still wins for its muscles. The classes' own sets
+        (``native``) always keep the file's flag: they are OpenSim's muscles as written. The file's flag is kept in
+        ``info`` (``ignore_tendon_compliance``).
 
     Raises
     ------
@@ -365,6 +395,7 @@ def import_model(path, base="human-quadriceps", muscles=None, overrides=None) ->
     cafaxc.ParameterError
         An unsupported muscle class, an unknown muscle name, invalid values.
     """
+    tendon_choice(tendons)
     path, model = _parse(path)
     base_params = preset(base)
     found = muscle_elements(model)
@@ -402,7 +433,9 @@ def import_model(path, base="human-quadriceps", muscles=None, overrides=None) ->
             native[m] = classes[cls].read(e, path, m)
         curvature, asymptote, slope_factor = hill_curve_of(cls, values)
         e0, toe_strain, toe_force, stiffness = tendon_of(cls, values)
+        file_rigid = _flag(e, "ignore_tendon_compliance", path, m, False)
         fields_ = dict(
+            rigid_tendon={"file": file_rigid, "compliant": False, "rigid": True}[tendons],
             name=m, f_max=props["max_isometric_force"], l_opt=props["optimal_fiber_length"],
             se_slack=props["tendon_slack_length"], pennation=props["pennation_angle_at_optimal"],
             v_max=props["max_contraction_velocity"], hill_curvature=curvature, hill_asymptote=asymptote,
@@ -423,7 +456,8 @@ def import_model(path, base="human-quadriceps", muscles=None, overrides=None) ->
                 params = params.replace(**{k: fields_[k] for k in rate_fields})
         except ParameterError as exc:
             raise ParameterError(f"muscle '{m}' in '{path}': {exc}") from None
-        info[m] = {"class": cls, "base": base_params.name, "tendon_strain_at_fmax": e0, **values,
+        info[m] = {"class": cls, "base": base_params.name, "tendon_strain_at_fmax": e0,
+                   "ignore_tendon_compliance": file_rigid, **values,
                    "rate_fit": "P1" if fit else "given", **({"rate_fit_rms": fit.rms_residual,
                                                              "rate_fit_converged": fit.converged} if fit else {})}
         info[m] = {k: v for k, v in info[m].items() if v is not None}

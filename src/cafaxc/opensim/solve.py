@@ -33,7 +33,7 @@ from ..validation import is_number, to_float
 from .geometry import SPAN_THRESHOLD, geometry_from_opensim, read_moments
 from .inverse_dynamics import DEFAULT_LOWPASS_HZ, inverse_dynamics
 from .motion import _window
-from .osim import import_model
+from .osim import import_model, tendon_choice
 from .storage import Storage, read_storage, write_storage
 from .track import MAX_NODES
 
@@ -472,7 +472,8 @@ def _select(geometry, model_coordinates, muscles_given, coordinates):
 
 def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=None, model="cafaxc", muscles=None,
           coordinates=None, emg=None, emg_map=None, t0=None, t1=None, dt=0.01, cost="excitation2", reserve_weight=None,
-          base="human-quadriceps", cache_dir=None, max_iterations=1000, tolerance=1e-6, verbose=False,
+          base="human-quadriceps", tendons="file", cache_dir=None, max_iterations=1000, tolerance=1e-6,
+          verbose=False,
           native=None, ipopt_options=None, state_floors=None, formulation=None,
           initial_activation=None, id_lowpass=DEFAULT_LOWPASS_HZ, allow_unphysical=False) -> SolveResult:
     """The excitations of an OpenSim model's muscles for a motion, solved jointly at the joints.
@@ -511,6 +512,10 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         Node spacing, s.
     cost, reserve_weight :
         As in `cafaxc.control.redundancy.solve_joints`.
+    tendons : {"file", "compliant", "rigid"}
+        The tendons of the paper's models (`import_model`): each muscle's ``ignore_tendon_compliance`` (default:
+        Rajagopal 2016's hip muscles rigid), or every one compliant or rigid; a rigid one collocates the fibre on
+        the path's geometry (`cafaxc.control.redundancy.dynamics_of`). ``model="opensim"`` keeps the file's.
     native : dict, optional
         muscle -> parameter set of an OpenSim class, replacing the file's for ``model="opensim"`` (e.g. every muscle
         as a rigid-tendon ``DeGrooteParameters``, what MocoInverse solves).
@@ -550,7 +555,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                      ipopt_options)
     t0, t1, dt = (None if v is None else to_float(v) for v in (t0, t1, dt))  # np.float32(0.8) is 0.8
     _check_model_options(model, cost, state_floors, formulation, initial_activation)
-    everything = import_model(osim, base)
+    everything = import_model(osim, base, tendons=tendon_choice(tendons))
     if native is not None:
         everything.native.update(native)
     if muscles:

@@ -13,7 +13,7 @@ from ..equations.thelen import thelen_fibre_velocity
 from ..models.thelen import ThelenParameters
 from ..parameters import ParameterError
 from .classes import COMMON_PROPERTIES, OpenSimClass, checked_parameters, own_curves_with, register_class
-from .millard import _flag
+from .osim import _flag
 from .osim import _number
 
 # XML property -> ThelenParameters field

@@ -187,7 +187,8 @@ def track_muscles(params, t_paths, paths, t_forces, forces, *, muscles=None, sta
     Parameters
     ----------
     params : dict
-        muscle -> `MuscleParameters`.
+        muscle -> `MuscleParameters`, each with a compliant tendon (``rigid_tendon`` False: the tracking collocates
+        the tendon's own force).
     t_paths, paths : array_like, dict
         Times (s) and muscle -> MTU length (m) at those times.
     t_forces, forces : array_like, dict
@@ -227,6 +228,9 @@ def track_muscles(params, t_paths, paths, t_forces, forces, *, muscles=None, sta
         for label, table in (("parameters", params), ("lengths", paths), ("forces", forces)):
             if m not in table:
                 raise ParameterError(f"muscle '{m}' has no {label}")
+        if getattr(params[m], "rigid_tendon", False):
+            raise ParameterError(f"muscle '{m}' has a rigid tendon; force tracking (cafaxc.control.collocation) "
+                                 "collocates a compliant one: import with tendons='compliant'")
     t_paths, t_forces = np.asarray(t_paths, float), np.asarray(t_forces, float)
     lo, hi = max(t_paths[0], t_forces[0]), min(t_paths[-1], t_forces[-1])
     lo = lo if start is None else max(lo, float(start))
