@@ -147,6 +147,9 @@ def main():
     ap.add_argument("--window", default=f"{T0},{T1}", metavar="T0,T1",
                     help=f"the cycle solved, s (default {T0},{T1}: right heel strike to right heel strike)")
     ap.add_argument("--reserve-weight", type=float, default=None, help="the reserves' weight (default: the solver's)")
+    ap.add_argument("--tendons", choices=("file", "compliant", "rigid"), default="file",
+                    help="cafaxc/dm/hill rows: each muscle's ignore_tendon_compliance (default; 34 of Rajagopal's "
+                         "80 are rigid), or every tendon compliant or rigid (solve's tendons=)")
     ap.add_argument("--ipopt", action="append", default=[], metavar="KEY=VALUE",
                     help="an extra IPOPT option of the joint solves (repeatable), e.g. mu_strategy=monotone")
     args = ap.parse_args()
@@ -184,6 +187,8 @@ def main():
     for model in args.models.split(","):
         options = dict(model="opensim", native=degroote) if model == "degroote" else dict(model=model)
         row = dict(common)
+        if model in ("cafaxc", "dm", "hill"):
+            options["tendons"] = args.tendons
         if model in ("cafaxc", "dm"):
             if dropped and not args.keep_all:
                 row["muscles"] = [m for m in first.solution.muscles if m not in dropped]
@@ -206,6 +211,7 @@ def main():
     for model, (seconds, cpu, ok, status, its, worst, count) in rows.items():
         dt = ("" if model == "so" else f", dt {args.dt} s") + ("" if count == len(first.solution.muscles) else
                                                               f", {count} muscles")
+        dt += f", tendons {args.tendons}" if model in ("cafaxc", "dm", "hill") else ""
         dt = f" ({dt[2:]})" if dt else ""
         print(f"| {model}{dt} | {seconds:.2f} | {cpu:.2f} | {ok} ({status}) | {its} | {100 * worst[1]:.2f} % "
               f"({worst[0]}) |")

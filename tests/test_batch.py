@@ -13,6 +13,7 @@ CHANGED = {
     "se_toe_strain": 0.09, "se_toe_force": 0.45, "se_stiffness": 35.0, "moment_arm": 0.045, "l_m0": 0.06,
     "reach": 11e-9, "sarcomere": 2.5e-6, "mu": 0.5, "f1": 150.0, "g1": 130.0, "g2": 1300.0,
     "g3": 90.0, "tau_act": 0.003, "tau_deact": 0.04, "tau_fac": 0.05, "tau_def": 0.025, "pennation": 0.2,
+    "rigid_tendon": True,
 }
 HILL_FIELDS = {"v_max", "hill_curvature", "hill_asymptote", "hill_slope_factor"}
 

@@ -31,8 +31,9 @@ def _jacobian(f, n_states):
 
 
 def test_sensitivity_parameters_cover_every_field_the_model_uses():
+    # the switches (rigid_tendon) are not numbers to differentiate by: the traces hold them fixed
     assert set(SENSITIVITY_PARAMETERS) == set(cafaxc.parameters.parameter_names()) - {
-        "name"}
+        "name", *cafaxc.parameters.SWITCH_FIELDS}
 
 
 @pytest.mark.parametrize("name", ["dm", "cafaxc", "hill", "cafac"])

@@ -521,6 +521,7 @@ PROVENANCE = {
         "g3": "rounded P1 fit 78.2885", "tau_act": "calcium-based (60 ms force-based, Fig 5)",
         "tau_deact": "paper", "tau_fac": "hand-tuned on twitch and tetanus", "tau_def": "hand-tuned on twitch and tetanus",
         "pennation": "none: the paper's muscles are unpennated",
+        "rigid_tendon": "compliant: the paper's series elastic element (§2.3)",
     },
     "mouse-edl": {
         "f_max": "text: ~6 fibres, 43 um, 390 kN/m2 (paper value; see docs/model.md §16 B10)",

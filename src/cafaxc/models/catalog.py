@@ -10,13 +10,11 @@ from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
-from ..ops import register_jitable
+from ..ops import is_set, register_jitable, where
 
 from . import layout
-from .layout import TAU_ACT, TAU_DEACT, TAU_DEF, TAU_FAC
+from .layout import RIGID_TENDON, TAU_ACT, TAU_DEACT, TAU_DEF, TAU_FAC
 
-from .layout import RIGID_TENDON
-from ..ops import is_set, where
 from .stages import (
     activation_stage, dm_ce_force, dm_contraction, dm_tendon_force, facilitation_stage, fibre_length, hill_ce_force,
     hill_contraction_any, hill_rigid_forces, pe_force_newton, se_force_newton,

@@ -41,7 +41,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/elements.py': '280df46dd6b4e2cc',
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
-    'models/catalog.py': 'b5f8c4952c8d9593',
+    'models/catalog.py': '0948b0fcfaf05e82',
     'models/stages.py': 'f8eb504d9652fb88',
     'ops.py': 'b253f28d884025ba',
 }

@@ -43,7 +43,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'c015f66f789e0266',
-    'models/own_curves.py': 'ece82570f0cf654c',
+    'models/own_curves.py': '0cfe20956c6f675b',
     'models/stages.py': 'f8eb504d9652fb88',
     'ops.py': 'b253f28d884025ba',
 }
