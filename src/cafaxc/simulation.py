@@ -18,7 +18,7 @@ from .models import get_model
 from .models import layout
 from .models.initial import mtu_length_at
 from .models.options import ModelOptions
-from .parameters import ParameterError
+from .parameters import SWITCH_FIELDS, ParameterError
 from .result import BatchResult
 from .settings import DEFAULT_SETTINGS, NumericalSettings, check_settings, setting_names
 from .validation import MAX_OUTPUT_SAMPLES, MAX_RTOL, integer, number
@@ -554,8 +554,8 @@ def simulate_batch(model="cafaxc", params="human-quadriceps", excitation=None, m
         if not isinstance(vary, dict) or not vary:
             raise ParameterError("'vary' must be a non-empty dict of parameter name -> array of values")
         columns = {}
-        for name, values in vary.items():
-            arr = np.atleast_1d(np.asarray(values, float))
+        for name, values in vary.items():  # a switch field (rigid_tendon) keeps its values, checked as bools below
+            arr = np.atleast_1d(np.asarray(values) if name in SWITCH_FIELDS else np.asarray(values, float))
             if arr.ndim != 1:
                 raise ParameterError(f"vary['{name}'] must be a 1-D array of values")
             columns[name] = arr
@@ -578,7 +578,7 @@ def simulate_batch(model="cafaxc", params="human-quadriceps", excitation=None, m
             member_settings = [base.settings] * m
         else:
             varied = {k: v for k, v in columns.items() if k in setting_names()}
-            param_sets = [base.params.replace(**{k: float(v[i]) for k, v in columns.items() if k not in varied})
+            param_sets = [base.params.replace(**{k: v[i].item() for k, v in columns.items() if k not in varied})
                           for i in range(m)]
             if varied:
                 member_settings = [base.settings.replace(**{k: v[i].item() for k, v in varied.items()})
