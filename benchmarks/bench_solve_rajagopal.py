@@ -37,6 +37,16 @@ tendon at slack). Semimem_r's short fibre is the generic model's (l_opt 0.069 m 
 pennate): OpenSim's Millard curve still gives it active force down to 0.25 l_opt, cafaxc's parabola (W = 0.56)
 none below 0.44 l_opt. Every other right-leg fibre stays within 0.53-1.40 l_opt over the cycle (OpenSim's
 normalised fibre lengths).
+
+Tendons (``--tendons``, the cafaxc/dm/hill rows): by default each muscle's ``ignore_tendon_compliance`` (34 of the
+80 are rigid; 16 of the hip's 24 solved muscles). Measured 24 Dec, late morning, busy machine, ``nice -n 10``, the
+hip's three coordinates (``--models cafaxc --dt 0.04 --coordinates hip_flexion_r,hip_adduction_r,hip_rotation_r
+--diagnose 8 --max-iterations 400 --max-cpu 600 --tendons T``; 400 iterations of each barrier update): compliant
+800 iterations, 173 CPU s, not converged (largest violation glmax1_r's contraction 0.30, balance 0.98, reserve
+6.35 %); file 800, 180 s, not converged (piri_r 0.81 and glmin3_r 0.31, both compliant, every rigid muscle below
+0.015; reserve 6.53 %); rigid 800, 149 s, not converged (recfem_r's defects 3.0e-3 in the first 0.25 s, balance
+2e-15, reserve 1.68 %); rigid with ``--ipopt mu_strategy=adaptive --max-iterations 1000``: 1000, 214 s, not
+converged (recfem_r's defects 0.29 at 0.66-0.74 s, reserve 15.1 %). docs/guide/opensim.md has the table.
 """
 import argparse
 import sys

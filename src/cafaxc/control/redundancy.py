@@ -13,7 +13,9 @@ compatibility a residual, the Hill-type (``hill``, ``cafac``) with the force equ
 residual (`cafaxc.models.stages.hill_contraction_rounded`: no division by the activation; the force–velocity
 kink at isometric blended over the smooth switch width, and the two kinks at zero force, the tendon's at slack and
 the CE force's clamp, rounded: `HILL_ROUNDING`, collocation-side approximations). Round trips and the isometric
-pulse converge for all four, and so does the 18-muscle gait cycle with the Hill model.
+pulse converge for all four, and so does the 18-muscle gait cycle with the Hill model. A muscle on a rigid tendon
+(`MuscleParameters.rigid_tendon`, OpenSim's ``ignore_tendon_compliance``) has its fibre on the path's geometry
+(`dynamics_of` with ``rigid_tendon=True``: one dynamics object per model and kind of tendon, mapped apart).
 """
 from __future__ import annotations
 

@@ -525,7 +525,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         As in `cafaxc.control.redundancy.solve_joints` (Q0, Q2 ≥ 0). Default: `MOTION_DEFAULTS` (True for CaFaXC).
     formulation : {"implicit", "explicit"}, optional
         As in `cafaxc.control.redundancy.solve_joints` (implicit by default for CaFaXC, DM, Hill and OpenSim's
-        classes with compliant tendons; a rigid tendon has only the explicit form).
+        classes with compliant tendons, the paper's models with either; a class's rigid tendon has only the explicit
+        form).
     initial_activation : {"steady", "free"}, optional
         As in `cafaxc.control.redundancy.solve_joints` (``"free"``: the muscles enter the window active). Default:
         `MOTION_DEFAULTS` (``"free"`` for CaFaXC, ``"steady"`` otherwise).
