@@ -78,6 +78,17 @@ def test_the_rigid_fibre_is_the_paths_geometry_and_moves_with_it(model):
         assert np.all(run.F_ce[moving] > iso.F_ce[0])
 
 
+@pytest.mark.parametrize("model", ["cafaxc", "dm"])
+def test_a_rigid_tendon_never_pushes(model):
+    # a path shortening at 1 m/s (11 ℓ_opt/s, beyond v_max) drags the bridges past zero strain: F_CE + F_P < 0
+    # (measured: -306 N CaFaXC, -346 N DM), where a tendon goes slack; the rigid one carries 0, not a push
+    ramp = cafaxc.Ramp(velocity=-1.0, hold=0.05, duration=0.05, angle=110.0)
+    run = cafaxc.simulate(model, RIGID, 0.3, ramp, duration=0.2, dt=0.001)
+    fibre = run.F_ce + run.F_pe
+    assert fibre.min() < -0.05 * QUAD.f_max
+    np.testing.assert_allclose(run.F_se, np.maximum(fibre, 0.0), rtol=1e-12, atol=1e-9)  # unpennated: cos α = 1
+
+
 @pytest.mark.parametrize("model", MODELS)
 def test_numba_and_casadi_give_the_same_rigid_right_hand_side_and_forces(model):
     m = get_model(model)

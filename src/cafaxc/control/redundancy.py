@@ -34,9 +34,9 @@ from ..models import get_model
 from ..models import layout
 from ..models.catalog import MODELS
 from ..models.options import ModelOptions
-from ..models.stages import (dm_ce_force, dm_contraction_implicit, fibre_cosine, fibre_length, hill_ce_force_rounded,
-                             hill_contraction_rounded, hill_fibre_rate, hill_rigid_forces, overlap, pe_force_newton,
-                             se_force_newton, se_force_rounded)
+from ..models.stages import (dm_ce_force, dm_contraction_implicit, dm_tendon_force, fibre_cosine, fibre_length,
+                             hill_ce_force_rounded, hill_contraction_rounded, hill_fibre_rate, hill_rigid_forces,
+                             overlap, pe_force_newton, se_force_newton, se_force_rounded)
 from ..parameters import MuscleParameters, ParameterError
 from ..settings import DEFAULT_SETTINGS, check_settings
 from .collocation import SWITCH_WIDTH, constraint_jacobian, hermite_simpson, solve
@@ -507,8 +507,9 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
     ``rigid_tendon`` fixes the tendon at trace time (the `MuscleParameters` switch, one dynamics object per value;
     ``pack`` refuses a parameter set of the other kind): the fibre is the path's geometry and moves with it
     (`cafaxc.models.stages.fibre_length`), the tendon force is the fibre's, (F_CE + F_P) cos α (for the Hill-type
-    models F_CE = a F_max y(v_MT cos α/ℓ_opt), its clamp at 0 rounded as above), the contraction residual of the
-    implicit form ṽ_M − v_MT cos α/ℓ_opt and the start's fibre residual (ℓ_M − geometry)/ℓ_opt.
+    models F_CE = a F_max y(v_MT cos α/ℓ_opt); for either, the clamp of F_T at 0 rounded over the CE clamp width
+    above: `cafaxc.models.stages.dm_tendon_force`), the contraction residual of the implicit form
+    ṽ_M − v_MT cos α/ℓ_opt and the start's fibre residual (ℓ_M − geometry)/ℓ_opt.
     """
     model = get_model(model)
     if model.rhs is None:
@@ -545,6 +546,8 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
         tendon_force = hill_rigid_forces(x[chain[-1]], fibre_length(x[i_l], l_mt, p), v_mt, p, clamp_width)[0]
     elif hill_type:
         tendon_force = se_force_rounded(l_mt, x[i_l], p, slack_width)
+    elif rigid:  # the fibre's force, its clamp at 0 rounded as the Hill-type CE force's
+        tendon_force = dm_tendon_force(l_mt, fibre_length(x[i_l], l_mt, p), x[names.index("Q1")], p, clamp_width)
     else:
         tendon_force = model.forces(x, p, l_mt)[0]
     tendon = ca.Function(f"{model.name}_tendon", [x, l_mt, v_mt, p_sym], [tendon_force])

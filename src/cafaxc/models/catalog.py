@@ -127,7 +127,7 @@ def dm_rhs(x, p, u, l_mt, v_mt):
 def _dm_type_forces(l_state, q1, p, l_mt):
     """(F_T, F_P, F_CE) in N of a DM-type fibre (F_T the fibre's on a rigid tendon, `dm_tendon_force`)."""
     l_m = fibre_length(l_state, l_mt, p)
-    return dm_tendon_force(l_mt, l_m, q1, p), pe_force_newton(l_m, p), dm_ce_force(q1, p)
+    return dm_tendon_force(l_mt, l_m, q1, p, 0.0), pe_force_newton(l_m, p), dm_ce_force(q1, p)
 
 
 @register_jitable

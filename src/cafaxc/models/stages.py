@@ -271,8 +271,11 @@ def dm_ce_force(q1, p):
 
 
 @register_jitable
-def dm_tendon_force(l_mt, l_m, q1, p):
+def dm_tendon_force(l_mt, l_m, q1, p, clamp_width):
     """F_T in N of the DM-type models: the tendon's (§2.3) at fibre length ``l_m`` (m), or on a rigid tendon the
-    fibre's (F_CE + F_P) cos α (``l_m`` then the path's geometry, `fibre_length`)."""
-    rigid = (dm_ce_force(q1, p) + pe_force_newton(l_m, p)) * fibre_cosine(l_m, p)
+    fibre's (F_CE + F_P) cos α (``l_m`` then the path's geometry, `fibre_length`), at least 0: a tendon cannot push
+    (bridges dragged past zero strain by a path shortening faster than they cycle make F_CE < 0; a compliant tendon
+    goes slack there). ``clamp_width`` (F_max) rounds that clamp for the collocation (`rounded_clamp`; 0 exactly)."""
+    fibre = (dm_ce_force(q1, p) + pe_force_newton(l_m, p)) * fibre_cosine(l_m, p)
+    rigid = p[F_MAX] * rounded_clamp(fibre / p[F_MAX], clamp_width)
     return where(is_set(p[RIGID_TENDON]), rigid, se_force_newton(l_mt, l_m, p))

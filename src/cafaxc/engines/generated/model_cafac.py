@@ -38,8 +38,8 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/hill.py': '7b8dae89ca682e49',
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
-    'models/catalog.py': '0948b0fcfaf05e82',
-    'models/stages.py': 'f8eb504d9652fb88',
+    'models/catalog.py': '09ccf7487811cef6',
+    'models/stages.py': '5fc7aa8a12afb566',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)

@@ -44,7 +44,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'c015f66f789e0266',
     'models/own_curves.py': '0cfe20956c6f675b',
-    'models/stages.py': 'f8eb504d9652fb88',
+    'models/stages.py': '5fc7aa8a12afb566',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)

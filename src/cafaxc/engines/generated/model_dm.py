@@ -41,8 +41,8 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/elements.py': '280df46dd6b4e2cc',
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
-    'models/catalog.py': '0948b0fcfaf05e82',
-    'models/stages.py': 'f8eb504d9652fb88',
+    'models/catalog.py': '09ccf7487811cef6',
+    'models/stages.py': '5fc7aa8a12afb566',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)
@@ -388,38 +388,45 @@ def simulate_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, 
         s__37 = height__37 / l_m__27
         return__37 = sqrt(fmax(1.0 - s__37 * s__37, MIN_COSINE * MIN_COSINE))
         return__36 = return__37
-        rigid__30 = value__35 * return__36
-        flag__38 = p__25[RIGID_TENDON]
-        return__38 = flag__38 > 0.5
-        f_max__39, toe_strain__39, toe_force__39, stiffness__39, shape__39, exp_shape__39 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__42 = p__25[PENNATION_H]
-        s__42 = height__42 / l_m__27
-        return__42 = sqrt(fmax(1.0 - s__42 * s__42, MIN_COSINE * MIN_COSINE))
-        return__41 = return__42
-        return__40 = (l_mt__26 - l_m__27 * return__41 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__39 = return__40
-        toe__43 = toe_force__39 / (exp_shape__39 - 1.0) * (exp(shape__39 * fmin(eps__39, toe_strain__39) / toe_strain__39) - 1.0)
-        linear__43 = toe_force__39 + stiffness__39 * (eps__39 - toe_strain__39)
-        return__43 = where(eps__39 <= 0.0, 0.0, where(eps__39 < toe_strain__39, toe__43, linear__43))
-        return__39 = f_max__39 * return__43
-        return__30 = where(return__38, rigid__30, return__39)
-        l_opt__45 = p__25[L_OPT]
-        f_max__45 = p__25[F_MAX]
-        slack__45 = p__25[PE_SLACK]
-        max_length__45 = p__25[PE_MAX]
-        width__45 = p__25[PE_WIDTH]
-        return__46 = f_max__45 / ipow((max_length__45 - slack__45) * l_opt__45, 2)
-        k0__45 = return__46
-        d__45 = l_m__27 - slack__45 * l_opt__45
-        if width__45 > 0.0:
-            w__45 = width__45 * l_opt__45
-            ds__45 = 0.5 * (d__45 + sqrt(d__45 * d__45 + w__45 * w__45))
-            return__45 = k0__45 * ds__45 * ds__45
+        fibre__30 = value__35 * return__36
+        value__38 = p__25[F_MAX]
+        x__39 = fibre__30 / p__25[F_MAX]
+        if 0.0 > 0.0:
+            return__39 = 0.5 * (x__39 + sqrt(x__39 * x__39 + 0.0 * 0.0))
         else:
-            return__45 = where(d__45 > 0.0, k0__45 * d__45 * d__45, 0.0)
-        return__44 = return__45
-        return__47 = p__25[F_MAX] * q1__27 / p__25[Q1_MAX]
-        return__27 = (return__30, return__44, return__47)
+            return__39 = fmax(x__39, 0.0)
+        rigid__30 = value__38 * return__39
+        flag__40 = p__25[RIGID_TENDON]
+        return__40 = flag__40 > 0.5
+        f_max__41, toe_strain__41, toe_force__41, stiffness__41, shape__41, exp_shape__41 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__44 = p__25[PENNATION_H]
+        s__44 = height__44 / l_m__27
+        return__44 = sqrt(fmax(1.0 - s__44 * s__44, MIN_COSINE * MIN_COSINE))
+        return__43 = return__44
+        return__42 = (l_mt__26 - l_m__27 * return__43 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__41 = return__42
+        toe__45 = toe_force__41 / (exp_shape__41 - 1.0) * (exp(shape__41 * fmin(eps__41, toe_strain__41) / toe_strain__41) - 1.0)
+        linear__45 = toe_force__41 + stiffness__41 * (eps__41 - toe_strain__41)
+        return__45 = where(eps__41 <= 0.0, 0.0, where(eps__41 < toe_strain__41, toe__45, linear__45))
+        return__41 = f_max__41 * return__45
+        return__30 = where(return__40, rigid__30, return__41)
+        l_opt__47 = p__25[L_OPT]
+        f_max__47 = p__25[F_MAX]
+        slack__47 = p__25[PE_SLACK]
+        max_length__47 = p__25[PE_MAX]
+        width__47 = p__25[PE_WIDTH]
+        return__48 = f_max__47 / ipow((max_length__47 - slack__47) * l_opt__47, 2)
+        k0__47 = return__48
+        d__47 = l_m__27 - slack__47 * l_opt__47
+        if width__47 > 0.0:
+            w__47 = width__47 * l_opt__47
+            ds__47 = 0.5 * (d__47 + sqrt(d__47 * d__47 + w__47 * w__47))
+            return__47 = k0__47 * ds__47 * ds__47
+        else:
+            return__47 = where(d__47 > 0.0, k0__47 * d__47 * d__47, 0.0)
+        return__46 = return__47
+        return__49 = p__25[F_MAX] * q1__27 / p__25[Q1_MAX]
+        return__27 = (return__30, return__46, return__49)
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -898,38 +905,45 @@ def dopri5_finish_dm_prescribed(x0, t_out, segments, smooth, p, inp, rtol, atol,
         s__37 = height__37 / l_m__27
         return__37 = sqrt(fmax(1.0 - s__37 * s__37, MIN_COSINE * MIN_COSINE))
         return__36 = return__37
-        rigid__30 = value__35 * return__36
-        flag__38 = p__25[RIGID_TENDON]
-        return__38 = flag__38 > 0.5
-        f_max__39, toe_strain__39, toe_force__39, stiffness__39, shape__39, exp_shape__39 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__42 = p__25[PENNATION_H]
-        s__42 = height__42 / l_m__27
-        return__42 = sqrt(fmax(1.0 - s__42 * s__42, MIN_COSINE * MIN_COSINE))
-        return__41 = return__42
-        return__40 = (l_mt__26 - l_m__27 * return__41 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__39 = return__40
-        toe__43 = toe_force__39 / (exp_shape__39 - 1.0) * (exp(shape__39 * fmin(eps__39, toe_strain__39) / toe_strain__39) - 1.0)
-        linear__43 = toe_force__39 + stiffness__39 * (eps__39 - toe_strain__39)
-        return__43 = where(eps__39 <= 0.0, 0.0, where(eps__39 < toe_strain__39, toe__43, linear__43))
-        return__39 = f_max__39 * return__43
-        return__30 = where(return__38, rigid__30, return__39)
-        l_opt__45 = p__25[L_OPT]
-        f_max__45 = p__25[F_MAX]
-        slack__45 = p__25[PE_SLACK]
-        max_length__45 = p__25[PE_MAX]
-        width__45 = p__25[PE_WIDTH]
-        return__46 = f_max__45 / ipow((max_length__45 - slack__45) * l_opt__45, 2)
-        k0__45 = return__46
-        d__45 = l_m__27 - slack__45 * l_opt__45
-        if width__45 > 0.0:
-            w__45 = width__45 * l_opt__45
-            ds__45 = 0.5 * (d__45 + sqrt(d__45 * d__45 + w__45 * w__45))
-            return__45 = k0__45 * ds__45 * ds__45
+        fibre__30 = value__35 * return__36
+        value__38 = p__25[F_MAX]
+        x__39 = fibre__30 / p__25[F_MAX]
+        if 0.0 > 0.0:
+            return__39 = 0.5 * (x__39 + sqrt(x__39 * x__39 + 0.0 * 0.0))
         else:
-            return__45 = where(d__45 > 0.0, k0__45 * d__45 * d__45, 0.0)
-        return__44 = return__45
-        return__47 = p__25[F_MAX] * q1__27 / p__25[Q1_MAX]
-        return__27 = (return__30, return__44, return__47)
+            return__39 = fmax(x__39, 0.0)
+        rigid__30 = value__38 * return__39
+        flag__40 = p__25[RIGID_TENDON]
+        return__40 = flag__40 > 0.5
+        f_max__41, toe_strain__41, toe_force__41, stiffness__41, shape__41, exp_shape__41 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__44 = p__25[PENNATION_H]
+        s__44 = height__44 / l_m__27
+        return__44 = sqrt(fmax(1.0 - s__44 * s__44, MIN_COSINE * MIN_COSINE))
+        return__43 = return__44
+        return__42 = (l_mt__26 - l_m__27 * return__43 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__41 = return__42
+        toe__45 = toe_force__41 / (exp_shape__41 - 1.0) * (exp(shape__41 * fmin(eps__41, toe_strain__41) / toe_strain__41) - 1.0)
+        linear__45 = toe_force__41 + stiffness__41 * (eps__41 - toe_strain__41)
+        return__45 = where(eps__41 <= 0.0, 0.0, where(eps__41 < toe_strain__41, toe__45, linear__45))
+        return__41 = f_max__41 * return__45
+        return__30 = where(return__40, rigid__30, return__41)
+        l_opt__47 = p__25[L_OPT]
+        f_max__47 = p__25[F_MAX]
+        slack__47 = p__25[PE_SLACK]
+        max_length__47 = p__25[PE_MAX]
+        width__47 = p__25[PE_WIDTH]
+        return__48 = f_max__47 / ipow((max_length__47 - slack__47) * l_opt__47, 2)
+        k0__47 = return__48
+        d__47 = l_m__27 - slack__47 * l_opt__47
+        if width__47 > 0.0:
+            w__47 = width__47 * l_opt__47
+            ds__47 = 0.5 * (d__47 + sqrt(d__47 * d__47 + w__47 * w__47))
+            return__47 = k0__47 * ds__47 * ds__47
+        else:
+            return__47 = where(d__47 > 0.0, k0__47 * d__47 * d__47, 0.0)
+        return__46 = return__47
+        return__49 = p__25[F_MAX] * q1__27 / p__25[Q1_MAX]
+        return__27 = (return__30, return__46, return__49)
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -1248,38 +1262,45 @@ def simulate_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_max, max
         s__37 = height__37 / l_m__27
         return__37 = sqrt(fmax(1.0 - s__37 * s__37, MIN_COSINE * MIN_COSINE))
         return__36 = return__37
-        rigid__30 = value__35 * return__36
-        flag__38 = p__25[RIGID_TENDON]
-        return__38 = flag__38 > 0.5
-        f_max__39, toe_strain__39, toe_force__39, stiffness__39, shape__39, exp_shape__39 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__42 = p__25[PENNATION_H]
-        s__42 = height__42 / l_m__27
-        return__42 = sqrt(fmax(1.0 - s__42 * s__42, MIN_COSINE * MIN_COSINE))
-        return__41 = return__42
-        return__40 = (l_mt__26 - l_m__27 * return__41 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__39 = return__40
-        toe__43 = toe_force__39 / (exp_shape__39 - 1.0) * (exp(shape__39 * fmin(eps__39, toe_strain__39) / toe_strain__39) - 1.0)
-        linear__43 = toe_force__39 + stiffness__39 * (eps__39 - toe_strain__39)
-        return__43 = where(eps__39 <= 0.0, 0.0, where(eps__39 < toe_strain__39, toe__43, linear__43))
-        return__39 = f_max__39 * return__43
-        return__30 = where(return__38, rigid__30, return__39)
-        l_opt__45 = p__25[L_OPT]
-        f_max__45 = p__25[F_MAX]
-        slack__45 = p__25[PE_SLACK]
-        max_length__45 = p__25[PE_MAX]
-        width__45 = p__25[PE_WIDTH]
-        return__46 = f_max__45 / ipow((max_length__45 - slack__45) * l_opt__45, 2)
-        k0__45 = return__46
-        d__45 = l_m__27 - slack__45 * l_opt__45
-        if width__45 > 0.0:
-            w__45 = width__45 * l_opt__45
-            ds__45 = 0.5 * (d__45 + sqrt(d__45 * d__45 + w__45 * w__45))
-            return__45 = k0__45 * ds__45 * ds__45
+        fibre__30 = value__35 * return__36
+        value__38 = p__25[F_MAX]
+        x__39 = fibre__30 / p__25[F_MAX]
+        if 0.0 > 0.0:
+            return__39 = 0.5 * (x__39 + sqrt(x__39 * x__39 + 0.0 * 0.0))
         else:
-            return__45 = where(d__45 > 0.0, k0__45 * d__45 * d__45, 0.0)
-        return__44 = return__45
-        return__47 = p__25[F_MAX] * q1__27 / p__25[Q1_MAX]
-        return__27 = (return__30, return__44, return__47)
+            return__39 = fmax(x__39, 0.0)
+        rigid__30 = value__38 * return__39
+        flag__40 = p__25[RIGID_TENDON]
+        return__40 = flag__40 > 0.5
+        f_max__41, toe_strain__41, toe_force__41, stiffness__41, shape__41, exp_shape__41 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__44 = p__25[PENNATION_H]
+        s__44 = height__44 / l_m__27
+        return__44 = sqrt(fmax(1.0 - s__44 * s__44, MIN_COSINE * MIN_COSINE))
+        return__43 = return__44
+        return__42 = (l_mt__26 - l_m__27 * return__43 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__41 = return__42
+        toe__45 = toe_force__41 / (exp_shape__41 - 1.0) * (exp(shape__41 * fmin(eps__41, toe_strain__41) / toe_strain__41) - 1.0)
+        linear__45 = toe_force__41 + stiffness__41 * (eps__41 - toe_strain__41)
+        return__45 = where(eps__41 <= 0.0, 0.0, where(eps__41 < toe_strain__41, toe__45, linear__45))
+        return__41 = f_max__41 * return__45
+        return__30 = where(return__40, rigid__30, return__41)
+        l_opt__47 = p__25[L_OPT]
+        f_max__47 = p__25[F_MAX]
+        slack__47 = p__25[PE_SLACK]
+        max_length__47 = p__25[PE_MAX]
+        width__47 = p__25[PE_WIDTH]
+        return__48 = f_max__47 / ipow((max_length__47 - slack__47) * l_opt__47, 2)
+        k0__47 = return__48
+        d__47 = l_m__27 - slack__47 * l_opt__47
+        if width__47 > 0.0:
+            w__47 = width__47 * l_opt__47
+            ds__47 = 0.5 * (d__47 + sqrt(d__47 * d__47 + w__47 * w__47))
+            return__47 = k0__47 * ds__47 * ds__47
+        else:
+            return__47 = where(d__47 > 0.0, k0__47 * d__47 * d__47, 0.0)
+        return__46 = return__47
+        return__49 = p__25[F_MAX] * q1__27 / p__25[Q1_MAX]
+        return__27 = (return__30, return__46, return__49)
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -1769,38 +1790,45 @@ def dopri5_finish_dm_segment(x0, t_out, segments, smooth, p, inp, rtol, atol, h_
         s__37 = height__37 / l_m__27
         return__37 = sqrt(fmax(1.0 - s__37 * s__37, MIN_COSINE * MIN_COSINE))
         return__36 = return__37
-        rigid__30 = value__35 * return__36
-        flag__38 = p__25[RIGID_TENDON]
-        return__38 = flag__38 > 0.5
-        f_max__39, toe_strain__39, toe_force__39, stiffness__39, shape__39, exp_shape__39 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
-        height__42 = p__25[PENNATION_H]
-        s__42 = height__42 / l_m__27
-        return__42 = sqrt(fmax(1.0 - s__42 * s__42, MIN_COSINE * MIN_COSINE))
-        return__41 = return__42
-        return__40 = (l_mt__26 - l_m__27 * return__41 - p__25[SE_SLACK]) / p__25[SE_SLACK]
-        eps__39 = return__40
-        toe__43 = toe_force__39 / (exp_shape__39 - 1.0) * (exp(shape__39 * fmin(eps__39, toe_strain__39) / toe_strain__39) - 1.0)
-        linear__43 = toe_force__39 + stiffness__39 * (eps__39 - toe_strain__39)
-        return__43 = where(eps__39 <= 0.0, 0.0, where(eps__39 < toe_strain__39, toe__43, linear__43))
-        return__39 = f_max__39 * return__43
-        return__30 = where(return__38, rigid__30, return__39)
-        l_opt__45 = p__25[L_OPT]
-        f_max__45 = p__25[F_MAX]
-        slack__45 = p__25[PE_SLACK]
-        max_length__45 = p__25[PE_MAX]
-        width__45 = p__25[PE_WIDTH]
-        return__46 = f_max__45 / ipow((max_length__45 - slack__45) * l_opt__45, 2)
-        k0__45 = return__46
-        d__45 = l_m__27 - slack__45 * l_opt__45
-        if width__45 > 0.0:
-            w__45 = width__45 * l_opt__45
-            ds__45 = 0.5 * (d__45 + sqrt(d__45 * d__45 + w__45 * w__45))
-            return__45 = k0__45 * ds__45 * ds__45
+        fibre__30 = value__35 * return__36
+        value__38 = p__25[F_MAX]
+        x__39 = fibre__30 / p__25[F_MAX]
+        if 0.0 > 0.0:
+            return__39 = 0.5 * (x__39 + sqrt(x__39 * x__39 + 0.0 * 0.0))
         else:
-            return__45 = where(d__45 > 0.0, k0__45 * d__45 * d__45, 0.0)
-        return__44 = return__45
-        return__47 = p__25[F_MAX] * q1__27 / p__25[Q1_MAX]
-        return__27 = (return__30, return__44, return__47)
+            return__39 = fmax(x__39, 0.0)
+        rigid__30 = value__38 * return__39
+        flag__40 = p__25[RIGID_TENDON]
+        return__40 = flag__40 > 0.5
+        f_max__41, toe_strain__41, toe_force__41, stiffness__41, shape__41, exp_shape__41 = (p__25[F_MAX], p__25[SE_TOE_STRAIN], p__25[SE_TOE_FORCE], p__25[SE_STIFFNESS], p__25[SE_SHAPE], p__25[SE_EXP_SHAPE])
+        height__44 = p__25[PENNATION_H]
+        s__44 = height__44 / l_m__27
+        return__44 = sqrt(fmax(1.0 - s__44 * s__44, MIN_COSINE * MIN_COSINE))
+        return__43 = return__44
+        return__42 = (l_mt__26 - l_m__27 * return__43 - p__25[SE_SLACK]) / p__25[SE_SLACK]
+        eps__41 = return__42
+        toe__45 = toe_force__41 / (exp_shape__41 - 1.0) * (exp(shape__41 * fmin(eps__41, toe_strain__41) / toe_strain__41) - 1.0)
+        linear__45 = toe_force__41 + stiffness__41 * (eps__41 - toe_strain__41)
+        return__45 = where(eps__41 <= 0.0, 0.0, where(eps__41 < toe_strain__41, toe__45, linear__45))
+        return__41 = f_max__41 * return__45
+        return__30 = where(return__40, rigid__30, return__41)
+        l_opt__47 = p__25[L_OPT]
+        f_max__47 = p__25[F_MAX]
+        slack__47 = p__25[PE_SLACK]
+        max_length__47 = p__25[PE_MAX]
+        width__47 = p__25[PE_WIDTH]
+        return__48 = f_max__47 / ipow((max_length__47 - slack__47) * l_opt__47, 2)
+        k0__47 = return__48
+        d__47 = l_m__27 - slack__47 * l_opt__47
+        if width__47 > 0.0:
+            w__47 = width__47 * l_opt__47
+            ds__47 = 0.5 * (d__47 + sqrt(d__47 * d__47 + w__47 * w__47))
+            return__47 = k0__47 * ds__47 * ds__47
+        else:
+            return__47 = where(d__47 > 0.0, k0__47 * d__47 * d__47, 0.0)
+        return__46 = return__47
+        return__49 = p__25[F_MAX] * q1__27 / p__25[Q1_MAX]
+        return__27 = (return__30, return__46, return__49)
         return__26 = return__27
         f__25 = return__26
         forces__23[i__25, 0], forces__23[i__25, 1], forces__23[i__25, 2] = (f__25[0], f__25[1], f__25[2])
@@ -1875,38 +1903,45 @@ def forces_table(x_out, p, l_mt):
         s__13 = height__13 / l_m__3
         return__13 = sqrt(fmax(1.0 - s__13 * s__13, MIN_COSINE * MIN_COSINE))
         return__12 = return__13
-        rigid__6 = value__11 * return__12
-        flag__14 = p__1[RIGID_TENDON]
-        return__14 = flag__14 > 0.5
-        f_max__15, toe_strain__15, toe_force__15, stiffness__15, shape__15, exp_shape__15 = (p__1[F_MAX], p__1[SE_TOE_STRAIN], p__1[SE_TOE_FORCE], p__1[SE_STIFFNESS], p__1[SE_SHAPE], p__1[SE_EXP_SHAPE])
-        height__18 = p__1[PENNATION_H]
-        s__18 = height__18 / l_m__3
-        return__18 = sqrt(fmax(1.0 - s__18 * s__18, MIN_COSINE * MIN_COSINE))
-        return__17 = return__18
-        return__16 = (l_mt__2 - l_m__3 * return__17 - p__1[SE_SLACK]) / p__1[SE_SLACK]
-        eps__15 = return__16
-        toe__19 = toe_force__15 / (exp_shape__15 - 1.0) * (exp(shape__15 * fmin(eps__15, toe_strain__15) / toe_strain__15) - 1.0)
-        linear__19 = toe_force__15 + stiffness__15 * (eps__15 - toe_strain__15)
-        return__19 = where(eps__15 <= 0.0, 0.0, where(eps__15 < toe_strain__15, toe__19, linear__19))
-        return__15 = f_max__15 * return__19
-        return__6 = where(return__14, rigid__6, return__15)
-        l_opt__21 = p__1[L_OPT]
-        f_max__21 = p__1[F_MAX]
-        slack__21 = p__1[PE_SLACK]
-        max_length__21 = p__1[PE_MAX]
-        width__21 = p__1[PE_WIDTH]
-        return__22 = f_max__21 / ipow((max_length__21 - slack__21) * l_opt__21, 2)
-        k0__21 = return__22
-        d__21 = l_m__3 - slack__21 * l_opt__21
-        if width__21 > 0.0:
-            w__21 = width__21 * l_opt__21
-            ds__21 = 0.5 * (d__21 + sqrt(d__21 * d__21 + w__21 * w__21))
-            return__21 = k0__21 * ds__21 * ds__21
+        fibre__6 = value__11 * return__12
+        value__14 = p__1[F_MAX]
+        x__15 = fibre__6 / p__1[F_MAX]
+        if 0.0 > 0.0:
+            return__15 = 0.5 * (x__15 + sqrt(x__15 * x__15 + 0.0 * 0.0))
         else:
-            return__21 = where(d__21 > 0.0, k0__21 * d__21 * d__21, 0.0)
-        return__20 = return__21
-        return__23 = p__1[F_MAX] * q1__3 / p__1[Q1_MAX]
-        return__3 = (return__6, return__20, return__23)
+            return__15 = fmax(x__15, 0.0)
+        rigid__6 = value__14 * return__15
+        flag__16 = p__1[RIGID_TENDON]
+        return__16 = flag__16 > 0.5
+        f_max__17, toe_strain__17, toe_force__17, stiffness__17, shape__17, exp_shape__17 = (p__1[F_MAX], p__1[SE_TOE_STRAIN], p__1[SE_TOE_FORCE], p__1[SE_STIFFNESS], p__1[SE_SHAPE], p__1[SE_EXP_SHAPE])
+        height__20 = p__1[PENNATION_H]
+        s__20 = height__20 / l_m__3
+        return__20 = sqrt(fmax(1.0 - s__20 * s__20, MIN_COSINE * MIN_COSINE))
+        return__19 = return__20
+        return__18 = (l_mt__2 - l_m__3 * return__19 - p__1[SE_SLACK]) / p__1[SE_SLACK]
+        eps__17 = return__18
+        toe__21 = toe_force__17 / (exp_shape__17 - 1.0) * (exp(shape__17 * fmin(eps__17, toe_strain__17) / toe_strain__17) - 1.0)
+        linear__21 = toe_force__17 + stiffness__17 * (eps__17 - toe_strain__17)
+        return__21 = where(eps__17 <= 0.0, 0.0, where(eps__17 < toe_strain__17, toe__21, linear__21))
+        return__17 = f_max__17 * return__21
+        return__6 = where(return__16, rigid__6, return__17)
+        l_opt__23 = p__1[L_OPT]
+        f_max__23 = p__1[F_MAX]
+        slack__23 = p__1[PE_SLACK]
+        max_length__23 = p__1[PE_MAX]
+        width__23 = p__1[PE_WIDTH]
+        return__24 = f_max__23 / ipow((max_length__23 - slack__23) * l_opt__23, 2)
+        k0__23 = return__24
+        d__23 = l_m__3 - slack__23 * l_opt__23
+        if width__23 > 0.0:
+            w__23 = width__23 * l_opt__23
+            ds__23 = 0.5 * (d__23 + sqrt(d__23 * d__23 + w__23 * w__23))
+            return__23 = k0__23 * ds__23 * ds__23
+        else:
+            return__23 = where(d__23 > 0.0, k0__23 * d__23 * d__23, 0.0)
+        return__22 = return__23
+        return__25 = p__1[F_MAX] * q1__3 / p__1[Q1_MAX]
+        return__3 = (return__6, return__22, return__25)
         return__2 = return__3
         f__1 = return__2
         out[i__1, 0], out[i__1, 1], out[i__1, 2] = (f__1[0], f__1[1], f__1[2])
