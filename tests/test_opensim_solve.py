@@ -9,6 +9,7 @@ import pytest
 from cafaxc.cli import main
 from cafaxc.data import DataError, default_data_dir
 from cafaxc.opensim import opensim_available, read_storage, solve, write_storage
+from cafaxc.opensim.solve import OUTPUT_FILES
 from cafaxc.parameters import ParameterError
 
 DATA = default_data_dir()
@@ -63,6 +64,13 @@ def test_one_ankle_jointly_with_cafaxc_balances_every_node():
     assert set(r.summary()["delays"]) == set(s.muscles)
     frame = r.to_dataframe()
     assert list(frame.columns[:2]) == ["time", "gastroc_r|excitation"] and len(frame) == s.t.size
+    units = frame.attrs["units"]  # the column names are the .sto outputs'; their units beside them
+    assert set(units) == set(frame.columns) and units["time"] == "s" and units["soleus_r|tendon_force"] == "N"
+    assert units["ankle_angle_r|reserve"] == "N·m" and units["tib_ant_r|excitation"] == "-"
+    # one line each (a notebook cell ending in `r` printed every array of the solution: ~600 lines here)
+    for text in (repr(r), repr(s)):
+        assert "\n" not in text and len(text) < 400, text
+    assert repr(s).startswith("JointSolution(cafaxc, 3 muscles, 1 coordinate, 0.8-1.1 s, ") and "converged" in repr(s)
 
 
 def test_muscle_analysis_files_give_the_same_solution_as_opensim(tmp_path):
@@ -345,6 +353,9 @@ def test_more_bad_inputs_are_one_sentence_before_any_work(tmp_path, capsys, monk
          "muscle 'vasti_r' spans none of the coordinates balanced (ankle_angle_r); add one it spans (knee_angle_r)"),
         (["--model", "so", "--t0", "1.0", "--t1", "0.8"], "t1 = 0.8 s is not after t0 = 1 s"),
         (["--model", "so", "--cost", "activation3"], "'cost' (--cost) is an option of the joint solve"),  # ignored
+        (["--model", "so", "--max-iterations", "5"], "'max_iterations' (--max-iterations) is an option of the joint "
+                                                     "solve; static optimization (model 'so') has no muscle dynamics "
+                                                     "and no IPOPT"),  # was accepted and ignored
         # the motion given as the moments: its bare coordinate columns were read as N·m (exit 0, reserves 2.2 %)
         (["--model", "so", "--moments", str(GAIT / "subject01_walk_IK.mot")],
          "is the kinematics file; pass OpenSim's inverse-dynamics result as the moments"),
@@ -408,9 +419,11 @@ def test_the_correlation_and_lag_of_an_excitation_at_its_bound_are_undefined(tmp
     assert np.ptp(r.solution.excitation[:, k]) == 0.0 and ik.time[0] <= 0.8
     assert r.emg["tib_ant_r"]["correlation"] is None and r.emg["tib_ant_r"]["lag_s"] is None
     summary = r.summary()
-    assert summary["delays"]["tib_ant_r"] == {"xcorr_lag_s": None, "onset_delay_s": None}
+    still = "the excitation does not change over the window"
+    assert summary["delays"]["tib_ant_r"] == {"xcorr_lag_s": None, "xcorr_correlation": None, "onset_delay_s": None,
+                                              "xcorr_lag_reason": still, "onset_delay_reason": still}
     soleus = summary["delays"]["soleus_r"]  # active: its delays stay numbers
-    assert isinstance(soleus["xcorr_lag_s"], float)
+    assert isinstance(soleus["xcorr_lag_s"], float) and soleus["xcorr_lag_reason"] is None
 
 
 def test_a_path_warning_is_one_line_and_the_flag_it_names_exists(tmp_path, capsys):
@@ -451,9 +464,23 @@ def test_a_path_warning_is_one_line_and_the_flag_it_names_exists(tmp_path, capsy
     ({"formulation": "implicit"}, "'formulation' (--formulation) is an option of the joint solve"),
     ({"model": "hill", "state_floors": True}, "'state_floors' (--state-floors) bounds the cross-bridge moments Q0, "
                                               "Q2 of CaFaXC and DM; model 'hill' has none"),
+    # IPOPT's options with static optimization (no IPOPT), accepted and ignored until 24 Dec
+    ({"max_iterations": 5}, "'max_iterations' (--max-iterations) is an option of the joint solve; static "
+                            "optimization (model 'so') has no muscle dynamics and no IPOPT"),
+    ({"tolerance": 1e-3}, "'tolerance' is an option of the joint solve"),
+    ({"ipopt_options": {"max_cpu_time": 60}}, "'ipopt_options' is an option of the joint solve"),
+    ({"verbose": True}, "'verbose' is an option of the joint solve"),
+    # the inverse dynamics' filter with the moments given (the command refused --id-lowpass with --moments already)
+    ({"id_lowpass": 4.0}, "'id_lowpass' = 4.0 filters the coordinates of OpenSim's inverse dynamics "
+                          "(external_loads=...); the moments given are used as they are"),
+    ({"id_lowpass": None}, "'id_lowpass' = None filters the coordinates"),
+    # OpenSim's class parameters with a model that does not run the classes
+    ({"model": "cafaxc", "native": {}}, "'native' replaces the parameter sets of the muscles' OpenSim classes, which "
+                                        "only model 'opensim' uses; model 'cafaxc' would ignore it"),
 ], ids=["no-muscle", "empty-name", "no-coordinate", "negative-weight", "nan-weight", "unknown-cost",
         "negative-tolerance", "bool-time", "misspelt-ipopt-option", "ipopt-value", "ipopt-solver", "ipopt-list",
-        "so-cost", "so-floors", "so-start", "so-formulation", "hill-floors"])
+        "so-cost", "so-floors", "so-start", "so-formulation", "hill-floors", "so-iterations", "so-tolerance",
+        "so-ipopt", "so-verbose", "lowpass-with-moments", "unfiltered-with-moments", "cafaxc-native"])
 def test_bad_python_arguments_are_one_sentence(change, message, monkeypatch):
     import sys
 
@@ -484,16 +511,29 @@ def test_the_implicit_form_of_a_rigid_tendon_class_is_one_sentence_before_the_wa
               model="opensim", native=native, coordinates=["ankle_angle_r"], t0=0.8, t1=1.0, formulation="implicit")
 
 
-def test_numpy_numbers_are_numbers_and_good_ipopt_options_pass(capfd):
+def test_numpy_numbers_are_numbers_and_good_ipopt_options_pass(capfd, monkeypatch):
     # a window and a node spacing as numpy float32 were refused ("'dt' must be a positive node spacing in s, got
-    # np.float32(0.01)"); IPOPT options it accepts pass the check silently, and its help text of a refused one stays
-    # off the terminal
+    # np.float32(0.01)"); IPOPT options it accepts pass the check silently (the model is read after the checks),
+    # and its help text of a refused one stays off the terminal
+    import sys
+
     r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", model="so",
-              coordinates=["ankle_angle_r"], t0=np.float32(0.8), t1=np.float64(1.0), dt=np.float32(0.02),
-              ipopt_options={"max_cpu_time": 60, "mu_strategy": "monotone"})
+              coordinates=["ankle_angle_r"], t0=np.float32(0.8), t1=np.float64(1.0), dt=np.float32(0.02))
     assert r.converged and r.solution.t[0] == pytest.approx(0.8) and r.solution.t.size == 11
+
+    class Checked(Exception):
+        pass
+
+    def import_model(*args, **kwargs):
+        raise Checked
+
+    with monkeypatch.context() as m:
+        m.setattr(sys.modules["cafaxc.opensim.solve"], "import_model", import_model)
+        with pytest.raises(Checked):
+            solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
+                  model="cafaxc", ipopt_options={"max_cpu_time": 60, "mu_strategy": "monotone"})
     with pytest.raises(ParameterError, match="mu_strategy"):
-        solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", model="so",
+        solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", model="cafaxc",
               ipopt_options={"mu_strategy": "fast"})
     out, err = capfd.readouterr()
     assert "mu_strategy" not in out and "mu_strategy" not in err
@@ -529,7 +569,7 @@ def test_times_that_do_not_overlap_are_refused_before_opensim_computes_the_geome
               model="so", t0=0.8, t1=1.0, dt=1.0)
 
 
-def test_an_overwrite_stopped_midway_leaves_no_summary_of_the_previous_solve(tmp_path, monkeypatch):
+def test_a_write_stopped_midway_leaves_the_folder_as_it_was(tmp_path, monkeypatch):
     # --force wrote the files one by one over the old ones, the summary before the figure: stopped in the figure,
     # the folder held the new summary beside the old report (or, stopped earlier, the old summary beside new data)
     kwargs = dict(model="so", coordinates=["ankle_angle_r"])
@@ -548,12 +588,20 @@ def test_an_overwrite_stopped_midway_leaves_no_summary_of_the_previous_solve(tmp
     monkeypatch.setattr(matplotlib.figure.Figure, "savefig", stopped)
     with pytest.raises(KeyboardInterrupt):
         second.write(out, overwrite=True)
-    assert not (out / "summary.json").exists() and not (out / "report.png").exists()
-    assert read_storage(out / "excitations.sto").time[0] == pytest.approx(0.9)
+    # the new files are written aside first: stopped, the folder holds the previous solve whole, and nothing else
+    assert json.loads((out / "summary.json").read_text())["t0"] == pytest.approx(0.8)
+    assert read_storage(out / "excitations.sto").time[0] == pytest.approx(0.8)
+    assert sorted(p.name for p in out.iterdir()) == sorted(OUTPUT_FILES)
+    # a new folder stopped midway is not there at all (it held the files written so far, without a summary)
+    with pytest.raises(KeyboardInterrupt):
+        second.write(tmp_path / "new" / "out")
+    assert not (tmp_path / "new" / "out").exists() and list((tmp_path / "new").iterdir()) == []
     monkeypatch.undo()
     second.write(out, overwrite=True)
     assert json.loads((out / "summary.json").read_text())["t0"] == pytest.approx(0.9)
-    assert (out / "report.png").stat().st_size > 0
+    assert (out / "report.png").stat().st_size > 0 and sorted(p.name for p in out.iterdir()) == sorted(OUTPUT_FILES)
+    assert second.write(tmp_path / "new" / "out") == tmp_path / "new" / "out"
+    assert sorted(p.name for p in (tmp_path / "new" / "out").iterdir()) == sorted(OUTPUT_FILES)
 
 
 def test_an_emg_file_sampled_like_envelopes_is_a_warning(tmp_path):
@@ -723,3 +771,33 @@ def test_excitations_sto_is_read_by_opensim_as_a_control_set(tmp_path):
     controls = dict(json.loads(done.stdout.strip().splitlines()[-1]))
     assert list(controls) == list(s.muscles)
     np.testing.assert_allclose([controls[m] for m in s.muscles], s.excitation[k], rtol=1e-12, atol=1e-15)
+
+
+def test_cafaxc_and_cafac_lag_their_excitations_by_more_than_hill_on_the_walk(tmp_path):
+    # the paper's point, on a short window of the walk (right stance 0.62-1.0 s, the three ankle muscles): CaFaXC's
+    # force follows its excitation later than the Hill model's. Measured: lags 59, 64, 61 ms against 16, 21, 15 ms
+    # (the page's nine muscles: CaFaXC 37-67 ms, median 52; Hill 4-29, median 17; the former metric gave CaFaXC a
+    # median of 0 ms there and bifemsh_r -280 ms); every lag here correlates at r >= 0.85
+    common = dict(muscles=["gastroc_r", "soleus_r", "tib_ant_r"], coordinates=["ankle_angle_r"], t0=0.62, t1=1.0,
+                  dt=0.02, ipopt_options={"max_cpu_time": 60})
+    files = (GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto")
+    cafaxc, hill = (solve(*files, model=model, **common) for model in ("cafaxc", "hill"))
+    assert cafaxc.converged and hill.converged
+    for m in common["muscles"]:
+        c, h = cafaxc.solution.delays()[m], hill.solution.delays()[m]
+        assert c.lag_reason == h.lag_reason == "" and min(c.correlation, h.correlation) > 0.8
+        assert 0.0 < h.lag < c.lag - 0.03 and c.lag < 0.12, (m, c.lag, h.lag)
+    # CaFaC (calcium and facilitation on the Hill contraction; offered by the command since 24 Dec, it was
+    # solve_joints only): the facilitation stage alone lags the Hill model's force too (measured 38, 101, 52 ms)
+    out = tmp_path / "cafac"
+    assert main(_args(out, "--model", "cafac", "--muscles", ",".join(common["muscles"]), "--coordinates",
+                      "ankle_angle_r", "--t0", "0.62", "--t1", "1.0", "--dt", "0.02")) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["converged"] and summary["model"] == "cafac"
+    for m in common["muscles"]:
+        assert summary["delays"][m]["xcorr_lag_s"] > hill.solution.delays()[m].lag + 0.015, m
+    cafaxc.write(tmp_path / "out")
+    delays = json.loads((tmp_path / "out" / "summary.json").read_text())["delays"]
+    assert delays["soleus_r"]["xcorr_lag_s"] == pytest.approx(cafaxc.solution.delays()["soleus_r"].lag)
+    assert set(delays["soleus_r"]) == {"xcorr_lag_s", "xcorr_correlation", "onset_delay_s", "xcorr_lag_reason",
+                                       "onset_delay_reason"}
