@@ -43,10 +43,9 @@ Tendons (``--tendons``, the cafaxc/dm/hill rows): by default each muscle's ``ign
 hip's three coordinates (``--models cafaxc --dt 0.04 --coordinates hip_flexion_r,hip_adduction_r,hip_rotation_r
 --diagnose 8 --max-iterations 400 --max-cpu 600 --tendons T``; 400 iterations of each barrier update): compliant
 800 iterations, 173 CPU s, not converged (largest violation glmax1_r's contraction 0.30, balance 0.98, reserve
-6.35 %); file 800, 180 s, not converged (piri_r 0.81 and glmin3_r 0.31, both compliant, every rigid muscle below
-0.015; reserve 6.53 %); rigid 800, 149 s, not converged (recfem_r's defects 3.0e-3 in the first 0.25 s, balance
-2e-15, reserve 1.68 %); rigid with ``--ipopt mu_strategy=adaptive --max-iterations 1000``: 1000, 214 s, not
-converged (recfem_r's defects 0.29 at 0.66-0.74 s, reserve 15.1 %). docs/guide/opensim.md has the table.
+6.35 %); file 800, 151 s, not converged (piri_r 0.29 and glmin3_r 0.13, both compliant, iliacus_r 0.022; reserve
+6.87 %, balance 0.31); rigid 800, 133 s, not converged (tfl_r's defects 0.019 at 0.70 s, every other muscle below
+7.2e-4, balance 3.8e-8, reserve 1.68 %). docs/guide/opensim.md has the table.
 """
 import argparse
 import sys
