@@ -122,7 +122,25 @@ def constraint_jacobian(opti):
     return ca.Function("nlp_jac_g", [x, p], [g, ca.jacobian(g, x)], ["x", "p"], ["g", "jac_g_x"])
 
 
-def solve(opti, max_iterations=3000, tolerance=1e-8, ipopt_options=None, verbose=False, expand=True, jacobian=None):
+def lagrangian_hessian(opti):
+    """The upper triangle of the Hessian of an Opti problem's Lagrangian, for `solve`'s ``hessian``.
+
+    Differentiated on the problem's own graph (unexpanded: mapped calls stay calls, whose second derivatives are
+    functions of one node each), as CasADi's ``nlpsol`` does with ``expand=False``.
+
+    Returns
+    -------
+    casadi.Function
+        (x, p, lam_f, lam_g) -> ∇²ₓₓ (lam_f f + lam_gᵀ g), upper triangle: IPOPT's ``nlp_hess_l``.
+    """
+    lam_f, lam_g = ca.MX.sym("lam_f"), ca.MX.sym("lam_g", opti.ng)
+    hessian = ca.triu(ca.hessian(lam_f * opti.f + ca.dot(lam_g, opti.g), opti.x)[0])
+    return ca.Function("nlp_hess_l", [opti.x, opti.p, lam_f, lam_g], [hessian], ["x", "p", "lam_f", "lam_g"],
+                       ["triu_hess_gamma_x_x"])
+
+
+def solve(opti, max_iterations=3000, tolerance=1e-8, ipopt_options=None, verbose=False, expand=True, jacobian=None,
+          hessian=None):
     """IPOPT on an Opti problem; returns (solution or last iterate, success, status, iterations, seconds).
 
     ``expand``: CasADi expands the whole problem into scalar operations before differentiating it (fast iterations,
@@ -132,12 +150,14 @@ def solve(opti, max_iterations=3000, tolerance=1e-8, ipopt_options=None, verbose
     with mapped right-hand sides that are themselves scalar-expanded, the Hessian of the unexpanded graph costs
     what the expanded one does and builds in a fraction of a second, so only the Jacobian is expanded (the set-up
     of the 18-muscle gait cycle in ~1/3 of the CPU time, each iteration about as fast; docs/guide/opensim.md).
+    ``hessian``: the Lagrangian Hessian built beforehand (`lagrangian_hessian`, e.g. compiled by
+    `cafaxc.control.compiled.compiled`), with ``expand=False`` too.
     """
     ipopt = {"max_iter": int(max_iterations), "tol": tolerance, "print_level": 5 if verbose else 0, "sb": "yes",
              "max_cpu_time": 120.0, **(ipopt_options or {})}
-    if jacobian is not None and expand:
-        raise ParameterError("'jacobian' is the unexpanded problem's: pass it with expand=False")
-    extra = {} if jacobian is None else {"jac_g": jacobian}
+    if (jacobian is not None or hessian is not None) and expand:
+        raise ParameterError("'jacobian' and 'hessian' are the unexpanded problem's: pass them with expand=False")
+    extra = {key: f for key, f in (("jac_g", jacobian), ("hess_lag", hessian)) if f is not None}
     opti.solver("ipopt", {"expand": bool(expand), "print_time": False, **extra}, ipopt)
     start = time.perf_counter()
     with _IPOPT_LOCK, _interrupts_kept() as interrupts:

@@ -37,7 +37,8 @@ from ..models.stages import (dm_ce_force, dm_contraction_implicit, fibre_cosine,
                              se_force_rounded)
 from ..parameters import MuscleParameters, ParameterError
 from ..settings import DEFAULT_SETTINGS, check_settings
-from .collocation import SWITCH_WIDTH, constraint_jacobian, hermite_simpson, solve
+from .collocation import SWITCH_WIDTH, constraint_jacobian, hermite_simpson, lagrangian_hessian, solve
+from .compiled import compiled
 
 COSTS = ("excitation2", "activation3")
 FORMULATIONS = ("implicit", "explicit")
@@ -54,7 +55,9 @@ INITIAL_ACTIVATIONS = ("steady", "free")
 # derivatives to rounding, the same optimum; on the 18-muscle gait cycle (dt 0.02 s) the derivatives build in ~1/3 of
 # the CPU time mapped, each evaluates about as fast, but the rounding differences take IPOPT's adaptive barrier on
 # another path: 1000 iterations unconverged instead of 284 (benchmarks/bench_construction.py, docs/guide/opensim.md)
-CONSTRUCTIONS = ("expanded", "mapped")
+# "compiled": the mapped construction with its Lagrangian Hessian compiled by gcc (`cafaxc.control.compiled`: the
+# same values bit for bit, so the same IPOPT path as "mapped"; each Hessian evaluation ~3.4× faster)
+CONSTRUCTIONS = ("expanded", "mapped", "compiled")
 # Lower bound of the activation states at a free first node (``initial_activation="free"``, = the default u_min):
 # on the nine right-leg muscles of the walk, 0.62–1.0 s, dt 0.02 s, a bound of 0 without the state floors ended in a
 # restoration failure (r → 0, Q0 < 0: the moment closure degenerate); 0.01 without the floors converged in 571
@@ -776,9 +779,10 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         normalised fibre velocity is a variable at every node and mid-point and the contraction's residual a
         constraint (De Groote et al. 2016); ``"explicit"``: the fibre velocity of the model's right-hand side.
         Both collocate the same equations: at a solution the velocities agree.
-    construction : {"mapped", "expanded"}
+    construction : {"expanded", "mapped", "compiled"}
         How the derivatives are built (`CONSTRUCTIONS`): the same problem and optimum; "mapped" sets up ~3× faster,
-        IPOPT's path may differ.
+        IPOPT's path may differ; "compiled" is "mapped" with the Hessian compiled by gcc (cached on disk: the same
+        values and path as "mapped", faster iterations).
 
     Returns
     -------
@@ -810,7 +814,7 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     params = problem.params
     packed = [d.pack(p) for d, p in zip(dynamics, params)]
     scale = np.concatenate([d.scale(p) for d, p in zip(dynamics, params)])
-    f_all, force_all, start_all, free_start_all, *given = _stacked(dynamics, packed, construction == "mapped")
+    f_all, force_all, start_all, free_start_all, *given = _stacked(dynamics, packed, construction != "expanded")
     if formulation is None:
         formulation = "implicit" if given else "explicit"
     if formulation not in FORMULATIONS:
@@ -953,10 +957,10 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     iterations = 0
     # the constraint Jacobian expanded into scalar operations once, for every barrier strategy; the rest of the
     # problem (mapped calls of the scalar-expanded functions of `_stacked`) differentiated unexpanded (`solve`)
-    jacobian = constraint_jacobian(opti) if construction == "mapped" else None
+    jacobian, hessian = _derivatives(opti, construction)
     for strategy in strategies:  # from the same initial point each time (Opti keeps it)
         sol, success, status, its, _ = solve(opti, max_iterations, tolerance, {**ipopt, "mu_strategy": strategy},
-                                             verbose, construction == "expanded", jacobian)
+                                             verbose, construction == "expanded", jacobian, hessian)
         iterations += its
         if success and status == ACCEPTABLE_STATUS:
             limit = ipopt.get("constr_viol_tol", CONSTRAINT_TOLERANCE)
@@ -978,6 +982,17 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     return JointSolution(t, name, tuple(problem.muscles), tuple(problem.coordinates), u, x[:, :, dyn.drive], x,
                          dyn.state_names, force, reserves, moments, arms, status, success, iterations,
                          time.perf_counter() - clock, scales, violations)
+
+
+def _derivatives(opti, construction):
+    """(constraint Jacobian, Lagrangian Hessian) built for `solve`, or (None, None) for CasADi's own (expanded)."""
+    if construction == "expanded":
+        return None, None
+    hessian = lagrangian_hessian(opti)
+    if construction == "compiled":  # checked bit for bit against the uncompiled Hessian at the initial point
+        check = np.random.default_rng(0).standard_normal(opti.ng)
+        hessian = compiled(hessian, (opti.debug.value(opti.x, opti.initial()), np.zeros(opti.np), 1.0, check))
+    return constraint_jacobian(opti), hessian
 
 
 def _feasible(sol, opti, tolerance):
