@@ -569,3 +569,31 @@ def test_a_solve_stopped_at_the_acceptable_level_while_infeasible_is_not_converg
     again = solve_joints(problem, "cafaxc", dt=0.02, reserve_weight=1e4, guess=done,
                          ipopt_options={**loose, "acceptable_constr_viol_tol": 1e-6})
     assert again.converged, again.status
+
+
+def test_the_unexpanded_hessian_has_the_expanded_ones_pattern_and_its_values_to_rounding(monkeypatch):
+    # why "mapped" takes another IPOPT path than "expanded": not a structural zero or another sparsity pattern (the
+    # same nonzeros, the same stored zeros), only the order of the floating-point sums (entries equal to ~1e-15 of
+    # the largest; on the 18-muscle gait cycle 0.62–1.0 s a quarter of the entries differ, by ≤ 1e-16 relative)
+    import casadi as ca
+
+    from cafaxc.control import redundancy
+    from cafaxc.control.collocation import lagrangian_hessian
+
+    captured = []
+    real = redundancy.solve
+    monkeypatch.setattr(redundancy, "solve", lambda opti, *a, **k: captured.append(opti) or real(opti, *a, **k))
+    problem, _ = _two_joint_problem("cafaxc")
+    solve_joints(problem, "cafaxc", dt=0.02, reserve_weight=1e4, construction="mapped", max_iterations=1,
+                 ipopt_options={"mu_strategy": "adaptive"})
+    opti = captured[0]
+    expanded = ca.nlpsol("expanded", "ipopt", {"x": opti.x, "p": opti.p, "f": opti.f, "g": opti.g},
+                         {"expand": True}).get_function("nlp_hess_l")
+    rng = np.random.default_rng(4)
+    x = np.array(opti.debug.value(opti.x, opti.initial())) * (1 + 0.01 * rng.standard_normal(opti.nx))
+    lam = rng.standard_normal(opti.ng)
+    a, b = expanded(x, [], 1.0, lam), lagrangian_hessian(opti)(x, [], 1.0, lam)
+    assert a.sparsity() == b.sparsity()
+    va, vb = np.array(a.nonzeros()), np.array(b.nonzeros())
+    assert np.array_equal(va == 0, vb == 0)
+    np.testing.assert_allclose(vb, va, rtol=0, atol=1e-13 * np.abs(va).max())
