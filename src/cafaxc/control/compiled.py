@@ -102,7 +102,7 @@ def compiled(function, inputs, folder=None):
         warnings.warn(f"no gcc on PATH: CasADi function '{name}' is evaluated uncompiled (slower, same values)",
                       CompileCacheWarning, stacklevel=2)
         return function
-    folder = Path(folder) if folder is not None else cache_folder()
+    folder = Path(folder if folder is not None else cache_folder())
     with tempfile.TemporaryDirectory(prefix="cafaxc-casadi-") as work:
         generator = ca.CodeGenerator(f"{name}.c", {"with_header": False})
         generator.add(function)
