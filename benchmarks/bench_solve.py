@@ -26,7 +26,12 @@ on the same 18 muscles and the ID moments:
   (``--rows so,hill --skip-moco``, the machine shared with five other solves): converged in 296 iterations (adaptive
   barrier; 296 with one BLAS thread too), 86 s wall, 33.5 s CPU, largest reserve 0.28 % of the ID RMS; before its
   kinks at zero force were rounded in the collocation (`cafaxc.control.redundancy.HILL_ROUNDING`) 2 × 1000
-  iterations, not converged.
+  iterations, not converged. The CaFaXC row (24 Dec, late morning, machine shared; its solve alone, with IPOPT's
+  ``print_timing_statistics``): converged in 284 iterations, 102 s wall
+  (105 s CPU): about 31 s before IPOPT's first iteration (CasADi's expanded derivatives 14–17 s CPU of it), then per
+  iteration the Lagrangian Hessian 54 ms and the linear solves 125 ms of CPU. The Hessian compiled by gcc
+  (``solve_joints(..., construction="compiled")``, `benchmarks/bench_construction.py`) costs 14 ms, but its path
+  (the mapped construction's: the same derivatives to rounding) does not converge on this cycle (docs/guide/opensim.md).
 * ``millard``, ``thelen``: OpenSim's own compliant classes with ``model="opensim"`` (the implicit form,
   `cafaxc.control.redundancy.class_dynamics`): the file's own Millard2012EquilibriumMuscle muscles (damped), and
   the same muscles as Thelen2003Muscle, made by OpenSim (`cafaxc.opensim.forward.replace_muscles`, cached).
