@@ -142,3 +142,22 @@ def test_the_compiled_construction_follows_the_mapped_path_cold_warm_and_damaged
         assert np.array_equal(run.excitation, mapped.excitation)
         assert np.array_equal(run.states, mapped.states)
         assert np.array_equal(run.reserves, mapped.reserves)
+
+
+def test_a_solver_that_cannot_be_built_raises_its_own_error_not_a_failed_solve():
+    # derivatives that do not fit the problem (here a Jacobian of another size; CasADi's detect_simple_bounds with a
+    # given Jacobian is another case) stop the set-up before IPOPT runs: that error, not "not solved yet" from Opti
+    from cafaxc.control.collocation import solve
+
+    opti = ca.Opti()
+    x = opti.variable(2)
+    opti.minimize(ca.sumsqr(x))
+    opti.subject_to(x[0] + x[1] == 1)
+    z = ca.SX.sym("z", 3)
+    wrong = ca.Function("nlp_jac_g", [z, ca.SX.sym("p", 0)], [z[0], ca.jacobian(z[0], z)], ["x", "p"],
+                        ["g", "jac_g_x"])
+    with pytest.raises(RuntimeError) as caught:
+        solve(opti, expand=False, jacobian=wrong)
+    assert "not solved" not in str(caught.value)
+    sol, success, status, iterations, _ = solve(opti, expand=False)  # the same problem, built: solved
+    assert success and status == "Solve_Succeeded" and np.allclose(sol.value(x), [0.5, 0.5])

@@ -161,13 +161,17 @@ def solve(opti, max_iterations=3000, tolerance=1e-8, ipopt_options=None, verbose
     opti.solver("ipopt", {"expand": bool(expand), "print_time": False, **extra}, ipopt)
     start = time.perf_counter()
     with _IPOPT_LOCK, _interrupts_kept() as interrupts:
+        failure = None
         try:
             sol, success = opti.solve(), True
-        except RuntimeError:  # the last iterate is used even if the solver fails (§11.8)
-            sol, success = opti.debug, False
+        except RuntimeError as exc:  # the last iterate is used even if the solver fails (§11.8)
+            sol, success, failure = opti.debug, False, exc
     if interrupts:  # CasADi turned Ctrl-C (or SIGTERM) into a failed solve: stop, never go on to another attempt
         raise interrupts[0]
-    stats = opti.stats()
+    try:
+        stats = opti.stats()
+    except RuntimeError:  # no statistics: the solver was never built (e.g. derivatives of the wrong size), not a
+        raise failure from None  # failed solve; its own error, not Opti's "not solved yet"
     return sol, success, str(stats.get("return_status")), int(stats.get("iter_count", -1)), time.perf_counter() - start
 
 
