@@ -26,11 +26,12 @@ from pathlib import Path
 import numpy as np
 
 from .rest_fibre import below_overlap, check_paths
+from ..analysis.delays import MAX_LAG, excitation_force_delay, varies
 from ..data import DataError
 from ..files import OutputError
 from ..parameters import ParameterError
 from ..validation import is_number, to_float
-from .geometry import SPAN_THRESHOLD, geometry_from_opensim, read_moments
+from .geometry import SPAN_THRESHOLD, geometry_from_opensim, moment_column, read_moments
 from .inverse_dynamics import DEFAULT_LOWPASS_HZ, inverse_dynamics
 from .motion import _window
 from .osim import import_model
@@ -41,7 +42,7 @@ from .track import MAX_NODES
 # "hill": the paper's Hill model through the same solver (implicit form, its kinks at zero force rounded in the
 # collocation: `cafaxc.control.redundancy.HILL_ROUNDING`; the 18-muscle cycle converges). An unconverged solve of any
 # model is reported as such: summary.json "converged": false, the command exits 1
-SOLVE_MODELS = ("cafaxc", "hill", "dm", "opensim", "so")
+SOLVE_MODELS = ("cafaxc", "hill", "dm", "cafac", "opensim", "so")
 # model -> (initial_activation, state_floors) of `solve` when they are not given: a window cut out of a measured
 # motion, so the muscles enter it active ("free" first node), and, for CaFaXC, the cross-bridge moments Q0, Q2 ≥ 0.
 # Measured on the 18-muscle gait cycle (0.62–1.85 s, nodes 0.02 s): the steady start converged in 1246 iterations
@@ -51,8 +52,13 @@ SOLVE_MODELS = ("cafaxc", "hill", "dm", "opensim", "so")
 MOTION_DEFAULTS = {"cafaxc": ("free", True)}
 OUTPUT_FILES = ("excitations.sto", "reserves.sto", "activations.sto", "tendon_forces.sto", "states.sto",
                 "summary.json", "report.png")
+MAX_ITERATIONS = 1000  # IPOPT iteration limit of each barrier strategy of a joint solve (`solve`'s default)
+TOLERANCE = 1e-6  # IPOPT's convergence tolerance of a joint solve (`solve`'s default)
+# the joint solve's options that have a flag of `cafaxc opensim solve`; static optimization refuses each by name
+JOINT_SOLVE_FLAGS = {"cost": "--cost", "state_floors": "--state-floors", "formulation": "--formulation",
+                     "initial_activation": "--initial-activation", "max_iterations": "--max-iterations"}
 RAW_EMG_MIN_RATE = 500.0  # Hz: raw surface EMG is recorded at 1-2 kHz; a slower file is most likely envelopes
-MODEL_LABELS = {"so": "static optimization", "cafaxc": "CaFaXC", "hill": "Hill", "dm": "DM",
+MODEL_LABELS = {"so": "static optimization", "cafaxc": "CaFaXC", "hill": "Hill", "dm": "DM", "cafac": "CaFaC",
                 "opensim": "OpenSim classes"}
 
 
@@ -85,10 +91,15 @@ class SolveResult:
     emg: dict = field(default_factory=dict)
     emg_envelopes: dict = field(default_factory=dict)
     external_loads_path: str = ""
+    reserve_units: dict = field(default_factory=dict)  # coordinate -> "N·m", or "N" (its ID column is '<c>_force')
 
     @property
     def converged(self):
         return bool(self.solution.converged)
+
+    def __repr__(self):  # one line (the default printed every array of the solution)
+        return (f"SolveResult({self.solution!r}, model file '{self.model_path}', kinematics '{self.kinematics_path}'"
+                + (f", {len(self.unspanned)} coordinates unspanned" if self.unspanned else "") + ")")
 
     def to_storage(self, path, quantity="excitation", overwrite=False) -> Path:
         """Write one quantity as an OpenSim storage file: ``"excitation"`` (controls layout, a column per muscle),
@@ -110,17 +121,23 @@ class SolveResult:
                              comment=f"cafaxc opensim solve, model {s.model}, from {self.kinematics_path}")
 
     def to_dataframe(self):
-        """Wide pandas DataFrame: ``time``, then ``muscle|excitation``, ``muscle|activation``,
-        ``muscle|tendon_force`` and ``coordinate|reserve`` columns (requires pandas)."""
+        """Wide pandas DataFrame: ``time`` (s), then ``muscle|excitation``, ``muscle|activation`` (dimensionless),
+        ``muscle|tendon_force`` (N) and ``coordinate|reserve`` (N·m; N for a translational coordinate) columns, the
+        names those of the ``.sto`` outputs and of `cafaxc.opensim.run`'s frames; ``frame.attrs["units"]`` maps
+        each column to its unit (requires pandas)."""
         import pandas as pd
 
         s = self.solution
-        data = {"time": s.t}
+        data, units = {"time": s.t}, {"time": "s"}
         for k, m in enumerate(s.muscles):
             data.update({f"{m}|excitation": s.excitation[:, k], f"{m}|activation": s.activation[:, k],
                          f"{m}|tendon_force": s.tendon_force[:, k]})
+            units.update({f"{m}|excitation": "-", f"{m}|activation": "-", f"{m}|tendon_force": "N"})
         data.update({f"{c}|reserve": s.reserves[:, j] for j, c in enumerate(s.coordinates)})
-        return pd.DataFrame(data)
+        units.update({f"{c}|reserve": self.reserve_units.get(c, "N·m") for c in s.coordinates})
+        frame = pd.DataFrame(data)
+        frame.attrs["units"] = units
+        return frame
 
     def summary(self) -> dict:
         """What ``summary.json`` holds: convergence, IPOPT status, seconds, reserves per coordinate (RMS, N·m, and as
@@ -133,10 +150,10 @@ class SolveResult:
             "t0": float(s.t[0]), "t1": float(s.t[-1]), "nodes": int(s.t.size),
             "reserve_rms": s.reserve_rms(), "reserve_fraction_of_moment_rms": s.reserve_fraction(),
             "moment_rms": {c: float(np.sqrt(np.mean(s.moments[:, j] ** 2))) for j, c in enumerate(s.coordinates)},
-            "delays": {m: ({"xcorr_lag_s": _finite(a), "onset_delay_s": _finite(b)}
-                           if _varies(s.excitation[:, k]) and _varies(s.tendon_force[:, k])
-                           else {"xcorr_lag_s": None, "onset_delay_s": None})
-                       for k, (m, (a, b)) in enumerate(delays.items())},
+            "delays": {m: {"xcorr_lag_s": _finite(d.lag), "xcorr_correlation": _finite(d.correlation),
+                           "onset_delay_s": _finite(d.onset), "xcorr_lag_reason": d.lag_reason or None,
+                           "onset_delay_reason": d.onset_reason or None} for m, d in delays.items()},
+            "delay_search_s": [0.0, MAX_LAG],
             "unspanned_coordinates": list(self.unspanned), "left_out_coordinates": list(self.left_out),
             "dependent_coordinates": list(self.dependent), "emg": self.emg,
             "inputs": {"model": self.model_path, "kinematics": self.kinematics_path, "moments": self.moments_path,
@@ -162,39 +179,48 @@ class SolveResult:
 
     def write(self, folder, overwrite=False) -> Path:
         """Write `OUTPUT_FILES` into ``folder`` (``report.png``: `figure`); refused before anything is written if one
-        exists and not ``overwrite``. With ``overwrite`` the previous outputs are removed first and ``summary.json``
-        is written last, so that a write stopped midway (Ctrl-C, a full disk) never leaves the summary of one solve
-        beside the files of another."""
+        exists and not ``overwrite``. Every file is first written into a hidden folder beside them
+        (``.cafaxc-partial-*``, removed after), so that a write stopped midway (Ctrl-C, a full disk) leaves a new
+        folder absent and an existing one as it was. A new folder then appears whole (one rename); into an existing
+        one, with ``overwrite``, the previous outputs are removed (the summary first) and the new ones moved in with
+        ``summary.json`` last, so that no folder holds the summary of one solve beside the files of another."""
+        import shutil
+
+        from ..files import atomic_open, atomic_write
+
         folder = Path(folder)
         check_outputs(folder, overwrite)
         figure = self.figure()  # before anything is written
+        existed = folder.is_dir()
         try:
-            folder.mkdir(parents=True, exist_ok=True)
+            (folder if existed else folder.absolute().parent).mkdir(parents=True, exist_ok=True)
+            work = Path(tempfile.mkdtemp(prefix=".cafaxc-partial-", dir=folder if existed else folder.absolute().parent))
         except OSError as exc:
             raise OutputError(f"output folder '{folder}' cannot be made: {exc.strerror}") from None
-        for name in ("summary.json", *OUTPUT_FILES):  # the summary first: it says the folder is complete
-            (folder / name).unlink(missing_ok=True)
-        for quantity, name in (("excitation", "excitations.sto"), ("reserve", "reserves.sto"),
-                               ("activation", "activations.sto"), ("tendon_force", "tendon_forces.sto"),
-                               ("state", "states.sto")):
-            self.to_storage(folder / name, quantity, overwrite=True)
-        from ..files import atomic_open, atomic_write
-
-        with atomic_open(folder / "report.png", "wb") as fh:
-            figure.savefig(fh, format="png", dpi=150)
-        atomic_write(folder / "summary.json", json.dumps(self.summary(), indent=2) + "\n")
+        try:
+            for quantity, name in (("excitation", "excitations.sto"), ("reserve", "reserves.sto"),
+                                   ("activation", "activations.sto"), ("tendon_force", "tendon_forces.sto"),
+                                   ("state", "states.sto")):
+                self.to_storage(work / name, quantity)
+            with atomic_open(work / "report.png", "wb") as fh:
+                figure.savefig(fh, format="png", dpi=150)
+            atomic_write(work / "summary.json", json.dumps(self.summary(), indent=2) + "\n")
+            if not existed:
+                os.rename(work, folder)  # the whole folder at once
+                return folder
+            for name in ("summary.json", *OUTPUT_FILES):  # the summary first: it says the folder is complete
+                (folder / name).unlink(missing_ok=True)
+            for name in (*(n for n in OUTPUT_FILES if n != "summary.json"), "summary.json"):
+                os.replace(work / name, folder / name)
+            work.rmdir()
+        except BaseException:
+            shutil.rmtree(work, ignore_errors=True)
+            raise
         return folder
 
 
 def _finite(v):
     return float(v) if math.isfinite(v) else None
-
-
-def _varies(signal):
-    """Whether a signal changes over the window (beyond rounding: 1e-9 of its size); a lag or a correlation of one
-    that does not (an excitation resting at its lower bound) is undefined."""
-    x = np.asarray(signal, float)
-    return bool(np.ptp(x) > 1e-9 * max(float(np.abs(x).max()), 1e-300))
 
 
 def check_outputs(folder, overwrite):
@@ -408,19 +434,27 @@ def _flush_c_stdout():
         pass
 
 
-def _check_model_options(model, cost, state_floors, formulation, initial_activation):
+def _check_model_options(model, cost, state_floors, formulation, initial_activation, max_iterations=None,
+                         tolerance=None, ipopt_options=None, native=None, verbose=False):
     """One sentence for an option the chosen model would ignore: the joint solve's options with static optimization
-    (no dynamics: Σ a² per node), the floors on the cross-bridge moments with a model that has none."""
+    (no dynamics, no IPOPT: Σ a² per node), the floors on the cross-bridge moments with a model that has none, the
+    OpenSim classes' parameter sets (``native``) with a model other than ``"opensim"``."""
     if model == "so":
         given = [name for name, value in (("cost", None if cost == "excitation2" else cost),
                                           ("state_floors", state_floors), ("formulation", formulation),
-                                          ("initial_activation", initial_activation)) if value is not None]
+                                          ("initial_activation", initial_activation),
+                                          ("max_iterations", max_iterations), ("tolerance", tolerance),
+                                          ("ipopt_options", ipopt_options), ("verbose", verbose or None))
+                 if value is not None]
         if given:
-            flag = "--" + given[0].replace("_", "-")
-            raise ParameterError(f"'{given[0]}' ({flag}) is an option of the joint solve; static optimization (model "
-                                 "'so') has no muscle dynamics and minimises the sum of squared activations at each "
-                                 "node: leave it out, or choose a joint-solve model")
-    if model in ("hill", "opensim") and state_floors:
+            flag = f" ({JOINT_SOLVE_FLAGS[given[0]]})" if given[0] in JOINT_SOLVE_FLAGS else ""
+            raise ParameterError(f"'{given[0]}'{flag} is an option of the joint solve; static optimization (model "
+                                 "'so') has no muscle dynamics and no IPOPT: it minimises the sum of squared "
+                                 "activations at each node: leave it out, or choose a joint-solve model")
+    if native is not None and model != "opensim":
+        raise ParameterError(f"'native' replaces the parameter sets of the muscles' OpenSim classes, which only model "
+                             f"'opensim' uses; model '{model}' would ignore it: leave it out, or choose 'opensim'")
+    if model in ("hill", "cafac", "opensim") and state_floors:
         raise ParameterError(f"'state_floors' (--state-floors) bounds the cross-bridge moments Q0, Q2 of CaFaXC and DM; "
                              f"model '{model}' has none: leave it out")
 
@@ -472,7 +506,7 @@ def _select(geometry, model_coordinates, muscles_given, coordinates):
 
 def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=None, model="cafaxc", muscles=None,
           coordinates=None, emg=None, emg_map=None, t0=None, t1=None, dt=0.01, cost="excitation2", reserve_weight=None,
-          base="human-quadriceps", cache_dir=None, max_iterations=1000, tolerance=1e-6, verbose=False,
+          base="human-quadriceps", cache_dir=None, max_iterations=None, tolerance=None, verbose=False,
           native=None, ipopt_options=None, state_floors=None, formulation=None,
           initial_activation=None, id_lowpass=DEFAULT_LOWPASS_HZ, allow_unphysical=False) -> SolveResult:
     """The excitations of an OpenSim model's muscles for a motion, solved jointly at the joints.
@@ -493,8 +527,9 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         OpenSim ``ExternalLoads`` ``.xml`` instead of ``moments``: the moments are computed by OpenSim's own
         inverse dynamics of ``kinematics`` (`cafaxc.opensim.inverse_dynamics.inverse_dynamics`, child process,
         cached), the coordinates low-passed at ``id_lowpass`` Hz (None: unfiltered).
-    model : {"cafaxc", "hill", "dm", "opensim", "so"}
-        The muscle model of the joint solve, or static optimization. ``"opensim"``: each muscle with the cafaxc model
+    model : {"cafaxc", "hill", "dm", "cafac", "opensim", "so"}
+        The muscle model of the joint solve, or static optimization (``"cafac"``: CaFaXC's calcium and facilitation
+        on the Hill contraction, which separates the activation dynamics from the cross-bridge dynamics). ``"opensim"``: each muscle with the cafaxc model
         of its own OpenSim class and its parameter set from the file (`ImportedModel.native`), warm-started from the
         static optimization of its imported `MuscleParameters`.
     muscles : sequence of str, optional
@@ -511,11 +546,16 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         Node spacing, s.
     cost, reserve_weight :
         As in `cafaxc.control.redundancy.solve_joints`.
+    max_iterations, tolerance : int, float, optional
+        IPOPT's iteration limit (of each barrier strategy) and convergence tolerance of a joint solve (default
+        `MAX_ITERATIONS`, `TOLERANCE`). Static optimization uses no IPOPT: with ``model="so"`` these, ``cost``,
+        ``ipopt_options``, ``verbose``, ``state_floors``, ``formulation`` and ``initial_activation`` are refused, one
+        sentence.
     native : dict, optional
         muscle -> parameter set of an OpenSim class, replacing the file's for ``model="opensim"`` (e.g. every muscle
-        as a rigid-tendon ``DeGrooteParameters``, what MocoInverse solves).
+        as a rigid-tendon ``DeGrooteParameters``, what MocoInverse solves); refused with any other model.
     ipopt_options : dict, optional
-        Extra IPOPT options (e.g. ``{"max_cpu_time": 60}``).
+        Extra IPOPT options of a joint solve (e.g. ``{"max_cpu_time": 60}``).
     state_floors : bool, optional
         As in `cafaxc.control.redundancy.solve_joints` (Q0, Q2 ≥ 0). Default: `MOTION_DEFAULTS` (True for CaFaXC).
     formulation : {"implicit", "explicit"}, optional
@@ -545,11 +585,17 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                              "ExternalLoads file for OpenSim's inverse dynamics (external_loads=...)")
     if (emg is None) != (emg_map is None):
         raise ParameterError("EMG tracking needs both the EMG file and the EMG map (muscle = column)")
+    if external_loads is None and id_lowpass != DEFAULT_LOWPASS_HZ:
+        raise ParameterError(f"'id_lowpass' = {id_lowpass!r} filters the coordinates of OpenSim's inverse dynamics "
+                             "(external_loads=...); the moments given are used as they are: leave it out")
     muscles, coordinates = _name_list(muscles, "muscles"), _name_list(coordinates, "coordinates")
-    _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations, reserve_weight, tolerance, cost,
-                     ipopt_options)
+    _check_arguments(muscles, coordinates, t0, t1, dt, MAX_ITERATIONS if max_iterations is None else max_iterations,
+                     reserve_weight, TOLERANCE if tolerance is None else tolerance, cost, ipopt_options)
     t0, t1, dt = (None if v is None else to_float(v) for v in (t0, t1, dt))  # np.float32(0.8) is 0.8
-    _check_model_options(model, cost, state_floors, formulation, initial_activation)
+    _check_model_options(model, cost, state_floors, formulation, initial_activation, max_iterations, tolerance,
+                         ipopt_options, native, verbose)
+    max_iterations = MAX_ITERATIONS if max_iterations is None else max_iterations
+    tolerance = TOLERANCE if tolerance is None else tolerance
     everything = import_model(osim, base)
     if native is not None:
         everything.native.update(native)
@@ -641,11 +687,12 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         k = chosen.index(m)
         env = np.interp(solution.t, et, ev)
         u = solution.excitation[:, k]
-        defined = _varies(env) and _varies(u)  # else the correlation and the lag are undefined: None
-        lag, _ = redundancy.excitation_force_delay(solution.t, env, u)
+        defined = varies(env) and varies(u)  # else the correlation and the lag are undefined: None
+        delay = excitation_force_delay(solution.t, env, u, min_lag=-MAX_LAG)  # u after the envelope: positive
         report[m] = {"column": mapping[m], "scale": solution.emg_scale.get(m),
                      "correlation": float(np.corrcoef(env, u)[0, 1]) if defined else None,
-                     "lag_s": lag if defined else None}
+                     "lag_s": _finite(delay.lag) if defined else None, "lag_reason": delay.lag_reason or None}
     return SolveResult(solution, everything.path, str(kinematics), moments_label, unspanned, left_out,
                        geometry.dependent, report, {m: np.interp(solution.t, *envelopes[m]) for m in envelopes},
-                       "" if external_loads is None else str(external_loads))
+                       "" if external_loads is None else str(external_loads),
+                       {c: "N" if moment_column(moments, c).endswith("_force") else "N·m" for c in balanced})
