@@ -38,8 +38,17 @@ pennate): OpenSim's Millard curve still gives it active force down to 0.25 l_opt
 none below 0.44 l_opt. Every other right-leg fibre stays within 0.53-1.40 l_opt over the cycle (OpenSim's
 normalised fibre lengths).
 
+Tendons (``--tendons``, the cafaxc/dm/hill rows): by default each muscle's ``ignore_tendon_compliance`` (34 of the
+80 are rigid; 16 of the hip's 24 solved muscles). Measured 24 Dec, late morning, busy machine, ``nice -n 10``, the
+hip's three coordinates (``--models cafaxc --dt 0.04 --coordinates hip_flexion_r,hip_adduction_r,hip_rotation_r
+--diagnose 8 --max-iterations 400 --max-cpu 600 --tendons T``; 400 iterations of each barrier update): compliant
+800 iterations, 173 CPU s, not converged (largest violation glmax1_r's contraction 0.30, balance 0.98, reserve
+6.35 %); file 800, 151 s, not converged (piri_r 0.29 and glmin3_r 0.13, both compliant, iliacus_r 0.022; reserve
+6.87 %, balance 0.31); rigid 800, 133 s, not converged (tfl_r's defects 0.019 at 0.70 s, every other muscle below
+7.2e-4, balance 3.8e-8, reserve 1.68 %). docs/guide/opensim.md has the table.
+
 The closure's bounds (``--closure``, the default; `cafaxc.control.redundancy.closure_bounds`), measured 24 Dec late
-morning on a busy machine (CPU s): the ankle group (``--coordinates ankle_angle_r,subtalar_angle_r --dt 0.04
+morning on a busy machine (CPU s), every tendon compliant (before ``--tendons``; now ``--tendons compliant``): the ankle group (``--coordinates ankle_angle_r,subtalar_angle_r --dt 0.04
 --max-iterations 400 --max-cpu 120``) converges in 370 iterations with the variance bound (36.8 CPU s; reserves
 0.89 %, 1.48 %; 177 with the mean bounds too), against 400 + 400 unconverged (88.5 CPU s) with ``--no-closure``;
 the hip group (both bounds) (``--coordinates
@@ -160,6 +169,9 @@ def main():
     ap.add_argument("--window", default=f"{T0},{T1}", metavar="T0,T1",
                     help=f"the cycle solved, s (default {T0},{T1}: right heel strike to right heel strike)")
     ap.add_argument("--reserve-weight", type=float, default=None, help="the reserves' weight (default: the solver's)")
+    ap.add_argument("--tendons", choices=("file", "compliant", "rigid"), default="file",
+                    help="cafaxc/dm/hill rows: each muscle's ignore_tendon_compliance (default; 34 of Rajagopal's "
+                         "80 are rigid), or every tendon compliant or rigid (solve's tendons=)")
     ap.add_argument("--ipopt", action="append", default=[], metavar="KEY=VALUE",
                     help="an extra IPOPT option of the joint solves (repeatable), e.g. mu_strategy=monotone")
     args = ap.parse_args()
@@ -197,6 +209,8 @@ def main():
     for model in args.models.split(","):
         options = dict(model="opensim", native=degroote) if model == "degroote" else dict(model=model)
         row = dict(common)
+        if model in ("cafaxc", "dm", "hill"):
+            options["tendons"] = args.tendons
         if model in ("cafaxc", "dm"):
             if dropped and not args.keep_all:
                 row["muscles"] = [m for m in first.solution.muscles if m not in dropped]
@@ -222,6 +236,7 @@ def main():
     for model, (seconds, cpu, ok, status, its, worst, count) in rows.items():
         dt = ("" if model == "so" else f", dt {args.dt} s") + ("" if count == len(first.solution.muscles) else
                                                               f", {count} muscles")
+        dt += f", tendons {args.tendons}" if model in ("cafaxc", "dm", "hill") else ""
         dt = f" ({dt[2:]})" if dt else ""
         print(f"| {model}{dt} | {seconds:.2f} | {cpu:.2f} | {ok} ({status}) | {its} | {100 * worst[1]:.2f} % "
               f"({worst[0]}) |")

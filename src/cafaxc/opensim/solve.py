@@ -34,7 +34,7 @@ from ..validation import is_number, to_float
 from .geometry import SPAN_THRESHOLD, geometry_from_opensim, moment_column, read_moments
 from .inverse_dynamics import DEFAULT_LOWPASS_HZ, inverse_dynamics
 from .motion import _window
-from .osim import import_model
+from .osim import import_model, tendon_choice
 from .storage import Storage, read_storage, write_storage
 from .track import MAX_NODES
 
@@ -511,7 +511,8 @@ def _select(geometry, model_coordinates, muscles_given, coordinates):
 
 def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=None, model="cafaxc", muscles=None,
           coordinates=None, emg=None, emg_map=None, t0=None, t1=None, dt=0.01, cost="excitation2", reserve_weight=None,
-          base="human-quadriceps", cache_dir=None, max_iterations=None, tolerance=None, verbose=False,
+          base="human-quadriceps", tendons="file", cache_dir=None, max_iterations=None, tolerance=None,
+          verbose=False,
           native=None, ipopt_options=None, state_floors=None, formulation=None,
           initial_activation=None, id_lowpass=DEFAULT_LOWPASS_HZ, allow_unphysical=False, closure=None,
           fibre_unit=None) -> SolveResult:
@@ -552,6 +553,10 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         Node spacing, s.
     cost, reserve_weight :
         As in `cafaxc.control.redundancy.solve_joints`.
+    tendons : {"file", "compliant", "rigid"}
+        The tendons of the paper's models (`import_model`): each muscle's ``ignore_tendon_compliance`` (default:
+        Rajagopal 2016's hip muscles rigid), or every one compliant or rigid; a rigid one collocates the fibre on
+        the path's geometry (`cafaxc.control.redundancy.dynamics_of`). ``model="opensim"`` keeps the file's.
     max_iterations, tolerance : int, float, optional
         IPOPT's iteration limit (of each barrier strategy) and convergence tolerance of a joint solve (default
         `MAX_ITERATIONS`, `TOLERANCE`). Static optimization uses no IPOPT: with ``model="so"`` these, ``cost``,
@@ -566,7 +571,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         As in `cafaxc.control.redundancy.solve_joints` (Q0, Q2 ≥ 0). Default: `MOTION_DEFAULTS` (True for CaFaXC).
     formulation : {"implicit", "explicit"}, optional
         As in `cafaxc.control.redundancy.solve_joints` (implicit by default for CaFaXC, DM, Hill and OpenSim's
-        classes with compliant tendons; a rigid tendon has only the explicit form).
+        classes with compliant tendons, the paper's models with either; a class's rigid tendon has only the explicit
+        form).
     initial_activation : {"steady", "free"}, optional
         As in `cafaxc.control.redundancy.solve_joints` (``"free"``: the muscles enter the window active). Default:
         `MOTION_DEFAULTS` (``"free"`` for CaFaXC, ``"steady"`` otherwise).
@@ -608,7 +614,11 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                          ipopt_options, native, verbose, closure)
     max_iterations = MAX_ITERATIONS if max_iterations is None else max_iterations
     tolerance = TOLERANCE if tolerance is None else tolerance
-    everything = import_model(osim, base)
+    if tendon_choice(tendons) != "file" and model in ("so", "opensim"):
+        raise ParameterError(f"'tendons' = {tendons!r} sets the tendons of the paper's models (cafaxc, hill, dm); "
+                             + ("static optimization puts every muscle on a rigid tendon" if model == "so" else
+                                "OpenSim's classes keep each muscle's own ignore_tendon_compliance") + ": leave it out")
+    everything = import_model(osim, base, tendons=tendons)
     if native is not None:
         everything.native.update(native)
     if muscles:
