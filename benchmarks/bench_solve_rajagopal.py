@@ -53,8 +53,8 @@ morning on a busy machine (CPU s), every tendon compliant (before ``--tendons``;
 0.89 %, 1.48 %; 177 with the mean bounds too), against 400 + 400 unconverged (88.5 CPU s) with ``--no-closure``;
 the hip group (both bounds) (``--coordinates
 hip_flexion_r,hip_adduction_r,hip_rotation_r --ipopt mu_strategy=adaptive``) stays unconverged after 400 iterations
-(87.5 CPU s, balance 0.27 of the ID RMS at the stop, against 1.7 without the bounds); ``--fibre-unit tendon`` (the
-fibre length in units of min(l_opt, l_T0 eps_toe)) helped neither (docs/guide/opensim.md, "The closure's domain").
+(87.5 CPU s, balance 0.27 of the ID RMS at the stop, against 1.7 without the bounds); the fibre length in units of
+min(l_opt, l_T0 eps_toe) (an exact change of variables, tried and removed) helped neither (docs/guide/opensim.md, "The closure's domain").
 """
 import argparse
 import sys
@@ -147,8 +147,6 @@ def main():
                     help="cafaxc/dm: Q0, Q2 >= 0 at the nodes (default: the model's, solve.MOTION_DEFAULTS)")
     ap.add_argument("--closure", action=argparse.BooleanOptionalAction, default=None,
                     help="cafaxc/dm: the cross-bridge moments' variance bounded where the DM closure is defined (default: on)")
-    ap.add_argument("--fibre-unit", choices=("optimal", "tendon"), default=None,
-                    help="cafaxc/dm: the unit of the fibre-length variables (default: the solve's)")
     ap.add_argument("--initial-activation", choices=("steady", "free"), default=None,
                     help="cafaxc/dm: the first node's activation in steady state, or chosen by the solve "
                          "(default: the model's)")
@@ -215,7 +213,7 @@ def main():
             if dropped and not args.keep_all:
                 row["muscles"] = [m for m in first.solution.muscles if m not in dropped]
             options.update(state_floors=args.state_floors, initial_activation=args.initial_activation,
-                           closure=args.closure, fibre_unit=args.fibre_unit)
+                           closure=args.closure)
         clock, cpu = time.perf_counter(), time.process_time()
         if model != "so":  # static optimization has no IPOPT (its options refused)
             options.update(ipopt_options=ipopt, max_iterations=args.max_iterations)

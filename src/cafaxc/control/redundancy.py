@@ -62,8 +62,6 @@ INITIAL_ACTIVATIONS = ("steady", "free")
 # "compiled": the mapped construction with its Lagrangian Hessian compiled by gcc (`cafaxc.control.compiled`: the
 # same values bit for bit, so the same IPOPT path as "mapped"; each Hessian evaluation ~3.4× faster)
 CONSTRUCTIONS = ("expanded", "mapped", "compiled")
-# The unit of the fibre length in the NLP (`collocation_scale`): ℓ_opt, or the tendon's stretch at its toe force
-FIBRE_UNITS = ("optimal", "tendon")
 # Lower bound of the activation states at a free first node (``initial_activation="free"``, = the default u_min):
 # on the nine right-leg muscles of the walk, 0.62–1.0 s, dt 0.02 s, a bound of 0 without the state floors ended in a
 # restoration failure (r → 0, Q0 < 0: the moment closure degenerate); 0.01 without the floors converged in 571
@@ -772,23 +770,6 @@ def _stacked(dynamics, packed, scalar=False):
     return [f.expand() for f in functions] if scalar else functions
 
 
-def collocation_scale(dynamics, params, fibre_unit="optimal"):
-    """(n·M,) the unit of every state of every muscle in the NLP (its variables are the states divided by it):
-    `MuscleDynamics.scale`, with the fibre length ℓ_M in ``fibre_unit`` (`FIBRE_UNITS`): ``"optimal"`` ℓ_opt,
-    ``"tendon"`` min(ℓ_opt, ℓ_T0 ε_m), the tendon's stretch at the end of its toe (m; a muscle without tendon
-    parameters keeps ℓ_opt). An exact change of variables: the same optimum, another path of IPOPT."""
-    if fibre_unit not in FIBRE_UNITS:
-        raise ParameterError(f"'fibre_unit' must be one of {', '.join(FIBRE_UNITS)}, got {fibre_unit!r}")
-    scale = np.concatenate([d.scale(p) for d, p in zip(dynamics, params)])
-    names = dynamics[0].state_names
-    if fibre_unit == "tendon" and "l_ce" in names:
-        n, i = len(names), names.index("l_ce")
-        for k, p in enumerate(params):
-            if hasattr(p, "se_toe_strain"):
-                scale[k * n + i] = min(scale[k * n + i], p.se_slack * p.se_toe_strain)
-    return scale
-
-
 def closure_bounds(states, state_names, q_hat, mean=CLOSURE_MEAN, variance=CLOSURE_VARIANCE):
     """The closure's domain constraints g ≥ 0 of one or more muscles' cross-bridge moments (docs/model.md §7.4).
 
@@ -819,7 +800,7 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
                  smoothing=SMOOTHING, emg=None, emg_weight=EMG_WEIGHT, guess=None, tolerance=1e-6, max_iterations=1000,
                  options=None, ipopt_options=None, verbose=False, settings=DEFAULT_SETTINGS,
                  state_floors=False, formulation=None, initial_activation="steady",
-                 construction="expanded", closure=None, fibre_unit="optimal") -> JointSolution:
+                 construction="expanded", closure=None) -> JointSolution:
     """Excitations of every muscle of ``problem`` solved jointly with the muscles' full dynamics (direct collocation).
 
     Every muscle's model (`dynamics_of`: for CaFaXC calcium, facilitation, cross-bridge moments, contraction against
@@ -867,8 +848,6 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         variance Q2/Q0 − (Q1/Q0)² ≥ `CLOSURE_VARIANCE` (and the mean Q1/Q0 within `CLOSURE_SOLVE_MEAN` when that is
         set; `closure_bounds`: constraints every exact trajectory satisfies). Default: on for models with cross-bridge moments (CaFaXC,
         DM); True for a model without them is refused.
-    fibre_unit : {"optimal", "tendon"}
-        The unit of the fibre-length variables (`collocation_scale`).
     initial_activation : {"steady", "free"}
         The first node: ``"steady"``, the activation chain in steady state under the first excitation (the
         muscles at rest before the window); ``"free"``, the activation states chosen by the solve in
@@ -920,8 +899,7 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     params = problem.params
     packed = [d.pack(p) for d, p in zip(dynamics, params)]
     _check_rigid_paths(problem, params, np.concatenate([l_n, l_m]), np.concatenate([v_n, v_m]))
-    natural = np.concatenate([d.scale(p) for d, p in zip(dynamics, params)])  # the units of the floors
-    scale = collocation_scale(dynamics, params, fibre_unit)
+    scale = np.concatenate([d.scale(p) for d, p in zip(dynamics, params)])
     f_all, force_all, start_all, free_start_all, *given = _stacked(dynamics, packed, construction != "expanded")
     if formulation is None:
         formulation = "implicit" if given else "explicit"
@@ -991,7 +969,7 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     mark("excitation", first, "nodes")
     floors = STATE_FLOORS if state_floors else {"l_ce": STATE_FLOORS["l_ce"]}
     lower = np.concatenate([[max(floors.get(nm, -np.inf), d.floors.get(nm, -np.inf)) for nm in dyn.state_names]
-                            for d in dynamics]) * natural / scale
+                            for d in dynamics])
     bounded = [int(i) for i in np.flatnonzero(np.isfinite(lower))]
     first = opti.ng
     opti.subject_to(ca.vec(X[bounded, :]) >= ca.vec(ca.repmat(ca.DM(lower[bounded]), 1, N)))
