@@ -10,8 +10,13 @@ The motion (`write_walk`) is derived from the Gait10dof18musc inverse kinematics
 ``pelvis_tilt``, ``pelvis_tx``, ``pelvis_ty``, ``hip_flexion_r/l``, ``ankle_angle_r/l`` and ``lumbar_extension``
 copied; ``knee_angle_r/l`` with the sign flipped (Rajagopal's knee flexion is positive) and kept positive by a
 smooth floor (`soft_floor`: the walker knee's range starts at full extension, the IK reaches 4.9° of
-hyperextension); every other coordinate (the hip's adduction and rotation, subtalar, mtp, the pelvis's list,
-rotation and ``tz``, the lumbar bending and rotation, the arms) held at 0 (or at the end of its range nearest 0).
+hyperextension); ``pelvis_tz`` held at `PELVIS_TZ` = 0.035 m, which centres the model over the walk's measured
+centres of pressure (the forces below are applied where the subject's feet were: with the pelvis at z = 0 the right
+foot's centre of pressure was 5.1 cm lateral of OpenSim's foot over the cycle, the left's 1.8 cm medial, and the right
+hip's stance moment an internal adduction of up to +31 N·m where walking has an abduction; now 1.6 cm each, the
+generic model's step width 3.2 cm narrower than the subject's; tests/test_opensim_solve_rajagopal.py); every other
+coordinate (the hip's adduction and rotation, subtalar, mtp, the pelvis's list and rotation, the lumbar bending and
+rotation, the arms) held at 0 (or at the end of its range nearest 0).
 The patella's dependent ``knee_angle_*_beta`` columns are 0: OpenSim's moment-arm child assembles the model, so the
 coupler sets the patella from the knee there, but OpenSim's inverse dynamics applies no constraint and takes the
 file's value; with beta equal to the knee angle (what the coupler gives) the 86 g patella put oscillations of up to
@@ -20,8 +25,8 @@ beta = 0 the patella rides on the femur and the hip moment is within 0.53 N·m o
 cycle (knee, ankle, subtalar identical). The joint moments are OpenSim's own inverse
 dynamics of that motion with the walk's measured ground reaction forces applied to Rajagopal's ``calcn_r`` /
 ``calcn_l`` (the Gait10dof18musc ``ExternalLoads`` file, coordinates low-passed at 6 Hz): the generic model is not
-the subject, so the loads are where the subject's feet were, a few centimetres from the model's; the pelvis
-residuals absorb the mismatch and are not balanced. Balanced: the six right-leg coordinates of `LEG` (mtp and every
+the subject, so the loads are where the subject's feet were, 1.6 cm from the model's feet laterally (`PELVIS_TZ`) and
+a few centimetres along them; the pelvis residuals absorb the mismatch and are not balanced. Balanced: the six right-leg coordinates of `LEG` (mtp and every
 other coordinate left out, reported); the muscles are those spanning them. A muscle whose fibre (tendon at slack,
 pennation included) leaves its force-length range in the cycle (`semimem_r`: 0.34 l_opt in swing) is left out of the
 cafaxc/dm rows, named with a sentence (``--keep-all`` keeps it): the CaFaXC collocation stalls on it (``--diagnose K``
@@ -72,6 +77,7 @@ LEG = ("hip_flexion_r", "hip_adduction_r", "hip_rotation_r", "knee_angle_r", "an
 COPIED = ("pelvis_tilt", "pelvis_tx", "pelvis_ty", "hip_flexion_r", "hip_flexion_l", "ankle_angle_r", "ankle_angle_l",
           "lumbar_extension")
 KNEE_FLOOR_DEG = 2.0  # width of the smooth floor at 0° of knee flexion
+PELVIS_TZ = 0.035  # m: the pelvis centred over the walk's measured centres of pressure (`write_walk`)
 
 
 def soft_floor(x, width):
@@ -79,10 +85,11 @@ def soft_floor(x, width):
     return 0.5 * (x + np.sqrt(x * x + width * width))
 
 
-def write_walk(path, data, rows=None, overwrite=True):
+def write_walk(path, data, rows=None, overwrite=True, pelvis_tz=PELVIS_TZ):
     """Write the Rajagopal walk (degrees, every coordinate of the model) derived from the Gait10dof18musc IK.
 
-    ``rows``: a slice or index array of the IK's rows (default: all of 0–2.5 s at 60 Hz). Returns the path.
+    ``rows``: a slice or index array of the IK's rows (default: all of 0–2.5 s at 60 Hz); ``pelvis_tz`` (m): the
+    pelvis's lateral place (0: the generator before 24 Dec, afternoon). Returns the path.
     """
     ik = read_storage(data / "opensim" / "gait10dof18musc" / "subject01_walk_IK.mot")
     model = import_model(data / "opensim" / "rajagopal2016" / "Rajagopal2016.osim")
@@ -92,6 +99,8 @@ def write_walk(path, data, rows=None, overwrite=True):
     for name, coordinate in model.coordinates.items():
         if name in COPIED:
             columns[name] = ik.column(name)[pick]
+        elif name == "pelvis_tz":
+            columns[name] = np.full(t.size, pelvis_tz)
         elif name.endswith("_beta"):  # the patella riding on the femur in the inverse dynamics (see above)
             columns[name] = np.zeros(t.size)
         elif name.startswith("knee_angle_"):

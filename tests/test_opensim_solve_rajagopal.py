@@ -77,7 +77,7 @@ def _knee_moment_arms(result, muscles):
     return np.column_stack([geometry.moment_arm(m, "knee_angle_r") for m in muscles])
 
 
-FIBRE_CHILD = """
+CHILD_PROLOGUE = """
 import json, math, sys
 import opensim
 req = json.load(open(sys.argv[1]))
@@ -87,8 +87,9 @@ state = model.initSystem()
 table = opensim.TimeSeriesTable(req["kinematics"])
 coords = model.getCoordinateSet()
 labels = list(table.getColumnLabels())
-out = {"knee": [], "beta": [], **{k: {m: [] for m in req["muscles"]} for k in ("length", "tendon", "fibre")}}
-for i in range(table.getNumRows()):
+
+
+def assemble(i):  # the model at row i of the kinematics (degrees), the dependent coordinates by its constraints
     row = table.getRowAtIndex(i)
     for j, label in enumerate(labels):
         c = coords.get(label)
@@ -96,6 +97,12 @@ for i in range(table.getNumRows()):
             rotational = c.getMotionType() == opensim.Coordinate.Rotational
             c.setValue(state, row[j] * (math.pi / 180 if rotational else 1.0), False)
     model.assemble(state)
+"""
+
+FIBRE_CHILD = CHILD_PROLOGUE + """
+out = {"knee": [], "beta": [], **{k: {m: [] for m in req["muscles"]} for k in ("length", "tendon", "fibre")}}
+for i in range(table.getNumRows()):
+    assemble(i)
     for m in req["muscles"]:
         model.getMuscles().get(m).setActivation(state, 0.01)
     model.equilibrateMuscles(state)
@@ -111,13 +118,27 @@ json.dump(out, open(req["out"], "w"))
 """
 
 
+def _run_child(source, request, folder):
+    """Run the OpenSim script ``source`` on Rajagopal in a child process (OpenSim's CasADi and PyPI's clash in one
+    process) with ``request`` (a dict, "model" and "out" added) in ``folder``; returns the JSON it wrote."""
+    import subprocess
+
+    folder.mkdir(parents=True, exist_ok=True)
+    script, asked, out = folder / "child.py", folder / "request.json", folder / "out.json"
+    script.write_text(source)
+    asked.write_text(json.dumps({**request, "model": str(RAJAGOPAL), "out": str(out)}))
+    proc = subprocess.run([sys.executable, str(script), str(asked)], capture_output=True, text=True, cwd=folder,
+                          timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    return json.loads(out.read_text())
+
+
 def test_the_walk_in_swing_is_a_flexed_knee_and_semimem_short_as_opensim_itself_reports(walk, tmp_path):
     # the motion of the benchmark at the right leg's peak knee flexion in swing (1.43-1.52 s): OpenSim's own
     # equilibrium (Millard, activation 0.01) puts semimem_r's fibre at 0.34 l_opt, below the force-length range
     # of cafaxc's curve (0.44 l_opt); `below_overlap` measures that fibre (pennation included: semimem_r's MTU is
     # only 0.23 l_opt longer than its tendon slack length there, the fibre 15 deg pennate), not the bare difference
     import dataclasses
-    import subprocess
 
     from cafaxc.opensim import import_model
     from cafaxc.opensim.rest_fibre import below_overlap, rest_fibre, slack_tendon_fibre
@@ -125,14 +146,7 @@ def test_the_walk_in_swing_is_a_flexed_knee_and_semimem_short_as_opensim_itself_
     bench, _ = walk
     motion = bench.write_walk(tmp_path / "swing.mot", DATA, rows=slice(86, 92))
     muscles = ["semimem_r", "semiten_r", "bflh_r", "gasmed_r"]  # the hamstrings and gastrocnemius: short in swing
-    script, request, out = tmp_path / "fibre_child.py", tmp_path / "request.json", tmp_path / "fibre.json"
-    script.write_text(FIBRE_CHILD)
-    request.write_text(json.dumps({"model": str(RAJAGOPAL), "kinematics": str(motion), "muscles": muscles,
-                                   "out": str(out)}))
-    proc = subprocess.run([sys.executable, str(script), str(request)], capture_output=True, text=True, cwd=tmp_path,
-                          timeout=300)
-    assert proc.returncode == 0, proc.stderr
-    opensim_says = json.loads(out.read_text())
+    opensim_says = _run_child(FIBRE_CHILD, {"kinematics": str(motion), "muscles": muscles}, tmp_path / "fibre")
     # Rajagopal's knee is flexion-positive (range 0-120 deg) and the patella's coupler follows it in the assembly
     knee = np.degrees(opensim_says["knee"])
     assert np.all((knee > 50.0) & (knee < 75.0)), knee
@@ -157,3 +171,54 @@ def test_the_walk_in_swing_is_a_flexed_knee_and_semimem_short_as_opensim_itself_
     lengths = {m: np.array(opensim_says["length"][m]) for m in muscles}
     found = below_overlap({m: params[m] for m in muscles}, time, lengths, time[0], time[-1])
     assert list(found) == ["semimem_r"] and found["semimem_r"][0] == pytest.approx(semimem.min(), abs=5e-3)
+
+
+FEET_CHILD = CHILD_PROLOGUE + """
+out = {"time": list(table.getIndependentColumn()), **{b: [] for b in req["bodies"]}}
+for i in range(table.getNumRows()):
+    assemble(i)
+    model.realizePosition(state)
+    for b in req["bodies"]:
+        p = model.getBodySet().get(b).getPositionInGround(state)
+        out[b].append([p.get(0), p.get(1), p.get(2)])
+json.dump(out, open(req["out"], "w"))
+"""
+
+
+def _lateral_offsets(motion, tmp_path):
+    """side -> the vertical-force-weighted mean of (centre of pressure − foot) along ground z (m) over the frames of
+    ``motion`` where that foot carries more than 50 N: the walk's measured centres of pressure against OpenSim's own
+    foot (the mid-point of the calcaneus and toes origins) on the model driven by ``motion``."""
+    feet = _run_child(FEET_CHILD, {"kinematics": str(motion), "bodies": ["calcn_r", "toes_r", "calcn_l", "toes_l"]},
+                      tmp_path / motion.stem)
+    t = np.array(feet["time"])
+    grf = read_storage(DATA / "opensim" / "gait10dof18musc" / "subject01_walk_grf.mot")
+    offsets = {}
+    for side, prefix in (("r", ""), ("l", "1_")):
+        load = np.interp(t, grf.time, grf.column(prefix + "ground_force_vy"))
+        cop = np.interp(t, grf.time, grf.column(prefix + "ground_force_pz"))
+        foot = 0.5 * (np.array(feet[f"calcn_{side}"])[:, 2] + np.array(feet[f"toes_{side}"])[:, 2])
+        weight = np.where(load > 50.0, load, 0.0)
+        offsets[side] = float(np.sum(weight * (cop - foot)) / weight.sum())
+    return offsets
+
+
+def test_the_walk_puts_the_model_over_the_measured_centres_of_pressure(walk, tmp_path):
+    # the benchmark's inverse dynamics applies the walk's measured ground reaction forces at their measured centres
+    # of pressure: the model's feet must be under them. With the pelvis at z = 0 (the generator before 24 Dec,
+    # afternoon) the right foot's centre of pressure was 5.1 cm lateral of the foot over the cycle (OpenSim's own
+    # foot positions; the left's 1.8 cm medial), and the right hip's inverse-dynamics moment in stance an internal
+    # adduction (up to +31 N·m at 0.67 s) where walking has an abduction; the pelvis at PELVIS_TZ = 0.035 m (the
+    # mean of the two feet's offsets) leaves each foot 1.6 cm from its centre of pressure, the right lateral, the
+    # left medial (the generic model's step width is 3.2 cm narrower than the subject's), and the stance moment an
+    # abduction
+    bench, _ = walk
+    rows = np.arange(37, 112, 2)  # 0.62-1.85 s, every other frame: both feet's stance
+    offsets = {tz: _lateral_offsets(bench.write_walk(tmp_path / f"walk_{tz}.mot", DATA, rows=rows, pelvis_tz=tz),
+                                    tmp_path)
+               for tz in (0.0, bench.PELVIS_TZ)}
+    before, now = offsets[0.0], offsets[bench.PELVIS_TZ]
+    assert before["r"] == pytest.approx(0.051, abs=0.002) and before["l"] == pytest.approx(0.018, abs=0.002)
+    assert abs(now["r"]) < 0.02 and abs(now["l"]) < 0.02, now  # lateral of the right foot is +z, of the left -z
+    assert abs(now["r"] + now["l"]) < 0.002, now  # the pelvis centred between the two feet's offsets
+    np.testing.assert_allclose(before["r"] - now["r"], bench.PELVIS_TZ, atol=1e-6)  # a rigid shift of the model
