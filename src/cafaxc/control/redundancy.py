@@ -12,7 +12,8 @@ its implicit form by default (`MuscleDynamics.given_velocity`): the DM-type (CaF
 compatibility a residual, the Hill-type (``hill``, ``cafac``) with the force equilibrium F_CE = a F_max y(ṽ_M) a
 residual (`cafaxc.models.stages.hill_contraction_rounded`: no division by the activation; the force–velocity
 kink at isometric blended over the smooth switch width, and the two kinks at zero force, the tendon's at slack and
-the CE force's clamp, rounded: `HILL_ROUNDING`, collocation-side approximations). Round trips and the isometric
+the CE force's clamp, rounded: `HILL_ROUNDING`, collocation-side approximations; a compliant DM-type tendon's kink
+at slack rounded the same way). Round trips and the isometric
 pulse converge for all four, and so does the 18-muscle gait cycle with the Hill model. A muscle on a rigid tendon
 (`MuscleParameters.rigid_tendon`, OpenSim's ``ignore_tendon_compliance``) has its fibre on the path's geometry
 (`dynamics_of` with ``rigid_tendon=True``: one dynamics object per model and kind of tendon, mapped apart).
@@ -127,7 +128,9 @@ HILL_DRIVE_FLOOR = 0.5
 # (a width of 1e-3 gave 5e-3 F_max there: the resting fibres' explicit rate ran to the eccentric asymptote, and the
 # right-leg swing converged or not with the BLAS thread count). Measured on the gait cycle (dt 0.02 s): the exact
 # kinks kept both barrier updates at 1000 iterations (the late-swing knee extensors shortening at their zero-load
-# speed with the tendon at or below slack); rounded, the 18 muscles converge (docs/guide/opensim.md)
+# speed with the tendon at or below slack); rounded, the 18 muscles converge (docs/guide/opensim.md). The slack
+# width also rounds a compliant DM-type tendon (CaFaXC, DM: `dynamics_of`): exact, the Rajagopal hip group's IPOPT
+# iterates stalled on piri_r and glmin3_r with their tendons at slack in late stance (docs/guide/opensim.md)
 HILL_ROUNDING = (1e-4, 1e-4)
 
 
@@ -506,7 +509,7 @@ class MuscleDynamics:
 
 
 def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HILL_ROUNDING,
-                rigid_tendon=False) -> MuscleDynamics:
+                rigid_tendon=False, dm_slack_rounding=True) -> MuscleDynamics:
     """`MuscleDynamics` of a `cafaxc.models.Model` (or its name) with the project's one set of equations.
 
     The right-hand side and the tendon force are the model's own (`Model.rhs`, `Model.forces`), traced on CasADi
@@ -518,7 +521,11 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
     A Hill-type model (``hill``, ``cafac``) has, in all three (the tendon force, the fibre rate of either form, the
     force equilibrium), its two kinks at zero force rounded: ``hill_rounding`` = (tendon slack width in strain, CE
     clamp width in F_max), `HILL_ROUNDING` by default, (0, 0) the exact kinks
-    (`cafaxc.models.stages.hill_contraction_rounded`). The simulation engines never round them.
+    (`cafaxc.models.stages.hill_contraction_rounded`). The simulation engines never round them. With
+    ``dm_slack_rounding`` (`solve_joints` sets it for the implicit form) a compliant DM-type tendon (CaFaXC, DM) has
+    its force's kink at slack rounded the same way (the first width; `se_force_rounded` in the tendon force and the
+    start's equilibrium); its fibre velocity, the force-rate compatibility, is the model's own either way (with the
+    toe's slope as the slack tendon's stiffness, §16 B3).
 
     ``rigid_tendon`` fixes the tendon at trace time (the `MuscleParameters` switch, one dynamics object per value;
     ``pack`` refuses a parameter set of the other kind): the fibre is the path's geometry and moves with it
@@ -551,6 +558,7 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
     p = [float(option_values[i]) if i in layout.TRACE_CONSTANT_SLOTS else p_sym[i] for i in range(layout.SIZE)]
     hill_type = "Q1" not in names and model.muscle_class is None  # hill, cafac: the stage of models/stages.py
     slack_width, clamp_width = hill_rounding
+    dm_slack = slack_width if dm_slack_rounding else 0.0
     explicit = list(model.rhs(x, p, u, l_mt, v_mt))
     exact = ca.Function(f"{model.name}_rhs", [x, u, l_mt, v_mt, p_sym], [ca.vertcat(*explicit)])
     geometry_mismatch = (x[i_l] - fibre_length(x[i_l], l_mt, p)) / p[layout.L_OPT]  # a rigid tendon's fibre residual
@@ -564,6 +572,8 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
         tendon_force = se_force_rounded(l_mt, x[i_l], p, slack_width)
     elif rigid:  # the fibre's force, its clamp at 0 rounded as the Hill-type CE force's
         tendon_force = dm_tendon_force(l_mt, fibre_length(x[i_l], l_mt, p), x[names.index("Q1")], p, clamp_width)
+    elif dm_slack:  # a compliant DM-type tendon: its kink at slack rounded as the Hill-type's
+        tendon_force = se_force_rounded(l_mt, x[i_l], p, dm_slack)
     else:
         tendon_force = model.forces(x, p, l_mt)[0]
     tendon = ca.Function(f"{model.name}_tendon", [x, l_mt, v_mt, p_sym], [tendon_force])
@@ -576,7 +586,8 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
                                                                    s * p[layout.G1], s * p[layout.G2],
                                                                    s * p[layout.G3])]
         fibre = (dm_ce_force(q[1], p) + pe_force_newton(l_m, p)) * fibre_cosine(l_m, p)
-        residual.append(geometry_mismatch if rigid else (se_force_newton(l_mt, l_m, p) - fibre) / p[layout.F_MAX])
+        tendon_now = se_force_rounded(l_mt, l_m, p, dm_slack) if dm_slack else se_force_newton(l_mt, l_m, p)
+        residual.append(geometry_mismatch if rigid else (tendon_now - fibre) / p[layout.F_MAX])
     if hill_type:  # the Hill-type contraction driven by the last activation state: the fibre in isometric equilibrium
         residual.append(geometry_mismatch if rigid else hill_contraction_rounded(
             x[chain[-1]], x[i_l], l_mt, v_mt, 0.0, p, slack_width, clamp_width)[1])
@@ -678,11 +689,11 @@ def class_dynamics(params, settings=DEFAULT_SETTINGS, switch_width=SWITCH_WIDTH,
                           excitation_floor=u_floor)
 
 
-def muscle_dynamics(problem, model, options=None, settings=DEFAULT_SETTINGS):
+def muscle_dynamics(problem, model, options=None, settings=DEFAULT_SETTINGS, dm_slack_rounding=True):
     """One `MuscleDynamics` per muscle of ``problem``: ``model`` a model (name, `Model` or `MuscleDynamics`) for
     all, a sequence of them (one per muscle), or ``"opensim"``: each muscle with its own OpenSim class
     (`class_dynamics` of its parameter set). Muscles of one model and one kind of tendon (``rigid_tendon``) share
-    one object."""
+    one object; ``dm_slack_rounding`` as in `dynamics_of`."""
     m = len(problem.muscles)
     if isinstance(model, str) and model == "opensim":
         return [class_dynamics(p, settings) for p in problem.params]
@@ -697,7 +708,8 @@ def muscle_dynamics(problem, model, options=None, settings=DEFAULT_SETTINGS):
             continue
         key = (id(entry), bool(getattr(params, "rigid_tendon", False)))  # the tendon is fixed at trace time
         if key not in built:
-            built[key] = dynamics_of(entry, options, settings, rigid_tendon=key[1])
+            built[key] = dynamics_of(entry, options, settings, rigid_tendon=key[1],
+                                     dm_slack_rounding=dm_slack_rounding)
         out.append(built[key])
     if len({d.state_names for d in out}) > 1:
         raise ParameterError("the muscles of one joint solve must have models with the same states, got "
@@ -878,7 +890,8 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         raise ParameterError(f"'reserve_weight' must be a positive number, got {reserve_weight!r}")
     settings = check_settings(settings)
     clock = time.perf_counter()
-    dynamics = muscle_dynamics(problem, model, options, settings)
+    # the implicit form rounds a compliant DM-type tendon's kink at slack, the explicit form keeps it exact
+    dynamics = muscle_dynamics(problem, model, options, settings, dm_slack_rounding=formulation != "explicit")
     dyn = dynamics[0]
     moments_model = "Q1" in dyn.state_names
     if closure is None:
