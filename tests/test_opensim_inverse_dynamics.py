@@ -120,3 +120,40 @@ def test_bad_external_loads_are_one_sentence_and_write_nothing(tmp_path, capsys,
     assert main(["opensim", "solve", "--osim", str(model), "--kinematics", str(ik), "--external-loads",
                  str(GAIT / "subject01_walk_grf.xml"), "--id-lowpass", "-3", "--out", str(tmp_path / "o")]) == 2
     assert "must be a positive frequency in Hz" in capsys.readouterr().err
+
+
+def test_a_cutoff_the_motions_sampling_cannot_carry_is_one_sentence_before_opensim(tmp_path, capsys, monkeypatch):
+    """Found trying the command as a new user: ``--id-lowpass 1000`` on the walk's 60 Hz motion (Nyquist 30 Hz) ran,
+    converged and exited 0 with OpenSim's filter output instead of moments: the right hip's ID RMS 1035 N·m against
+    28.9 unfiltered and 24.9 at 6 Hz (measured 24 Dec; 30 Hz: 60.6, 29.5 Hz: 1916, 28.8 Hz: 55.0, while 6-28.5 Hz give
+    24.9-28.6, approaching the unfiltered 28.9 as they should). A cut-off at or above 0.9 of the Nyquist frequency of
+    the motion's samples is refused, naming the file, its rate and the limit, before OpenSim runs."""
+    import sys
+
+    from cafaxc.parameters import ParameterError
+
+    idyn = sys.modules["cafaxc.opensim.inverse_dynamics"]  # the package's name is the function
+
+    def child_result(*args, **kwargs):
+        raise AssertionError("OpenSim's inverse dynamics ran with a cut-off the motion cannot carry")
+
+    model, ik, grf = _files()
+    # the refused cut-offs: what OpenSim's filter answers there, measured (right hip ID RMS, N·m; unfiltered 28.9)
+    for hz in (27.1, 28.8, 30.0, 1000.0):
+        monkeypatch.setattr(idyn, "child_result", child_result)
+        with pytest.raises(ParameterError, match=r"cut-off of the inverse dynamics, "
+                                                      rf"{hz:g} Hz, is not below 27 Hz \(0.9 of the Nyquist frequency"
+                                                      r" of kinematics file '.*subject01_walk_IK.mot', sampled at "
+                                                      r"60 Hz\)"):
+            inverse_dynamics(model, ik, grf, lowpass_hz=hz)
+    out = tmp_path / "o"
+    assert main(["opensim", "solve", "--osim", str(model), "--kinematics", str(ik), "--external-loads", str(grf),
+                 "--model", "so", "--id-lowpass", "1000", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "--id-lowpass" in err and "is not below 27 Hz" in err, err
+    assert not out.exists()
+    monkeypatch.undo()
+    # just below the limit OpenSim's filter still works: the hip's RMS between the 6 Hz and the unfiltered ones
+    hip = [np.sqrt(np.mean(inverse_dynamics(model, ik, grf, lowpass_hz=hz).column("hip_flexion_r_moment") ** 2))
+           for hz in (6.0, 26.9, None)]
+    assert hip[0] < hip[1] < hip[2] < 1.1 * hip[0] + 5.0, hip

@@ -120,7 +120,8 @@ def add_parser(sub, parser_class):
     loads.add_argument("--external-loads", metavar="GRF.xml", help="ExternalLoads file: the moments by OpenSim's "
                        "own inverse dynamics of --kinematics (muscles excluded, cached)")
     sv.add_argument("--id-lowpass", type=float, metavar="HZ", help="with --external-loads: low-pass "
-                    "cut-off of the coordinates in OpenSim's inverse dynamics (default 6 Hz; 0: no filtering)")
+                    "cut-off of the coordinates in OpenSim's inverse dynamics (default 6 Hz; 0: no filtering; "
+                    "below 0.9 of the motion's Nyquist frequency)")
     sv.add_argument("--model", choices=SOLVE_CHOICES, default="cafaxc", help="muscle model ('cafac': CaFaXC's "
                     "calcium and facilitation on the Hill contraction; 'opensim': each muscle with its own OpenSim "
                     "class), or 'so' for static optimization (default cafaxc)")

@@ -26,6 +26,11 @@ from .storage import Storage, read_storage
 
 ID_CHILD = Path(__file__).with_name("_inverse_dynamics_child.py")
 DEFAULT_LOWPASS_HZ = 6.0  # Hz: the cut-off of the example's walk_Setup_ID.xml (OpenSim's own default is no filter)
+# the highest cut-off accepted, as a fraction of the Nyquist frequency of the motion's samples (1 / (2 × its shortest
+# step)). OpenSim's IIR filter of the coordinates fails near and above it without an error: on the walk's 60 Hz IK the
+# right hip's ID RMS is 24.9-28.6 N·m for 6-28.5 Hz (28.9 unfiltered), 55 at 28.8 Hz, 1916 at 29.5, 61 at 30 and 1035
+# at 1000 Hz (measured 24 Dec, tests/test_opensim_inverse_dynamics.py)
+MAX_LOWPASS_NYQUIST = 0.9
 
 
 @dataclass(frozen=True)
@@ -106,6 +111,20 @@ def _bodies(model_element) -> set:
     return {"ground"} | {e.get("name") for e in model_element.iter() if _local(e.tag) == "Body"}
 
 
+def _check_cutoff(lowpass_hz, kinematics: Storage):
+    """One sentence when the low-pass cut-off (Hz) is not below `MAX_LOWPASS_NYQUIST` of the Nyquist frequency of
+    the motion's shortest sample step, where OpenSim's filter gives garbage instead of filtered coordinates."""
+    if lowpass_hz is None or kinematics.time.size < 2:
+        return
+    rate = 1.0 / float(np.min(np.diff(kinematics.time)))
+    limit = MAX_LOWPASS_NYQUIST * rate / 2.0
+    if lowpass_hz >= limit:
+        raise ParameterError(f"the low-pass cut-off of the inverse dynamics, {lowpass_hz:g} Hz, is not below "
+                             f"{limit:.3g} Hz ({MAX_LOWPASS_NYQUIST:g} of the Nyquist frequency of kinematics file "
+                             f"'{kinematics.path}', sampled at {rate:.4g} Hz), where OpenSim's filter fails without an "
+                             "error; choose a lower cut-off (--id-lowpass), or 0 for no filtering")
+
+
 def inverse_dynamics(model_path, kinematics_path, external_loads, *, lowpass_hz=DEFAULT_LOWPASS_HZ, cache_dir=None,
                      timeout=600) -> Storage:
     """Generalized forces of every coordinate by OpenSim's ``InverseDynamicsTool`` (child process, cached).
@@ -135,6 +154,7 @@ def inverse_dynamics(model_path, kinematics_path, external_loads, *, lowpass_hz=
     _, model_element = _parse(model_path)
     kin = read_storage(kinematics_path)
     columns = check_kinematics(kin, read_coordinates(model_element), str(model_path))
+    _check_cutoff(lowpass_hz, kin)
     loads = read_external_loads(Path(external_loads).resolve())
     bodies = _bodies(model_element)
     for force in loads.forces:
