@@ -805,3 +805,29 @@ def test_cafaxc_and_cafac_lag_their_excitations_by_more_than_hill_on_the_walk(tm
     assert delays["soleus_r"]["xcorr_lag_s"] == pytest.approx(cafaxc.solution.delays()["soleus_r"].lag)
     assert set(delays["soleus_r"]) == {"xcorr_lag_s", "xcorr_correlation", "onset_delay_s", "xcorr_lag_reason",
                                        "onset_delay_reason"}
+
+
+def test_moments_sampled_apart_from_the_motion_are_balanced_as_sampled(tmp_path):
+    """Found trying the command as a new user: the ID moments were resampled *linearly* onto the motion's samples
+    before the solve's cubic splines, so moments sampled on another grid than the kinematics (CMC's kinematics, 4416
+    rows, beside the 60 Hz ID file) were balanced as a polyline: on 0.62-1.85 s the right hip's moment at the nodes
+    moved by up to 2.07 N·m (8 % of its RMS) from the ID file's own spline. Moments that are a cubic in time, sampled
+    at 25 Hz, must reach the nodes exactly (a not-a-knot spline reproduces a cubic), whatever the motion's grid."""
+    from cafaxc.opensim import geometry_from_opensim, import_model
+    from cafaxc.opensim.geometry import MuscleGeometry
+
+    model = import_model(GAIT / "subject01.osim")
+    geo = geometry_from_opensim(model.path, GAIT / "subject01_walk_IK.mot", list(model.muscles), model.coordinates)
+    t_id = np.arange(0.0, 2.5 + 1e-9, 0.04)
+
+    def cubic(t):  # N·m, of the ankle's size over the window
+        return -60.0 + 80.0 * (t - 0.9) - 900.0 * (t - 0.9) ** 2 + 2000.0 * (t - 0.9) ** 3
+
+    ident = write_storage(tmp_path / "id_25hz.sto", t_id, {"ankle_angle_r_moment": cubic(t_id)})
+    # the motion's own samples, offset from the ID's (the walk's geometry at 60 Hz)
+    geometry = MuscleGeometry(geo.time, geo.muscles, geo.coordinates, geo.lengths, geo.moment_arms, geo.dependent,
+                              "the walk's geometry")
+    r = solve(GAIT / "subject01.osim", moments=ident, geometry=geometry, model="so", coordinates=["ankle_angle_r"],
+              t0=0.8123, t1=0.9877)
+    s = r.solution
+    np.testing.assert_allclose(s.moments[:, 0], cubic(s.t), rtol=0, atol=1e-9 * np.abs(cubic(s.t)).max())

@@ -464,6 +464,19 @@ def _check_model_options(model, cost, state_floors, formulation, initial_activat
                              f"model '{model}' has none: leave it out")
 
 
+def _moments_at(times, id_time, id_moments):
+    """The inverse-dynamics moments (n, C) at ``times`` (s, the motion's samples): the not-a-knot cubic spline
+    through the file's own samples, as the solve interpolates every other input, held constant outside them (a
+    linear resampling onto a motion sampled apart from the moments balanced a polyline: up to 8 % of the right
+    hip's RMS with CMC's kinematics beside the 60 Hz ID file)."""
+    from scipy.interpolate import CubicSpline
+
+    inside = np.clip(np.asarray(times, float), id_time[0], id_time[-1])
+    if id_time.size < 4:  # too few samples for the not-a-knot spline: linear
+        return np.column_stack([np.interp(inside, id_time, column) for column in id_moments.T])
+    return CubicSpline(id_time, id_moments, axis=0)(inside)
+
+
 def _check_nodes(lo, hi, dt):
     """One sentence when the node spacing does not fit the window ``lo``–``hi`` (s): longer than it, or so short
     that the nodes exceed `MAX_NODES` (``dt`` = 1e-6 s over the walk ran static optimization for 2.5 million nodes)."""
@@ -681,7 +694,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     problem = redundancy.JointProblem(
         geometry.time, tuple(chosen), tuple(everything.muscles[m] for m in chosen), geometry.lengths[:, rows],
         geometry.moment_arms[:, rows][:, :, cols], tuple(balanced),
-        np.column_stack([np.interp(geometry.time, id_time, id_moments[:, j]) for j in range(len(balanced))]))
+        _moments_at(geometry.time, id_time, id_moments))
     envelopes, mapping = _emg_envelopes(*emg_read, emg, emg_map, chosen, lo, hi) if emg is not None else ({}, {})
     weight = redundancy.RESERVE_WEIGHT if reserve_weight is None else reserve_weight
     start, floors = MOTION_DEFAULTS.get(model, ("steady", False))
