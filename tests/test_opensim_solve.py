@@ -8,6 +8,7 @@ import pytest
 
 from cafaxc.cli import main
 from cafaxc.data import DataError, default_data_dir
+from cafaxc.files import OutputError
 from cafaxc.opensim import opensim_available, read_storage, solve, write_storage
 from cafaxc.opensim.solve import OUTPUT_FILES
 from cafaxc.parameters import ParameterError
@@ -831,3 +832,28 @@ def test_moments_sampled_apart_from_the_motion_are_balanced_as_sampled(tmp_path)
               t0=0.8123, t1=0.9877)
     s = r.solution
     np.testing.assert_allclose(s.moments[:, 0], cubic(s.t), rtol=0, atol=1e-9 * np.abs(cubic(s.t)).max())
+
+
+def test_an_input_in_the_output_folder_is_never_overwritten(tmp_path, capsys):
+    """Found trying the command as a new user: the ID file kept in the output folder as ``reserves.sto`` and solved
+    again with ``--force`` was replaced by the reserves (exit 0): the input was lost. Every input named like an
+    output is refused, with or without --force, before any work; in Python `SolveResult.write` refuses to replace
+    the files the result was solved from."""
+    import shutil
+
+    folder = tmp_path / "work"
+    folder.mkdir()
+    moments = folder / "reserves.sto"
+    shutil.copy(GAIT / "subject01_walk_ID.sto", moments)
+    before = moments.read_bytes()
+    args = _args(folder, "--model", "so", "--coordinates", "ankle_angle_r", "--t0", "0.8", "--t1", "1.0", "--force")
+    args[args.index("--moments") + 1] = str(moments)
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert f"output folder '{folder}' would replace input file '{moments}'" in err and err.count("\n") == 1, err
+    assert moments.read_bytes() == before and sorted(p.name for p in folder.iterdir()) == ["reserves.sto"]
+    r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", moments, model="so",
+              coordinates=["ankle_angle_r"], t0=0.8, t1=1.0)
+    with pytest.raises(OutputError, match="would replace input file"):
+        r.write(folder, overwrite=True)
+    assert moments.read_bytes() == before and sorted(p.name for p in folder.iterdir()) == ["reserves.sto"]

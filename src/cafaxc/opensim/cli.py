@@ -176,7 +176,8 @@ def _solve(args):
         raise ParameterError("--id-lowpass filters the coordinates of OpenSim's inverse dynamics (--external-loads); "
                              "the moments of --moments are used as they are: leave it out")
     lowpass = DEFAULT_LOWPASS_HZ if args.id_lowpass is None else (args.id_lowpass or None)
-    check_outputs(args.out, args.force)
+    check_outputs(args.out, args.force, (args.osim, args.kinematics, args.moments, args.external_loads, args.emg,
+                                         args.emg_map))
     result = _printing_warnings(
         solve, args.osim, args.kinematics, args.moments, external_loads=args.external_loads, model=args.model,
         muscles=_names(args.muscles),

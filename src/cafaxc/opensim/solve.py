@@ -178,19 +178,25 @@ class SolveResult:
                                          f"muscles, {s.t[0]:.4g}–{s.t[-1]:.4g} s ("
                                          + ("converged" if s.converged else f"NOT converged: {s.status}") + ")")
 
+    def input_files(self) -> tuple:
+        """The files the result was solved from (model, kinematics, moments, external loads), those that exist."""
+        names = (self.model_path, self.kinematics_path, self.moments_path, self.external_loads_path)
+        return tuple(n for n in names if n and Path(n).is_file())
+
     def write(self, folder, overwrite=False) -> Path:
         """Write `OUTPUT_FILES` into ``folder`` (``report.png``: `figure`); refused before anything is written if one
         exists and not ``overwrite``. Every file is first written into a hidden folder beside them
         (``.cafaxc-partial-*``, removed after), so that a write stopped midway (Ctrl-C, a full disk) leaves a new
         folder absent and an existing one as it was. A new folder then appears whole (one rename); into an existing
         one, with ``overwrite``, the previous outputs are removed (the summary first) and the new ones moved in with
-        ``summary.json`` last, so that no folder holds the summary of one solve beside the files of another."""
+        ``summary.json`` last, so that no folder holds the summary of one solve beside the files of another. An input
+        of the solve (`input_files`) is never replaced."""
         import shutil
 
         from ..files import atomic_open, atomic_write
 
         folder = Path(folder)
-        check_outputs(folder, overwrite)
+        check_outputs(folder, overwrite, self.input_files())
         figure = self.figure()  # before anything is written
         existed = folder.is_dir()
         try:
@@ -224,10 +230,13 @@ def _finite(v):
     return float(v) if math.isfinite(v) else None
 
 
-def check_outputs(folder, overwrite):
+def check_outputs(folder, overwrite, inputs=()):
     """One sentence, before any work, if ``folder`` cannot be written (it, or the nearest folder above it that exists,
-    is a file, not writable, or refuses a new entry: an empty folder is made there and removed) or already holds one
-    of `OUTPUT_FILES` (and not ``overwrite``). A missing folder is made by `SolveResult.write`."""
+    is a file, not writable, or refuses a new entry: an empty folder is made there and removed), if one of
+    `OUTPUT_FILES` there is one of the ``inputs`` (never replaced, not even with ``overwrite``) or if it already
+    holds one of them (and not ``overwrite``). A missing folder is made by `SolveResult.write`."""
+    from ..files import same_path
+
     if str(folder) == "-":  # standard output for the commands that write one file
         raise OutputError("output folder '-': the solve writes a folder of files, not standard output; name a folder")
     folder = Path(folder)
@@ -246,6 +255,11 @@ def check_outputs(folder, overwrite):
         raise OutputError(f"output folder '{folder}' cannot be written: nothing can be created in '{above}' "
                           f"({exc.strerror})") from None
     existing = [n for n in OUTPUT_FILES if (folder / n).exists()]
+    for name in existing:
+        for source in inputs:
+            if source is not None and Path(source).is_file() and same_path(folder / name, source):
+                raise OutputError(f"output folder '{folder}' would replace input file '{source}' (its {name}); "
+                                  "choose another output folder or move the input")
     if existing and not overwrite:
         raise FileExistsError(f"output folder '{folder}' already holds '{existing[0]}'; choose another folder or "
                               "allow overwriting")
