@@ -857,3 +857,24 @@ def test_an_input_in_the_output_folder_is_never_overwritten(tmp_path, capsys):
     with pytest.raises(OutputError, match="would replace input file"):
         r.write(folder, overwrite=True)
     assert moments.read_bytes() == before and sorted(p.name for p in folder.iterdir()) == ["reserves.sto"]
+
+
+def test_a_new_output_folder_is_made_as_any_folder_and_a_killed_writers_is_cleared(tmp_path):
+    """Found trying the command as a new user: the folder the solve made was ``drwx------`` (the 0700 of the hidden
+    folder it is written in first), so a colleague or a web server could not read the results, while every file in
+    it was 0644 and every other command's folder follows the umask; and the hidden folder of a write killed with
+    SIGKILL stayed beside it for good. A new folder is written through `cafaxc.files.atomic_folder` (the project's
+    one helper: the umask's mode, a killed writer's folder removed by the next write of the same path)."""
+    import os
+    import tempfile
+
+    r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", model="so",
+              coordinates=["ankle_angle_r"], t0=0.8, t1=1.0)
+    umask = os.umask(0)
+    os.umask(umask)
+    killed = Path(tempfile.mkdtemp(prefix=".out.", suffix=".partial", dir=tmp_path))  # as a SIGKILL leaves it
+    (killed / "excitations.sto").write_text("half")
+    out = r.write(tmp_path / "out")
+    assert out.stat().st_mode & 0o777 == 0o777 & ~umask
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+    assert sorted(p.name for p in out.iterdir()) == sorted(OUTPUT_FILES)

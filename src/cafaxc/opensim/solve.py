@@ -193,7 +193,7 @@ class SolveResult:
         of the solve (`input_files`) is never replaced."""
         import shutil
 
-        from ..files import atomic_open, atomic_write
+        from ..files import atomic_folder
 
         folder = Path(folder)
         check_outputs(folder, overwrite, self.input_files())
@@ -201,20 +201,15 @@ class SolveResult:
         existed = folder.is_dir()
         try:
             (folder if existed else folder.absolute().parent).mkdir(parents=True, exist_ok=True)
-            work = Path(tempfile.mkdtemp(prefix=".cafaxc-partial-", dir=folder if existed else folder.absolute().parent))
+            if not existed:  # the whole folder at once, with the umask's mode (mkdtemp's is 0700)
+                with atomic_folder(folder.absolute()) as work:
+                    self._write_files(Path(work), figure)
+                return folder
+            work = Path(tempfile.mkdtemp(prefix=".cafaxc-partial-", dir=folder))
         except OSError as exc:
             raise OutputError(f"output folder '{folder}' cannot be made: {exc.strerror}") from None
         try:
-            for quantity, name in (("excitation", "excitations.sto"), ("reserve", "reserves.sto"),
-                                   ("activation", "activations.sto"), ("tendon_force", "tendon_forces.sto"),
-                                   ("state", "states.sto")):
-                self.to_storage(work / name, quantity)
-            with atomic_open(work / "report.png", "wb") as fh:
-                figure.savefig(fh, format="png", dpi=150)
-            atomic_write(work / "summary.json", json.dumps(self.summary(), indent=2) + "\n")
-            if not existed:
-                os.rename(work, folder)  # the whole folder at once
-                return folder
+            self._write_files(work, figure)
             for name in ("summary.json", *OUTPUT_FILES):  # the summary first: it says the folder is complete
                 (folder / name).unlink(missing_ok=True)
             for name in (*(n for n in OUTPUT_FILES if n != "summary.json"), "summary.json"):
@@ -224,6 +219,18 @@ class SolveResult:
             shutil.rmtree(work, ignore_errors=True)
             raise
         return folder
+
+    def _write_files(self, work, figure):
+        """`OUTPUT_FILES` into the (hidden, new) folder ``work``."""
+        from ..files import atomic_open, atomic_write
+
+        for quantity, name in (("excitation", "excitations.sto"), ("reserve", "reserves.sto"),
+                               ("activation", "activations.sto"), ("tendon_force", "tendon_forces.sto"),
+                               ("state", "states.sto")):
+            self.to_storage(work / name, quantity)
+        with atomic_open(work / "report.png", "wb") as fh:
+            figure.savefig(fh, format="png", dpi=150)
+        atomic_write(work / "summary.json", json.dumps(self.summary(), indent=2) + "\n")
 
 
 def _finite(v):
