@@ -878,3 +878,36 @@ def test_a_new_output_folder_is_made_as_any_folder_and_a_killed_writers_is_clear
     assert out.stat().st_mode & 0o777 == 0o777 & ~umask
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
     assert sorted(p.name for p in out.iterdir()) == sorted(OUTPUT_FILES)
+
+
+def test_a_folder_where_a_file_belongs_and_a_file_where_the_folder_belongs_are_named_so(tmp_path, capsys):
+    """Found trying the command as a new user: ``--kinematics`` naming a folder said the folder 'does not exist', and
+    ``--out`` naming an existing file said '(pass --force to overwrite)', which --force did not change."""
+    (tmp_path / "a_file").write_text("mine")
+    folder = tmp_path / "a_folder"
+    folder.mkdir()
+    (tmp_path / "map.txt").write_text("soleus_r = A\n")
+    so = ["--model", "so", "--coordinates", "ankle_angle_r", "--t0", "0.8", "--t1", "1.0"]
+    cases = [
+        (["--kinematics", str(folder)], f"storage file '{folder}' is a folder, not a file"),
+        (["--moments", str(folder)], f"storage file '{folder}' is a folder, not a file"),
+        (["--osim", str(folder)], f"model file '{folder}' is a folder, not a file"),
+        (["--emg", str(folder), "--emg-map", str(tmp_path / "map.txt")], f"storage file '{folder}' is a folder"),
+        (["--emg", str(tmp_path / "a_file"), "--emg-map", str(folder)], f"EMG map '{folder}' is a folder, not a file"),
+    ]
+    for extra, message in cases:
+        args = _args(tmp_path / "out", *so)
+        for flag in ("--kinematics", "--moments", "--osim"):
+            if flag in extra:
+                i = args.index(flag)
+                del args[i:i + 2]
+        assert main([*args, *extra]) == 2, extra
+        err = capsys.readouterr().err
+        assert message in err and err.count("\n") == 1, err
+        assert not (tmp_path / "out").exists()
+    for force in ((), ("--force",)):
+        assert main(_args(tmp_path / "a_file", *so, *force)) == 2
+        err = capsys.readouterr().err
+        assert f"output folder '{tmp_path / 'a_file'}' is a file; choose a folder" in err, err
+        assert "--force" not in err and err.count("\n") == 1, err
+        assert (tmp_path / "a_file").read_text() == "mine"

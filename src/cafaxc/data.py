@@ -62,6 +62,15 @@ def resolve_data_dir(data_dir=None):
     return default_data_dir()
 
 
+def check_input_file(path, what) -> Path:
+    """``path`` as a `Path` if it names an existing file; else one `DataError` naming ``what`` (e.g. "storage file")
+    and saying whether nothing or a folder is there."""
+    path = Path(path)
+    if not path.is_file():
+        raise DataError(f"{what} '{path}' " + ("is a folder, not a file" if path.is_dir() else "does not exist"))
+    return path
+
+
 def read_two_columns(path):
     """(x, y) from a two-column comma-separated file without header; errors name the file and line."""
     path = Path(path)

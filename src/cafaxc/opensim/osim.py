@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
-from ..data import DataError
+from ..data import DataError, check_input_file
 from ..equations.degroote import (  # noqa: F401 (degroote_force_velocity: the curve as this module's name for it)
     FV_D1, FV_D2, FV_D3, FV_D4, TENDON_C1, TENDON_C2, TENDON_C3, degroote_force_velocity, tendon_shape,
 )
@@ -115,9 +115,7 @@ def _local(tag):
 def parse_xml(path, what="model file"):
     """The root element of an OpenSim XML file; one `DataError` naming ``what`` and the file when it is missing, is
     not XML or declares entities."""
-    path = Path(path)
-    if not path.is_file():
-        raise DataError(f"{what} '{path}' does not exist")
+    path = check_input_file(path, what)
     try:
         return ET.parse(path).getroot()
     except ET.ParseError as exc:

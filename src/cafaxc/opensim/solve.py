@@ -27,7 +27,7 @@ import numpy as np
 
 from .rest_fibre import below_overlap, check_paths
 from ..analysis.delays import MAX_LAG, excitation_force_delay, varies
-from ..data import DataError
+from ..data import DataError, check_input_file
 from ..files import OutputError
 from ..parameters import ParameterError
 from ..validation import is_number, to_float
@@ -247,8 +247,8 @@ def check_outputs(folder, overwrite, inputs=()):
     if str(folder) == "-":  # standard output for the commands that write one file
         raise OutputError("output folder '-': the solve writes a folder of files, not standard output; name a folder")
     folder = Path(folder)
-    if folder.exists() and not folder.is_dir():
-        raise FileExistsError(f"output folder '{folder}' is a file; choose a folder")
+    if folder.exists() and not folder.is_dir():  # not FileExistsError: --force would not change it
+        raise OutputError(f"output folder '{folder}' is a file; choose a folder")
     above = folder.absolute()
     while not above.exists():
         above = above.parent
@@ -275,9 +275,7 @@ def check_outputs(folder, overwrite, inputs=()):
 def read_emg_map(path) -> dict:
     """muscle -> EMG column from a map file: one ``muscle = column`` (or ``muscle,column``, ``muscle column``) a line;
     ``#`` starts a comment."""
-    path = Path(path)
-    if not path.is_file():
-        raise DataError(f"EMG map '{path}' does not exist")
+    path = check_input_file(path, "EMG map")
     out = {}
     for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1):
         text = line.split("#", 1)[0].strip()

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..data import DataError
+from ..data import DataError, check_input_file
 
 
 @dataclass(frozen=True)
@@ -64,9 +64,7 @@ def read_storage(path) -> Storage:
     no ``time`` column, a label given twice, rows of the wrong length, fewer rows than the header's ``nRows`` (a file cut at a line break),
     non-numeric or non-finite values, times not increasing.
     """
-    path = Path(path)
-    if not path.is_file():
-        raise DataError(f"storage file '{path}' does not exist")
+    path = check_input_file(path, "storage file")
     try:
         lines = path.read_text(encoding="utf-8-sig").splitlines()
     except UnicodeDecodeError:
