@@ -911,3 +911,19 @@ def test_a_folder_where_a_file_belongs_and_a_file_where_the_folder_belongs_are_n
         assert f"output folder '{tmp_path / 'a_file'}' is a file; choose a folder" in err, err
         assert "--force" not in err and err.count("\n") == 1, err
         assert (tmp_path / "a_file").read_text() == "mine"
+
+
+def test_the_summary_names_its_inputs_so_that_a_script_elsewhere_finds_them(tmp_path, monkeypatch):
+    """Found trying the command as a new user: run from the data folder with relative names, ``summary.json`` held
+    the model as an absolute path but the kinematics and the moments as given ('subject01_walk_IK.mot'), which a
+    script reading the summary from anywhere else could not open."""
+    monkeypatch.chdir(GAIT)
+    out = tmp_path / "so"
+    assert main(["opensim", "solve", "--osim", "subject01.osim", "--kinematics", "subject01_walk_IK.mot", "--moments",
+                 "subject01_walk_ID.sto", "--model", "so", "--coordinates", "ankle_angle_r", "--t0", "0.8", "--t1",
+                 "1.0", "--out", str(out)]) == 0
+    inputs = json.loads((out / "summary.json").read_text())["inputs"]
+    monkeypatch.chdir(tmp_path)
+    for key, name in (("model", "subject01.osim"), ("kinematics", "subject01_walk_IK.mot"),
+                      ("moments", "subject01_walk_ID.sto")):
+        assert Path(inputs[key]).is_absolute() and Path(inputs[key]).samefile(GAIT / name), (key, inputs[key])

@@ -233,6 +233,12 @@ class SolveResult:
         atomic_write(work / "summary.json", json.dumps(self.summary(), indent=2) + "\n")
 
 
+def _absolute(name) -> str:
+    """``name`` as an absolute path when it names a file (the summary's inputs, read by scripts run anywhere), else
+    as it is (a label such as "OpenSim inverse dynamics of ...", or None)."""
+    return str(Path(name).absolute()) if name and Path(name).is_file() else str(name)
+
+
 def _finite(v):
     return float(v) if math.isfinite(v) else None
 
@@ -742,7 +748,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         report[m] = {"column": mapping[m], "scale": solution.emg_scale.get(m),
                      "correlation": float(np.corrcoef(env, u)[0, 1]) if defined else None,
                      "lag_s": _finite(delay.lag) if defined else None, "lag_reason": delay.lag_reason or None}
-    return SolveResult(solution, everything.path, str(kinematics), moments_label, unspanned, left_out,
-                       geometry.dependent, report, {m: np.interp(solution.t, *envelopes[m]) for m in envelopes},
-                       "" if external_loads is None else str(external_loads),
+    return SolveResult(solution, _absolute(everything.path), _absolute(kinematics), _absolute(moments_label), unspanned,
+                       left_out, geometry.dependent, report,
+                       {m: np.interp(solution.t, *envelopes[m]) for m in envelopes},
+                       "" if external_loads is None else _absolute(external_loads),
                        {c: "N" if moment_column(moments, c).endswith("_force") else "N·m" for c in balanced})
