@@ -157,3 +157,27 @@ def test_the_walk_in_swing_is_a_flexed_knee_and_semimem_short_as_opensim_itself_
     lengths = {m: np.array(opensim_says["length"][m]) for m in muscles}
     found = below_overlap({m: params[m] for m in muscles}, time, lengths, time[0], time[-1])
     assert list(found) == ["semimem_r"] and found["semimem_r"][0] == pytest.approx(semimem.min(), abs=5e-3)
+
+
+def test_muscle_analysis_files_of_the_coupled_knee_leave_the_patella_unbalanced(walk, tmp_path):
+    """Found trying the no-OpenSim path as a new user: OpenSim's MuscleAnalysis writes a moment-arm file for every
+    coordinate, the patella's ``knee_angle_r_beta`` too (OpenSim's computeMomentArm gives it the knee's moment arms,
+    measured: vaslat_r 0.04525 m about both), and the inverse dynamics has a ``knee_angle_r_beta_force`` column;
+    from such files the solve balanced the dependent coordinate as a second knee. The model's
+    CoordinateCouplerConstraints say which coordinates are dependent, whatever the geometry's source."""
+    from cafaxc.opensim import geometry_from_opensim, geometry_from_storage, import_model, write_storage
+
+    bench, motion = walk
+    model = import_model(RAJAGOPAL)
+    geo = geometry_from_opensim(model.path, motion, list(model.muscles), model.coordinates)
+    assert geo.dependent == ("knee_angle_r_beta", "knee_angle_l_beta")
+    write_storage(tmp_path / "walk_Length.sto", geo.time, {m: geo.length(m) for m in geo.muscles})
+    files = [write_storage(tmp_path / f"walk_MomentArm_{c}.sto", geo.time, {m: geo.moment_arm(m, c) for m in geo.muscles})
+             for c in geo.coordinates]
+    offline = geometry_from_storage(tmp_path / "walk_Length.sto", files)
+    kwargs = dict(external_loads=GRF, id_lowpass=None, muscles=["vaslat_r", "bflh_r", "recfem_r"], model="so")
+    a = solve(RAJAGOPAL, motion, **kwargs)
+    b = solve(RAJAGOPAL, motion, geometry=offline, **kwargs)
+    assert "knee_angle_r_beta" not in b.solution.coordinates and b.dependent == a.dependent
+    assert b.solution.coordinates == a.solution.coordinates
+    np.testing.assert_allclose(b.solution.excitation, a.solution.excitation, atol=1e-9)

@@ -77,6 +77,8 @@ class ImportedModel:
     native : dict
         muscle name -> the parameter set of the cafaxc model of its own OpenSim class (`cafaxc.opensim.classes`),
         for the muscles whose class has one; run by ``run(..., model_kind="opensim")``.
+    dependent : tuple of str
+        Coordinates a ``CoordinateCouplerConstraint`` makes dependent (`coupled_coordinates`).
     """
 
     path: str
@@ -84,6 +86,7 @@ class ImportedModel:
     info: dict = field(default_factory=dict)
     coordinates: dict = field(default_factory=dict)
     native: dict = field(default_factory=dict)
+    dependent: tuple = ()
 
     def to_toml(self, path, overwrite=False) -> Path:
         """Write one ``[muscles.NAME]`` table per muscle (plus ``[muscles.NAME.opensim]`` provenance), atomically;
@@ -206,6 +209,22 @@ def muscle_elements(model):
                 if "Muscle" in _local(e.tag):
                     out.append((e.get("name", ""), _local(e.tag), e))
     return out
+
+
+def coupled_coordinates(model) -> tuple:
+    """The dependent coordinates of the enforced ``CoordinateCouplerConstraint``s of a model element (the Rajagopal
+    patella's ``knee_angle_r_beta``), in file order: set by their independent coordinates, never balanced."""
+    out = []
+    for constraint in model.iter():
+        if _local(constraint.tag) != "CoordinateCouplerConstraint":
+            continue
+        texts = {_local(e.tag): (e.text or "").strip() for e in constraint}
+        if texts.get("isEnforced", "").lower() == "false" or texts.get("isDisabled", "").lower() == "true":
+            continue
+        dependent = texts.get("dependent_coordinate_name", "")
+        if dependent and dependent not in out:
+            out.append(dependent)
+    return tuple(out)
 
 
 def read_coordinates(model) -> dict:
@@ -460,4 +479,4 @@ def import_model(path, base="human-quadriceps", muscles=None, overrides=None, te
                                                              "rate_fit_converged": fit.converged} if fit else {})}
         info[m] = {k: v for k, v in info[m].items() if v is not None}
         out[m] = params
-    return ImportedModel(str(path), out, info, read_coordinates(model), native)
+    return ImportedModel(str(path), out, info, read_coordinates(model), native, coupled_coordinates(model))

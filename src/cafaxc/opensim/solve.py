@@ -688,6 +688,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     if foreign:
         raise DataError(f"the geometry from {geometry.source} has muscle '{foreign[0]}', which is not a supported "
                         f"muscle of model '{everything.path}'")
+    coupled = set(geometry.dependent) | set(everything.dependent)  # MuscleAnalysis files do not say which
+    geometry = dataclasses.replace(geometry, dependent=tuple(c for c in geometry.coordinates if c in coupled))
     chosen, balanced, unspanned, left_out = _select(geometry, everything.coordinates, muscles, coordinates)
     if model == "opensim":
         without = [m for m in chosen if m not in everything.native]
