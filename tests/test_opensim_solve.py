@@ -927,3 +927,17 @@ def test_the_summary_names_its_inputs_so_that_a_script_elsewhere_finds_them(tmp_
     for key, name in (("model", "subject01.osim"), ("kinematics", "subject01_walk_IK.mot"),
                       ("moments", "subject01_walk_ID.sto")):
         assert Path(inputs[key]).is_absolute() and Path(inputs[key]).samefile(GAIT / name), (key, inputs[key])
+
+
+def test_seconds_mean_the_same_for_static_optimization_and_a_joint_solve():
+    """Found comparing summaries side by side: a joint solve's ``seconds`` was the whole `solve` call (reading the
+    files, the geometry, the warm start, IPOPT) and static optimization's its least squares alone (0.04 s of a
+    0.3 s call), so the two could not be compared. Both are the whole call now."""
+    import time
+
+    for model in ("so", "hill"):
+        clock = time.perf_counter()
+        r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
+                  model=model, coordinates=["ankle_angle_r"], t0=0.8, t1=0.9)
+        call = time.perf_counter() - clock
+        assert 0.9 * call <= r.summary()["seconds"] <= call, (model, r.summary()["seconds"], call)

@@ -141,8 +141,9 @@ class SolveResult:
         return frame
 
     def summary(self) -> dict:
-        """What ``summary.json`` holds: convergence, IPOPT status, seconds, reserves per coordinate (RMS, N·m, and as
-        a fraction of the ID moment's RMS), delays per muscle, the coordinates not balanced."""
+        """What ``summary.json`` holds: convergence, IPOPT status, seconds (wall time of the whole `solve` call:
+        reading, geometry, warm start and solve, for every model), reserves per coordinate (RMS, N·m, and as a
+        fraction of the ID moment's RMS), delays per muscle, the coordinates not balanced."""
         s = self.solution
         delays = s.delays()
         return {
@@ -739,7 +740,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                                            max_iterations=max_iterations, ipopt_options=ipopt_options, verbose=verbose,
                                            state_floors=state_floors, formulation=formulation,
                                            initial_activation=initial_activation, closure=closure)
-        solution.seconds = time.perf_counter() - clock
+    solution.seconds = time.perf_counter() - clock  # the whole call, for every model (summary.json's "seconds")
     report = {}
     for m, (et, ev) in envelopes.items():
         k = chosen.index(m)
