@@ -941,3 +941,25 @@ def test_seconds_mean_the_same_for_static_optimization_and_a_joint_solve():
                   model=model, coordinates=["ankle_angle_r"], t0=0.8, t1=0.9)
         call = time.perf_counter() - clock
         assert 0.9 * call <= r.summary()["seconds"] <= call, (model, r.summary()["seconds"], call)
+
+
+def test_a_motion_of_too_few_samples_is_named_before_opensim(tmp_path, capsys, monkeypatch):
+    """Found trying the command as a new user: a kinematics file of two or three rows ran OpenSim's geometry and then
+    said "'t' must be at least 4 strictly increasing finite sample times (s)", naming neither the file nor the
+    option; one row said the time ranges did not overlap."""
+    import sys
+
+    def geometry_from_opensim(*args, **kwargs):
+        raise AssertionError("OpenSim computed the geometry of a motion the solve cannot use")
+
+    monkeypatch.setattr(sys.modules["cafaxc.opensim.solve"], "geometry_from_opensim", geometry_from_opensim)
+    ik = read_storage(GAIT / "subject01_walk_IK.mot")
+    for n in (1, 3):
+        short = write_storage(tmp_path / f"rows{n}.mot", ik.time[48:48 + n],
+                              {c: ik.column(c)[48:48 + n] for c in ik.labels}, in_degrees=True)
+        args = _args(tmp_path / "out", "--model", "so", "--coordinates", "ankle_angle_r")
+        args[args.index("--kinematics") + 1] = str(short)
+        assert main(args) == 2
+        err = capsys.readouterr().err
+        assert f"kinematics file '{short}' holds {n} sample" in err and "at least 4" in err, err
+        assert err.count("\n") == 1 and not (tmp_path / "out").exists()

@@ -503,6 +503,14 @@ def _moments_at(times, id_time, id_moments):
     return CubicSpline(id_time, id_moments, axis=0)(inside)
 
 
+def _check_samples(times, label):
+    """One sentence when a motion has fewer than the 4 samples its not-a-knot splines (paths, moment arms) need."""
+    if times.size < 4:
+        raise DataError(f"{label} holds {times.size} sample{'s' * (times.size != 1)} ({times[0]:.6g}–{times[-1]:.6g} "
+                        "s); the solve needs at least 4, since the paths and moment arms are cubic splines through "
+                        "them")
+
+
 def _check_nodes(lo, hi, dt):
     """One sentence when the node spacing does not fit the window ``lo``–``hi`` (s): longer than it, or so short
     that the nodes exceed `MAX_NODES` (``dt`` = 1e-6 s over the walk ran static optimization for 2.5 million nodes)."""
@@ -662,6 +670,10 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
             raise ParameterError(f"muscle '{unknown[0]}' is not a supported muscle of model '{everything.path}'")
     emg_read = _read_emg(emg, emg_map, everything.muscles) if emg is not None else None
     kin = read_storage(kinematics) if kinematics is not None else None
+    if kin is not None:
+        _check_samples(kin.time, f"kinematics file '{kin.path}'")
+    if geometry is not None:
+        _check_samples(geometry.time, f"the geometry from {geometry.source}")
     kin_pieces = [(f"kinematics file '{kin.path}'", kin.time)] if kin is not None else []
     if external_loads is not None:  # checked (loads file, its data, bodies, times) before any OpenSim work
         _check_nodes(*_window(kin_pieces, t0, t1), dt)  # the window in the motion, before OpenSim's inverse dynamics
