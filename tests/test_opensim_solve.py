@@ -963,3 +963,21 @@ def test_a_motion_of_too_few_samples_is_named_before_opensim(tmp_path, capsys, m
         err = capsys.readouterr().err
         assert f"kinematics file '{short}' holds {n} sample" in err and "at least 4" in err, err
         assert err.count("\n") == 1 and not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"osim": None}, "'osim' must be the path of an .osim model file, got None"),  # TypeError from pathlib
+    ({"kinematics": 123}, "'kinematics' must be the path of a .mot/.sto file, got 123"),
+    ({"moments": ["id.sto"]}, "'moments' must be the path of an inverse-dynamics .sto file (or a Storage), got"),
+    ({"cache_dir": GAIT / "subject01.osim" if GAIT else None}, "'cache_dir' must be a folder, got"),  # FileExistsError
+    ({"allow_unphysical": "no"}, "'allow_unphysical' must be True or False, got 'no'"),  # 'no' was True
+], ids=["osim-none", "kinematics-int", "moments-list", "cache-dir-file", "allow-unphysical-str"])
+def test_python_arguments_of_the_wrong_kind_are_one_sentence(change, message):
+    """Found trying the Python API as a new user: a path of the wrong type was a TypeError from pathlib, a cache
+    folder that is a file was errno text, and ``allow_unphysical="no"`` silenced the warnings (a non-empty string is
+    true)."""
+    kwargs = {"osim": GAIT / "subject01.osim", "kinematics": GAIT / "subject01_walk_IK.mot",
+              "moments": GAIT / "subject01_walk_ID.sto", "model": "so", "coordinates": ["ankle_angle_r"], "t0": 0.8,
+              "t1": 1.0, **change}
+    with pytest.raises(ParameterError, match=message.replace("(", r"\(").replace(")", r"\)").replace(".", r"\.")):
+        solve(kwargs.pop("osim"), kwargs.pop("kinematics"), kwargs.pop("moments"), **kwargs)

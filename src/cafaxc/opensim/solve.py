@@ -344,6 +344,25 @@ def _emg_envelopes(table, mapping, emg_path, emg_map, muscles, t0, t1):
     return envelopes, mapping
 
 
+INPUT_KINDS = {"osim": "an .osim model file", "kinematics": "a .mot/.sto file",
+               "moments": "an inverse-dynamics .sto file (or a Storage)", "external_loads": "an ExternalLoads .xml file",
+               "emg": "an EMG .sto file", "emg_map": "an EMG map file"}
+
+
+def _check_inputs(allow_unphysical, cache_dir, **paths):
+    """One sentence for an input that is not a path (None where it may be left out; the moments may be a `Storage`
+    in memory), a cache folder that is a file, and an ``allow_unphysical`` that is not a bool (``"no"`` is true)."""
+    for name, value in paths.items():
+        if value is None and name != "osim" or isinstance(value, (str, os.PathLike)) or \
+                name == "moments" and isinstance(value, Storage):
+            continue
+        raise ParameterError(f"'{name}' must be the path of {INPUT_KINDS[name]}, got {value!r}")
+    if cache_dir is not None and (not isinstance(cache_dir, (str, os.PathLike)) or Path(cache_dir).is_file()):
+        raise ParameterError(f"'cache_dir' must be a folder, got {cache_dir!r}")
+    if not isinstance(allow_unphysical, (bool, np.bool_)):
+        raise ParameterError(f"'allow_unphysical' must be True or False, got {allow_unphysical!r}")
+
+
 def _name_list(names, what):
     """``names`` (None, a comma-separated string or a sequence of names) as a list, or None for "every one"; one
     sentence for an empty selection or an empty name (an empty list once meant every muscle)."""
@@ -649,6 +668,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     if external_loads is None and id_lowpass != DEFAULT_LOWPASS_HZ:
         raise ParameterError(f"'id_lowpass' = {id_lowpass!r} filters the coordinates of OpenSim's inverse dynamics "
                              "(external_loads=...); the moments given are used as they are: leave it out")
+    _check_inputs(osim=osim, kinematics=kinematics, moments=moments, external_loads=external_loads, emg=emg,
+                  emg_map=emg_map, cache_dir=cache_dir, allow_unphysical=allow_unphysical)
     muscles, coordinates = _name_list(muscles, "muscles"), _name_list(coordinates, "coordinates")
     _check_arguments(muscles, coordinates, t0, t1, dt, MAX_ITERATIONS if max_iterations is None else max_iterations,
                      reserve_weight, TOLERANCE if tolerance is None else tolerance, cost, ipopt_options)
