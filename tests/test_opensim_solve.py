@@ -981,3 +981,28 @@ def test_python_arguments_of_the_wrong_kind_are_one_sentence(change, message):
               "t1": 1.0, **change}
     with pytest.raises(ParameterError, match=message.replace("(", r"\(").replace(")", r"\)").replace(".", r"\.")):
         solve(kwargs.pop("osim"), kwargs.pop("kinematics"), kwargs.pop("moments"), **kwargs)
+
+
+def test_a_kinematics_file_in_radians_read_as_degrees_is_a_warning(tmp_path, capsys):
+    """Found trying the command as a new user: the walk's IK in radians under a header saying inDegrees=yes ran
+    silently on a body that barely moves (the knee's 1.2 rad of flexion read as 1.2°) against the ID moments of the
+    real walk, and static optimization "converged" with 0.00 % reserves. Every rotational coordinate within ±π while
+    one moves by half a unit or more is a warning naming the largest; a motion in degrees is not."""
+    ik = read_storage(GAIT / "subject01_walk_IK.mot")
+    radians = {c: np.radians(ik.column(c)) if c not in ("pelvis_tx", "pelvis_ty") else ik.column(c) for c in ik.labels}
+    wrong = write_storage(tmp_path / "radians_as_degrees.mot", ik.time, radians, in_degrees=True)
+    still = write_storage(tmp_path / "standing.mot", ik.time,  # quiet standing in degrees: every angle within ±0.2°
+                          {c: 0.2 * np.sin(ik.time) if c not in ("pelvis_tx", "pelvis_ty") else ik.column(c)
+                           for c in ik.labels}, in_degrees=True)
+    so = ["--model", "so", "--coordinates", "ankle_angle_r", "--t0", "0.8", "--t1", "1.0"]
+    for motion, warned in ((wrong, True), (GAIT / "subject01_walk_IK.mot", False), (still, False)):
+        args = _args(tmp_path / motion.stem, *so)
+        args[args.index("--kinematics") + 1] = str(motion)
+        assert main(args) == 0
+        lines = [line for line in capsys.readouterr().err.splitlines() if "inDegrees" in line]
+        if warned:
+            assert len(lines) == 1 and lines[0].startswith(f"cafaxc: warning: kinematics file '{wrong}' says "
+                                                           "inDegrees=yes, but every rotational coordinate"), lines
+            assert "'knee_angle_" in lines[0] and "put inDegrees=no" in lines[0], lines
+        else:
+            assert lines == [], lines

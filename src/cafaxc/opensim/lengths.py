@@ -84,6 +84,8 @@ def check_kinematics(kinematics: Storage, coordinates: dict, model_path="model")
                         f"'{model_path}'")
     if not kinematics.in_degrees:
         _refuse_degrees_read_as_radians(kinematics, columns, coordinates)
+    else:
+        _warn_radians_read_as_degrees(kinematics, columns, coordinates)
     for label, name in columns.items():
         coord = coordinates[name]
         values = kinematics.column(label)
@@ -97,6 +99,26 @@ def check_kinematics(kinematics: Storage, coordinates: dict, model_path="model")
                           f"[{v_lo * k:.4g}, {v_hi * k:.4g}] {unit}, outside the model's range "
                           f"[{lo * k:.4g}, {hi * k:.4g}] {unit}", UserWarning, stacklevel=3)
     return columns
+
+
+RADIANS_AS_DEGREES_MOTION = 0.5  # the largest range (file units) that, all angles within ±π, says radians
+
+
+def _warn_radians_read_as_degrees(kinematics: Storage, columns: dict, coordinates: dict):
+    """A warning when a file read as degrees looks like radians: two or more rotational coordinates, every value of
+    each within ±π, one of them moving by `RADIANS_AS_DEGREES_MOTION` or more (the walk's IK in radians under
+    ``inDegrees=yes`` read as a body that barely moves: the knee's 1.2 rad of flexion as 1.2°, solved against the ID
+    moments of the real walk without a word). A warning, not an error: a still posture in degrees can look so."""
+    ranges = {name: (float(kinematics.column(label).min()), float(kinematics.column(label).max()))
+              for label, name in columns.items() if coordinates[name].rotational}
+    if len(ranges) < 2 or any(max(abs(lo), abs(hi)) > math.pi for lo, hi in ranges.values()):
+        return
+    name, (lo, hi) = max(ranges.items(), key=lambda kv: kv[1][1] - kv[1][0])
+    if hi - lo >= RADIANS_AS_DEGREES_MOTION:
+        warnings.warn(f"kinematics file '{kinematics.path}' says inDegrees=yes, but every rotational coordinate lies "
+                      f"within ±π: the one moving most, '{name}', moves over [{lo:.4g}, {hi:.4g}], {hi - lo:.3g}° read "
+                      "as degrees; if its angles are in radians, put inDegrees=no in its header", UserWarning,
+                      stacklevel=4)
 
 
 def _refuse_degrees_read_as_radians(kinematics: Storage, columns: dict, coordinates: dict):
