@@ -208,7 +208,7 @@ class SolveResult:
                 return folder
             work = Path(tempfile.mkdtemp(prefix=".cafaxc-partial-", dir=folder))
         except OSError as exc:
-            raise OutputError(f"output folder '{folder}' cannot be made: {exc.strerror}") from None
+            raise OutputError(f"output folder '{folder}' cannot be made: {exc.strerror or exc}") from None
         try:
             self._write_files(work, figure)
             for name in ("summary.json", *OUTPUT_FILES):  # the summary first: it says the folder is complete
