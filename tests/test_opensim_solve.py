@@ -1006,3 +1006,19 @@ def test_a_kinematics_file_in_radians_read_as_degrees_is_a_warning(tmp_path, cap
             assert "'knee_angle_" in lines[0] and "put inDegrees=no" in lines[0], lines
         else:
             assert lines == [], lines
+
+
+def test_a_cache_folder_that_cannot_be_written_is_named(tmp_path, capsys, monkeypatch):
+    """Found trying the command as a new user: CAFAXC_CACHE naming a file or an unwritable place was
+    "[Errno 20] Not a directory: '.../opensim'", naming neither the cache nor CAFAXC_CACHE."""
+    (tmp_path / "a_file").write_text("")
+    monkeypatch.setenv("CAFAXC_CACHE", str(tmp_path / "a_file"))
+    ik = read_storage(GAIT / "subject01_walk_IK.mot")  # a motion of its own: its geometry is not cached
+    motion = write_storage(tmp_path / "walk.mot", ik.time, dict(zip(ik.labels, ik.data.T)), in_degrees=True)
+    args = _args(tmp_path / "out", "--model", "so", "--coordinates", "ankle_angle_r", "--t0", "0.8", "--t1", "1.0")
+    args[args.index("--kinematics") + 1] = str(motion)
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"cafaxc: error: the OpenSim cache folder '{tmp_path / 'a_file' / 'opensim'}' "
+                          "(CAFAXC_CACHE) cannot be written: Not a directory; set CAFAXC_CACHE"), err
+    assert err.count("\n") == 1 and not (tmp_path / "out").exists()

@@ -261,7 +261,14 @@ def child_result(prefix, model_path, kinematics_path, muscles, columns, extra=No
     if target.is_file() and not _readable_npz(target):  # damaged (a copy cut short, a full disk): computed again
         target.unlink()
     if not target.is_file():
-        folder.mkdir(parents=True, exist_ok=True)
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            tempfile.TemporaryDirectory(dir=folder).cleanup()  # writable: a probe, before OpenSim starts
+        except OSError as exc:
+            source = "cache_dir" if cache_dir is not None else ("CAFAXC_CACHE" if os.environ.get("CAFAXC_CACHE")
+                                                                else "the default cache")
+            raise DataError(f"the OpenSim cache folder '{folder}' ({source}) cannot be written: "
+                            f"{exc.strerror or exc}; set CAFAXC_CACHE to a folder you can write") from None
         with tempfile.TemporaryDirectory(dir=folder) as tmp:
             request = Path(tmp) / "request.json"
             out = Path(tmp) / "result.npz"
