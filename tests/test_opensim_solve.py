@@ -1006,6 +1006,15 @@ def test_a_kinematics_file_in_radians_read_as_degrees_is_a_warning(tmp_path, cap
             assert "'knee_angle_" in lines[0] and "put inDegrees=no" in lines[0], lines
         else:
             assert lines == [], lines
+    # a CSV in degrees: refused (read as radians), with advice a CSV can follow (it has no header for inDegrees)
+    csv = write_storage(tmp_path / "walk.csv", ik.time, dict(zip(ik.labels, ik.data.T)))
+    args = _args(tmp_path / "csv", *so)
+    args[args.index("--kinematics") + 1] = str(csv)
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert f"kinematics file '{csv}' has no header (a CSV) (angles in radians)" in err, err
+    assert err.rstrip().endswith("a CSV has no header to say so: convert its angles to radians, or write it as an "
+                                 "OpenSim .mot with inDegrees=yes in its header"), err
 
 
 def test_a_cache_folder_that_cannot_be_written_is_named(tmp_path, capsys, monkeypatch):

@@ -147,10 +147,13 @@ def _refuse_degrees_read_as_radians(kinematics: Storage, columns: dict, coordina
     if len(suspects) >= 2 or (suspects and len(suspects) == rotational):
         name, v_lo, v_hi, lo, hi = suspects[0]
         more = f" (and {len(suspects) - 1} more)" if len(suspects) > 1 else ""
-        raise DataError(f"kinematics file '{kinematics.path}' has {flag} (angles in radians), but coordinate "
-                        f"'{name}'{more} moves over [{v_lo:.4g}, {v_hi:.4g}] rad, more than a turn and outside the "
-                        f"model's range [{lo:.4g}, {hi:.4g}] rad, and inside it read as degrees; if its angles "
-                        "are in degrees, put inDegrees=yes in its header")
+        csv = kinematics.path.lower().endswith(".csv")  # a CSV has no header to say so
+        advice = ("a CSV has no header to say so: convert its angles to radians, or write it as an OpenSim .mot "
+                  "with inDegrees=yes in its header" if csv else "put inDegrees=yes in its header")
+        raise DataError(f"kinematics file '{kinematics.path}' has {'no header (a CSV)' if csv else flag} (angles in "
+                        f"radians), but coordinate '{name}'{more} moves over [{v_lo:.4g}, {v_hi:.4g}] rad, more than a "
+                        f"turn and outside the model's range [{lo:.4g}, {hi:.4g}] rad, and inside it read as degrees; "
+                        f"if its angles are in degrees, {advice}")
 
 
 def lengths_from_storage(source, muscles=None) -> MuscleLengths:
