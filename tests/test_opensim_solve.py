@@ -1031,3 +1031,25 @@ def test_a_cache_folder_that_cannot_be_written_is_named(tmp_path, capsys, monkey
     assert err.startswith(f"cafaxc: error: the OpenSim cache folder '{tmp_path / 'a_file' / 'opensim'}' "
                           "(CAFAXC_CACHE) cannot be written: Not a directory; set CAFAXC_CACHE"), err
     assert err.count("\n") == 1 and not (tmp_path / "out").exists()
+
+
+def test_moment_arm_files_in_any_order_give_the_columns_in_the_models_order(tmp_path):
+    """Found running OpenSim's own MuscleAnalysis (AnalyzeTool) and passing its files as a shell glob sorts them:
+    the reserves' columns came in the files' alphabetical order (ankle_angle_l first), not the model's, so the
+    same solve from OpenSim's geometry and from its MuscleAnalysis files wrote reserves.sto differently."""
+    from cafaxc.opensim import geometry_from_opensim, geometry_from_storage, import_model
+
+    model = import_model(GAIT / "subject01.osim")
+    geo = geometry_from_opensim(model.path, GAIT / "subject01_walk_IK.mot", list(model.muscles), model.coordinates)
+    write_storage(tmp_path / "walk_Length.sto", geo.time, {m: geo.length(m) for m in geo.muscles})
+    files = sorted(write_storage(tmp_path / f"walk_MomentArm_{c}.sto", geo.time,
+                                 {m: geo.moment_arm(m, c) for m in geo.muscles}) for c in geo.coordinates)
+    offline = geometry_from_storage(tmp_path / "walk_Length.sto", files)
+    assert offline.coordinates[0] == "ankle_angle_l"  # the glob's order
+    kwargs = dict(moments=GAIT / "subject01_walk_ID.sto", model="so", t0=0.7, t1=1.0)
+    a = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", **kwargs)
+    b = solve(GAIT / "subject01.osim", geometry=offline, **kwargs)
+    assert b.solution.coordinates == a.solution.coordinates == tuple(c for c in model.coordinates
+                                                                      if c in a.solution.coordinates)
+    assert b.unspanned == a.unspanned
+    np.testing.assert_allclose(b.solution.reserves, a.solution.reserves, atol=1e-9)

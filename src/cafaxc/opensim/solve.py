@@ -570,8 +570,12 @@ def _select(geometry, model_coordinates, muscles_given, coordinates):
                                  + (f"add one it spans ({', '.join(own)}) or leave it out" if own else
                                     "it spans no coordinate of the motion: leave it out"))
     spanned_by_chosen = {c for c, ms in spans.items() if any(m in ms for m in chosen)}
-    unspanned = tuple(c for c in spans if c not in spanned_by_chosen)
-    left_out = tuple(c for c in spans if c in spanned_by_chosen and c not in balanced)
+    order = {c: k for k, c in enumerate(model_coordinates)}  # the model's order, whatever the geometry's files'
+    listed = sorted(spans, key=lambda c: order.get(c, len(order)))
+    if coordinates is None:
+        balanced = [c for c in listed if c in balanced]
+    unspanned = tuple(c for c in listed if c not in spanned_by_chosen)
+    left_out = tuple(c for c in listed if c in spanned_by_chosen and c not in balanced)
     return chosen, balanced, unspanned, left_out
 
 
