@@ -1053,3 +1053,13 @@ def test_moment_arm_files_in_any_order_give_the_columns_in_the_models_order(tmp_
                                                                       if c in a.solution.coordinates)
     assert b.unspanned == a.unspanned
     np.testing.assert_allclose(b.solution.reserves, a.solution.reserves, atol=1e-9)
+
+
+def test_the_summary_says_the_node_spacing_used_when_dt_does_not_divide_the_window():
+    """Found trying the command as a new user: ``--dt 0.03`` over 0.8-1.0 s solved on nodes 0.2/7 = 0.0286 s apart
+    (the step closest to dt that divides the window), and nothing written said so."""
+    r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", model="so",
+              coordinates=["ankle_angle_r"], t0=0.8, t1=1.0, dt=0.03)
+    summary = r.summary()
+    assert summary["nodes"] == 8 and summary["node_spacing_s"] == pytest.approx(0.2 / 7, rel=1e-12)
+    np.testing.assert_allclose(np.diff(r.solution.t), 0.2 / 7, rtol=1e-9)

@@ -150,6 +150,7 @@ class SolveResult:
             "converged": self.converged, "status": s.status, "iterations": s.iterations, "seconds": s.seconds,
             "model": s.model, "muscles": list(s.muscles), "coordinates": list(s.coordinates),
             "t0": float(s.t[0]), "t1": float(s.t[-1]), "nodes": int(s.t.size),
+            "node_spacing_s": float((s.t[-1] - s.t[0]) / (s.t.size - 1)),  # dt made to divide the window
             "reserve_rms": s.reserve_rms(), "reserve_fraction_of_moment_rms": s.reserve_fraction(),
             "moment_rms": {c: float(np.sqrt(np.mean(s.moments[:, j] ** 2))) for j, c in enumerate(s.coordinates)},
             "delays": {m: {"xcorr_lag_s": _finite(d.lag), "xcorr_correlation": _finite(d.correlation),
