@@ -8,6 +8,7 @@ import pytest
 
 from cafaxc.cli import main
 from cafaxc.data import DataError, default_data_dir
+from cafaxc.files import OutputError
 from cafaxc.opensim import opensim_available, read_storage, solve, write_storage
 from cafaxc.opensim.solve import OUTPUT_FILES
 from cafaxc.parameters import ParameterError
@@ -805,3 +806,260 @@ def test_cafaxc_and_cafac_lag_their_excitations_by_more_than_hill_on_the_walk(tm
     assert delays["soleus_r"]["xcorr_lag_s"] == pytest.approx(cafaxc.solution.delays()["soleus_r"].lag)
     assert set(delays["soleus_r"]) == {"xcorr_lag_s", "xcorr_correlation", "onset_delay_s", "xcorr_lag_reason",
                                        "onset_delay_reason"}
+
+
+def test_moments_sampled_apart_from_the_motion_are_balanced_as_sampled(tmp_path):
+    """Found trying the command as a new user: the ID moments were resampled *linearly* onto the motion's samples
+    before the solve's cubic splines, so moments sampled on another grid than the kinematics (CMC's kinematics, 4416
+    rows, beside the 60 Hz ID file) were balanced as a polyline: on 0.62-1.85 s the right hip's moment at the nodes
+    moved by up to 2.07 N·m (8 % of its RMS) from the ID file's own spline. Moments that are a cubic in time, sampled
+    at 25 Hz, must reach the nodes exactly (a not-a-knot spline reproduces a cubic), whatever the motion's grid."""
+    from cafaxc.opensim import geometry_from_opensim, import_model
+    from cafaxc.opensim.geometry import MuscleGeometry
+
+    model = import_model(GAIT / "subject01.osim")
+    geo = geometry_from_opensim(model.path, GAIT / "subject01_walk_IK.mot", list(model.muscles), model.coordinates)
+    t_id = np.arange(0.0, 2.5 + 1e-9, 0.04)
+
+    def cubic(t):  # N·m, of the ankle's size over the window
+        return -60.0 + 80.0 * (t - 0.9) - 900.0 * (t - 0.9) ** 2 + 2000.0 * (t - 0.9) ** 3
+
+    ident = write_storage(tmp_path / "id_25hz.sto", t_id, {"ankle_angle_r_moment": cubic(t_id)})
+    # the motion's own samples, offset from the ID's (the walk's geometry at 60 Hz)
+    geometry = MuscleGeometry(geo.time, geo.muscles, geo.coordinates, geo.lengths, geo.moment_arms, geo.dependent,
+                              "the walk's geometry")
+    r = solve(GAIT / "subject01.osim", moments=ident, geometry=geometry, model="so", coordinates=["ankle_angle_r"],
+              t0=0.8123, t1=0.9877)
+    s = r.solution
+    np.testing.assert_allclose(s.moments[:, 0], cubic(s.t), rtol=0, atol=1e-9 * np.abs(cubic(s.t)).max())
+
+
+def test_an_input_in_the_output_folder_is_never_overwritten(tmp_path, capsys):
+    """Found trying the command as a new user: the ID file kept in the output folder as ``reserves.sto`` and solved
+    again with ``--force`` was replaced by the reserves (exit 0): the input was lost. Every input named like an
+    output is refused, with or without --force, before any work; in Python `SolveResult.write` refuses to replace
+    the files the result was solved from."""
+    import shutil
+
+    folder = tmp_path / "work"
+    folder.mkdir()
+    moments = folder / "reserves.sto"
+    shutil.copy(GAIT / "subject01_walk_ID.sto", moments)
+    before = moments.read_bytes()
+    args = _args(folder, "--model", "so", "--coordinates", "ankle_angle_r", "--t0", "0.8", "--t1", "1.0", "--force")
+    args[args.index("--moments") + 1] = str(moments)
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert f"output folder '{folder}' would replace input file '{moments}'" in err and err.count("\n") == 1, err
+    assert moments.read_bytes() == before and sorted(p.name for p in folder.iterdir()) == ["reserves.sto"]
+    r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", moments, model="so",
+              coordinates=["ankle_angle_r"], t0=0.8, t1=1.0)
+    with pytest.raises(OutputError, match="would replace input file"):
+        r.write(folder, overwrite=True)
+    assert moments.read_bytes() == before and sorted(p.name for p in folder.iterdir()) == ["reserves.sto"]
+
+
+def test_a_new_output_folder_is_made_as_any_folder_and_a_killed_writers_is_cleared(tmp_path):
+    """Found trying the command as a new user: the folder the solve made was ``drwx------`` (the 0700 of the hidden
+    folder it is written in first), so a colleague or a web server could not read the results, while every file in
+    it was 0644 and every other command's folder follows the umask; and the hidden folder of a write killed with
+    SIGKILL stayed beside it for good. A new folder is written through `cafaxc.files.atomic_folder` (the project's
+    one helper: the umask's mode, a killed writer's folder removed by the next write of the same path)."""
+    import os
+    import tempfile
+
+    r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", model="so",
+              coordinates=["ankle_angle_r"], t0=0.8, t1=1.0)
+    umask = os.umask(0)
+    os.umask(umask)
+    killed = Path(tempfile.mkdtemp(prefix=".out.", suffix=".partial", dir=tmp_path))  # as a SIGKILL leaves it
+    (killed / "excitations.sto").write_text("half")
+    out = r.write(tmp_path / "out")
+    assert out.stat().st_mode & 0o777 == 0o777 & ~umask
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+    assert sorted(p.name for p in out.iterdir()) == sorted(OUTPUT_FILES)
+
+
+def test_a_folder_where_a_file_belongs_and_a_file_where_the_folder_belongs_are_named_so(tmp_path, capsys):
+    """Found trying the command as a new user: ``--kinematics`` naming a folder said the folder 'does not exist', and
+    ``--out`` naming an existing file said '(pass --force to overwrite)', which --force did not change."""
+    (tmp_path / "a_file").write_text("mine")
+    folder = tmp_path / "a_folder"
+    folder.mkdir()
+    (tmp_path / "map.txt").write_text("soleus_r = A\n")
+    so = ["--model", "so", "--coordinates", "ankle_angle_r", "--t0", "0.8", "--t1", "1.0"]
+    cases = [
+        (["--kinematics", str(folder)], f"storage file '{folder}' is a folder, not a file"),
+        (["--moments", str(folder)], f"storage file '{folder}' is a folder, not a file"),
+        (["--osim", str(folder)], f"model file '{folder}' is a folder, not a file"),
+        (["--emg", str(folder), "--emg-map", str(tmp_path / "map.txt")], f"storage file '{folder}' is a folder"),
+        (["--emg", str(tmp_path / "a_file"), "--emg-map", str(folder)], f"EMG map '{folder}' is a folder, not a file"),
+    ]
+    for extra, message in cases:
+        args = _args(tmp_path / "out", *so)
+        for flag in ("--kinematics", "--moments", "--osim"):
+            if flag in extra:
+                i = args.index(flag)
+                del args[i:i + 2]
+        assert main([*args, *extra]) == 2, extra
+        err = capsys.readouterr().err
+        assert message in err and err.count("\n") == 1, err
+        assert not (tmp_path / "out").exists()
+    for force in ((), ("--force",)):
+        assert main(_args(tmp_path / "a_file", *so, *force)) == 2
+        err = capsys.readouterr().err
+        assert f"output folder '{tmp_path / 'a_file'}' is a file; choose a folder" in err, err
+        assert "--force" not in err and err.count("\n") == 1, err
+        assert (tmp_path / "a_file").read_text() == "mine"
+
+
+def test_the_summary_names_its_inputs_so_that_a_script_elsewhere_finds_them(tmp_path, monkeypatch):
+    """Found trying the command as a new user: run from the data folder with relative names, ``summary.json`` held
+    the model as an absolute path but the kinematics and the moments as given ('subject01_walk_IK.mot'), which a
+    script reading the summary from anywhere else could not open."""
+    monkeypatch.chdir(GAIT)
+    out = tmp_path / "so"
+    assert main(["opensim", "solve", "--osim", "subject01.osim", "--kinematics", "subject01_walk_IK.mot", "--moments",
+                 "subject01_walk_ID.sto", "--model", "so", "--coordinates", "ankle_angle_r", "--t0", "0.8", "--t1",
+                 "1.0", "--out", str(out)]) == 0
+    inputs = json.loads((out / "summary.json").read_text())["inputs"]
+    monkeypatch.chdir(tmp_path)
+    for key, name in (("model", "subject01.osim"), ("kinematics", "subject01_walk_IK.mot"),
+                      ("moments", "subject01_walk_ID.sto")):
+        assert Path(inputs[key]).is_absolute() and Path(inputs[key]).samefile(GAIT / name), (key, inputs[key])
+
+
+def test_seconds_mean_the_same_for_static_optimization_and_a_joint_solve():
+    """Found comparing summaries side by side: a joint solve's ``seconds`` was the whole `solve` call (reading the
+    files, the geometry, the warm start, IPOPT) and static optimization's its least squares alone (0.04 s of a
+    0.3 s call), so the two could not be compared. Both are the whole call now."""
+    import time
+
+    for model in ("so", "hill"):
+        clock = time.perf_counter()
+        r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
+                  model=model, coordinates=["ankle_angle_r"], t0=0.8, t1=0.9)
+        call = time.perf_counter() - clock
+        assert 0.9 * call <= r.summary()["seconds"] <= call, (model, r.summary()["seconds"], call)
+
+
+def test_a_motion_of_too_few_samples_is_named_before_opensim(tmp_path, capsys, monkeypatch):
+    """Found trying the command as a new user: a kinematics file of two or three rows ran OpenSim's geometry and then
+    said "'t' must be at least 4 strictly increasing finite sample times (s)", naming neither the file nor the
+    option; one row said the time ranges did not overlap."""
+    import sys
+
+    def geometry_from_opensim(*args, **kwargs):
+        raise AssertionError("OpenSim computed the geometry of a motion the solve cannot use")
+
+    monkeypatch.setattr(sys.modules["cafaxc.opensim.solve"], "geometry_from_opensim", geometry_from_opensim)
+    ik = read_storage(GAIT / "subject01_walk_IK.mot")
+    for n in (1, 3):
+        short = write_storage(tmp_path / f"rows{n}.mot", ik.time[48:48 + n],
+                              {c: ik.column(c)[48:48 + n] for c in ik.labels}, in_degrees=True)
+        args = _args(tmp_path / "out", "--model", "so", "--coordinates", "ankle_angle_r")
+        args[args.index("--kinematics") + 1] = str(short)
+        assert main(args) == 2
+        err = capsys.readouterr().err
+        assert f"kinematics file '{short}' holds {n} sample" in err and "at least 4" in err, err
+        assert err.count("\n") == 1 and not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"osim": None}, "'osim' must be the path of an .osim model file, got None"),  # TypeError from pathlib
+    ({"kinematics": 123}, "'kinematics' must be the path of a .mot/.sto file, got 123"),
+    ({"moments": ["id.sto"]}, "'moments' must be the path of an inverse-dynamics .sto file (or a Storage), got"),
+    ({"cache_dir": GAIT / "subject01.osim" if GAIT else None}, "'cache_dir' must be a folder, got"),  # FileExistsError
+    ({"allow_unphysical": "no"}, "'allow_unphysical' must be True or False, got 'no'"),  # 'no' was True
+], ids=["osim-none", "kinematics-int", "moments-list", "cache-dir-file", "allow-unphysical-str"])
+def test_python_arguments_of_the_wrong_kind_are_one_sentence(change, message):
+    """Found trying the Python API as a new user: a path of the wrong type was a TypeError from pathlib, a cache
+    folder that is a file was errno text, and ``allow_unphysical="no"`` silenced the warnings (a non-empty string is
+    true)."""
+    kwargs = {"osim": GAIT / "subject01.osim", "kinematics": GAIT / "subject01_walk_IK.mot",
+              "moments": GAIT / "subject01_walk_ID.sto", "model": "so", "coordinates": ["ankle_angle_r"], "t0": 0.8,
+              "t1": 1.0, **change}
+    with pytest.raises(ParameterError, match=message.replace("(", r"\(").replace(")", r"\)").replace(".", r"\.")):
+        solve(kwargs.pop("osim"), kwargs.pop("kinematics"), kwargs.pop("moments"), **kwargs)
+
+
+def test_a_kinematics_file_in_radians_read_as_degrees_is_a_warning(tmp_path, capsys):
+    """Found trying the command as a new user: the walk's IK in radians under a header saying inDegrees=yes ran
+    silently on a body that barely moves (the knee's 1.2 rad of flexion read as 1.2°) against the ID moments of the
+    real walk, and static optimization "converged" with 0.00 % reserves. Every rotational coordinate within ±π while
+    one moves by half a unit or more is a warning naming the largest; a motion in degrees is not."""
+    ik = read_storage(GAIT / "subject01_walk_IK.mot")
+    radians = {c: np.radians(ik.column(c)) if c not in ("pelvis_tx", "pelvis_ty") else ik.column(c) for c in ik.labels}
+    wrong = write_storage(tmp_path / "radians_as_degrees.mot", ik.time, radians, in_degrees=True)
+    still = write_storage(tmp_path / "standing.mot", ik.time,  # quiet standing in degrees: every angle within ±0.2°
+                          {c: 0.2 * np.sin(ik.time) if c not in ("pelvis_tx", "pelvis_ty") else ik.column(c)
+                           for c in ik.labels}, in_degrees=True)
+    so = ["--model", "so", "--coordinates", "ankle_angle_r", "--t0", "0.8", "--t1", "1.0"]
+    for motion, warned in ((wrong, True), (GAIT / "subject01_walk_IK.mot", False), (still, False)):
+        args = _args(tmp_path / motion.stem, *so)
+        args[args.index("--kinematics") + 1] = str(motion)
+        assert main(args) == 0
+        lines = [line for line in capsys.readouterr().err.splitlines() if "inDegrees" in line]
+        if warned:
+            assert len(lines) == 1 and lines[0].startswith(f"cafaxc: warning: kinematics file '{wrong}' says "
+                                                           "inDegrees=yes, but every rotational coordinate"), lines
+            assert "'knee_angle_" in lines[0] and "put inDegrees=no" in lines[0], lines
+        else:
+            assert lines == [], lines
+    # a CSV in degrees: refused (read as radians), with advice a CSV can follow (it has no header for inDegrees)
+    csv = write_storage(tmp_path / "walk.csv", ik.time, dict(zip(ik.labels, ik.data.T)))
+    args = _args(tmp_path / "csv", *so)
+    args[args.index("--kinematics") + 1] = str(csv)
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert f"kinematics file '{csv}' has no header (a CSV) (angles in radians)" in err, err
+    assert err.rstrip().endswith("a CSV has no header to say so: convert its angles to radians, or write it as an "
+                                 "OpenSim .mot with inDegrees=yes in its header"), err
+
+
+def test_a_cache_folder_that_cannot_be_written_is_named(tmp_path, capsys, monkeypatch):
+    """Found trying the command as a new user: CAFAXC_CACHE naming a file or an unwritable place was
+    "[Errno 20] Not a directory: '.../opensim'", naming neither the cache nor CAFAXC_CACHE."""
+    (tmp_path / "a_file").write_text("")
+    monkeypatch.setenv("CAFAXC_CACHE", str(tmp_path / "a_file"))
+    ik = read_storage(GAIT / "subject01_walk_IK.mot")  # a motion of its own: its geometry is not cached
+    motion = write_storage(tmp_path / "walk.mot", ik.time, dict(zip(ik.labels, ik.data.T)), in_degrees=True)
+    args = _args(tmp_path / "out", "--model", "so", "--coordinates", "ankle_angle_r", "--t0", "0.8", "--t1", "1.0")
+    args[args.index("--kinematics") + 1] = str(motion)
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"cafaxc: error: the OpenSim cache folder '{tmp_path / 'a_file' / 'opensim'}' "
+                          "(CAFAXC_CACHE) cannot be written: Not a directory; set CAFAXC_CACHE"), err
+    assert err.count("\n") == 1 and not (tmp_path / "out").exists()
+
+
+def test_moment_arm_files_in_any_order_give_the_columns_in_the_models_order(tmp_path):
+    """Found running OpenSim's own MuscleAnalysis (AnalyzeTool) and passing its files as a shell glob sorts them:
+    the reserves' columns came in the files' alphabetical order (ankle_angle_l first), not the model's, so the
+    same solve from OpenSim's geometry and from its MuscleAnalysis files wrote reserves.sto differently."""
+    from cafaxc.opensim import geometry_from_opensim, geometry_from_storage, import_model
+
+    model = import_model(GAIT / "subject01.osim")
+    geo = geometry_from_opensim(model.path, GAIT / "subject01_walk_IK.mot", list(model.muscles), model.coordinates)
+    write_storage(tmp_path / "walk_Length.sto", geo.time, {m: geo.length(m) for m in geo.muscles})
+    files = sorted(write_storage(tmp_path / f"walk_MomentArm_{c}.sto", geo.time,
+                                 {m: geo.moment_arm(m, c) for m in geo.muscles}) for c in geo.coordinates)
+    offline = geometry_from_storage(tmp_path / "walk_Length.sto", files)
+    assert offline.coordinates[0] == "ankle_angle_l"  # the glob's order
+    kwargs = dict(moments=GAIT / "subject01_walk_ID.sto", model="so", t0=0.7, t1=1.0)
+    a = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", **kwargs)
+    b = solve(GAIT / "subject01.osim", geometry=offline, **kwargs)
+    assert b.solution.coordinates == a.solution.coordinates == tuple(c for c in model.coordinates
+                                                                      if c in a.solution.coordinates)
+    assert b.unspanned == a.unspanned
+    np.testing.assert_allclose(b.solution.reserves, a.solution.reserves, atol=1e-9)
+
+
+def test_the_summary_says_the_node_spacing_used_when_dt_does_not_divide_the_window():
+    """Found trying the command as a new user: ``--dt 0.03`` over 0.8-1.0 s solved on nodes 0.2/7 = 0.0286 s apart
+    (the step closest to dt that divides the window), and nothing written said so."""
+    r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", model="so",
+              coordinates=["ankle_angle_r"], t0=0.8, t1=1.0, dt=0.03)
+    summary = r.summary()
+    assert summary["nodes"] == 8 and summary["node_spacing_s"] == pytest.approx(0.2 / 7, rel=1e-12)
+    np.testing.assert_allclose(np.diff(r.solution.t), 0.2 / 7, rtol=1e-9)

@@ -84,6 +84,8 @@ def check_kinematics(kinematics: Storage, coordinates: dict, model_path="model")
                         f"'{model_path}'")
     if not kinematics.in_degrees:
         _refuse_degrees_read_as_radians(kinematics, columns, coordinates)
+    else:
+        _warn_radians_read_as_degrees(kinematics, columns, coordinates)
     for label, name in columns.items():
         coord = coordinates[name]
         values = kinematics.column(label)
@@ -97,6 +99,26 @@ def check_kinematics(kinematics: Storage, coordinates: dict, model_path="model")
                           f"[{v_lo * k:.4g}, {v_hi * k:.4g}] {unit}, outside the model's range "
                           f"[{lo * k:.4g}, {hi * k:.4g}] {unit}", UserWarning, stacklevel=3)
     return columns
+
+
+RADIANS_AS_DEGREES_MOTION = 0.5  # the largest range (file units) that, all angles within ±π, says radians
+
+
+def _warn_radians_read_as_degrees(kinematics: Storage, columns: dict, coordinates: dict):
+    """A warning when a file read as degrees looks like radians: two or more rotational coordinates, every value of
+    each within ±π, one of them moving by `RADIANS_AS_DEGREES_MOTION` or more (the walk's IK in radians under
+    ``inDegrees=yes`` read as a body that barely moves: the knee's 1.2 rad of flexion as 1.2°, solved against the ID
+    moments of the real walk without a word). A warning, not an error: a still posture in degrees can look so."""
+    ranges = {name: (float(kinematics.column(label).min()), float(kinematics.column(label).max()))
+              for label, name in columns.items() if coordinates[name].rotational}
+    if len(ranges) < 2 or any(max(abs(lo), abs(hi)) > math.pi for lo, hi in ranges.values()):
+        return
+    name, (lo, hi) = max(ranges.items(), key=lambda kv: kv[1][1] - kv[1][0])
+    if hi - lo >= RADIANS_AS_DEGREES_MOTION:
+        warnings.warn(f"kinematics file '{kinematics.path}' says inDegrees=yes, but every rotational coordinate lies "
+                      f"within ±π: the one moving most, '{name}', moves over [{lo:.4g}, {hi:.4g}], {hi - lo:.3g}° read "
+                      "as degrees; if its angles are in radians, put inDegrees=no in its header", UserWarning,
+                      stacklevel=4)
 
 
 def _refuse_degrees_read_as_radians(kinematics: Storage, columns: dict, coordinates: dict):
@@ -125,10 +147,13 @@ def _refuse_degrees_read_as_radians(kinematics: Storage, columns: dict, coordina
     if len(suspects) >= 2 or (suspects and len(suspects) == rotational):
         name, v_lo, v_hi, lo, hi = suspects[0]
         more = f" (and {len(suspects) - 1} more)" if len(suspects) > 1 else ""
-        raise DataError(f"kinematics file '{kinematics.path}' has {flag} (angles in radians), but coordinate "
-                        f"'{name}'{more} moves over [{v_lo:.4g}, {v_hi:.4g}] rad, more than a turn and outside the "
-                        f"model's range [{lo:.4g}, {hi:.4g}] rad, and inside it read as degrees; if its angles "
-                        "are in degrees, put inDegrees=yes in its header")
+        csv = kinematics.path.lower().endswith(".csv")  # a CSV has no header to say so
+        advice = ("a CSV has no header to say so: convert its angles to radians, or write it as an OpenSim .mot "
+                  "with inDegrees=yes in its header" if csv else "put inDegrees=yes in its header")
+        raise DataError(f"kinematics file '{kinematics.path}' has {'no header (a CSV)' if csv else flag} (angles in "
+                        f"radians), but coordinate '{name}'{more} moves over [{v_lo:.4g}, {v_hi:.4g}] rad, more than a "
+                        f"turn and outside the model's range [{lo:.4g}, {hi:.4g}] rad, and inside it read as degrees; "
+                        f"if its angles are in degrees, {advice}")
 
 
 def lengths_from_storage(source, muscles=None) -> MuscleLengths:
@@ -239,7 +264,14 @@ def child_result(prefix, model_path, kinematics_path, muscles, columns, extra=No
     if target.is_file() and not _readable_npz(target):  # damaged (a copy cut short, a full disk): computed again
         target.unlink()
     if not target.is_file():
-        folder.mkdir(parents=True, exist_ok=True)
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            tempfile.TemporaryDirectory(dir=folder).cleanup()  # writable: a probe, before OpenSim starts
+        except OSError as exc:
+            source = "cache_dir" if cache_dir is not None else ("CAFAXC_CACHE" if os.environ.get("CAFAXC_CACHE")
+                                                                else "the default cache")
+            raise DataError(f"the OpenSim cache folder '{folder}' ({source}) cannot be written: "
+                            f"{exc.strerror or exc}; set CAFAXC_CACHE to a folder you can write") from None
         with tempfile.TemporaryDirectory(dir=folder) as tmp:
             request = Path(tmp) / "request.json"
             out = Path(tmp) / "result.npz"

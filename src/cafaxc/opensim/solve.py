@@ -27,7 +27,7 @@ import numpy as np
 
 from .rest_fibre import below_overlap, check_paths
 from ..analysis.delays import MAX_LAG, excitation_force_delay, varies
-from ..data import DataError
+from ..data import DataError, check_input_file
 from ..files import OutputError
 from ..parameters import ParameterError
 from ..validation import is_number, to_float
@@ -141,14 +141,16 @@ class SolveResult:
         return frame
 
     def summary(self) -> dict:
-        """What ``summary.json`` holds: convergence, IPOPT status, seconds, reserves per coordinate (RMS, N·m, and as
-        a fraction of the ID moment's RMS), delays per muscle, the coordinates not balanced."""
+        """What ``summary.json`` holds: convergence, IPOPT status, seconds (wall time of the whole `solve` call:
+        reading, geometry, warm start and solve, for every model), reserves per coordinate (RMS, N·m, and as a
+        fraction of the ID moment's RMS), delays per muscle, the coordinates not balanced."""
         s = self.solution
         delays = s.delays()
         return {
             "converged": self.converged, "status": s.status, "iterations": s.iterations, "seconds": s.seconds,
             "model": s.model, "muscles": list(s.muscles), "coordinates": list(s.coordinates),
             "t0": float(s.t[0]), "t1": float(s.t[-1]), "nodes": int(s.t.size),
+            "node_spacing_s": float((s.t[-1] - s.t[0]) / (s.t.size - 1)),  # dt made to divide the window
             "reserve_rms": s.reserve_rms(), "reserve_fraction_of_moment_rms": s.reserve_fraction(),
             "moment_rms": {c: float(np.sqrt(np.mean(s.moments[:, j] ** 2))) for j, c in enumerate(s.coordinates)},
             "delays": {m: {"xcorr_lag_s": _finite(d.lag), "xcorr_correlation": _finite(d.correlation),
@@ -178,37 +180,38 @@ class SolveResult:
                                          f"muscles, {s.t[0]:.4g}–{s.t[-1]:.4g} s ("
                                          + ("converged" if s.converged else f"NOT converged: {s.status}") + ")")
 
+    def input_files(self) -> tuple:
+        """The files the result was solved from (model, kinematics, moments, external loads), those that exist."""
+        names = (self.model_path, self.kinematics_path, self.moments_path, self.external_loads_path)
+        return tuple(n for n in names if n and Path(n).is_file())
+
     def write(self, folder, overwrite=False) -> Path:
         """Write `OUTPUT_FILES` into ``folder`` (``report.png``: `figure`); refused before anything is written if one
         exists and not ``overwrite``. Every file is first written into a hidden folder beside them
         (``.cafaxc-partial-*``, removed after), so that a write stopped midway (Ctrl-C, a full disk) leaves a new
         folder absent and an existing one as it was. A new folder then appears whole (one rename); into an existing
         one, with ``overwrite``, the previous outputs are removed (the summary first) and the new ones moved in with
-        ``summary.json`` last, so that no folder holds the summary of one solve beside the files of another."""
+        ``summary.json`` last, so that no folder holds the summary of one solve beside the files of another. An input
+        of the solve (`input_files`) is never replaced."""
         import shutil
 
-        from ..files import atomic_open, atomic_write
+        from ..files import atomic_folder
 
         folder = Path(folder)
-        check_outputs(folder, overwrite)
+        check_outputs(folder, overwrite, self.input_files())
         figure = self.figure()  # before anything is written
         existed = folder.is_dir()
         try:
             (folder if existed else folder.absolute().parent).mkdir(parents=True, exist_ok=True)
-            work = Path(tempfile.mkdtemp(prefix=".cafaxc-partial-", dir=folder if existed else folder.absolute().parent))
-        except OSError as exc:
-            raise OutputError(f"output folder '{folder}' cannot be made: {exc.strerror}") from None
-        try:
-            for quantity, name in (("excitation", "excitations.sto"), ("reserve", "reserves.sto"),
-                                   ("activation", "activations.sto"), ("tendon_force", "tendon_forces.sto"),
-                                   ("state", "states.sto")):
-                self.to_storage(work / name, quantity)
-            with atomic_open(work / "report.png", "wb") as fh:
-                figure.savefig(fh, format="png", dpi=150)
-            atomic_write(work / "summary.json", json.dumps(self.summary(), indent=2) + "\n")
-            if not existed:
-                os.rename(work, folder)  # the whole folder at once
+            if not existed:  # the whole folder at once, with the umask's mode (mkdtemp's is 0700)
+                with atomic_folder(folder.absolute()) as work:
+                    self._write_files(Path(work), figure)
                 return folder
+            work = Path(tempfile.mkdtemp(prefix=".cafaxc-partial-", dir=folder))
+        except OSError as exc:
+            raise OutputError(f"output folder '{folder}' cannot be made: {exc.strerror or exc}") from None
+        try:
+            self._write_files(work, figure)
             for name in ("summary.json", *OUTPUT_FILES):  # the summary first: it says the folder is complete
                 (folder / name).unlink(missing_ok=True)
             for name in (*(n for n in OUTPUT_FILES if n != "summary.json"), "summary.json"):
@@ -219,20 +222,41 @@ class SolveResult:
             raise
         return folder
 
+    def _write_files(self, work, figure):
+        """`OUTPUT_FILES` into the (hidden, new) folder ``work``."""
+        from ..files import atomic_open, atomic_write
+
+        for quantity, name in (("excitation", "excitations.sto"), ("reserve", "reserves.sto"),
+                               ("activation", "activations.sto"), ("tendon_force", "tendon_forces.sto"),
+                               ("state", "states.sto")):
+            self.to_storage(work / name, quantity)
+        with atomic_open(work / "report.png", "wb") as fh:
+            figure.savefig(fh, format="png", dpi=150)
+        atomic_write(work / "summary.json", json.dumps(self.summary(), indent=2) + "\n")
+
+
+def _absolute(name) -> str:
+    """``name`` as an absolute path when it names a file (the summary's inputs, read by scripts run anywhere), else
+    as it is (a label such as "OpenSim inverse dynamics of ...", or None)."""
+    return str(Path(name).absolute()) if name and Path(name).is_file() else str(name)
+
 
 def _finite(v):
     return float(v) if math.isfinite(v) else None
 
 
-def check_outputs(folder, overwrite):
+def check_outputs(folder, overwrite, inputs=()):
     """One sentence, before any work, if ``folder`` cannot be written (it, or the nearest folder above it that exists,
-    is a file, not writable, or refuses a new entry: an empty folder is made there and removed) or already holds one
-    of `OUTPUT_FILES` (and not ``overwrite``). A missing folder is made by `SolveResult.write`."""
+    is a file, not writable, or refuses a new entry: an empty folder is made there and removed), if one of
+    `OUTPUT_FILES` there is one of the ``inputs`` (never replaced, not even with ``overwrite``) or if it already
+    holds one of them (and not ``overwrite``). A missing folder is made by `SolveResult.write`."""
+    from ..files import same_path
+
     if str(folder) == "-":  # standard output for the commands that write one file
         raise OutputError("output folder '-': the solve writes a folder of files, not standard output; name a folder")
     folder = Path(folder)
-    if folder.exists() and not folder.is_dir():
-        raise FileExistsError(f"output folder '{folder}' is a file; choose a folder")
+    if folder.exists() and not folder.is_dir():  # not FileExistsError: --force would not change it
+        raise OutputError(f"output folder '{folder}' is a file; choose a folder")
     above = folder.absolute()
     while not above.exists():
         above = above.parent
@@ -246,6 +270,11 @@ def check_outputs(folder, overwrite):
         raise OutputError(f"output folder '{folder}' cannot be written: nothing can be created in '{above}' "
                           f"({exc.strerror})") from None
     existing = [n for n in OUTPUT_FILES if (folder / n).exists()]
+    for name in existing:
+        for source in inputs:
+            if source is not None and Path(source).is_file() and same_path(folder / name, source):
+                raise OutputError(f"output folder '{folder}' would replace input file '{source}' (its {name}); "
+                                  "choose another output folder or move the input")
     if existing and not overwrite:
         raise FileExistsError(f"output folder '{folder}' already holds '{existing[0]}'; choose another folder or "
                               "allow overwriting")
@@ -254,9 +283,7 @@ def check_outputs(folder, overwrite):
 def read_emg_map(path) -> dict:
     """muscle -> EMG column from a map file: one ``muscle = column`` (or ``muscle,column``, ``muscle column``) a line;
     ``#`` starts a comment."""
-    path = Path(path)
-    if not path.is_file():
-        raise DataError(f"EMG map '{path}' does not exist")
+    path = check_input_file(path, "EMG map")
     out = {}
     for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1):
         text = line.split("#", 1)[0].strip()
@@ -316,6 +343,25 @@ def _emg_envelopes(table, mapping, emg_path, emg_map, muscles, t0, t1):
         except DataError as exc:
             raise DataError(f"EMG file '{emg_path}', column '{c}' (muscle '{m}'): {exc}") from None
     return envelopes, mapping
+
+
+INPUT_KINDS = {"osim": "an .osim model file", "kinematics": "a .mot/.sto file",
+               "moments": "an inverse-dynamics .sto file (or a Storage)", "external_loads": "an ExternalLoads .xml file",
+               "emg": "an EMG .sto file", "emg_map": "an EMG map file"}
+
+
+def _check_inputs(allow_unphysical, cache_dir, **paths):
+    """One sentence for an input that is not a path (None where it may be left out; the moments may be a `Storage`
+    in memory), a cache folder that is a file, and an ``allow_unphysical`` that is not a bool (``"no"`` is true)."""
+    for name, value in paths.items():
+        if value is None and name != "osim" or isinstance(value, (str, os.PathLike)) or \
+                name == "moments" and isinstance(value, Storage):
+            continue
+        raise ParameterError(f"'{name}' must be the path of {INPUT_KINDS[name]}, got {value!r}")
+    if cache_dir is not None and (not isinstance(cache_dir, (str, os.PathLike)) or Path(cache_dir).is_file()):
+        raise ParameterError(f"'cache_dir' must be a folder, got {cache_dir!r}")
+    if not isinstance(allow_unphysical, (bool, np.bool_)):
+        raise ParameterError(f"'allow_unphysical' must be True or False, got {allow_unphysical!r}")
 
 
 def _name_list(names, what):
@@ -464,6 +510,27 @@ def _check_model_options(model, cost, state_floors, formulation, initial_activat
                              f"model '{model}' has none: leave it out")
 
 
+def _moments_at(times, id_time, id_moments):
+    """The inverse-dynamics moments (n, C) at ``times`` (s, the motion's samples): the not-a-knot cubic spline
+    through the file's own samples, as the solve interpolates every other input, held constant outside them (a
+    linear resampling onto a motion sampled apart from the moments balanced a polyline: up to 8 % of the right
+    hip's RMS with CMC's kinematics beside the 60 Hz ID file)."""
+    from scipy.interpolate import CubicSpline
+
+    inside = np.clip(np.asarray(times, float), id_time[0], id_time[-1])
+    if id_time.size < 4:  # too few samples for the not-a-knot spline: linear
+        return np.column_stack([np.interp(inside, id_time, column) for column in id_moments.T])
+    return CubicSpline(id_time, id_moments, axis=0)(inside)
+
+
+def _check_samples(times, label):
+    """One sentence when a motion has fewer than the 4 samples its not-a-knot splines (paths, moment arms) need."""
+    if times.size < 4:
+        raise DataError(f"{label} holds {times.size} sample{'s' * (times.size != 1)} ({times[0]:.6g}–{times[-1]:.6g} "
+                        "s); the solve needs at least 4, since the paths and moment arms are cubic splines through "
+                        "them")
+
+
 def _check_nodes(lo, hi, dt):
     """One sentence when the node spacing does not fit the window ``lo``–``hi`` (s): longer than it, or so short
     that the nodes exceed `MAX_NODES` (``dt`` = 1e-6 s over the walk ran static optimization for 2.5 million nodes)."""
@@ -504,8 +571,12 @@ def _select(geometry, model_coordinates, muscles_given, coordinates):
                                  + (f"add one it spans ({', '.join(own)}) or leave it out" if own else
                                     "it spans no coordinate of the motion: leave it out"))
     spanned_by_chosen = {c for c, ms in spans.items() if any(m in ms for m in chosen)}
-    unspanned = tuple(c for c in spans if c not in spanned_by_chosen)
-    left_out = tuple(c for c in spans if c in spanned_by_chosen and c not in balanced)
+    order = {c: k for k, c in enumerate(model_coordinates)}  # the model's order, whatever the geometry's files'
+    listed = sorted(spans, key=lambda c: order.get(c, len(order)))
+    if coordinates is None:
+        balanced = [c for c in listed if c in balanced]
+    unspanned = tuple(c for c in listed if c not in spanned_by_chosen)
+    left_out = tuple(c for c in listed if c in spanned_by_chosen and c not in balanced)
     return chosen, balanced, unspanned, left_out
 
 
@@ -602,6 +673,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     if external_loads is None and id_lowpass != DEFAULT_LOWPASS_HZ:
         raise ParameterError(f"'id_lowpass' = {id_lowpass!r} filters the coordinates of OpenSim's inverse dynamics "
                              "(external_loads=...); the moments given are used as they are: leave it out")
+    _check_inputs(osim=osim, kinematics=kinematics, moments=moments, external_loads=external_loads, emg=emg,
+                  emg_map=emg_map, cache_dir=cache_dir, allow_unphysical=allow_unphysical)
     muscles, coordinates = _name_list(muscles, "muscles"), _name_list(coordinates, "coordinates")
     _check_arguments(muscles, coordinates, t0, t1, dt, MAX_ITERATIONS if max_iterations is None else max_iterations,
                      reserve_weight, TOLERANCE if tolerance is None else tolerance, cost, ipopt_options)
@@ -623,6 +696,10 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
             raise ParameterError(f"muscle '{unknown[0]}' is not a supported muscle of model '{everything.path}'")
     emg_read = _read_emg(emg, emg_map, everything.muscles) if emg is not None else None
     kin = read_storage(kinematics) if kinematics is not None else None
+    if kin is not None:
+        _check_samples(kin.time, f"kinematics file '{kin.path}'")
+    if geometry is not None:
+        _check_samples(geometry.time, f"the geometry from {geometry.source}")
     kin_pieces = [(f"kinematics file '{kin.path}'", kin.time)] if kin is not None else []
     if external_loads is not None:  # checked (loads file, its data, bodies, times) before any OpenSim work
         _check_nodes(*_window(kin_pieces, t0, t1), dt)  # the window in the motion, before OpenSim's inverse dynamics
@@ -650,6 +727,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     if foreign:
         raise DataError(f"the geometry from {geometry.source} has muscle '{foreign[0]}', which is not a supported "
                         f"muscle of model '{everything.path}'")
+    coupled = set(geometry.dependent) | set(everything.dependent)  # MuscleAnalysis files do not say which
+    geometry = dataclasses.replace(geometry, dependent=tuple(c for c in geometry.coordinates if c in coupled))
     chosen, balanced, unspanned, left_out = _select(geometry, everything.coordinates, muscles, coordinates)
     if model == "opensim":
         without = [m for m in chosen if m not in everything.native]
@@ -681,7 +760,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     problem = redundancy.JointProblem(
         geometry.time, tuple(chosen), tuple(everything.muscles[m] for m in chosen), geometry.lengths[:, rows],
         geometry.moment_arms[:, rows][:, :, cols], tuple(balanced),
-        np.column_stack([np.interp(geometry.time, id_time, id_moments[:, j]) for j in range(len(balanced))]))
+        _moments_at(geometry.time, id_time, id_moments))
     envelopes, mapping = _emg_envelopes(*emg_read, emg, emg_map, chosen, lo, hi) if emg is not None else ({}, {})
     weight = redundancy.RESERVE_WEIGHT if reserve_weight is None else reserve_weight
     start, floors = MOTION_DEFAULTS.get(model, ("steady", False))
@@ -699,7 +778,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                                            max_iterations=max_iterations, ipopt_options=ipopt_options, verbose=verbose,
                                            state_floors=state_floors, formulation=formulation,
                                            initial_activation=initial_activation, closure=closure)
-        solution.seconds = time.perf_counter() - clock
+    solution.seconds = time.perf_counter() - clock  # the whole call, for every model (summary.json's "seconds")
     report = {}
     for m, (et, ev) in envelopes.items():
         k = chosen.index(m)
@@ -710,7 +789,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         report[m] = {"column": mapping[m], "scale": solution.emg_scale.get(m),
                      "correlation": float(np.corrcoef(env, u)[0, 1]) if defined else None,
                      "lag_s": _finite(delay.lag) if defined else None, "lag_reason": delay.lag_reason or None}
-    return SolveResult(solution, everything.path, str(kinematics), moments_label, unspanned, left_out,
-                       geometry.dependent, report, {m: np.interp(solution.t, *envelopes[m]) for m in envelopes},
-                       "" if external_loads is None else str(external_loads),
+    return SolveResult(solution, _absolute(everything.path), _absolute(kinematics), _absolute(moments_label), unspanned,
+                       left_out, geometry.dependent, report,
+                       {m: np.interp(solution.t, *envelopes[m]) for m in envelopes},
+                       "" if external_loads is None else _absolute(external_loads),
                        {c: "N" if moment_column(moments, c).endswith("_force") else "N·m" for c in balanced})
