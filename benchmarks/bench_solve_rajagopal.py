@@ -156,6 +156,8 @@ def main():
                     "muscle's own Millard class), degroote (DeGroote, rigid tendon: what MocoInverse solves)")
     ap.add_argument("--state-floors", action=argparse.BooleanOptionalAction, default=None,
                     help="cafaxc/dm: Q0, Q2 >= 0 at the nodes (default: the model's, solve.MOTION_DEFAULTS)")
+    ap.add_argument("--slack-rounding", action="store_true",
+                    help="cafaxc/dm: each compliant tendon's kink at slack rounded (solve's slack_rounding; default off)")
     ap.add_argument("--closure", action=argparse.BooleanOptionalAction, default=None,
                     help="cafaxc/dm: the cross-bridge moments' variance bounded where the DM closure is defined (default: on)")
     ap.add_argument("--initial-activation", choices=("steady", "free"), default=None,
@@ -224,7 +226,7 @@ def main():
             if dropped and not args.keep_all:
                 row["muscles"] = [m for m in first.solution.muscles if m not in dropped]
             options.update(state_floors=args.state_floors, initial_activation=args.initial_activation,
-                           closure=args.closure)
+                           closure=args.closure, slack_rounding=args.slack_rounding)
         clock, cpu = time.perf_counter(), time.process_time()
         if model != "so":  # static optimization has no IPOPT (its options refused)
             options.update(ipopt_options=ipopt, max_iterations=args.max_iterations)

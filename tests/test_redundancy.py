@@ -122,6 +122,8 @@ def test_bad_inputs_are_one_sentence():
         JointProblem(T, ("a",), (QUAD,), np.full((T.size, 1), 0.3), np.zeros((T.size, 1, 1)), ("k",), np.zeros(T.size))
     with pytest.raises(ParameterError, match="no moment-form right-hand side"):
         solve_joints(problem, "huxley")
+    with pytest.raises(ParameterError, match="'slack_rounding' must be True or False, got 'yes'"):
+        solve_joints(problem, slack_rounding="yes")
 
 
 def test_emg_tracking_fits_the_scale_of_an_envelope_proportional_to_the_optimum():

@@ -812,7 +812,7 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
                  smoothing=SMOOTHING, emg=None, emg_weight=EMG_WEIGHT, guess=None, tolerance=1e-6, max_iterations=1000,
                  options=None, ipopt_options=None, verbose=False, settings=DEFAULT_SETTINGS,
                  state_floors=False, formulation=None, initial_activation="steady",
-                 construction="expanded", closure=None) -> JointSolution:
+                 construction="expanded", closure=None, slack_rounding=False) -> JointSolution:
     """Excitations of every muscle of ``problem`` solved jointly with the muscles' full dynamics (direct collocation).
 
     Every muscle's model (`dynamics_of`: for CaFaXC calcium, facilitation, cross-bridge moments, contraction against
@@ -870,6 +870,12 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         normalised fibre velocity is a variable at every node and mid-point and the contraction's residual a
         constraint (De Groote et al. 2016); ``"explicit"``: the fibre velocity of the model's right-hand side.
         Both collocate the same equations: at a solution the velocities agree.
+    slack_rounding : bool
+        The implicit form with each compliant CaFaXC/DM tendon's kink at slack rounded (`dynamics_of`'s
+        ``dm_slack_rounding``: the Hill-type models' strain width, `HILL_ROUNDING`). Off by default: on the
+        Gait10dof18musc cycle it stopped at 2000 iterations unconverged where the exact kink converges (1430); on the
+        Rajagopal hip group it lowers the largest reserve of the unconverged last iterate from 6.9 % to 0.73 %
+        (docs/guide/opensim.md, "Where the hip group stalled").
     construction : {"expanded", "mapped", "compiled"}
         How the derivatives are built (`CONSTRUCTIONS`): the same problem and optimum; "mapped" sets up ~3× faster,
         IPOPT's path may differ; "compiled" is "mapped" with the Hessian compiled by gcc (cached on disk: the same
@@ -890,8 +896,12 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         raise ParameterError(f"'reserve_weight' must be a positive number, got {reserve_weight!r}")
     settings = check_settings(settings)
     clock = time.perf_counter()
-    # the implicit form rounds a compliant DM-type tendon's kink at slack, the explicit form keeps it exact
-    dynamics = muscle_dynamics(problem, model, options, settings, dm_slack_rounding=formulation != "explicit")
+    if not isinstance(slack_rounding, (bool, np.bool_)):
+        raise ParameterError(f"'slack_rounding' must be True or False, got {slack_rounding!r}")
+    # with slack_rounding, the implicit form rounds a compliant DM-type tendon's kink at slack; the explicit form
+    # keeps it exact
+    dynamics = muscle_dynamics(problem, model, options, settings,
+                               dm_slack_rounding=bool(slack_rounding) and formulation != "explicit")
     dyn = dynamics[0]
     moments_model = "Q1" in dyn.state_names
     if closure is None:

@@ -585,7 +585,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
           base="human-quadriceps", tendons="file", cache_dir=None, max_iterations=None, tolerance=None,
           verbose=False,
           native=None, ipopt_options=None, state_floors=None, formulation=None,
-          initial_activation=None, id_lowpass=DEFAULT_LOWPASS_HZ, allow_unphysical=False, closure=None) -> SolveResult:
+          initial_activation=None, id_lowpass=DEFAULT_LOWPASS_HZ, allow_unphysical=False, closure=None,
+          slack_rounding=False) -> SolveResult:
     """The excitations of an OpenSim model's muscles for a motion, solved jointly at the joints.
 
     Parameters
@@ -649,6 +650,9 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     closure : bool, optional
         As in `cafaxc.control.redundancy.solve_joints`: the cross-bridge moments kept where the DM closure is
         defined (variance ≥ `redundancy.CLOSURE_VARIANCE`). Default: on for CaFaXC and DM.
+    slack_rounding : bool
+        As in `cafaxc.control.redundancy.solve_joints`: each compliant CaFaXC/DM tendon's kink at slack rounded
+        in the implicit form (default off).
     id_lowpass : float or None
         Low-pass cut-off (Hz) of the coordinates in OpenSim's inverse dynamics (with ``external_loads`` only); the
         default 6 Hz is that of the example's ``walk_Setup_ID.xml``.
@@ -777,7 +781,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                                            emg=envelopes or None, guess=guess, tolerance=tolerance,
                                            max_iterations=max_iterations, ipopt_options=ipopt_options, verbose=verbose,
                                            state_floors=state_floors, formulation=formulation,
-                                           initial_activation=initial_activation, closure=closure)
+                                           initial_activation=initial_activation, closure=closure,
+                                           slack_rounding=slack_rounding)
     solution.seconds = time.perf_counter() - clock  # the whole call, for every model (summary.json's "seconds")
     report = {}
     for m, (et, ev) in envelopes.items():
