@@ -51,8 +51,8 @@ hip's three coordinates (``--models cafaxc --dt 0.04 --coordinates hip_flexion_r
 6.35 %); file 800, 151 s, not converged (piri_r 0.29 and glmin3_r 0.13, both compliant, iliacus_r 0.022; reserve
 6.87 %, balance 0.31); rigid 800, 133 s, not converged (tfl_r's defects 0.019 at 0.70 s, every other muscle below
 7.2e-4, balance 3.8e-8, reserve 1.68 %). docs/guide/opensim.md has the table. Those stalls sat at the compliant
-``piri_r`` and ``glmin3_r`` with their tendons at slack in late stance; the implicit form now rounds a compliant
-DM-type tendon's kink at slack (docs/guide/opensim.md, "Where the hip group stalled").
+``piri_r`` and ``glmin3_r`` with their tendons at slack in late stance; ``--slack-rounding`` rounds a compliant
+DM-type tendon's kink at slack in the implicit form (docs/guide/opensim.md, "Where the hip group stalled").
 
 The closure's bounds (``--closure``, the default; `cafaxc.control.redundancy.closure_bounds`), measured 24 Dec late
 morning on a busy machine (CPU s), every tendon compliant (before ``--tendons``; now ``--tendons compliant``): the ankle group (``--coordinates ankle_angle_r,subtalar_angle_r --dt 0.04

@@ -26,7 +26,7 @@ def _state(model, strain):
 @pytest.mark.parametrize("model", ["cafaxc", "dm"])
 @pytest.mark.parametrize("strain", [0.03, 1e-4, 0.0, -2e-3])
 def test_the_fibre_velocity_is_the_models_and_the_tendon_force_the_curve_at_the_rounded_strain(model, strain):
-    dyn, exact = dynamics_of(model), dynamics_of(model, hill_rounding=(0.0, 0.0))
+    dyn, exact = dynamics_of(model, dm_slack_rounding=True), dynamics_of(model, hill_rounding=(0.0, 0.0))
     x, p = _state(model, strain), dyn.pack(QUAD)
     # the right-hand side and the implicit form's residual are the model's own, taut or slack
     np.testing.assert_array_equal(np.array(dyn.rhs(x, U, L_MT, V_MT, p)), np.array(exact.rhs(x, U, L_MT, V_MT, p)))
@@ -51,9 +51,9 @@ def test_the_fibre_velocity_is_the_models_and_the_tendon_force_the_curve_at_the_
 
 
 def test_the_explicit_form_keeps_the_exact_tendon():
-    # `solve_joints` rounds the slack kink for the implicit form only (dm_slack_rounding): the explicit form's
+    # `solve_joints(..., slack_rounding=True)` rounds the slack kink for the implicit form only: the explicit form's
     # tendon force is the model's, 0 on a slack tendon
     exact = dynamics_of("cafaxc", dm_slack_rounding=False)
     x, p = _state("cafaxc", -2e-3), exact.pack(QUAD)
     assert float(exact.tendon_force(x, L_MT, V_MT, p)) == 0.0
-    assert float(dynamics_of("cafaxc").tendon_force(x, L_MT, V_MT, p)) > 0.0
+    assert float(dynamics_of("cafaxc", dm_slack_rounding=True).tendon_force(x, L_MT, V_MT, p)) > 0.0

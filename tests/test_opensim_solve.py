@@ -971,7 +971,8 @@ def test_a_motion_of_too_few_samples_is_named_before_opensim(tmp_path, capsys, m
     ({"moments": ["id.sto"]}, "'moments' must be the path of an inverse-dynamics .sto file (or a Storage), got"),
     ({"cache_dir": GAIT / "subject01.osim" if GAIT else None}, "'cache_dir' must be a folder, got"),  # FileExistsError
     ({"allow_unphysical": "no"}, "'allow_unphysical' must be True or False, got 'no'"),  # 'no' was True
-], ids=["osim-none", "kinematics-int", "moments-list", "cache-dir-file", "allow-unphysical-str"])
+    ({"slack_rounding": "no"}, "'slack_rounding' must be True or False, got 'no'"),
+], ids=["osim-none", "kinematics-int", "moments-list", "cache-dir-file", "allow-unphysical-str", "slack-rounding-str"])
 def test_python_arguments_of_the_wrong_kind_are_one_sentence(change, message):
     """Found trying the Python API as a new user: a path of the wrong type was a TypeError from pathlib, a cache
     folder that is a file was errno text, and ``allow_unphysical="no"`` silenced the warnings (a non-empty string is

@@ -12,8 +12,8 @@ its implicit form by default (`MuscleDynamics.given_velocity`): the DM-type (CaF
 compatibility a residual, the Hill-type (``hill``, ``cafac``) with the force equilibrium F_CE = a F_max y(ṽ_M) a
 residual (`cafaxc.models.stages.hill_contraction_rounded`: no division by the activation; the force–velocity
 kink at isometric blended over the smooth switch width, and the two kinks at zero force, the tendon's at slack and
-the CE force's clamp, rounded: `HILL_ROUNDING`, collocation-side approximations; a compliant DM-type tendon's kink
-at slack rounded the same way). Round trips and the isometric
+the CE force's clamp, rounded: `HILL_ROUNDING`, collocation-side approximations; with ``slack_rounding``, a
+compliant DM-type tendon's kink at slack rounded the same way). Round trips and the isometric
 pulse converge for all four, and so does the 18-muscle gait cycle with the Hill model. A muscle on a rigid tendon
 (`MuscleParameters.rigid_tendon`, OpenSim's ``ignore_tendon_compliance``) has its fibre on the path's geometry
 (`dynamics_of` with ``rigid_tendon=True``: one dynamics object per model and kind of tendon, mapped apart).
@@ -129,8 +129,9 @@ HILL_DRIVE_FLOOR = 0.5
 # right-leg swing converged or not with the BLAS thread count). Measured on the gait cycle (dt 0.02 s): the exact
 # kinks kept both barrier updates at 1000 iterations (the late-swing knee extensors shortening at their zero-load
 # speed with the tendon at or below slack); rounded, the 18 muscles converge (docs/guide/opensim.md). The slack
-# width also rounds a compliant DM-type tendon (CaFaXC, DM: `dynamics_of`): exact, the Rajagopal hip group's IPOPT
-# iterates stalled on piri_r and glmin3_r with their tendons at slack in late stance (docs/guide/opensim.md)
+# width can also round a compliant DM-type tendon (CaFaXC, DM: `solve_joints(..., slack_rounding=True)`): exact, the
+# Rajagopal hip group's IPOPT iterates stalled on piri_r and glmin3_r with their tendons at slack in late stance
+# (docs/guide/opensim.md)
 HILL_ROUNDING = (1e-4, 1e-4)
 
 
@@ -509,7 +510,7 @@ class MuscleDynamics:
 
 
 def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HILL_ROUNDING,
-                rigid_tendon=False, dm_slack_rounding=True) -> MuscleDynamics:
+                rigid_tendon=False, dm_slack_rounding=False) -> MuscleDynamics:
     """`MuscleDynamics` of a `cafaxc.models.Model` (or its name) with the project's one set of equations.
 
     The right-hand side and the tendon force are the model's own (`Model.rhs`, `Model.forces`), traced on CasADi
@@ -522,7 +523,7 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
     force equilibrium), its two kinks at zero force rounded: ``hill_rounding`` = (tendon slack width in strain, CE
     clamp width in F_max), `HILL_ROUNDING` by default, (0, 0) the exact kinks
     (`cafaxc.models.stages.hill_contraction_rounded`). The simulation engines never round them. With
-    ``dm_slack_rounding`` (`solve_joints` sets it for the implicit form) a compliant DM-type tendon (CaFaXC, DM) has
+    ``dm_slack_rounding`` (`solve_joints` sets it for the implicit form with ``slack_rounding=True``) a compliant DM-type tendon (CaFaXC, DM) has
     its force's kink at slack rounded the same way (the first width; `se_force_rounded` in the tendon force and the
     start's equilibrium); its fibre velocity, the force-rate compatibility, is the model's own either way (with the
     toe's slope as the slack tendon's stiffness, §16 B3).
@@ -689,7 +690,7 @@ def class_dynamics(params, settings=DEFAULT_SETTINGS, switch_width=SWITCH_WIDTH,
                           excitation_floor=u_floor)
 
 
-def muscle_dynamics(problem, model, options=None, settings=DEFAULT_SETTINGS, dm_slack_rounding=True):
+def muscle_dynamics(problem, model, options=None, settings=DEFAULT_SETTINGS, dm_slack_rounding=False):
     """One `MuscleDynamics` per muscle of ``problem``: ``model`` a model (name, `Model` or `MuscleDynamics`) for
     all, a sequence of them (one per muscle), or ``"opensim"``: each muscle with its own OpenSim class
     (`class_dynamics` of its parameter set). Muscles of one model and one kind of tendon (``rigid_tendon``) share

@@ -28,7 +28,7 @@ import numpy as np
 from .rest_fibre import below_overlap, check_paths
 from ..analysis.delays import MAX_LAG, excitation_force_delay, varies
 from ..data import DataError, check_input_file
-from ..files import OutputError
+from ..files import OutputError, same_path
 from ..parameters import ParameterError
 from ..validation import is_number, to_float
 from .geometry import SPAN_THRESHOLD, geometry_from_opensim, moment_column, read_moments
@@ -250,8 +250,6 @@ def check_outputs(folder, overwrite, inputs=()):
     is a file, not writable, or refuses a new entry: an empty folder is made there and removed), if one of
     `OUTPUT_FILES` there is one of the ``inputs`` (never replaced, not even with ``overwrite``) or if it already
     holds one of them (and not ``overwrite``). A missing folder is made by `SolveResult.write`."""
-    from ..files import same_path
-
     if str(folder) == "-":  # standard output for the commands that write one file
         raise OutputError("output folder '-': the solve writes a folder of files, not standard output; name a folder")
     folder = Path(folder)
@@ -350,9 +348,10 @@ INPUT_KINDS = {"osim": "an .osim model file", "kinematics": "a .mot/.sto file",
                "emg": "an EMG .sto file", "emg_map": "an EMG map file"}
 
 
-def _check_inputs(allow_unphysical, cache_dir, **paths):
+def _check_inputs(allow_unphysical, cache_dir, slack_rounding, **paths):
     """One sentence for an input that is not a path (None where it may be left out; the moments may be a `Storage`
-    in memory), a cache folder that is a file, and an ``allow_unphysical`` that is not a bool (``"no"`` is true)."""
+    in memory), a cache folder that is a file, and an ``allow_unphysical`` or ``slack_rounding`` that is not a bool
+    (``"no"`` is true)."""
     for name, value in paths.items():
         if value is None and name != "osim" or isinstance(value, (str, os.PathLike)) or \
                 name == "moments" and isinstance(value, Storage):
@@ -360,8 +359,9 @@ def _check_inputs(allow_unphysical, cache_dir, **paths):
         raise ParameterError(f"'{name}' must be the path of {INPUT_KINDS[name]}, got {value!r}")
     if cache_dir is not None and (not isinstance(cache_dir, (str, os.PathLike)) or Path(cache_dir).is_file()):
         raise ParameterError(f"'cache_dir' must be a folder, got {cache_dir!r}")
-    if not isinstance(allow_unphysical, (bool, np.bool_)):
-        raise ParameterError(f"'allow_unphysical' must be True or False, got {allow_unphysical!r}")
+    for name, flag in (("allow_unphysical", allow_unphysical), ("slack_rounding", slack_rounding)):
+        if not isinstance(flag, (bool, np.bool_)):
+            raise ParameterError(f"'{name}' must be True or False, got {flag!r}")
 
 
 def _name_list(names, what):
@@ -678,7 +678,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         raise ParameterError(f"'id_lowpass' = {id_lowpass!r} filters the coordinates of OpenSim's inverse dynamics "
                              "(external_loads=...); the moments given are used as they are: leave it out")
     _check_inputs(osim=osim, kinematics=kinematics, moments=moments, external_loads=external_loads, emg=emg,
-                  emg_map=emg_map, cache_dir=cache_dir, allow_unphysical=allow_unphysical)
+                  emg_map=emg_map, cache_dir=cache_dir, allow_unphysical=allow_unphysical,
+                  slack_rounding=slack_rounding)
     muscles, coordinates = _name_list(muscles, "muscles"), _name_list(coordinates, "coordinates")
     _check_arguments(muscles, coordinates, t0, t1, dt, MAX_ITERATIONS if max_iterations is None else max_iterations,
                      reserve_weight, TOLERANCE if tolerance is None else tolerance, cost, ipopt_options)
