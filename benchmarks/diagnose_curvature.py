@@ -1,6 +1,7 @@
 """Where the joint solve's Lagrangian curvature lives: per constraint kind and state (issue 17, goal row 1).
 
-Run: ``python benchmarks/diagnose_curvature.py [--data DIR] [--iterations 40] [--t1 1.0] [--dt 0.02]``.
+Run: ``python benchmarks/diagnose_curvature.py [--data DIR] [--iterations 40] [--t1 1.0] [--dt 0.02]
+[--moment-ratios]``.
 
 The 18 CaFaXC muscles of Gait10dof18musc over 0.62–``--t1`` s (``cafaxc.opensim.solve``'s defaults) are solved for
 ``--iterations`` IPOPT iterations; at that iterate, with IPOPT's multipliers λ, the Hessian of λ_kᵀ g_k is built for
@@ -11,11 +12,13 @@ or of the mid-points ``Xm``, the excitations ``U``, the fibre velocities ``W``/`
 most of it; then the objective's Hessian for scale. A negative eigenvalue far larger than the objective's curvature
 is what IPOPT's inertia correction must add back (the ``lg(rg)`` column of its log). The problem is captured by
 wrapping `cafaxc.control.redundancy.solve` (the IPOPT call) and `Opti.variable` (the variables, in the order
-`solve_joints` declares them: X, U, R, W, Wm, then Xm inside Hermite–Simpson).
+`solve_joints` declares them: X, U, R, W, Wm, Xm, and with ``--moment-ratios`` the lifted form's ratios P, Pm at the
+nodes and mid-points, rows p̃ of each muscle then s̃).
 
 Measured (24 Dec, afternoon, ``--iterations 40 --t1 1.0``): docs/guide/opensim.md, "Where the curvature is".
 """
 import argparse
+import contextlib
 
 import casadi as ca
 import numpy as np
@@ -27,11 +30,15 @@ from cafaxc.data import resolve_data_dir
 from cafaxc.opensim import solve
 
 T0 = 0.62
-TAGS = ("X", "U", "R", "W", "Wm", "Xm")  # solve_joints' variables in their order of declaration (implicit form)
+TAGS = ("X", "U", "R", "W", "Wm", "Xm", "P", "Pm")  # solve_joints' variables in their order of declaration (implicit)
 
 
-def captured_problem(files, t1, dt, iterations):
-    """(Opti, its variables, the constraint blocks, the solution) after ``iterations`` IPOPT iterations."""
+@contextlib.contextmanager
+def capturing(iterations=None):
+    """While open, the yielded dict records every `Opti.variable` declared (``"variables"``, in order), and of the
+    last IPOPT call of `cafaxc.control.redundancy.solve_joints` its Opti (``"opti"``), IPOPT's solution object
+    (``"sol"``) and the constraint blocks of `_violations` (``"blocks"``); with ``iterations``, each IPOPT call stops
+    after that many iterations."""
     captured = {"variables": []}
     plain_variable, plain_solve, plain_violations = ca.Opti.variable, redundancy.solve, redundancy._violations
 
@@ -41,8 +48,9 @@ def captured_problem(files, t1, dt, iterations):
         return v
 
     def limited_solve(opti, max_iterations, *args, **kwargs):
-        captured["opti"] = opti
-        return plain_solve(opti, iterations, *args, **kwargs)
+        out = plain_solve(opti, max_iterations if iterations is None else iterations, *args, **kwargs)
+        captured["opti"], captured["sol"] = opti, out[0]
+        return out
 
     def violations(values, lower, upper, blocks, *args):
         captured["blocks"] = blocks
@@ -50,9 +58,16 @@ def captured_problem(files, t1, dt, iterations):
 
     ca.Opti.variable, redundancy.solve, redundancy._violations = variable, limited_solve, violations
     try:
-        result = solve(*files, model="cafaxc", t0=T0, t1=t1, dt=dt, ipopt_options={"mu_strategy": "adaptive"})
+        yield captured
     finally:
         ca.Opti.variable, redundancy.solve, redundancy._violations = plain_variable, plain_solve, plain_violations
+
+
+def captured_problem(files, t1, dt, iterations, moment_ratios=False):
+    """(Opti, its variables, the constraint blocks, the solution) after ``iterations`` IPOPT iterations."""
+    with capturing(iterations) as captured:
+        result = solve(*files, model="cafaxc", t0=T0, t1=t1, dt=dt, ipopt_options={"mu_strategy": "adaptive"},
+                       moment_ratios=moment_ratios)
     return captured["opti"], captured["variables"], captured["blocks"], result.solution
 
 
@@ -64,7 +79,12 @@ def labels_of(opti, variables, state_names):
         rows, cols = sp.csc_matrix(J.sparse()).nonzero()
         cols = cols[np.argsort(rows)]
         for k, col in enumerate(cols):
-            labels[col] = f"{tag}:{state_names[(k % v.shape[0]) % len(state_names)]}" if tag in ("X", "Xm") else tag
+            if tag in ("X", "Xm"):
+                labels[col] = f"{tag}:{state_names[(k % v.shape[0]) % len(state_names)]}"
+            elif tag in ("P", "Pm"):  # p̃ of each muscle, then s̃
+                labels[col] = f"{tag}:{'p' if k % v.shape[0] < v.shape[0] // 2 else 's'}"
+            else:
+                labels[col] = tag
     return labels
 
 
@@ -103,10 +123,12 @@ def main():
     parser.add_argument("--iterations", type=int, default=40, help="IPOPT iterations before the Hessians are built")
     parser.add_argument("--t1", type=float, default=1.0, help="end of the window, s (from 0.62 s)")
     parser.add_argument("--dt", type=float, default=0.02, help="node spacing, s")
+    parser.add_argument("--moment-ratios", action="store_true", help="the lifted form of the DM closure")
     args = parser.parse_args()
     gait = resolve_data_dir(args.data) / "opensim" / "gait10dof18musc"
     files = [gait / "subject01.osim", gait / "subject01_walk_IK.mot", gait / "subject01_walk_ID.sto"]
-    opti, variables, blocks, solution = captured_problem(files, args.t1, args.dt, args.iterations)
+    opti, variables, blocks, solution = captured_problem(files, args.t1, args.dt, args.iterations,
+                                                         args.moment_ratios)
     point = opti.debug
     x = np.array(point.value(opti.x)).ravel()
     multipliers = np.array(point.value(opti.lam_g)).ravel()

@@ -34,26 +34,32 @@ SWITCH_WIDTH = 0.01  # smooth τ switch width (units of the activation state)
 _IPOPT_LOCK = threading.Lock()
 
 
-def hermite_simpson(opti, f, X, U, h, scale=None, node_args=None, mid_args=None, mid_controls=None):
+def hermite_simpson(opti, f, X, U, h, scale=None, node_args=None, mid_args=None, mid_controls=None, mid_states=None,
+                    rhs_at=None):
     """Add separated Hermite–Simpson defects for ẋ = f(x, u, *args): x_mid = (x_i + x_{i+1})/2 + h/8 (f_i − f_{i+1}),
     x_{i+1} − x_i = h/6 (f_i + 4 f_mid + f_{i+1}), u_mid = (u_i + u_{i+1})/2. Known inputs: with ``node_args``
     alone, the left node's ``node_args[i]`` hold over interval i (§11.8); with ``mid_args`` too, each node and
     mid-point takes its own (``node_args[i]``, ``mid_args[i]``: a trajectory such as the MTU length sampled there;
     with a mapped ``f`` each argument may be a vector per node, one entry per muscle of a joint problem).
-    X, U are scaled by ``scale``; returns the mid-point states. ``mid_controls`` (vectorised form only): the
-    controls at the mid-points, variables of their own (an algebraic variable such as a fibre velocity), instead of
-    the mean of the nodes'."""
+    X, U are scaled by ``scale``; returns the mid-point states (new variables, or ``mid_states`` when given: the
+    caller's own, e.g. to tie them to other variables).
+    ``mid_controls`` (vectorised form only): the controls at the mid-points, variables of their own (an algebraic
+    variable such as a fibre velocity), instead of the mean of the nodes'. ``rhs_at`` (vectorised form only):
+    (nodes, mid-points) scaled states at which f is evaluated instead of X and the mid-point states, expressions
+    that the caller's constraints make equal to them (a substitution, e.g. the lifted closure of
+    `cafaxc.control.redundancy.solve_joints`); the defects stay linear in X and the mid-point states."""
     n, N = X.shape
     scale = np.ones(n) if scale is None else np.asarray(scale, float)
     S = ca.DM(scale)
-    Xm = opti.variable(n, N - 1)
+    Xm = opti.variable(n, N - 1) if mid_states is None else mid_states
     if isinstance(f, ca.Function) and mid_args is not None:  # vectorised: one mapped call per node set
         # each known input as a (width, nodes) matrix: a scalar per node is one row, a vector per node a column
         nodes = [ca.DM(np.asarray(a, float).reshape(N, -1).T) for a in zip(*node_args)]
         mids = [ca.DM(np.asarray(a, float).reshape(N - 1, -1).T) for a in zip(*mid_args)]
-        Fn = f.map(N)(ca.repmat(S, 1, N) * X, U, *nodes)
+        at_nodes, at_mids = (X, Xm) if rhs_at is None else rhs_at
+        Fn = f.map(N)(ca.repmat(S, 1, N) * at_nodes, U, *nodes)
         Um = 0.5 * (U[:, :-1] + U[:, 1:]) if mid_controls is None else mid_controls
-        Fm = f.map(N - 1)(ca.repmat(S, 1, N - 1) * Xm, Um, *mids)
+        Fm = f.map(N - 1)(ca.repmat(S, 1, N - 1) * at_mids, Um, *mids)
         Hs = ca.DM(np.asarray(h, float).reshape(1, -1))
         fi, fj = Fn[:, :-1], Fn[:, 1:]
         Sm = ca.repmat(S, 1, N - 1)
@@ -61,8 +67,8 @@ def hermite_simpson(opti, f, X, U, h, scale=None, node_args=None, mid_args=None,
         step = X[:, 1:] - X[:, :-1] - ca.repmat(Hs / 6, n, 1) * (fi + 4 * Fm + fj) / Sm
         opti.subject_to(ca.vertcat(mid, step) == 0)  # column-major: interval by interval, as the loop below orders them
         return Xm
-    if mid_controls is not None:
-        raise ParameterError("'mid_controls' needs the vectorised form (a casadi.Function with mid_args)")
+    if mid_controls is not None or rhs_at is not None:
+        raise ParameterError("'mid_controls' and 'rhs_at' need the vectorised form (a casadi.Function with mid_args)")
     args = node_args if node_args is not None else [()] * N
     held = node_args is not None and mid_args is None
     F = [f(X[:, i] * S, U[:, i], *args[i]) for i in range(N)]

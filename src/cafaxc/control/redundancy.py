@@ -300,8 +300,9 @@ class ConstraintViolations:
     muscle : dict
         kind -> (N, M) largest violation of that kind per node and muscle (kinds: ``"dynamics"`` the
         Hermite–Simpson defects, ``"contraction"`` the implicit form's residual, ``"fibre velocity"``,
-        ``"start"`` the first node's consistency, ``"state floor"``, ``"closure"`` the domain of the DM closure,
-        ``"excitation"``).
+        ``"start"`` the first node's consistency, ``"state floor"``, ``"closure"`` the domain of the DM closure
+        (in the lifted form, ``moment_ratios``, the bound on the ratios: the default's divided by (Q0/Q̂0)²),
+        ``"moment ratios"`` the lifted form's ties Q1 = Q0 p, Q2 = Q0 s, ``"excitation"``).
     balance : ndarray (N, C)
         Violation of Σ r F + τ = M per node and coordinate (in units of the coordinate's ID RMS).
     """
@@ -796,6 +797,22 @@ def closure_bounds(states, state_names, q_hat, mean=CLOSURE_MEAN, variance=CLOSU
     q_hat = np.asarray(q_hat, float).reshape(-1, 3)
     M = q_hat.shape[0]
     y0, y1, y2 = (states[[k * n + state_names.index(s) for k in range(M)], :] for s in ("Q0", "Q1", "Q2"))
+    return _closure_rows(y0, y1, y2, q_hat, mean, variance)
+
+
+def ratio_closure_bounds(ratios, q_hat, mean=CLOSURE_MEAN, variance=CLOSURE_VARIANCE):
+    """`closure_bounds` of the lifted form's ratios (2M rows: p̃ of each muscle, then s̃; `moment_ratio_states`):
+    each bound divided by (Q0/Q̂0)^k, its degree k in Q0 (1 for the mean's, 2 for the variance's), so linear in p̃
+    and s̃ (the variance's convex) and independent of Q0."""
+    q_hat = np.asarray(q_hat, float).reshape(-1, 3)
+    M = q_hat.shape[0]
+    y1, y2 = ratios[:M, :], ratios[M:, :]
+    ones = ca.DM.ones(y1.shape) if isinstance(y1, (ca.MX, ca.SX, ca.DM)) else np.ones(y1.shape)
+    return _closure_rows(ones, y1, y2, q_hat, mean, variance)
+
+
+def _closure_rows(y0, y1, y2, q_hat, mean, variance):
+    """The bounds of `closure_bounds` of the scaled moments y = Q/Q̂ (M, columns) of muscles with Q̂ ``q_hat``."""
     columns = y0.shape[1]
 
     def per_muscle(values):
@@ -809,11 +826,60 @@ def closure_bounds(states, state_names, q_hat, mean=CLOSURE_MEAN, variance=CLOSU
     return (spread_row,) if mean is None else (ratio * y1 - lo * y0, hi * y0 - ratio * y1, spread_row)
 
 
+def _ratio_maps(state_names, muscles):
+    """Constant matrices (keep, from_q0, place) of `moment_ratio_states` for ``muscles`` muscles of ``state_names``
+    (n·M rows): keep selects every row but Q1 and Q2, from_q0 puts each muscle's Q0 row in its Q1 and Q2 rows, place
+    (n·M × 2M) puts the ratios' rows (p̃ of each muscle, then s̃ of each) in the Q1 and Q2 rows."""
+    n = len(state_names)
+    i0, i1, i2 = (state_names.index(s) for s in ("Q0", "Q1", "Q2"))
+    keep, from_q0, place = np.eye(n * muscles), np.zeros((n * muscles, n * muscles)), np.zeros((n * muscles, 2 * muscles))
+    for k in range(muscles):
+        for j, i in enumerate((i1, i2)):
+            keep[k * n + i, k * n + i] = 0.0
+            from_q0[k * n + i, k * n + i0] = 1.0
+            place[k * n + i, j * muscles + k] = 1.0
+    return keep, from_q0, place
+
+
+def moment_ratio_states(states, ratios, state_names, muscles):
+    """The scaled states with Q1 and Q2 made of Q0 and the lifted closure's ratios (``solve_joints(...,
+    moment_ratios=True)``).
+
+    ``states``: n·M rows (``state_names`` per muscle, muscle after muscle), any columns, numeric or CasADi, each
+    state divided by its scale (`MuscleDynamics.scale`); ``ratios`` (2M rows, the same columns): the normalised
+    moments p̃ = (Q1/Q0)(Q̂0/Q̂1) of each muscle, then s̃ = (Q2/Q0)(Q̂0/Q̂2) of each (the mean and the mean square of
+    the bound bridges' strain, in units of Q̂1/Q̂0 and Q̂2/Q̂0). Returns ``states`` with Q1/Q̂1 = (Q0/Q̂0) p̃ and
+    Q2/Q̂2 = (Q0/Q̂0) s̃ (their own Q1, Q2 rows unused). `moment_ratios_of` is its inverse.
+    """
+    keep, from_q0, place = _ratio_maps(tuple(state_names), muscles)
+    if isinstance(states, (ca.MX, ca.SX, ca.DM)) or isinstance(ratios, (ca.MX, ca.SX, ca.DM)):
+        keep, from_q0, place = (ca.DM(ca.sparsify(ca.DM(a))) for a in (keep, from_q0, place))
+        return ca.mtimes(keep, states) + ca.mtimes(from_q0, states) * ca.mtimes(place, ratios)
+    return keep @ states + (from_q0 @ states) * (place @ ratios)
+
+
+def moment_ratios_of(states, state_names, muscles):
+    """The ratios (2M, columns) of `moment_ratio_states` of numeric scaled ``states``: each muscle's Q1 and Q2 rows
+    divided by its Q0 row. Where Q0 ≤ 0 (no ratio: a guess outside the closure's domain) the muscle's median ratio
+    over its other columns, or 1 (Q̂1/Q̂0, Q̂2/Q̂0: the isometric maximum's) if it has none."""
+    states = np.asarray(states, float)
+    n = len(state_names)
+    out = np.empty((2 * muscles, states.shape[1]))
+    for k in range(muscles):
+        q0 = states[k * n + state_names.index("Q0")]
+        valid = q0 > 0
+        for j, name in enumerate(("Q1", "Q2")):
+            ratio = np.divide(states[k * n + state_names.index(name)], q0, out=np.full(q0.shape, np.nan),
+                              where=valid)
+            out[j * muscles + k] = np.where(valid, ratio, np.median(ratio[valid]) if valid.any() else 1.0)
+    return out
+
+
 def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None, cost="excitation2", reserve_weight=RESERVE_WEIGHT,
                  smoothing=SMOOTHING, emg=None, emg_weight=EMG_WEIGHT, guess=None, tolerance=1e-6, max_iterations=1000,
                  options=None, ipopt_options=None, verbose=False, settings=DEFAULT_SETTINGS,
                  state_floors=False, formulation=None, initial_activation="steady",
-                 construction="expanded", closure=None, slack_rounding=False) -> JointSolution:
+                 construction="expanded", closure=None, slack_rounding=False, moment_ratios=False) -> JointSolution:
     """Excitations of every muscle of ``problem`` solved jointly with the muscles' full dynamics (direct collocation).
 
     Every muscle's model (`dynamics_of`: for CaFaXC calcium, facilitation, cross-bridge moments, contraction against
@@ -877,6 +943,18 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         Gait10dof18musc cycle it stopped at 2000 iterations unconverged where the exact kink converges (1430); on the
         Rajagopal hip group it lowers the largest reserve of the unconverged last iterate from 6.9 % to 0.73 %
         (docs/guide/opensim.md, "Where the hip group stalled").
+    moment_ratios : bool
+        The lifted form of the DM closure (models with cross-bridge moments only): the normalised moments
+        p̃ = (Q1/Q0)(Q̂0/Q̂1) and s̃ = (Q2/Q0)(Q̂0/Q̂2) become variables at every node and mid-point, the model's
+        functions (the dynamics, the contraction, the tendon force, the first node) are evaluated at
+        (Q0, Q0 p, Q0 s) (`moment_ratio_states`), the constraints Q1 = Q0 p, Q2 = Q0 s tie them to the states
+        (kind ``"moment ratios"`` of `ConstraintViolations`), and the closure's bound is on the ratios alone (the
+        variance s − p² ≥ `CLOSURE_VARIANCE`, convex: `ratio_closure_bounds`). The same collocated trajectories and
+        optimum where Q0 > 0; the solution is returned in the usual states. Why: the closure's rates are
+        homogeneous of degree one in (Q0, Q1, Q2), so their curvature in the moments scales as 1/Q0, and a resting
+        muscle's (Q0/Q̂0 ≈ 4e-4) put entries of 5e7 into the dynamics' Hessian on the walk; in the ratios it is
+        bounded. Off by default: measured slower to converge on the walk (docs/guide/opensim.md, "Where the
+        curvature is").
     construction : {"expanded", "mapped", "compiled"}
         How the derivatives are built (`CONSTRUCTIONS`): the same problem and optimum; "mapped" sets up ~3× faster,
         IPOPT's path may differ; "compiled" is "mapped" with the Hessian compiled by gcc (cached on disk: the same
@@ -910,6 +988,9 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     if not isinstance(closure, (bool, np.bool_)) or (closure and not moments_model):
         raise ParameterError(f"'closure' must be True or False, and True only for a model with cross-bridge moments "
                              f"(Q0, Q1, Q2), got {closure!r} for model '{dyn.name}'")
+    if not isinstance(moment_ratios, (bool, np.bool_)) or (moment_ratios and not moments_model):
+        raise ParameterError(f"'moment_ratios' must be True or False, and True only for a model with cross-bridge "
+                             f"moments (Q0, Q1, Q2), got {moment_ratios!r} for model '{dyn.name}'")
     lo, hi = (float(problem.t[0]), float(problem.t[-1])) if window is None else (float(v) for v in window)
     if not problem.t[0] <= lo < hi <= problem.t[-1]:
         raise ParameterError(f"'window' ({lo:.6g}–{hi:.6g} s) must lie inside the problem's samples "
@@ -945,6 +1026,17 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     def mark(kind, first, layout, extra=None):
         blocks.append((kind, first, opti.ng, layout, extra))
 
+    def mid_states():
+        """The mid-points' states Xm (declared after the other variables, as `hermite_simpson` does), and the states
+        at which the model's functions are evaluated (nodes, mid-points): X and Xm, or in the lifted form
+        (``moment_ratios``) X and Xm with Q1 = Q0 p, Q2 = Q0 s of the ratios' variables (p̃ of each muscle, then
+        s̃; tied to X and Xm below), with those variables."""
+        Xm = opti.variable(n * M, N - 1)
+        if not moment_ratios:
+            return Xm, X, Xm, ()
+        ratios = (opti.variable(2 * M, N), opti.variable(2 * M, N - 1))
+        return (Xm, *(moment_ratio_states(Z, P, dyn.state_names, M) for Z, P in zip((X, Xm), ratios)), ratios)
+
     if formulation == "implicit":
         # De Groote et al. 2016's implicit form: the normalised fibre velocity W a variable at every node and
         # mid-point, the contraction's residual (the force-rate compatibility, not divided by its stiffness) a
@@ -952,31 +1044,40 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         given_rhs, mismatch = given
         W, Wm = opti.variable(M, N), opti.variable(M, N - 1)
         Um = 0.5 * (U[:, :-1] + U[:, 1:])
+        Xm, Xs, Xms, ratios = mid_states()
         first = opti.ng
-        Xm = hermite_simpson(opti, given_rhs, X, ca.vertcat(U, W), h, scale, node_args=node_args,
-                             mid_args=mid_args, mid_controls=ca.vertcat(Um, Wm))
+        hermite_simpson(opti, given_rhs, X, ca.vertcat(U, W), h, scale, node_args=node_args, mid_args=mid_args,
+                        mid_controls=ca.vertcat(Um, Wm), mid_states=Xm, rhs_at=(Xs, Xms))
         mark("dynamics", first, "intervals", n)
         first = opti.ng
-        opti.subject_to(mismatch.map(N)(ca.repmat(S, 1, N) * X, U, ca.DM(l_n.T), ca.DM(v_n.T), W) == 0)
+        opti.subject_to(mismatch.map(N)(ca.repmat(S, 1, N) * Xs, U, ca.DM(l_n.T), ca.DM(v_n.T), W) == 0)
         mark("contraction", first, "nodes")
         first = opti.ng
-        opti.subject_to(mismatch.map(N - 1)(ca.repmat(S, 1, N - 1) * Xm, Um, ca.DM(l_m.T), ca.DM(v_m.T), Wm) == 0)
+        opti.subject_to(mismatch.map(N - 1)(ca.repmat(S, 1, N - 1) * Xms, Um, ca.DM(l_m.T), ca.DM(v_m.T), Wm) == 0)
         mark("contraction", first, "mids")
         first = opti.ng
         opti.subject_to(opti.bounded(-1.0, ca.vec(ca.horzcat(W, Wm) / ca.repmat(v_limit, 1, 2 * N - 1)), 1.0))
         mark("fibre velocity", first, "both")
     else:
+        Xm, Xs, Xms, ratios = mid_states()
         first = opti.ng
-        Xm = hermite_simpson(opti, f_all, X, U, h, scale, node_args=node_args, mid_args=mid_args)
+        hermite_simpson(opti, f_all, X, U, h, scale, node_args=node_args, mid_args=mid_args, mid_states=Xm,
+                        rhs_at=(Xs, Xms))
         mark("dynamics", first, "intervals", n)
-    F = force_all.map(N)(ca.repmat(S, 1, N) * X, ca.DM(l_n.T), ca.DM(v_n.T))  # (M, N) tendon forces, N
+    for Z, Zs, layout in ((X, Xs, "nodes"), (Xm, Xms, "mids")) if moment_ratios else ():
+        for name in ("Q1", "Q2"):  # the lifted form's ties: Q1 = Q0 p, Q2 = Q0 s
+            rows = [k * n + dyn.state_names.index(name) for k in range(M)]
+            first = opti.ng
+            opti.subject_to(Z[rows, :] - Zs[rows, :] == 0)
+            mark("moment ratios", first, layout)
+    F = force_all.map(N)(ca.repmat(S, 1, N) * Xs, ca.DM(l_n.T), ca.DM(v_n.T))  # (M, N) tendon forces, N
     rms = _reserve_scale(moments)
     for j in range(C):
         r_j = ca.DM(arms[:, :, j].T)  # (M, N)
         first = opti.ng
         opti.subject_to(ca.sum1(r_j * F) / rms[j] + R[j, :] == ca.DM((moments[:, j] / rms[j]).reshape(1, -1)))
         mark("balance", first, "balance", j)
-    x0 = X[:, 0] * S
+    x0 = Xs[:, 0] * S
     first = opti.ng
     if initial_activation == "steady":
         opti.subject_to(start_all(x0, U[:, 0], ca.DM(l_n[0]), ca.DM(v_n[0])) == 0)
@@ -1000,8 +1101,9 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     mark("state floor", first, "states", np.array(bounded) // n)
     if closure:
         # the variance bound alone (`CLOSURE_SOLVE_MEAN`)
-        for bound in closure_bounds(ca.horzcat(X, Xm), dyn.state_names, [p.q_hat for p in params],
-                                    mean=CLOSURE_SOLVE_MEAN):
+        q_hat = [p.q_hat for p in params]
+        for bound in (ratio_closure_bounds(ca.horzcat(*ratios), q_hat, mean=CLOSURE_SOLVE_MEAN) if moment_ratios
+                      else closure_bounds(ca.horzcat(X, Xm), dyn.state_names, q_hat, mean=CLOSURE_SOLVE_MEAN)):
             first = opti.ng
             opti.subject_to(ca.vec(bound) >= 0)
             mark("closure", first, "both")
@@ -1011,7 +1113,7 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         # |dℓ_M/dt| ≤ v_max ℓ_opt at the nodes: the physiological range, which keeps IPOPT's iterates out of the
         # near-singular regions (the Hill eccentric asymptote, a fibre with slack tendon at rest) where the fibre
         # velocity of the explicit dynamics grows without bound
-        rates = f_all.map(N)(ca.repmat(S, 1, N) * X, U, ca.DM(l_n.T), ca.DM(v_n.T))[fibre, :]
+        rates = f_all.map(N)(ca.repmat(S, 1, N) * Xs, U, ca.DM(l_n.T), ca.DM(v_n.T))[fibre, :]
         first = opti.ng
         opti.subject_to(opti.bounded(-1.0, ca.vec(rates / ca.repmat(v_limit * ca.DM(l_opt), 1, N)), 1.0))
         mark("fibre velocity", first, "nodes")
@@ -1050,8 +1152,11 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         xg, xmg = _interpolated_states(guess, t, tm)
     else:
         xg, xmg = _forward_guess(dynamics, params, t, u_guess, l_n, l_m, settings)
-    opti.set_initial(X, (xg.reshape(N, M * n) / scale).T)
-    opti.set_initial(Xm, (xmg.reshape(N - 1, M * n) / scale).T)
+    for var, ratio, states in zip((X, Xm), ratios or (None, None), (xg, xmg)):
+        scaled = (states.reshape(-1, M * n) / scale).T
+        opti.set_initial(var, scaled)
+        if ratio is not None:
+            opti.set_initial(ratio, moment_ratios_of(scaled, dyn.state_names, M))
     opti.set_initial(U, u_guess.T)
     if formulation == "implicit":  # the fibre velocities of the forward guess, inside their bounds |W| ≤ v_max
         for var, states, u_at, lengths, speeds in ((W, xg, u_guess, l_n, v_n),

@@ -145,6 +145,8 @@ def add_parser(sub, parser_class):
     sv.add_argument("--closure", action=argparse.BooleanOptionalAction, default=None, help="keep the cross-bridge "
                     "moments where the DM closure is defined: their variance Q2/Q0 - (Q1/Q0)^2 >= 0.02 at the nodes "
                     "and mid-points (CaFaXC, DM; default: on)")
+    sv.add_argument("--moment-ratios", action="store_true", help="the lifted form of the DM closure: Q1/Q0 and "
+                    "Q2/Q0 the variables of the cross-bridge moments instead of Q1, Q2 (CaFaXC, DM; default off)")
     sv.add_argument("--initial-activation", choices=("free", "steady"), default=None, help="first node: the "
                     "activation states chosen by the solve ('free': the muscles enter the window active) or in steady "
                     "state under the first excitation (default: free for cafaxc, steady otherwise)")
@@ -185,7 +187,7 @@ def _solve(args):
         emg=args.emg, emg_map=args.emg_map, t0=args.t0, t1=args.t1, dt=args.dt, cost=args.cost or "excitation2",
         base=args.base, tendons=args.tendons, max_iterations=args.max_iterations, state_floors=args.state_floors,
         initial_activation=args.initial_activation, formulation=args.formulation, id_lowpass=lowpass,
-        allow_unphysical=args.allow_unphysical, closure=args.closure)
+        allow_unphysical=args.allow_unphysical, closure=args.closure, moment_ratios=args.moment_ratios)
     result.write(args.out, overwrite=args.force)
     s = result.solution
     if result.unspanned:

@@ -57,7 +57,7 @@ TOLERANCE = 1e-6  # IPOPT's convergence tolerance of a joint solve (`solve`'s de
 # the joint solve's options that have a flag of `cafaxc opensim solve`; static optimization refuses each by name
 JOINT_SOLVE_FLAGS = {"cost": "--cost", "state_floors": "--state-floors", "formulation": "--formulation",
                      "initial_activation": "--initial-activation", "max_iterations": "--max-iterations",
-                     "closure": "--closure"}
+                     "closure": "--closure", "moment_ratios": "--moment-ratios"}
 RAW_EMG_MIN_RATE = 500.0  # Hz: raw surface EMG is recorded at 1-2 kHz; a slower file is most likely envelopes
 MODEL_LABELS = {"so": "static optimization", "cafaxc": "CaFaXC", "hill": "Hill", "dm": "DM", "cafac": "CaFaC",
                 "opensim": "OpenSim classes"}
@@ -348,10 +348,10 @@ INPUT_KINDS = {"osim": "an .osim model file", "kinematics": "a .mot/.sto file",
                "emg": "an EMG .sto file", "emg_map": "an EMG map file"}
 
 
-def _check_inputs(allow_unphysical, cache_dir, slack_rounding, **paths):
+def _check_inputs(allow_unphysical, cache_dir, slack_rounding, moment_ratios=False, **paths):
     """One sentence for an input that is not a path (None where it may be left out; the moments may be a `Storage`
-    in memory), a cache folder that is a file, and an ``allow_unphysical`` or ``slack_rounding`` that is not a bool
-    (``"no"`` is true)."""
+    in memory), a cache folder that is a file, and an ``allow_unphysical``, ``slack_rounding`` or ``moment_ratios``
+    that is not a bool (``"no"`` is true)."""
     for name, value in paths.items():
         if value is None and name != "osim" or isinstance(value, (str, os.PathLike)) or \
                 name == "moments" and isinstance(value, Storage):
@@ -359,7 +359,8 @@ def _check_inputs(allow_unphysical, cache_dir, slack_rounding, **paths):
         raise ParameterError(f"'{name}' must be the path of {INPUT_KINDS[name]}, got {value!r}")
     if cache_dir is not None and (not isinstance(cache_dir, (str, os.PathLike)) or Path(cache_dir).is_file()):
         raise ParameterError(f"'cache_dir' must be a folder, got {cache_dir!r}")
-    for name, flag in (("allow_unphysical", allow_unphysical), ("slack_rounding", slack_rounding)):
+    for name, flag in (("allow_unphysical", allow_unphysical), ("slack_rounding", slack_rounding),
+                       ("moment_ratios", moment_ratios)):
         if not isinstance(flag, (bool, np.bool_)):
             raise ParameterError(f"'{name}' must be True or False, got {flag!r}")
 
@@ -482,7 +483,8 @@ def _flush_c_stdout():
 
 
 def _check_model_options(model, cost, state_floors, formulation, initial_activation, max_iterations=None,
-                         tolerance=None, ipopt_options=None, native=None, verbose=False, closure=None):
+                         tolerance=None, ipopt_options=None, native=None, verbose=False, closure=None,
+                         moment_ratios=False):
     """One sentence for an option the chosen model would ignore: the joint solve's options with static optimization
     (no dynamics, no IPOPT: Σ a² per node), the floors on the cross-bridge moments with a model that has none, the
     OpenSim classes' parameter sets (``native``) with a model other than ``"opensim"``."""
@@ -492,7 +494,7 @@ def _check_model_options(model, cost, state_floors, formulation, initial_activat
                                           ("initial_activation", initial_activation),
                                           ("max_iterations", max_iterations), ("tolerance", tolerance),
                                           ("ipopt_options", ipopt_options), ("verbose", verbose or None),
-                                          ("closure", closure))
+                                          ("closure", closure), ("moment_ratios", moment_ratios or None))
                  if value is not None]
         if given:
             flag = f" ({JOINT_SOLVE_FLAGS[given[0]]})" if given[0] in JOINT_SOLVE_FLAGS else ""
@@ -508,6 +510,9 @@ def _check_model_options(model, cost, state_floors, formulation, initial_activat
     if model in ("hill", "cafac", "opensim") and closure:
         raise ParameterError(f"'closure' (--closure) bounds the cross-bridge moments Q0, Q1, Q2 of CaFaXC and DM; "
                              f"model '{model}' has none: leave it out")
+    if model in ("hill", "cafac", "opensim") and moment_ratios:
+        raise ParameterError(f"'moment_ratios' (--moment-ratios) changes the variables of the cross-bridge moments "
+                             f"Q1, Q2 of CaFaXC and DM; model '{model}' has none: leave it out")
 
 
 def _moments_at(times, id_time, id_moments):
@@ -586,7 +591,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
           verbose=False,
           native=None, ipopt_options=None, state_floors=None, formulation=None,
           initial_activation=None, id_lowpass=DEFAULT_LOWPASS_HZ, allow_unphysical=False, closure=None,
-          slack_rounding=False) -> SolveResult:
+          slack_rounding=False, moment_ratios=False) -> SolveResult:
     """The excitations of an OpenSim model's muscles for a motion, solved jointly at the joints.
 
     Parameters
@@ -653,6 +658,9 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     slack_rounding : bool
         As in `cafaxc.control.redundancy.solve_joints`: each compliant CaFaXC/DM tendon's kink at slack rounded
         in the implicit form (default off).
+    moment_ratios : bool
+        As in `cafaxc.control.redundancy.solve_joints`: the lifted form of the DM closure, Q1/Q0 and Q2/Q0 the
+        variables instead of Q1 and Q2 (CaFaXC and DM only; default off).
     id_lowpass : float or None
         Low-pass cut-off (Hz) of the coordinates in OpenSim's inverse dynamics (with ``external_loads`` only); the
         default 6 Hz is that of the example's ``walk_Setup_ID.xml``.
@@ -679,13 +687,13 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                              "(external_loads=...); the moments given are used as they are: leave it out")
     _check_inputs(osim=osim, kinematics=kinematics, moments=moments, external_loads=external_loads, emg=emg,
                   emg_map=emg_map, cache_dir=cache_dir, allow_unphysical=allow_unphysical,
-                  slack_rounding=slack_rounding)
+                  slack_rounding=slack_rounding, moment_ratios=moment_ratios)
     muscles, coordinates = _name_list(muscles, "muscles"), _name_list(coordinates, "coordinates")
     _check_arguments(muscles, coordinates, t0, t1, dt, MAX_ITERATIONS if max_iterations is None else max_iterations,
                      reserve_weight, TOLERANCE if tolerance is None else tolerance, cost, ipopt_options)
     t0, t1, dt = (None if v is None else to_float(v) for v in (t0, t1, dt))  # np.float32(0.8) is 0.8
     _check_model_options(model, cost, state_floors, formulation, initial_activation, max_iterations, tolerance,
-                         ipopt_options, native, verbose, closure)
+                         ipopt_options, native, verbose, closure, moment_ratios)
     max_iterations = MAX_ITERATIONS if max_iterations is None else max_iterations
     tolerance = TOLERANCE if tolerance is None else tolerance
     if tendon_choice(tendons) != "file" and model in ("so", "opensim"):
@@ -783,7 +791,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                                            max_iterations=max_iterations, ipopt_options=ipopt_options, verbose=verbose,
                                            state_floors=state_floors, formulation=formulation,
                                            initial_activation=initial_activation, closure=closure,
-                                           slack_rounding=slack_rounding)
+                                           slack_rounding=slack_rounding, moment_ratios=moment_ratios)
     solution.seconds = time.perf_counter() - clock  # the whole call, for every model (summary.json's "seconds")
     report = {}
     for m, (et, ev) in envelopes.items():
