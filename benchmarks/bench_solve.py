@@ -22,7 +22,9 @@ on the same 18 muscles and the ID moments:
 * ``so``: static optimization (ideal force generators at their force–length–velocity, rigid tendon, no dynamics);
 * ``cafaxc``, ``hill``: the paper's models with their compliant tendons (``solve``'s defaults: for CaFaXC a free
   first node and Q0, Q2 ≥ 0, `cafaxc.opensim.solve.MOTION_DEFAULTS`), each IPOPT call capped at ``--max-seconds``
-  of CPU time (converged or not, the table says which); ``dm`` on request. The Hill row, measured on 24 Dec
+  of CPU time (converged or not, the table says which); ``dm`` on request. ``cafaxc_lead_in``: CaFaXC solved from
+  rest `LEAD_IN` s before the cycle (``solve(..., lead_in=LEAD_IN)``: the late swing solved and discarded, the
+  nodes, reserves and times of the table the cycle's). The Hill row, measured on 24 Dec
   (``--rows so,hill --skip-moco``, the machine shared with five other solves): converged in 296 iterations (adaptive
   barrier; 296 with one BLAS thread too), 86 s wall, 33.5 s CPU, largest reserve 0.28 % of the ID RMS; before its
   kinks at zero force were rounded in the collocation (`cafaxc.control.redundancy.HILL_ROUNDING`) 2 × 1000
@@ -69,17 +71,20 @@ from cafaxc.opensim.forward import replace_muscles
 
 HERE = Path(__file__).resolve().parent
 T0, T1 = 0.62, 1.85  # right heel strike to right heel strike (the first force plate's vertical force > 20 N)
+LEAD_IN = 0.2  # s solved from rest before T0 and discarded (the late swing), row "cafaxc_lead_in"
 ROWS = {  # row -> (what the table calls it, the solve's model, its tendon)
     "degroote_rigid": ("DeGroote, MocoInverse's muscles", "opensim", "rigid (as MocoInverse)"),
     "degroote_compliant": ("DeGroote, MocoInverse's muscles", "opensim", "compliant (as MocoInverse compliant)"),
     "so": ("static optimization", "so", "rigid, no dynamics"),
     "cafaxc": ("CaFaXC", "cafaxc", "compliant"),
+    "cafaxc_lead_in": (f"CaFaXC, {LEAD_IN:g} s lead-in from rest", "cafaxc", "compliant"),
     "hill": ("Hill (paper)", "hill", "compliant"),
     "dm": ("DM", "dm", "compliant"),  # not a default row
     "millard": ("Millard2012, the file's own", "opensim", "compliant, damped"),
     "thelen": ("Thelen2003 (OpenSim's replacement)", "opensim", "compliant"),
 }
-DEFAULT_ROWS = ("degroote_rigid", "degroote_compliant", "so", "cafaxc", "hill", "millard", "thelen")
+DEFAULT_ROWS = ("degroote_rigid", "degroote_compliant", "so", "cafaxc", "cafaxc_lead_in", "hill", "millard",
+                "thelen")
 MOCO_TENDONS = ("rigid", "compliant")
 
 
@@ -185,6 +190,8 @@ def main():
         _, model, _ = ROWS[row]
         clock, cpu = time.perf_counter(), time.process_time()
         extra = {"closure": args.closure} if model in ("cafaxc", "dm") else {}
+        if row == "cafaxc_lead_in":
+            extra["lead_in"] = LEAD_IN
         result = solve(*files, model=model, t0=T0, t1=T1, dt=args.dt, native=natives.get(row),
                        ipopt_options=None if model == "so" else {"max_cpu_time": args.max_seconds},
                        **extra)
@@ -234,7 +241,8 @@ def main():
         its = f"{s.iterations} bounded least squares" if s.model == "so" else str(s.iterations)
         print(f"| {label} | {tendon} | {seconds:.2f} ({cpu:.2f}) | {its} | {'yes' if s.converged else 'no: ' + s.status}"
               f" | {worst:.2f} % |{m_cols} {c_col} |")
-    goals = {"cafaxc": ("≥ 4× faster than MocoInverse", 4.0), "hill": ("≥ 10× faster than MocoInverse", 10.0)}
+    goals = {"cafaxc": ("≥ 4× faster than MocoInverse", 4.0), "cafaxc_lead_in": ("≥ 4× faster than MocoInverse", 4.0),
+             "hill": ("≥ 10× faster than MocoInverse", 10.0)}
     for row, (goal, factor) in goals.items():  # the issue's anchor: MocoInverse with rigid tendons
         if row in results and "rigid" in moco:
             seconds, s, _, _ = results[row]

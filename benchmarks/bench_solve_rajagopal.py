@@ -179,6 +179,8 @@ def main():
                          "returned point (IPOPT's last iterate when not converged), with the kind and time")
     ap.add_argument("--window", default=f"{T0},{T1}", metavar="T0,T1",
                     help=f"the cycle solved, s (default {T0},{T1}: right heel strike to right heel strike)")
+    ap.add_argument("--lead-in", type=float, default=None, metavar="S",
+                    help="joint solves: S seconds before the cycle solved from rest and discarded (solve's lead_in)")
     ap.add_argument("--reserve-weight", type=float, default=None, help="the reserves' weight (default: the solver's)")
     ap.add_argument("--tendons", choices=("file", "compliant", "rigid"), default="file",
                     help="cafaxc/dm/hill rows: each muscle's ignore_tendon_compliance (default; 34 of Rajagopal's "
@@ -212,7 +214,7 @@ def main():
           f"out: {', '.join(first.left_out)}", file=sys.stderr, flush=True)
     rows = {}
     degroote = moco_muscles(import_model(osim))
-    dropped = short_fibres(osim, motion, first.solution.muscles, t0, t1)
+    dropped = short_fibres(osim, motion, first.solution.muscles, t0 - (args.lead_in or 0.0), t1)
     for m, (value, at) in dropped.items():
         print(f"cafaxc/dm rows: {m} left out: its fibre (tendon at slack) reaches {value:.3g} l_opt at {at:.3f} s, "
               "below its force-length range (no active force, the cross-bridge moments vanish; the joint solve stalls on it)"
@@ -229,7 +231,7 @@ def main():
                            closure=args.closure, slack_rounding=args.slack_rounding)
         clock, cpu = time.perf_counter(), time.process_time()
         if model != "so":  # static optimization has no IPOPT (its options refused)
-            options.update(ipopt_options=ipopt, max_iterations=args.max_iterations)
+            options.update(ipopt_options=ipopt, max_iterations=args.max_iterations, lead_in=args.lead_in)
         result = solve(osim, motion, dt=args.dt, verbose=args.verbose, reserve_weight=args.reserve_weight, **options,
                        **row)
         seconds, cpu = time.perf_counter() - clock, time.process_time() - cpu
@@ -242,7 +244,8 @@ def main():
         if args.diagnose and s.violations is not None:
             print_violations(s, args.diagnose)
     print(f"| workload (Rajagopal 2016 right leg, {len(first.solution.muscles)} muscles, {len(leg)} coordinates, "
-          f"cycle {t0}–{t1} s) | wall s | CPU s | converged | iterations | max reserve / ID RMS |")
+          f"cycle {t0}–{t1} s" + (f", {args.lead_in:g} s lead-in from rest" if args.lead_in else "")
+          + ") | wall s | CPU s | converged | iterations | max reserve / ID RMS |")
     print("|---|---|---|---|---|---|")
     for model, (seconds, cpu, ok, status, its, worst, count) in rows.items():
         dt = ("" if model == "so" else f", dt {args.dt} s") + ("" if count == len(first.solution.muscles) else

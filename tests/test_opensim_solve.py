@@ -482,10 +482,15 @@ def test_a_path_warning_is_one_line_and_the_flag_it_names_exists(tmp_path, capsy
     ({"closure": True}, "'closure' (--closure) is an option of the joint solve"),
     ({"model": "opensim", "closure": True}, "'closure' (--closure) bounds the cross-bridge moments Q0, Q1, Q2 of "
                                             "CaFaXC and DM; model 'opensim' has none"),
+    ({"lead_in": 0.2}, "'lead_in' (--lead-in) is an option of the joint solve"),
+    ({"model": "cafaxc", "lead_in": -0.1}, "'lead_in' (--lead-in) must be a non-negative time in s solved before the "
+                                           "window, got -0.1"),
+    ({"model": "cafaxc", "lead_in": "0.2"}, "'lead_in' (--lead-in) must be a non-negative time in s"),
 ], ids=["no-muscle", "empty-name", "no-coordinate", "negative-weight", "nan-weight", "unknown-cost",
         "negative-tolerance", "bool-time", "misspelt-ipopt-option", "ipopt-value", "ipopt-solver", "ipopt-list",
         "so-cost", "so-floors", "so-start", "so-formulation", "hill-floors", "so-iterations", "so-tolerance",
-        "so-ipopt", "so-verbose", "lowpass-with-moments", "unfiltered-with-moments", "cafaxc-native", "so-closure", "opensim-closure"])
+        "so-ipopt", "so-verbose", "lowpass-with-moments", "unfiltered-with-moments", "cafaxc-native", "so-closure", "opensim-closure", "so-lead-in", "negative-lead-in",
+        "string-lead-in"])
 def test_bad_python_arguments_are_one_sentence(change, message, monkeypatch):
     import sys
 
@@ -572,6 +577,42 @@ def test_times_that_do_not_overlap_are_refused_before_opensim_computes_the_geome
     with pytest.raises(ParameterError, match="'dt' = 1 s is longer than the window 0.8–1 s"):
         solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", external_loads=GAIT / "subject01_walk_grf.xml",
               model="so", t0=0.8, t1=1.0, dt=1.0)
+
+
+def test_a_lead_in_before_the_inputs_is_refused_before_opensim_computes_the_geometry(tmp_path, monkeypatch,
+                                                                                        capsys):
+    import sys
+
+    def geometry_from_opensim(*args, **kwargs):
+        raise AssertionError("OpenSim's geometry was computed before the lead-in was checked")
+
+    monkeypatch.setattr(sys.modules["cafaxc.opensim.solve"], "geometry_from_opensim", geometry_from_opensim)
+    out = tmp_path / "out"
+    assert main(_args(out, "--coordinates", "ankle_angle_r", "--t0", "0.3", "--t1", "0.6", "--lead-in", "0.5")) == 2
+    err = capsys.readouterr().err
+    assert "'lead_in' (--lead-in) = 0.5 s starts the solve at -0.2 s, before the inputs' common first time 0 s " \
+           "(inverse-dynamics file" in err and "shorten it or start the window later (--t0)" in err, err
+    assert err.count("\n") == 1 and not out.exists()
+
+
+def test_a_lead_in_from_rest_reaches_the_right_leg_in_stance():
+    # the nine right-leg muscles at right heel strike (0.62–1.0 s, nodes 0.02 s) solved from rest 0.2 s before it,
+    # through the late swing (the default for CaFaXC without a lead-in is a free first node: the test above, hip
+    # 1.42 %, knee 3.89 %, ankle 0.88 %). Measured: 177 iterations; reserves 2.28 % (hip), 1.27 % (knee), 0.64 %
+    # (ankle) of their ID RMS, 6.4 % of the hip's at the first node of the window
+    leg = ["hamstrings_r", "bifemsh_r", "glut_max_r", "iliopsoas_r", "rect_fem_r", "vasti_r", "gastroc_r", "soleus_r",
+           "tib_ant_r"]
+    r = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
+              muscles=leg, t0=0.62, t1=1.0, dt=0.02, lead_in=0.2)
+    s = r.solution
+    assert r.converged, s.status
+    summary = r.summary()
+    assert summary["t0"] == pytest.approx(0.62) and summary["nodes"] == 20 and summary["lead_in_s"] == pytest.approx(0.2)
+    assert s.violations.t[0] == pytest.approx(0.42)
+    rms = np.sqrt(np.mean(s.moments ** 2, axis=0))
+    assert np.all(np.abs(s.balance_residual()) <= 1e-6 * rms)
+    fractions = s.reserve_fraction()
+    assert fractions["hip_flexion_r"] < 0.03 and fractions["knee_angle_r"] < 0.02 and fractions["ankle_angle_r"] < 0.01
 
 
 def test_a_write_stopped_midway_leaves_the_folder_as_it_was(tmp_path, monkeypatch):

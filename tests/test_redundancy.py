@@ -79,6 +79,47 @@ def test_round_trip_without_redundancy_solves_back_the_excitations(model):
     assert np.all(np.abs(sol.balance_residual()) <= 1e-6 * scale)
 
 
+def test_a_lead_in_from_rest_solves_back_a_window_the_muscles_enter_active():
+    # the round trip's forward runs start at rest under u[0] at t = 0; the window 0.3–1.0 s opens with both muscles
+    # active and their cross-bridges off steady state. Solved from rest 0.3 s before it (the forward runs' own
+    # start), the window's excitations come back from its first node on (measured: largest error 0.0074 over its
+    # first five nodes, RMS 0.012 and 0.021, reserves 0.02 %); started in the window itself, at rest (steady) or
+    # free, the first nodes are off by 0.20 (the reserves 0.16 and 0.36 %, 0.02 and 0.22 %)
+    problem, u_true = _two_joint_problem("cafaxc")
+    led = solve_joints(problem, "cafaxc", dt=0.01, reserve_weight=1e4, window=(0.3, 1.0), lead_in=0.3)
+    steady = solve_joints(problem, "cafaxc", dt=0.01, reserve_weight=1e4, window=(0.3, 1.0))
+    assert led.converged and steady.converged
+    assert led.t[0] == pytest.approx(0.3) and led.t.size == steady.t.size == 71 and led.lead_in == pytest.approx(0.3)
+    assert led.violations.t[0] == pytest.approx(0.0) and led.violations.t.size == 101  # every node solved
+    errors = {}
+    for name, sol in (("lead-in", led), ("steady", steady)):
+        truth = np.column_stack([np.interp(sol.t, T, u_true[:, k]) for k in range(2)])
+        errors[name] = np.abs(sol.excitation - truth)
+    assert errors["lead-in"][:5].max() < 0.02 and errors["steady"][:5].max() > 0.1
+    assert np.all(np.sqrt(np.mean(errors["lead-in"] ** 2, axis=0)) < 0.03)
+    assert max(led.reserve_fraction().values()) < 1e-3
+    scale = np.sqrt(np.mean(led.moments ** 2, axis=0))
+    assert np.all(np.abs(led.balance_residual()) <= 1e-6 * scale)
+    # no lead-in is the solve without the argument, bit for bit
+    zero = solve_joints(problem, "cafaxc", dt=0.01, reserve_weight=1e4, window=(0.3, 1.0), lead_in=0)
+    np.testing.assert_array_equal(zero.excitation, steady.excitation)
+    assert zero.iterations == steady.iterations and zero.lead_in == 0.0
+
+
+@pytest.mark.parametrize("lead_in, message", [
+    (-0.1, "'lead_in' must be a non-negative number of seconds, got -0.1"),
+    (True, "'lead_in' must be a non-negative number of seconds, got True"),
+    ("0.2", "'lead_in' must be a non-negative number of seconds, got '0.2'"),
+    (float("nan"), "'lead_in' must be a non-negative number of seconds, got nan"),
+    (0.5, "'lead_in' (0.5 s) starts the solve at -0.2 s, before the problem's first sample (0 s): shorten it or "
+          "start the window later"),
+])
+def test_a_bad_lead_in_is_one_sentence(lead_in, message):
+    problem, _ = _two_joint_problem("cafaxc")
+    with pytest.raises(ParameterError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        solve_joints(problem, "cafaxc", dt=0.01, window=(0.3, 1.0), lead_in=lead_in)
+
+
 def _pulse_problem():
     """One muscle on one joint, isometric, producing a smooth force pulse (peak 40 % of F_max at 0.5 s)."""
     t = np.linspace(0.0, 1.0, 101)

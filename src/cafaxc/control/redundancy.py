@@ -229,6 +229,8 @@ class JointSolution:
     violations : ConstraintViolations or None
         How far the returned point (IPOPT's last iterate when not converged) is from each constraint, per muscle,
         node and kind (joint solves only).
+    lead_in : float
+        Seconds solved before the first node and discarded (`solve_joints`' ``lead_in``); ``violations`` cover them.
     """
 
     t: np.ndarray
@@ -249,6 +251,7 @@ class JointSolution:
     seconds: float
     emg_scale: dict = field(default_factory=dict)
     violations: object = None
+    lead_in: float = 0.0
 
     def balance_residual(self):
         """Σ moment arm × tendon force + reserve − moment at every node and coordinate, (N, C)."""
@@ -813,7 +816,7 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
                  smoothing=SMOOTHING, emg=None, emg_weight=EMG_WEIGHT, guess=None, tolerance=1e-6, max_iterations=1000,
                  options=None, ipopt_options=None, verbose=False, settings=DEFAULT_SETTINGS,
                  state_floors=False, formulation=None, initial_activation="steady",
-                 construction="expanded", closure=None, slack_rounding=False) -> JointSolution:
+                 construction="expanded", closure=None, slack_rounding=False, lead_in=0.0) -> JointSolution:
     """Excitations of every muscle of ``problem`` solved jointly with the muscles' full dynamics (direct collocation).
 
     Every muscle's model (`dynamics_of`: for CaFaXC calcium, facilitation, cross-bridge moments, contraction against
@@ -881,6 +884,12 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         How the derivatives are built (`CONSTRUCTIONS`): the same problem and optimum; "mapped" sets up ~3× faster,
         IPOPT's path may differ; "compiled" is "mapped" with the Hessian compiled by gcc (cached on disk: the same
         values and path as "mapped", faster iterations).
+    lead_in : float
+        Seconds solved before the window and then discarded (default 0): nodes about ``dt`` apart from
+        ``window[0] − lead_in``, the first node started by ``initial_activation``, the balance, dynamics and cost
+        there as in the window (the reserves' scaling that of the window). The muscles then enter the window in the
+        states the motion before it leaves them, instead of a first node chosen by the solve (``"free"``) or at
+        rest (``"steady"``). The solution covers the window; its ``violations`` cover every node solved.
 
     Returns
     -------
@@ -914,7 +923,7 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     if not problem.t[0] <= lo < hi <= problem.t[-1]:
         raise ParameterError(f"'window' ({lo:.6g}–{hi:.6g} s) must lie inside the problem's samples "
                              f"({problem.t[0]:.6g}–{problem.t[-1]:.6g} s)")
-    t = node_times(lo, hi, dt)
+    t, first_in_window = _nodes_with_lead_in(problem, lo, hi, dt, lead_in)
     N, M, C, n = t.size, len(problem.muscles), len(problem.coordinates), dyn.n_states
     h = np.diff(t)
     tm = 0.5 * (t[:-1] + t[1:])
@@ -970,7 +979,7 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         Xm = hermite_simpson(opti, f_all, X, U, h, scale, node_args=node_args, mid_args=mid_args)
         mark("dynamics", first, "intervals", n)
     F = force_all.map(N)(ca.repmat(S, 1, N) * X, ca.DM(l_n.T), ca.DM(v_n.T))  # (M, N) tendon forces, N
-    rms = _reserve_scale(moments)
+    rms = _reserve_scale(moments[first_in_window:])  # the window's: a lead-in does not reweigh the reserves
     for j in range(C):
         r_j = ca.DM(arms[:, :, j].T)  # (M, N)
         first = opti.ng
@@ -1015,11 +1024,7 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         first = opti.ng
         opti.subject_to(opti.bounded(-1.0, ca.vec(rates / ca.repmat(v_limit * ca.DM(l_opt), 1, N)), 1.0))
         mark("fibre velocity", first, "nodes")
-    weights = np.zeros(N)
-    weights[:-1] += h / 2
-    weights[1:] += h / 2
-    weights /= t[-1] - t[0]
-    Wt = ca.DM(weights.reshape(1, -1))
+    Wt = ca.DM(_mean_weights(t).reshape(1, -1))
     if cost == "excitation2":
         effort = ca.sum2(ca.sum1(U ** 2) * Wt)
     else:
@@ -1028,7 +1033,9 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     objective = effort + reserve_weight * ca.sum2(ca.sum1(R ** 2) * Wt)
     if smoothing:
         objective += smoothing * ca.sumsqr(U[:, 1:] - U[:, :-1]) / (N - 1)
-    tracked, emg_scale = _emg_term(opti, problem, emg, t, U, Wt) if emg else ([], None)
+    # EMG tracked over the window only (its envelopes need not reach into a lead-in)
+    in_window = np.concatenate([np.zeros(first_in_window), _mean_weights(t[first_in_window:])])
+    tracked, emg_scale = _emg_term(opti, problem, emg, t, U, ca.DM(in_window.reshape(1, -1))) if emg else ([], None)
     if tracked:
         objective += emg_weight * tracked[0]
     opti.minimize(objective)
@@ -1093,9 +1100,36 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     name = dyn.name if len({d.name for d in dynamics}) == 1 and model != "opensim" else "opensim"
     violations = _violations(sol.value(opti.g), sol.value(opti.lbg), sol.value(opti.ubg), blocks, t,
                              problem.muscles, problem.coordinates, start_rows)
-    return JointSolution(t, name, tuple(problem.muscles), tuple(problem.coordinates), u, x[:, :, dyn.drive], x,
-                         dyn.state_names, force, reserves, moments, arms, status, success, iterations,
-                         time.perf_counter() - clock, scales, violations)
+    w = slice(first_in_window, None)  # the window's nodes: a lead-in is discarded
+    return JointSolution(t[w], name, tuple(problem.muscles), tuple(problem.coordinates), u[w], x[w, :, dyn.drive],
+                         x[w], dyn.state_names, force[w], reserves[w], moments[w], arms[w], status, success,
+                         iterations, time.perf_counter() - clock, scales, violations, float(t[first_in_window] - t[0]))
+
+
+def _mean_weights(t):
+    """(N,) trapezoidal weights of the nodes ``t`` (s) whose sum with values is their mean over ``t[0]``–``t[-1]``."""
+    h = np.diff(t)
+    weights = np.zeros(t.size)
+    weights[:-1] += h / 2
+    weights[1:] += h / 2
+    return weights / (t[-1] - t[0])
+
+
+def _nodes_with_lead_in(problem, lo, hi, dt, lead_in):
+    """(node times s, index of the window's first node): `node_times` of the window ``lo``–``hi`` preceded by
+    ``lead_in`` s of nodes as close to ``dt`` apart as divide it (none for 0), inside the problem's samples."""
+    if not (isinstance(lead_in, (int, float, np.integer, np.floating)) and not isinstance(lead_in, (bool, np.bool_))
+            and math.isfinite(lead_in) and lead_in >= 0):
+        raise ParameterError(f"'lead_in' must be a non-negative number of seconds, got {lead_in!r}")
+    window = node_times(lo, hi, dt)
+    if lead_in == 0:
+        return window, 0
+    start = lo - float(lead_in)
+    if start < problem.t[0] - 1e-9:
+        raise ParameterError(f"'lead_in' ({float(lead_in):.6g} s) starts the solve at {start:.6g} s, before the "
+                             f"problem's first sample ({problem.t[0]:.6g} s): shorten it or start the window later")
+    before = np.linspace(max(start, float(problem.t[0])), lo, max(int(round(lead_in / dt)), 1) + 1)[:-1]
+    return np.concatenate([before, window]), before.size
 
 
 def _check_rigid_paths(problem, params, lengths, speeds):

@@ -148,6 +148,9 @@ def add_parser(sub, parser_class):
     sv.add_argument("--initial-activation", choices=("free", "steady"), default=None, help="first node: the "
                     "activation states chosen by the solve ('free': the muscles enter the window active) or in steady "
                     "state under the first excitation (default: free for cafaxc, steady otherwise)")
+    sv.add_argument("--lead-in", type=float, default=None, metavar="S", help="seconds solved before --t0 and "
+                    "discarded, the first node at rest: the muscles enter the window in the states the motion before "
+                    "it leaves them (the inputs must reach back that far; default none)")
     sv.add_argument("--formulation", choices=("implicit", "explicit"), default=None, help="contraction collocated "
                     "with the fibre velocity a variable (implicit, the default for cafaxc, dm, hill and OpenSim's "
                     "compliant classes) or given by the right-hand side (explicit; OpenSim's classes with a rigid "
@@ -185,7 +188,7 @@ def _solve(args):
         emg=args.emg, emg_map=args.emg_map, t0=args.t0, t1=args.t1, dt=args.dt, cost=args.cost or "excitation2",
         base=args.base, tendons=args.tendons, max_iterations=args.max_iterations, state_floors=args.state_floors,
         initial_activation=args.initial_activation, formulation=args.formulation, id_lowpass=lowpass,
-        allow_unphysical=args.allow_unphysical, closure=args.closure)
+        allow_unphysical=args.allow_unphysical, closure=args.closure, lead_in=args.lead_in)
     result.write(args.out, overwrite=args.force)
     s = result.solution
     if result.unspanned:

@@ -50,6 +50,7 @@ SOLVE_MODELS = ("cafaxc", "hill", "dm", "cafac", "opensim", "so")
 # node alone (4.9 % over the cycle); the free start with the floors converged in 284 (adaptive), reserves ≤ 2.2 %.
 # Other models keep the steady start without floors (not measured on the cycle with these).
 MOTION_DEFAULTS = {"cafaxc": ("free", True)}
+# With a lead-in (`solve`'s ``lead_in``) every model starts at rest ("steady") that long before the window
 OUTPUT_FILES = ("excitations.sto", "reserves.sto", "activations.sto", "tendon_forces.sto", "states.sto",
                 "summary.json", "report.png")
 MAX_ITERATIONS = 1000  # IPOPT iteration limit of each barrier strategy of a joint solve (`solve`'s default)
@@ -57,7 +58,7 @@ TOLERANCE = 1e-6  # IPOPT's convergence tolerance of a joint solve (`solve`'s de
 # the joint solve's options that have a flag of `cafaxc opensim solve`; static optimization refuses each by name
 JOINT_SOLVE_FLAGS = {"cost": "--cost", "state_floors": "--state-floors", "formulation": "--formulation",
                      "initial_activation": "--initial-activation", "max_iterations": "--max-iterations",
-                     "closure": "--closure"}
+                     "closure": "--closure", "lead_in": "--lead-in"}
 RAW_EMG_MIN_RATE = 500.0  # Hz: raw surface EMG is recorded at 1-2 kHz; a slower file is most likely envelopes
 MODEL_LABELS = {"so": "static optimization", "cafaxc": "CaFaXC", "hill": "Hill", "dm": "DM", "cafac": "CaFaC",
                 "opensim": "OpenSim classes"}
@@ -151,6 +152,7 @@ class SolveResult:
             "model": s.model, "muscles": list(s.muscles), "coordinates": list(s.coordinates),
             "t0": float(s.t[0]), "t1": float(s.t[-1]), "nodes": int(s.t.size),
             "node_spacing_s": float((s.t[-1] - s.t[0]) / (s.t.size - 1)),  # dt made to divide the window
+            "lead_in_s": float(s.lead_in),
             "reserve_rms": s.reserve_rms(), "reserve_fraction_of_moment_rms": s.reserve_fraction(),
             "moment_rms": {c: float(np.sqrt(np.mean(s.moments[:, j] ** 2))) for j, c in enumerate(s.coordinates)},
             "delays": {m: {"xcorr_lag_s": _finite(d.lag), "xcorr_correlation": _finite(d.correlation),
@@ -382,7 +384,7 @@ def _real(value) -> bool:
 
 
 def _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations, reserve_weight, tolerance=1e-6,
-                     cost="excitation2", ipopt_options=None):
+                     cost="excitation2", ipopt_options=None, lead_in=None):
     """One sentence, before any work, for names given twice (a muscle counted twice in the balance), a window that
     is not two finite times in order, a node spacing, an iteration limit, a reserve weight or a tolerance that is
     not positive, an unknown cost, and IPOPT options that IPOPT refuses."""
@@ -400,6 +402,9 @@ def _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations, reserve_w
         raise ParameterError(f"the window must end after it starts: t1 = {t1:g} s is not after t0 = {t0:g} s")
     if not (_real(dt) and dt > 0):
         raise ParameterError(f"'dt' must be a positive node spacing in s, got {dt!r}")
+    if lead_in is not None and not (_real(lead_in) and lead_in >= 0):
+        raise ParameterError(f"'lead_in' (--lead-in) must be a non-negative time in s solved before the window, "
+                             f"got {lead_in!r}")
     if isinstance(max_iterations, bool) or not isinstance(max_iterations, numbers.Integral) or max_iterations < 1:
         raise ParameterError(f"'max_iterations' must be a positive whole number of IPOPT iterations, got "
                              f"{max_iterations!r}")
@@ -482,7 +487,7 @@ def _flush_c_stdout():
 
 
 def _check_model_options(model, cost, state_floors, formulation, initial_activation, max_iterations=None,
-                         tolerance=None, ipopt_options=None, native=None, verbose=False, closure=None):
+                         tolerance=None, ipopt_options=None, native=None, verbose=False, closure=None, lead_in=None):
     """One sentence for an option the chosen model would ignore: the joint solve's options with static optimization
     (no dynamics, no IPOPT: Σ a² per node), the floors on the cross-bridge moments with a model that has none, the
     OpenSim classes' parameter sets (``native``) with a model other than ``"opensim"``."""
@@ -492,7 +497,7 @@ def _check_model_options(model, cost, state_floors, formulation, initial_activat
                                           ("initial_activation", initial_activation),
                                           ("max_iterations", max_iterations), ("tolerance", tolerance),
                                           ("ipopt_options", ipopt_options), ("verbose", verbose or None),
-                                          ("closure", closure))
+                                          ("closure", closure), ("lead_in", lead_in))
                  if value is not None]
         if given:
             flag = f" ({JOINT_SOLVE_FLAGS[given[0]]})" if given[0] in JOINT_SOLVE_FLAGS else ""
@@ -529,6 +534,20 @@ def _check_samples(times, label):
         raise DataError(f"{label} holds {times.size} sample{'s' * (times.size != 1)} ({times[0]:.6g}–{times[-1]:.6g} "
                         "s); the solve needs at least 4, since the paths and moment arms are cubic splines through "
                         "them")
+
+
+def _checked_window(pieces, t0, t1, dt, lead_in):
+    """The window (s) of `_window` with the node spacing checked (`_check_nodes`); one sentence when ``lead_in`` s
+    before it reach before the pieces' common first time."""
+    lo, hi = _window(pieces, t0, t1)
+    first = max(t[0] for _, t in pieces)
+    if lo - lead_in < first - 1e-9:
+        spans = "; ".join(f"{label} starts at {t[0]:.6g} s" for label, t in pieces)
+        raise ParameterError(f"'lead_in' (--lead-in) = {lead_in:g} s starts the solve at {lo - lead_in:.6g} s, before "
+                             f"the inputs' common first time {first:.6g} s ({spans}): shorten it or start the "
+                             "window later (--t0)")
+    _check_nodes(lo, hi, dt)
+    return lo, hi
 
 
 def _check_nodes(lo, hi, dt):
@@ -586,7 +605,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
           verbose=False,
           native=None, ipopt_options=None, state_floors=None, formulation=None,
           initial_activation=None, id_lowpass=DEFAULT_LOWPASS_HZ, allow_unphysical=False, closure=None,
-          slack_rounding=False) -> SolveResult:
+          slack_rounding=False, lead_in=None) -> SolveResult:
     """The excitations of an OpenSim model's muscles for a motion, solved jointly at the joints.
 
     Parameters
@@ -653,6 +672,11 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     slack_rounding : bool
         As in `cafaxc.control.redundancy.solve_joints`: each compliant CaFaXC/DM tendon's kink at slack rounded
         in the implicit form (default off).
+    lead_in : float, optional
+        Seconds solved before ``t0`` and discarded (`cafaxc.control.redundancy.solve_joints`' ``lead_in``; the
+        motion and moments must reach back to ``t0 − lead_in``): the muscles enter the window in the states the
+        motion before it leaves them. With a lead-in the first node starts at rest (``initial_activation``
+        "steady") unless told otherwise. Default none. Refused with static optimization.
     id_lowpass : float or None
         Low-pass cut-off (Hz) of the coordinates in OpenSim's inverse dynamics (with ``external_loads`` only); the
         default 6 Hz is that of the example's ``walk_Setup_ID.xml``.
@@ -682,10 +706,11 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                   slack_rounding=slack_rounding)
     muscles, coordinates = _name_list(muscles, "muscles"), _name_list(coordinates, "coordinates")
     _check_arguments(muscles, coordinates, t0, t1, dt, MAX_ITERATIONS if max_iterations is None else max_iterations,
-                     reserve_weight, TOLERANCE if tolerance is None else tolerance, cost, ipopt_options)
+                     reserve_weight, TOLERANCE if tolerance is None else tolerance, cost, ipopt_options, lead_in)
     t0, t1, dt = (None if v is None else to_float(v) for v in (t0, t1, dt))  # np.float32(0.8) is 0.8
     _check_model_options(model, cost, state_floors, formulation, initial_activation, max_iterations, tolerance,
-                         ipopt_options, native, verbose, closure)
+                         ipopt_options, native, verbose, closure, lead_in)
+    lead_in = 0.0 if lead_in is None else to_float(lead_in)
     max_iterations = MAX_ITERATIONS if max_iterations is None else max_iterations
     tolerance = TOLERANCE if tolerance is None else tolerance
     if tendon_choice(tendons) != "file" and model in ("so", "opensim"):
@@ -707,7 +732,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         _check_samples(geometry.time, f"the geometry from {geometry.source}")
     kin_pieces = [(f"kinematics file '{kin.path}'", kin.time)] if kin is not None else []
     if external_loads is not None:  # checked (loads file, its data, bodies, times) before any OpenSim work
-        _check_nodes(*_window(kin_pieces, t0, t1), dt)  # the window in the motion, before OpenSim's inverse dynamics
+        _checked_window(kin_pieces, t0, t1, dt, lead_in)  # the window in the motion, before OpenSim's inverse dynamics
         moments = inverse_dynamics(everything.path, kinematics, external_loads, lowpass_hz=id_lowpass,
                                    cache_dir=cache_dir)
     if kinematics is not None and moments is not None and not isinstance(moments, Storage) and \
@@ -719,7 +744,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     moments_piece = (f"inverse-dynamics file '{moments_label}'" if external_loads is None else moments_label,
                      moments.time)
     if geometry is None:  # the times first: OpenSim's geometry can take minutes
-        _check_nodes(*_window([moments_piece, *kin_pieces], t0, t1), dt)
+        _checked_window([moments_piece, *kin_pieces], t0, t1, dt, lead_in)
         if kinematics is None:
             raise ParameterError("solve() needs the kinematics (moment arms through OpenSim) or a geometry "
                                  "(geometry_from_storage of MuscleAnalysis files)")
@@ -747,15 +772,16 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                                  f"'{explicit_only[0]}': its OpenSim class has a rigid tendon (or no implicit form), "
                                  "whose fibre velocity is the path's; leave --formulation out or choose 'explicit'")
     id_time, id_moments = read_moments(moments, balanced)
-    lo, hi = _window([(f"geometry from {geometry.source}", geometry.time), moments_piece, *kin_pieces], t0, t1)
-    _check_nodes(lo, hi, dt)
+    lo, hi = _checked_window([(f"geometry from {geometry.source}", geometry.time), moments_piece, *kin_pieces], t0,
+                             t1, dt, lead_in)
     rows = [geometry.muscles.index(m) for m in chosen]
     # a resting fibre outside the usual range is the model's geometry: a warning naming muscle, time and value
     chosen_params = {m: everything.muscles[m] for m in chosen}
     chosen_lengths = {m: geometry.lengths[:, r] for m, r in zip(chosen, rows)}
-    check_paths(chosen_params, geometry.time, chosen_lengths, lo, hi, allow_unphysical=allow_unphysical)
+    solved_from = lo - lead_in  # a lead-in's muscles are solved as the window's
+    check_paths(chosen_params, geometry.time, chosen_lengths, solved_from, hi, allow_unphysical=allow_unphysical)
     if model in ("cafaxc", "dm"):  # the cross-bridge moments vanish there: the joint solve stalls (measured)
-        for m, (value, at) in below_overlap(chosen_params, geometry.time, chosen_lengths, lo, hi).items():
+        for m, (value, at) in below_overlap(chosen_params, geometry.time, chosen_lengths, solved_from, hi).items():
             warnings.warn(f"muscle '{m}': its fibre (tendon at slack) reaches {value:.3g} l_opt at t = {at:.4g} s, "
                           f"below its force-length range ({1 - everything.muscles[m].fl_width:.3g} l_opt), where it makes no "
                           f"active force and its cross-bridge moments vanish; the {model} joint solve stalls on such "
@@ -769,6 +795,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     envelopes, mapping = _emg_envelopes(*emg_read, emg, emg_map, chosen, lo, hi) if emg is not None else ({}, {})
     weight = redundancy.RESERVE_WEIGHT if reserve_weight is None else reserve_weight
     start, floors = MOTION_DEFAULTS.get(model, ("steady", False))
+    start = "steady" if lead_in else start
     initial_activation = start if initial_activation is None else initial_activation
     state_floors = floors if state_floors is None else state_floors
     if model == "so":
@@ -783,7 +810,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                                            max_iterations=max_iterations, ipopt_options=ipopt_options, verbose=verbose,
                                            state_floors=state_floors, formulation=formulation,
                                            initial_activation=initial_activation, closure=closure,
-                                           slack_rounding=slack_rounding)
+                                           slack_rounding=slack_rounding, lead_in=lead_in)
     solution.seconds = time.perf_counter() - clock  # the whole call, for every model (summary.json's "seconds")
     report = {}
     for m, (et, ev) in envelopes.items():
