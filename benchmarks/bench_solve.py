@@ -3,7 +3,7 @@
 Run: ``python benchmarks/bench_solve.py [--data DIR]
 [--rows degroote_rigid,degroote_compliant,so,cafaxc,hill,millard,thelen] [--dt 0.02] [--max-seconds 300]
 [--moco MOCO.json | --skip-moco] [--moco-tendons rigid,compliant] [--save-moco MOCO.json] [--per-muscle]
-[--formulations]``.
+[--formulations] [--moment-ratios]``.
 
 MocoInverse runs first and again last (the table takes the mean of the two wall times), in a child process
 (`_moco_inverse_child.py`: the opensim wheel's CasADi clashes with PyPI casadi), on the same model, motion, window
@@ -155,6 +155,9 @@ def main():
                          "(slow: six solves of the cycle)")
     ap.add_argument("--closure", action=argparse.BooleanOptionalAction, default=None,
                     help="cafaxc/dm: the cross-bridge moments kept where the DM closure is defined (default: on)")
+    ap.add_argument("--moment-ratios", action="store_true",
+                    help="cafaxc/dm: the DM closure's lifted form, Q1/Q0 and Q2/Q0 the variables (default: off; "
+                         "benchmarks/bench_moment_ratios.py compares the two forms)")
     args = ap.parse_args()
     rows = args.rows.split(",")
     unknown = [r for r in rows if r not in ROWS]
@@ -189,7 +192,7 @@ def main():
     for row in rows:
         _, model, _ = ROWS[row]
         clock, cpu = time.perf_counter(), time.process_time()
-        extra = {"closure": args.closure} if model in ("cafaxc", "dm") else {}
+        extra = {"closure": args.closure, "moment_ratios": args.moment_ratios} if model in ("cafaxc", "dm") else {}
         if row == "cafaxc_lead_in":
             extra["lead_in"] = LEAD_IN
         result = solve(*files, model=model, t0=T0, t1=T1, dt=args.dt, native=natives.get(row),

@@ -56,3 +56,15 @@ def print_table(rows, goal_header="goal"):
     print("|---|---|---|")
     for name, value, goal in rows:
         print(f"| {name} | {value} | {goal} |")
+
+
+def walk_files(data=None):
+    """(model .osim, IK .mot, ID .sto) of the Gait10dof18musc walk in the data directory ``data`` (default:
+    CAFAXC_DATA, then ../shared/data); SystemExit with one sentence if there is none."""
+    from cafaxc.data import resolve_data_dir
+
+    folder = resolve_data_dir(data)
+    if folder is None:
+        raise SystemExit("no data directory: pass --data DIR or set CAFAXC_DATA")
+    gait = folder / "opensim" / "gait10dof18musc"
+    return [gait / "subject01.osim", gait / "subject01_walk_IK.mot", gait / "subject01_walk_ID.sto"]

@@ -1,6 +1,7 @@
 """The DM closure's lifted form in the joint solve (``solve_joints(..., moment_ratios=True)``): Q1/Q0 and Q2/Q0 the
 variables instead of Q1 and Q2. The substitution is exact (each form's constraints hold at the other's solution),
-both forms reach the same optimum, and the dynamics' curvature of a resting muscle is much smaller lifted."""
+both forms reach the same optimum where every muscle is active, and the dynamics' curvature of a resting muscle is
+much smaller lifted (where the lifted form converges worse: docs/guide/opensim.md, "Where the curvature is")."""
 import sys
 from pathlib import Path
 
