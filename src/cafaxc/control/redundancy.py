@@ -957,7 +957,10 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         optimum where Q0 > 0; the solution is returned in the usual states. Why: the closure's rates are
         homogeneous of degree one in (Q0, Q1, Q2), so their curvature in the moments scales as 1/Q0, and a resting
         muscle's (Q0/Q̂0 ≈ 4e-4) put entries of 5e7 into the dynamics' Hessian on the walk; in the ratios it is
-        bounded. Off by default: measured slower to converge on the walk (docs/guide/opensim.md, "Where the
+        bounded, but a resting muscle's ratios are then nearly undetermined (they enter every constraint times Q0).
+        Off by default: from the free first node it converged less often and more slowly on the walk (the cycle
+        unconverged at 2000 iterations, where the default form converges in 1430); from rest with
+        ``lead_in=0.2`` it converged the cycle in 470 iterations against 1959 (docs/guide/opensim.md, "Where the
         curvature is").
     construction : {"expanded", "mapped", "compiled"}
         How the derivatives are built (`CONSTRUCTIONS`): the same problem and optimum; "mapped" sets up ~3× faster,
