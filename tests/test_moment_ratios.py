@@ -157,6 +157,21 @@ def test_the_resting_muscles_dynamics_curvature_is_much_smaller_in_the_ratios(pr
     assert largest[1] < 0.1 * largest[0], largest
 
 
+def test_a_lead_in_in_the_lifted_form_returns_the_same_window():
+    # the lifted form with a lead-in from rest (the combination measured on the walk's cycle): the nodes before the
+    # window are discarded as in the default form, and both reach one optimum (measured: excitations 2.1e-9 apart,
+    # states 4.5e-9 relative; 28 and 35 iterations)
+    problem = _two_joints()
+    plain, lifted = (solve_joints(problem, "cafaxc", dt=0.02, reserve_weight=1e4, window=(0.3, 1.0), lead_in=0.2,
+                                  moment_ratios=flag) for flag in (False, True))
+    assert plain.converged and lifted.converged, (plain.status, lifted.status)
+    assert lifted.t[0] == pytest.approx(0.3) and lifted.t.size == plain.t.size == 36
+    np.testing.assert_allclose(lifted.excitation, plain.excitation, rtol=0, atol=1e-5)
+    np.testing.assert_allclose(lifted.states, plain.states, rtol=1e-5, atol=1e-7 * np.abs(plain.states).max())
+    scale = np.sqrt(np.mean(lifted.moments ** 2, axis=0))
+    assert np.all(np.abs(lifted.balance_residual()) <= 1e-6 * scale)
+
+
 def test_the_ratio_maps_are_inverses_and_a_guess_without_q0_gets_finite_ratios():
     rng = np.random.default_rng(5)
     states = rng.uniform(0.1, 2.0, (2 * len(NAMES), 7))
