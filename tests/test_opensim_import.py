@@ -194,10 +194,15 @@ def test_bad_model_files(tmp_path):
 
 
 def test_unsupported_class(tmp_path):
+    from cafaxc.opensim.osim import UnsupportedMuscles
+
     body = THELEN.replace("DeGrooteFregly2016Muscle", "Schutte1993Muscle_Deprecated")
-    with pytest.raises(ParameterError, match="muscle 'm2' .* is a Schutte1993Muscle_Deprecated, which cafaxc cannot"):
-        import_model(_osim(tmp_path, body))
+    with pytest.raises(ParameterError, match="muscle 'm2' .* is a Schutte1993Muscle_Deprecated, which cafaxc has no"):
+        import_model(_osim(tmp_path, body), muscles=["m2"])
     assert list(import_model(_osim(tmp_path, body), muscles=["m1"]).muscles) == ["m1"]
+    with pytest.warns(UnsupportedMuscles, match=r"left out: m2 \(Schutte1993Muscle_Deprecated\)"):
+        every = import_model(_osim(tmp_path, body))
+    assert list(every.muscles) == ["m1"] and every.unsupported == {"m2": "Schutte1993Muscle_Deprecated"}
 
 
 def test_cli_import(tmp_path, capsys):
@@ -215,9 +220,12 @@ def test_cli_import(tmp_path, capsys):
     bad = _osim(tmp_path, THELEN.replace("DeGrooteFregly2016Muscle", "RigidTendonMuscle"), "b.osim")
     out2 = tmp_path / "y.toml"
     capsys.readouterr()
-    assert main(["opensim", "import", str(bad), "--out", str(out2)]) == 2
+    assert main(["opensim", "import", str(bad), "--out", str(out2), "--muscles", "m2"]) == 2
     err = capsys.readouterr().err
     assert "RigidTendonMuscle" in err and err.count("\n") == 1 and not out2.exists()
+    assert main(["opensim", "import", str(bad), "--out", str(out2)]) == 0  # the others, the class's listed
+    err = capsys.readouterr().err
+    assert "m2 (RigidTendonMuscle)" in err and "wrote 1 muscle (m1)" in err and list(cafaxc.load_muscles(out2)) == ["m1"]
 
 
 # ---- storage files -----------------------------------------------------------------------------

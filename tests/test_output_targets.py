@@ -201,6 +201,6 @@ def test_out_dash_keeps_messages_off_standard_output(tmp_path):
     cmd = [sys.executable, "-m", "cafaxc", "opensim", "import", str(osim), "--out"]
     proc = subprocess.run([*cmd, "-"], capture_output=True, env=ENV, timeout=300)
     assert proc.returncode == 0, proc.stderr
-    assert b"wrote 1 muscles" in proc.stderr
+    assert b"wrote 1 muscle (m1)" in proc.stderr
     subprocess.run([*cmd, str(tmp_path / "m.toml")], check=True, env=ENV, capture_output=True, timeout=300)
     assert proc.stdout == (tmp_path / "m.toml").read_bytes()

@@ -287,7 +287,7 @@ def _import(args):
     model = _printing_warnings(import_model, args.model, args.base, _names(args.muscles), args.overrides,
                                tendons=args.tendons)
     model.to_toml(args.out, overwrite=args.force)
-    print(f"wrote {len(model.muscles)} muscles ({', '.join(model.muscles)}) to {args.out}", file=sys.stderr)
+    print(f"wrote {_count(len(model.muscles), 'muscle')} ({', '.join(model.muscles)}) to {args.out}", file=sys.stderr)
     return 0
 
 

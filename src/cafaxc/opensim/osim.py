@@ -28,6 +28,17 @@ from .classes import registered_classes
 
 SUPPORTED = ("Millard2012EquilibriumMuscle", "Thelen2003Muscle", "DeGrooteFregly2016Muscle")
 
+
+class UnsupportedMuscles(UserWarning):
+    """An import of every muscle left out the muscles whose OpenSim class cafaxc has no model of
+    (`ImportedModel.unsupported` lists them with their class)."""
+
+
+def unsupported_muscle(path, muscle, cls, leave_out="leave it out of the muscles chosen"):
+    """The sentence refusing ``muscle`` of model file ``path``, of the OpenSim class ``cls`` cafaxc has no model of."""
+    return (f"muscle '{muscle}' of model file '{path}' is a {cls}, which cafaxc has no model of (supported classes: "
+            f"{', '.join(SUPPORTED)}): {leave_out}")
+
 # OpenSim 4.6 defaults of the properties read here (Muscle base class, then per class).
 MUSCLE_DEFAULTS = {"max_isometric_force": 1000.0, "optimal_fiber_length": 0.1, "tendon_slack_length": 0.2,
                    "pennation_angle_at_optimal": 0.0, "max_contraction_velocity": 10.0}
@@ -79,6 +90,9 @@ class ImportedModel:
         for the muscles whose class has one; run by ``run(..., model_kind="opensim")``.
     dependent : tuple of str
         Coordinates a ``CoordinateCouplerConstraint`` makes dependent (`coupled_coordinates`).
+    unsupported : dict
+        muscle name -> OpenSim class, for the muscles of the file whose class cafaxc has no model of (not in
+        `SUPPORTED`), in file order: left out of ``muscles``.
     """
 
     path: str
@@ -87,6 +101,7 @@ class ImportedModel:
     coordinates: dict = field(default_factory=dict)
     native: dict = field(default_factory=dict)
     dependent: tuple = ()
+    unsupported: dict = field(default_factory=dict)
 
     def to_toml(self, path, overwrite=False) -> Path:
         """Write one ``[muscles.NAME]`` table per muscle (plus ``[muscles.NAME.opensim]`` provenance), atomically;
@@ -388,7 +403,8 @@ def import_model(path, base="human-quadriceps", muscles=None, overrides=None, te
     base : str or MuscleParameters
         Preset giving the fields OpenSim does not define (time constants, PE, facilitation, cross-bridge geometry).
     muscles : sequence of str, optional
-        Muscles to import (default: all, in file order).
+        Muscles to import (default: every muscle of a `SUPPORTED` class, in file order; the others are listed in
+        ``unsupported``, with a warning).
     overrides : path-like, optional
         TOML file: ``[default]`` fields for every muscle, ``[muscles.NAME]`` fields for one muscle.
     tendons : {"file", "compliant", "rigid"}
@@ -403,14 +419,17 @@ def import_model(path, base="human-quadriceps", muscles=None, overrides=None, te
     cafaxc.data.DataError
         Not XML, not an OpenSim model, no muscles, two muscles of one name, a non-numeric property or one holding
         several numbers.
+    cafaxc.ParameterError
+        A muscle chosen (``muscles``) of a class cafaxc has no model of, a model with no muscle of a supported class,
+        an unknown muscle name, invalid values.
 
     Warns
     -----
     UserWarning
         A property outside its plausible range (`PLAUSIBLE`), naming the muscle, the property, the value and the
         range.
-    cafaxc.ParameterError
-        An unsupported muscle class, an unknown muscle name, invalid values.
+    UnsupportedMuscles
+        Without ``muscles``: the muscles of classes cafaxc has no model of, left out (`ImportedModel.unsupported`).
     """
     tendon_choice(tendons)
     path, model = _parse(path)
@@ -432,12 +451,18 @@ def import_model(path, base="human-quadriceps", muscles=None, overrides=None, te
         for m in muscles:
             if m not in by_name:
                 raise ParameterError(f"muscle '{m}' is not in model file '{path}'; it has: {', '.join(by_name)}")
-    selected = muscles if muscles is not None else list(by_name)
-    for m in selected:
-        cls = by_name[m][0]
-        if cls not in SUPPORTED:
-            raise ParameterError(f"muscle '{m}' in '{path}' is a {cls}, which cafaxc cannot import; supported "
-                                 f"classes: {', '.join(SUPPORTED)}")
+    unsupported = {m: cls for m, (cls, _) in by_name.items() if cls not in SUPPORTED}
+    for m in muscles or ():
+        if m in unsupported:
+            raise ParameterError(unsupported_muscle(path, m, unsupported[m]))
+    selected = muscles if muscles is not None else [m for m in by_name if m not in unsupported]
+    if not selected:
+        raise ParameterError(f"model file '{path}' has no muscle of a class cafaxc can import: "
+                             f"{_listed(unsupported)}; supported classes: {', '.join(SUPPORTED)}")
+    if muscles is None and unsupported:
+        warnings.warn(f"model file '{path}': {len(unsupported)} muscle{'s' * (len(unsupported) != 1)} of a class "
+                      f"cafaxc has no model of left out: {_listed(unsupported)} (supported classes: "
+                      f"{', '.join(SUPPORTED)})", UnsupportedMuscles, stacklevel=2)
     default, per = _read_overrides(overrides, by_name)
     out, info, native = {}, {}, {}
     classes = registered_classes()
@@ -479,4 +504,10 @@ def import_model(path, base="human-quadriceps", muscles=None, overrides=None, te
                                                              "rate_fit_converged": fit.converged} if fit else {})}
         info[m] = {k: v for k, v in info[m].items() if v is not None}
         out[m] = params
-    return ImportedModel(str(path), out, info, read_coordinates(model), native, coupled_coordinates(model))
+    return ImportedModel(str(path), out, info, read_coordinates(model), native, coupled_coordinates(model),
+                         unsupported)
+
+
+def _listed(classes):
+    """``name (class), ...`` of a dict muscle -> class."""
+    return ", ".join(f"{m} ({cls})" for m, cls in classes.items())

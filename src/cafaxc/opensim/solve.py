@@ -34,7 +34,7 @@ from ..validation import is_number, to_float
 from .geometry import SPAN_THRESHOLD, geometry_from_opensim, moment_column, read_moments
 from .inverse_dynamics import DEFAULT_LOWPASS_HZ, inverse_dynamics
 from .motion import _window
-from .osim import import_model, tendon_choice
+from .osim import UnsupportedMuscles, import_model, tendon_choice, unsupported_muscle
 from .storage import Storage, read_storage, write_storage
 from .track import MAX_NODES
 
@@ -80,6 +80,9 @@ class SolveResult:
     emg : dict
         muscle -> {"column", "scale", "correlation", "lag_s"} when EMG was given (tracked by a joint solve, compared
         with static optimization's activations); envelopes in ``emg_envelopes``.
+    unsupported : dict
+        muscle -> OpenSim class, for the muscles of the model whose class cafaxc has no model of (none of them is
+        solved: `cafaxc.opensim.osim.ImportedModel.unsupported`).
     """
 
     solution: object
@@ -93,6 +96,7 @@ class SolveResult:
     emg_envelopes: dict = field(default_factory=dict)
     external_loads_path: str = ""
     reserve_units: dict = field(default_factory=dict)  # coordinate -> "N·m", or "N" (its ID column is '<c>_force')
+    unsupported: dict = field(default_factory=dict)
 
     @property
     def converged(self):
@@ -158,7 +162,8 @@ class SolveResult:
                            "onset_delay_reason": d.onset_reason or None} for m, d in delays.items()},
             "delay_search_s": [0.0, MAX_LAG],
             "unspanned_coordinates": list(self.unspanned), "left_out_coordinates": list(self.left_out),
-            "dependent_coordinates": list(self.dependent), "emg": self.emg,
+            "dependent_coordinates": list(self.dependent), "unsupported_muscles": dict(self.unsupported),
+            "emg": self.emg,
             "inputs": {"model": self.model_path, "kinematics": self.kinematics_path, "moments": self.moments_path,
                        "external_loads": self.external_loads_path or None},
             "span_threshold_m": SPAN_THRESHOLD,
@@ -611,7 +616,9 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         of its own OpenSim class and its parameter set from the file (`ImportedModel.native`), warm-started from the
         static optimization of its imported `MuscleParameters`.
     muscles : sequence of str, optional
-        Default: every muscle of the model, or with ``coordinates`` the muscles that span them.
+        Default: every muscle of the model, or with ``coordinates`` the muscles that span them. A muscle selected
+        (by name, by default or by a coordinate it spans) whose OpenSim class cafaxc has no model of is refused, one
+        sentence naming it and its class; the others are solved, those muscles listed in `SolveResult.unsupported`.
     coordinates : sequence of str, optional
         Coordinates to balance (default: every coordinate a selected muscle spans). Coordinates no selected muscle
         spans are reported in `SolveResult.unspanned`, spanned ones not chosen in `SolveResult.left_out`.
@@ -692,9 +699,22 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         raise ParameterError(f"'tendons' = {tendons!r} sets the tendons of the paper's models (cafaxc, hill, dm); "
                              + ("static optimization puts every muscle on a rigid tendon" if model == "so" else
                                 "OpenSim's classes keep each muscle's own ignore_tendon_compliance") + ": leave it out")
-    everything = import_model(osim, base, tendons=tendons)
+    with warnings.catch_warnings():  # reported in SolveResult.unsupported; refused below when selected
+        warnings.simplefilter("ignore", UnsupportedMuscles)
+        everything = import_model(osim, base, tendons=tendons)
     if native is not None:
         everything.native.update(native)
+    unsupported = everything.unsupported
+    if muscles:
+        refused = [m for m in muscles if m in unsupported]
+        if refused:
+            raise ParameterError(unsupported_muscle(everything.path, refused[0], unsupported[refused[0]],
+                                                    "leave it out of the muscles chosen (--muscles)"))
+    elif coordinates is None and unsupported:
+        first = next(iter(unsupported))
+        raise ParameterError(unsupported_muscle(everything.path, first, unsupported[first],
+                                                "every muscle is solved by default; choose the muscles (--muscles) "
+                                                "or the coordinates (--coordinates) without it"))
     if muscles:
         unknown = [m for m in muscles if m not in everything.muscles]
         if unknown:
@@ -723,18 +743,24 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         if kinematics is None:
             raise ParameterError("solve() needs the kinematics (moment arms through OpenSim) or a geometry "
                                  "(geometry_from_storage of MuscleAnalysis files)")
-        geometry = geometry_from_opensim(everything.path, kinematics, list(everything.muscles),
+        spanning = [] if muscles else list(unsupported)  # chosen by the coordinates they span: refused if so
+        geometry = geometry_from_opensim(everything.path, kinematics, [*everything.muscles, *spanning],
                                          everything.coordinates, cache_dir=cache_dir)
     missing = [m for m in (muscles or ()) if m not in geometry.muscles]
     if missing:
         raise DataError(f"the geometry from {geometry.source} has no muscle '{missing[0]}'")
-    foreign = [m for m in geometry.muscles if m not in everything.muscles]
+    foreign = [m for m in geometry.muscles if m not in everything.muscles and m not in unsupported]
     if foreign:
         raise DataError(f"the geometry from {geometry.source} has muscle '{foreign[0]}', which is not a supported "
                         f"muscle of model '{everything.path}'")
     coupled = set(geometry.dependent) | set(everything.dependent)  # MuscleAnalysis files do not say which
     geometry = dataclasses.replace(geometry, dependent=tuple(c for c in geometry.coordinates if c in coupled))
     chosen, balanced, unspanned, left_out = _select(geometry, everything.coordinates, muscles, coordinates)
+    refused = [m for m in chosen if m in unsupported]  # spanning a coordinate chosen
+    if refused:
+        raise ParameterError(unsupported_muscle(everything.path, refused[0], unsupported[refused[0]],
+                                                "it spans a coordinate chosen (--coordinates); choose the muscles "
+                                                "(--muscles) without it"))
     if model == "opensim":
         without = [m for m in chosen if m not in everything.native]
         if without:
@@ -799,4 +825,5 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                        left_out, geometry.dependent, report,
                        {m: np.interp(solution.t, *envelopes[m]) for m in envelopes},
                        "" if external_loads is None else _absolute(external_loads),
-                       {c: "N" if moment_column(moments, c).endswith("_force") else "N·m" for c in balanced})
+                       {c: "N" if moment_column(moments, c).endswith("_force") else "N·m" for c in balanced},
+                       dict(unsupported))
