@@ -112,6 +112,95 @@ def test_folders_of_a_killed_folder_writer_are_cleared_by_the_next_one(tmp_path)
     assert not stale.exists() and live.is_dir() and all(p.is_dir() for p in kept)
 
 
+def test_the_old_folder_of_a_writer_killed_between_its_moves_is_cleared_by_the_next_one(tmp_path):
+    """`atomic_folder` over an existing folder moves it aside into a hidden ``.NAME.<random>.old`` folder, then moves
+    the new one in: a writer killed between the two left that folder for good. It is locked as the partial folder
+    is: the next write removes a killed writer's, never a live writer's."""
+    dest = tmp_path / "data"
+    dest.mkdir()
+    stale = tmp_path / ".data.abcdefgh.old"  # as a SIGKILL between the moves leaves it: the previous folder inside
+    (stale / "data").mkdir(parents=True)
+    live = tmp_path / ".data.live1234.old"
+    live.mkdir()
+    fd = os.open(live, os.O_RDONLY)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        with atomic_folder(dest) as folder:
+            (folder / "b.csv").write_text("3\n")
+    finally:
+        os.close(fd)
+    assert (dest / "b.csv").read_text() == "3\n"
+    assert not stale.exists() and live.is_dir()
+    assert sorted(p.name for p in tmp_path.iterdir()) == [".data.live1234.old", "data"]
+
+
+def _solved(tmp_path_factory):
+    """A static optimization of the walk's right ankle (0.8-1.0 s), pickled for a writer in another process."""
+    from cafaxc.data import default_data_dir
+    from cafaxc.opensim import opensim_available, solve
+
+    data = default_data_dir()
+    gait = data / "opensim" / "gait10dof18musc" if data else None
+    if gait is None or not gait.is_dir() or not opensim_available():
+        pytest.skip("the OpenSim example data or the opensim package is not available")
+    return solve(gait / "subject01.osim", gait / "subject01_walk_IK.mot", gait / "subject01_walk_ID.sto", model="so",
+                 coordinates=["ankle_angle_r"], t0=0.8, t1=1.0, cache_dir=tmp_path_factory.getbasetemp() / "cache")
+
+
+# a writer of a solve's outputs into an existing folder that stops (forever) once its files are written aside
+SLOW_SOLVE_WRITER = """\
+import pickle, sys, time
+from pathlib import Path
+from cafaxc.opensim.solve import SolveResult
+written = SolveResult._write_files
+def slowly(self, work, figure):
+    written(self, work, figure)
+    print("filling", flush=True)
+    time.sleep(120)
+SolveResult._write_files = slowly
+pickle.loads(Path(sys.argv[1]).read_bytes()).write(Path(sys.argv[2]), overwrite=True)
+"""
+
+
+def _writer(result_file, out):
+    proc = subprocess.Popen([sys.executable, "-c", SLOW_SOLVE_WRITER, str(result_file), str(out)],
+                            stdout=subprocess.PIPE, text=True, env=ENV)
+    assert proc.stdout.readline().strip() == "filling"
+    return proc
+
+
+def test_a_solve_writer_killed_inside_an_existing_folder_leaves_nothing_after_the_next_write(tmp_path,
+                                                                                         tmp_path_factory):
+    """``SolveResult.write`` into an existing folder fills a hidden folder inside it first; a writer killed with
+    SIGKILL left it there for good (``.cafaxc-partial-*``, never cleared). The next write removes a killed writer's
+    folder and never that of a writer still filling its own."""
+    import pickle
+
+    from cafaxc.opensim.solve import OUTPUT_FILES
+
+    result = _solved(tmp_path_factory)
+    result_file = tmp_path / "result.pickle"
+    result_file.write_bytes(pickle.dumps(result))
+    out = result.write(tmp_path / "out")
+    killed = _writer(result_file, out)
+    killed.kill()
+    killed.wait(timeout=60)
+    (stale,) = [p for p in out.iterdir() if p.name.startswith(".")]  # the killed writer's files, written aside
+    assert sorted(p.name for p in stale.iterdir()) == sorted(OUTPUT_FILES)
+    live = _writer(result_file, out)
+    try:
+        (own,) = [p for p in out.iterdir() if p.name.startswith(".")]  # the live writer's: the stale one is gone
+        assert own != stale and not stale.exists()
+        result.write(out, overwrite=True)  # while the live writer fills its own
+        assert own.is_dir() and sorted(p.name for p in own.iterdir()) == sorted(OUTPUT_FILES)
+        assert sorted(p.name for p in out.iterdir()) == sorted([own.name, *OUTPUT_FILES])
+    finally:
+        live.kill()
+        live.wait(timeout=60)
+    result.write(out, overwrite=True)
+    assert sorted(p.name for p in out.iterdir()) == sorted(OUTPUT_FILES)
+
+
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=lambda s: s.name)
 def test_reproduce_stops_at_once(tmp_path, signum):
     """Ctrl-C on `cafaxc reproduce` took about 3 minutes (the thread pool ran every queued experiment) and ended in

@@ -196,8 +196,8 @@ def _named(exc, path):
 
 
 def _clear_stale(folder, name, suffix=".tmp"):
-    """Remove the temporary files ``.NAME.<random>.tmp`` (or, with ``suffix=".partial"``, the temporary folders of
-    `atomic_folder`) in ``folder`` that no writer holds (their writer was killed: each live writer locks its own, see
+    """Remove the temporary files ``.NAME.<random>.tmp`` (or, with another ``suffix``, the temporary folders of
+    `partial_folder`) in ``folder`` that no writer holds (their writer was killed: each live writer locks its own, see
     `_replaced`); errors are ignored (the write goes on)."""
     prefix = f".{name}."
     try:
@@ -209,7 +209,7 @@ def _clear_stale(folder, name, suffix=".tmp"):
         if not (entry.name.startswith(prefix) and entry.name.endswith(suffix) and _TEMP_PART.fullmatch(middle)):
             continue
         with contextlib.suppress(OSError):
-            folder_kind = suffix == ".partial"
+            folder_kind = suffix != ".tmp"
             if not (entry.is_dir(follow_symlinks=False) if folder_kind else entry.is_file(follow_symlinks=False)):
                 continue
             if fcntl is None:  # Windows: a file still open for writing cannot be removed; folders are left
@@ -291,27 +291,46 @@ def atomic_folder(path):
     """A new empty folder beside the folder ``path`` to fill; on success it takes the place of ``path`` (an existing
     folder there is moved aside, then removed), on failure it is removed and ``path`` is left untouched. The folder
     is locked while it is filled, so the folders of writers that were killed (SIGKILL) are removed by the next
-    `atomic_folder` of the same ``path`` (`_clear_stale`)."""
+    `atomic_folder` of the same ``path`` (`partial_folder`)."""
     path = Path(path)
     parent = path.parent if str(path.parent) else Path(".")
-    _clear_stale(parent, path.name, ".partial")
-    tmp = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".partial", dir=parent))
+    with partial_folder(parent, path.name) as tmp:
+        yield tmp
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o777 & ~umask)  # mkdtemp creates it 0700
+        if path.exists():
+            with partial_folder(parent, path.name, ".old") as old:  # a writer killed between the moves: cleared
+                os.replace(path, old / path.name)
+                try:
+                    os.replace(tmp, path)
+                except BaseException:
+                    os.replace(old / path.name, path)  # the previous folder back where it was
+                    raise
+            shutil.rmtree(old, ignore_errors=True)
+        else:
+            os.replace(tmp, path)
+
+
+@contextlib.contextmanager
+def partial_folder(parent, name, suffix=".partial"):
+    """A new hidden folder ``.NAME.<random>.partial`` in the folder ``parent``, for a writer to fill and then move
+    where it belongs; removed if it is still there on failure (left to the caller on success).
+
+    It is locked (``flock``) while it is in use, so that the next `partial_folder` of the same ``name`` in
+    ``parent`` removes those of writers that were killed (SIGKILL, power loss) and never one a live writer holds
+    (`_clear_stale`). Used by `atomic_folder` (beside the folder it makes) and by writers that put several files
+    into an existing folder (`cafaxc.opensim.solve.SolveResult.write`, inside it).
+    """
+    parent = Path(parent)
+    _clear_stale(parent, name, suffix)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{name}.", suffix=suffix, dir=parent))
     fd = os.open(tmp, os.O_RDONLY)
     try:
         if fcntl is not None:
             with contextlib.suppress(OSError):  # held while it is filled: a killed writer's folder is cleared later
                 fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         yield tmp
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o777 & ~umask)  # mkdtemp creates it 0700
-        if path.exists():
-            old = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".old", dir=parent))
-            os.replace(path, old / path.name)
-            os.replace(tmp, path)
-            shutil.rmtree(old, ignore_errors=True)
-        else:
-            os.replace(tmp, path)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise

@@ -50,6 +50,7 @@ SOLVE_MODELS = ("cafaxc", "hill", "dm", "cafac", "opensim", "so")
 # node alone (4.9 % over the cycle); the free start with the floors converged in 284 (adaptive), reserves ≤ 2.2 %.
 # Other models keep the steady start without floors (not measured on the cycle with these).
 MOTION_DEFAULTS = {"cafaxc": ("free", True)}
+PARTIAL_NAME = "cafaxc"  # `SolveResult.write` into an existing folder fills a hidden ``.cafaxc.<random>.partial`` first
 OUTPUT_FILES = ("excitations.sto", "reserves.sto", "activations.sto", "tendon_forces.sto", "states.sto",
                 "summary.json", "report.png")
 MAX_ITERATIONS = 1000  # IPOPT iteration limit of each barrier strategy of a joint solve (`solve`'s default)
@@ -193,38 +194,32 @@ class SolveResult:
     def write(self, folder, overwrite=False) -> Path:
         """Write `OUTPUT_FILES` into ``folder`` (``report.png``: `figure`); refused before anything is written if one
         exists and not ``overwrite``. Every file is first written into a hidden folder beside them
-        (``.cafaxc-partial-*``, removed after), so that a write stopped midway (Ctrl-C, a full disk) leaves a new
-        folder absent and an existing one as it was. A new folder then appears whole (one rename); into an existing
+        (``.cafaxc.<random>.partial``, `cafaxc.files.partial_folder`: removed after, and that of a writer killed
+        with SIGKILL removed by the next write into the folder), so that a write stopped midway (Ctrl-C, a full
+        disk) leaves a new folder absent and an existing one as it was. A new folder then appears whole (one rename); into an existing
         one, with ``overwrite``, the previous outputs are removed (the summary first) and the new ones moved in with
         ``summary.json`` last, so that no folder holds the summary of one solve beside the files of another. An input
         of the solve (`input_files`) is never replaced."""
-        import shutil
-
-        from ..files import atomic_folder
+        from ..files import atomic_folder, partial_folder
 
         folder = Path(folder)
         check_outputs(folder, overwrite, self.input_files())
         figure = self.figure()  # before anything is written
-        existed = folder.is_dir()
-        try:
-            (folder if existed else folder.absolute().parent).mkdir(parents=True, exist_ok=True)
-            if not existed:  # the whole folder at once, with the umask's mode (mkdtemp's is 0700)
+        if not folder.is_dir():
+            try:  # the whole folder at once, with the umask's mode (mkdtemp's is 0700)
+                folder.absolute().parent.mkdir(parents=True, exist_ok=True)
                 with atomic_folder(folder.absolute()) as work:
                     self._write_files(Path(work), figure)
-                return folder
-            work = Path(tempfile.mkdtemp(prefix=".cafaxc-partial-", dir=folder))
-        except OSError as exc:
-            raise OutputError(f"output folder '{folder}' cannot be made: {exc.strerror or exc}") from None
-        try:
+            except OSError as exc:
+                raise OutputError(f"output folder '{folder}' cannot be made: {exc.strerror or exc}") from None
+            return folder
+        with partial_folder(folder, PARTIAL_NAME) as work:  # a killed writer's (SIGKILL) is cleared first
             self._write_files(work, figure)
             for name in ("summary.json", *OUTPUT_FILES):  # the summary first: it says the folder is complete
                 (folder / name).unlink(missing_ok=True)
             for name in (*(n for n in OUTPUT_FILES if n != "summary.json"), "summary.json"):
                 os.replace(work / name, folder / name)
             work.rmdir()
-        except BaseException:
-            shutil.rmtree(work, ignore_errors=True)
-            raise
         return folder
 
     def _write_files(self, work, figure):
