@@ -44,6 +44,17 @@ def to_float(value) -> float:
     return float(value)
 
 
+REPORTED_DIGITS = 12  # significant digits of a reported time: far finer than any node spacing, coarser than round-off
+
+
+def reported_time(seconds) -> float:
+    """A time (s) as the decimal it stands for, for messages and reports: ``seconds`` rounded to `REPORTED_DIGITS`
+    significant digits, which removes the binary round-off of times computed on nodes (0.62 + 0.03·2 is
+    0.6799999999999999, (0.83 − 0.62)/7 is 0.029999999999999995; both reported as 0.68 and 0.03). Data files keep
+    every digit."""
+    return float(f"{float(seconds):.{REPORTED_DIGITS}g}")
+
+
 def number(name, value, *, positive=False, minimum=None, maximum=None, allow_inf=False, what="", unit="") -> float:
     """``value`` as a float after checking it is a finite real number (inf too with ``allow_inf``) within bounds.
 

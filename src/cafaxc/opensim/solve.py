@@ -30,7 +30,7 @@ from ..analysis.delays import MAX_LAG, excitation_force_delay, varies
 from ..data import DataError, check_input_file
 from ..files import OutputError, same_path
 from ..parameters import ParameterError
-from ..validation import is_number, to_float
+from ..validation import is_number, reported_time, to_float
 from .geometry import SPAN_THRESHOLD, geometry_from_opensim, moment_column, read_moments
 from .inverse_dynamics import DEFAULT_LOWPASS_HZ, inverse_dynamics
 from .motion import _window
@@ -154,8 +154,8 @@ class SolveResult:
         return {
             "converged": self.converged, "status": s.status, "iterations": s.iterations, "seconds": s.seconds,
             "model": s.model, "muscles": list(s.muscles), "coordinates": list(s.coordinates),
-            "t0": float(s.t[0]), "t1": float(s.t[-1]), "nodes": int(s.t.size),
-            "node_spacing_s": float((s.t[-1] - s.t[0]) / (s.t.size - 1)),  # dt made to divide the window
+            "t0": reported_time(s.t[0]), "t1": reported_time(s.t[-1]), "nodes": int(s.t.size),
+            "node_spacing_s": reported_time((s.t[-1] - s.t[0]) / (s.t.size - 1)),  # dt made to divide the window
             "reserve_rms": s.reserve_rms(), "reserve_fraction_of_moment_rms": s.reserve_fraction(),
             "moment_rms": {c: float(np.sqrt(np.mean(s.moments[:, j] ** 2))) for j, c in enumerate(s.coordinates)},
             "delays": {m: {"xcorr_lag_s": _finite(d.lag), "xcorr_correlation": _finite(d.correlation),
