@@ -152,6 +152,9 @@ def add_parser(sub, parser_class):
                     "with the fibre velocity a variable (implicit, the default for cafaxc, dm, hill and OpenSim's "
                     "compliant classes) or given by the right-hand side (explicit; OpenSim's classes with a rigid "
                     "tendon have only this form)")
+    sv.add_argument("--slack-rounding", action=argparse.BooleanOptionalAction, default=False, help="round each "
+                    "compliant CaFaXC/DM tendon's kink at slack in the implicit form, as the Hill-type models' "
+                    "(default: off; the exact kink converged the 18-muscle cycle, the rounding did not)")
     sv.add_argument("--base", default="human-quadriceps", help="preset for the fields OpenSim does not define")
     _tendons_argument(sv)
     sv.add_argument("--out", required=True, metavar="DIR", help="output folder (excitations.sto, reserves.sto, "
@@ -185,7 +188,7 @@ def _solve(args):
         emg=args.emg, emg_map=args.emg_map, t0=args.t0, t1=args.t1, dt=args.dt, cost=args.cost or "excitation2",
         base=args.base, tendons=args.tendons, max_iterations=args.max_iterations, state_floors=args.state_floors,
         initial_activation=args.initial_activation, formulation=args.formulation, id_lowpass=lowpass,
-        allow_unphysical=args.allow_unphysical, closure=args.closure)
+        allow_unphysical=args.allow_unphysical, closure=args.closure, slack_rounding=args.slack_rounding)
     result.write(args.out, overwrite=args.force)
     s = result.solution
     if result.unspanned:

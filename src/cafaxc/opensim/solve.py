@@ -58,7 +58,7 @@ TOLERANCE = 1e-6  # IPOPT's convergence tolerance of a joint solve (`solve`'s de
 # the joint solve's options that have a flag of `cafaxc opensim solve`; static optimization refuses each by name
 JOINT_SOLVE_FLAGS = {"cost": "--cost", "state_floors": "--state-floors", "formulation": "--formulation",
                      "initial_activation": "--initial-activation", "max_iterations": "--max-iterations",
-                     "closure": "--closure"}
+                     "closure": "--closure", "slack_rounding": "--slack-rounding"}
 RAW_EMG_MIN_RATE = 500.0  # Hz: raw surface EMG is recorded at 1-2 kHz; a slower file is most likely envelopes
 MODEL_LABELS = {"so": "static optimization", "cafaxc": "CaFaXC", "hill": "Hill", "dm": "DM", "cafac": "CaFaC",
                 "opensim": "OpenSim classes"}
@@ -482,17 +482,19 @@ def _flush_c_stdout():
 
 
 def _check_model_options(model, cost, state_floors, formulation, initial_activation, max_iterations=None,
-                         tolerance=None, ipopt_options=None, native=None, verbose=False, closure=None):
+                         tolerance=None, ipopt_options=None, native=None, verbose=False, closure=None,
+                         slack_rounding=False, tendons="file"):
     """One sentence for an option the chosen model would ignore: the joint solve's options with static optimization
     (no dynamics, no IPOPT: Σ a² per node), the floors on the cross-bridge moments with a model that has none, the
-    OpenSim classes' parameter sets (``native``) with a model other than ``"opensim"``."""
+    OpenSim classes' parameter sets (``native``) with a model other than ``"opensim"``, the slack rounding without
+    a compliant CaFaXC or DM tendon in the implicit form."""
     if model == "so":
         given = [name for name, value in (("cost", None if cost == "excitation2" else cost),
                                           ("state_floors", state_floors), ("formulation", formulation),
                                           ("initial_activation", initial_activation),
                                           ("max_iterations", max_iterations), ("tolerance", tolerance),
                                           ("ipopt_options", ipopt_options), ("verbose", verbose or None),
-                                          ("closure", closure))
+                                          ("closure", closure), ("slack_rounding", slack_rounding or None))
                  if value is not None]
         if given:
             flag = f" ({JOINT_SOLVE_FLAGS[given[0]]})" if given[0] in JOINT_SOLVE_FLAGS else ""
@@ -508,6 +510,17 @@ def _check_model_options(model, cost, state_floors, formulation, initial_activat
     if model in ("hill", "cafac", "opensim") and closure:
         raise ParameterError(f"'closure' (--closure) bounds the cross-bridge moments Q0, Q1, Q2 of CaFaXC and DM; "
                              f"model '{model}' has none: leave it out")
+    if slack_rounding and model in ("hill", "cafac", "opensim"):
+        raise ParameterError("'slack_rounding' (--slack-rounding) rounds the kink at slack of a compliant CaFaXC or DM "
+                             f"tendon; model '{model}' has none (" + ("its tendon's kink is rounded always" if model !=
+                                                                      "opensim" else "OpenSim's classes keep their "
+                                                                      "own tendon curves") + "): leave it out")
+    if slack_rounding and formulation == "explicit":
+        raise ParameterError("'slack_rounding' (--slack-rounding) rounds the kink in the implicit form only; the "
+                             "explicit form keeps it exact: leave one of them out")
+    if slack_rounding and tendons == "rigid":
+        raise ParameterError("'slack_rounding' (--slack-rounding) rounds the kink at slack of a compliant tendon; with "
+                             "every tendon rigid (--tendons rigid) there is none: leave it out")
 
 
 def _moments_at(times, id_time, id_moments):
@@ -654,7 +667,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         defined (variance ≥ `redundancy.CLOSURE_VARIANCE`). Default: on for CaFaXC and DM.
     slack_rounding : bool
         As in `cafaxc.control.redundancy.solve_joints`: each compliant CaFaXC/DM tendon's kink at slack rounded
-        in the implicit form (default off).
+        in the implicit form (default off); refused, one sentence, where it would change nothing (static
+        optimization, Hill, CaFaC, OpenSim's classes, the explicit form, every tendon rigid).
     id_lowpass : float or None
         Low-pass cut-off (Hz) of the coordinates in OpenSim's inverse dynamics (with ``external_loads`` only); the
         default 6 Hz is that of the example's ``walk_Setup_ID.xml``.
@@ -687,7 +701,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                      reserve_weight, TOLERANCE if tolerance is None else tolerance, cost, ipopt_options)
     t0, t1, dt = (None if v is None else to_float(v) for v in (t0, t1, dt))  # np.float32(0.8) is 0.8
     _check_model_options(model, cost, state_floors, formulation, initial_activation, max_iterations, tolerance,
-                         ipopt_options, native, verbose, closure)
+                         ipopt_options, native, verbose, closure, slack_rounding, tendons)
     max_iterations = MAX_ITERATIONS if max_iterations is None else max_iterations
     tolerance = TOLERANCE if tolerance is None else tolerance
     if tendon_choice(tendons) != "file" and model in ("so", "opensim"):
