@@ -2,7 +2,7 @@
 
 Run: ``python benchmarks/bench_solve.py [--data DIR]
 [--rows degroote_rigid,degroote_compliant,so,cafaxc,hill,millard,thelen] [--dt 0.02] [--max-seconds 300]
-[--moco MOCO.json | --skip-moco] [--moco-tendons rigid,compliant] [--save-moco MOCO.json] [--per-muscle]
+[--moco MOCO.json | --skip-moco] [--moco-tendons rigid,compliant] [--save-moco MOCO.json [--force]] [--per-muscle]
 [--formulations]``.
 
 MocoInverse runs first and again last (the table takes the mean of the two wall times), in a child process
@@ -61,8 +61,8 @@ from pathlib import Path
 
 import numpy as np
 
+from benchtools import Parser, check_spacing, data_folder, names, number, one_line_errors
 from cafaxc.analysis.timing import correlations
-from cafaxc.data import resolve_data_dir
 from cafaxc.models.degroote import DeGrooteParameters
 from cafaxc.opensim import import_model, solve
 from cafaxc.opensim.forward import replace_muscles
@@ -127,23 +127,46 @@ def anchor_of(row):
 
 
 def load_moco(path):
-    """tendon -> MocoInverse JSON from ``path`` (written by ``--save-moco``; a single run's JSON is the rigid one)."""
-    data = json.loads(Path(path).read_text())
-    return data if "seconds" not in data else {data.get("tendon", "rigid"): data}
+    """tendon -> MocoInverse JSON from ``path`` (written by ``--save-moco``; a single run's JSON is the rigid one);
+    one `DataError` naming the file when it is missing or not such runs."""
+    from cafaxc.data import DataError, check_input_file
+
+    path = check_input_file(path, "--moco")
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+        runs = data if "seconds" not in data else {data.get("tendon", "rigid"): data}
+        if not runs or any(t not in MOCO_TENDONS or not {"seconds", "iterations", "time", "controls"} <= set(run)
+                           for t, run in runs.items()):
+            raise ValueError
+    except (ValueError, TypeError, AttributeError, UnicodeDecodeError):
+        raise DataError(f"--moco '{path}' is not MocoInverse's runs as --save-moco writes them (JSON: tendon -> "
+                        "seconds, iterations, time, controls)") from None
+    return runs
 
 
+def save_moco(path, runs):
+    """Write MocoInverse's runs (tendon -> JSON) to ``path`` atomically, for ``--moco``."""
+    from cafaxc.files import atomic_write
+
+    atomic_write(path, json.dumps(runs))
+
+
+@one_line_errors
 def main():
-    ap = argparse.ArgumentParser()
+    ap = Parser(prog="bench_solve.py")
     ap.add_argument("--data", help="data directory (default: CAFAXC_DATA, then ../shared/data)")
-    ap.add_argument("--rows", default=",".join(DEFAULT_ROWS), help=f"comma-separated rows from {', '.join(ROWS)} "
-                    f"(default {','.join(DEFAULT_ROWS)})")
-    ap.add_argument("--dt", type=float, default=0.02, help="node spacing of our solve and MocoInverse's mesh, s")
-    ap.add_argument("--max-seconds", type=float, default=300.0, help="CPU-time cap of each IPOPT call, s")
+    ap.add_argument("--rows", type=names("--rows", ROWS, "row"), default=list(DEFAULT_ROWS),
+                    help=f"comma-separated rows from {', '.join(ROWS)} (default {','.join(DEFAULT_ROWS)})")
+    ap.add_argument("--dt", type=number("--dt", positive=True), default=0.02,
+                    help="node spacing of our solve and MocoInverse's mesh, s")
+    ap.add_argument("--max-seconds", type=number("--max-seconds", positive=True), default=300.0,
+                    help="CPU-time cap of each IPOPT call, s")
     ap.add_argument("--moco", help="MocoInverse's runs as written by --save-moco (instead of running them)")
     ap.add_argument("--save-moco", metavar="MOCO.json", help="write MocoInverse's runs there (for --moco)")
-    ap.add_argument("--moco-tendons", default=",".join(MOCO_TENDONS),
+    ap.add_argument("--force", action="store_true", help="overwrite --save-moco if it exists")
+    ap.add_argument("--moco-tendons", type=names("--moco-tendons", MOCO_TENDONS, "tendon"), default=list(MOCO_TENDONS),
                     help="MocoInverse runs to make: rigid, compliant or both (default rigid,compliant)")
-    ap.add_argument("--skip-moco", action="store_true")
+    ap.add_argument("--skip-moco", action="store_true", help="no MocoInverse run (its columns empty)")
     ap.add_argument("--per-muscle", action="store_true", help="also print each row's per-muscle correlations")
     ap.add_argument("--formulations", action="store_true",
                     help="also solve CaFaXC in the explicit and the implicit form under each IPOPT barrier update "
@@ -151,16 +174,21 @@ def main():
     ap.add_argument("--closure", action=argparse.BooleanOptionalAction, default=None,
                     help="cafaxc/dm: the cross-bridge moments kept where the DM closure is defined (default: on)")
     args = ap.parse_args()
-    rows = args.rows.split(",")
-    unknown = [r for r in rows if r not in ROWS]
-    if unknown:
-        raise SystemExit(f"--rows: unknown row '{unknown[0]}'; choose from {', '.join(ROWS)}")
-    tendons = args.moco_tendons.split(",")
-    if not tendons or any(t not in MOCO_TENDONS for t in tendons):
-        raise SystemExit(f"--moco-tendons: expected rigid, compliant or rigid,compliant, got {args.moco_tendons!r}")
-    data = resolve_data_dir(args.data)
-    if data is None:
-        raise SystemExit("no data directory: pass --data DIR or set CAFAXC_DATA")
+    rows, tendons = args.rows, args.moco_tendons
+    check_spacing(ap, args.dt, T0, T1, "the cycle")
+    if args.moco and args.skip_moco:
+        ap.error("--moco and --skip-moco exclude each other: --moco reads MocoInverse's runs, --skip-moco leaves "
+                 "them out")
+    if args.save_moco and (args.skip_moco or args.moco):
+        ap.error("--save-moco writes MocoInverse's runs, which " + ("--skip-moco leaves out" if args.skip_moco else
+                                                                    "--moco reads from a file") + ": leave it out")
+    if args.closure is not None and not {"cafaxc", "dm"} & set(rows):
+        ap.error("--closure bounds the cross-bridge moments of the cafaxc and dm rows; --rows has neither")
+    data = data_folder(ap, args.data)
+    if args.save_moco:  # before any work: its folder, an existing file (--force), an input
+        from cafaxc.files import check_output_file
+
+        check_output_file(args.save_moco, args.force, option="--save-moco")
     gait = data / "opensim" / "gait10dof18musc"
     files = [gait / "subject01.osim", gait / "subject01_walk_IK.mot", gait / "subject01_walk_ID.sto"]
     grf = gait / "subject01_walk_grf.xml"
@@ -207,7 +235,7 @@ def main():
                 before["seconds"] = 0.5 * (before["seconds"] + after["seconds"])
                 before["cpu_seconds"] = 0.5 * (before["cpu_seconds"] + after["cpu_seconds"])
     if moco and args.save_moco:
-        Path(args.save_moco).write_text(json.dumps(moco))
+        save_moco(args.save_moco, moco)
     anchors = "; ".join(f"MocoInverse with {t} tendons " + " and ".join(f"{v:.1f}" for v in m.get("seconds_runs",
                         [m["seconds"]])) + " s" for t, m in moco.items())
     print(f"Gait10dof18musc, 18 muscles, one gait cycle {T0}–{T1} s, nodes / mesh every {args.dt} s; "

@@ -70,7 +70,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cafaxc.data import resolve_data_dir
+from benchtools import Parser, check_spacing, data_folder, names, number, one_line_errors, window
 from cafaxc.opensim import import_model, read_storage, solve, write_storage
 from bench_solve import moco_muscles
 
@@ -149,11 +149,44 @@ def print_violations(solution, count):
     print(f"  balance: largest {v.balance.max():.3g} (of a coordinate's ID RMS)", file=sys.stderr, flush=True)
 
 
-def main():
-    ap = argparse.ArgumentParser()
+MODELS = ("so", "cafaxc", "dm", "hill", "cafac", "opensim", "degroote")  # the rows --models chooses from
+# the options of the cafaxc and dm rows alone: (attribute, flag), refused when --models has neither
+MOMENT_ROW_OPTIONS = (("state_floors", "--state-floors"), ("slack_rounding", "--slack-rounding"),
+                      ("closure", "--closure"), ("initial_activation", "--initial-activation"),
+                      ("keep_all", "--keep-all"))
+
+
+def solve_options(model, args, ipopt, degroote):
+    """The `cafaxc.opensim.solve` options of the row ``model`` from the parsed flags: each given only to the rows
+    whose solve has it (static optimization refuses IPOPT's options and ``verbose``; the tendons and the cross-bridge
+    moments' options are the paper's models')."""
+    options = dict(model="opensim", native=degroote) if model == "degroote" else dict(model=model)
+    options.update(dt=args.dt, reserve_weight=args.reserve_weight)
+    if model in ("cafaxc", "dm", "hill"):
+        options["tendons"] = args.tendons
+    if model in ("cafaxc", "dm"):
+        options.update(state_floors=args.state_floors, initial_activation=args.initial_activation,
+                       closure=args.closure, slack_rounding=args.slack_rounding)
+    if model != "so":  # static optimization has no IPOPT and prints nothing (these refused)
+        options.update(ipopt_options=ipopt, max_iterations=args.max_iterations, verbose=args.verbose)
+    return options
+
+
+def ipopt_option(text):
+    """argparse type: ``KEY=VALUE``, an IPOPT option, as (key, `option_value`)."""
+    key, equals, value = text.partition("=")
+    if not (equals and key.strip()):
+        raise argparse.ArgumentTypeError(f"--ipopt must be KEY=VALUE (an IPOPT option), got {text!r}")
+    return key.strip(), option_value(value)
+
+
+def parse_arguments(argv=None):
+    """The flags, checked (one line each, before any work); returns (args, parser)."""
+    ap = Parser(prog="bench_solve_rajagopal.py")
     ap.add_argument("--data", help="data directory (default: CAFAXC_DATA, then ../shared/data)")
-    ap.add_argument("--models", default="so,degroote,cafaxc", help="comma-separated: so, cafaxc, dm, opensim (each "
-                    "muscle's own Millard class), degroote (DeGroote, rigid tendon: what MocoInverse solves)")
+    ap.add_argument("--models", type=names("--models", MODELS, "model"), default=["so", "degroote", "cafaxc"],
+                    help="comma-separated: so, cafaxc, dm, hill, cafac, opensim (each muscle's own Millard class), "
+                    "degroote (DeGroote, rigid tendon: what MocoInverse solves); default so,degroote,cafaxc")
     ap.add_argument("--state-floors", action=argparse.BooleanOptionalAction, default=None,
                     help="cafaxc/dm: Q0, Q2 >= 0 at the nodes (default: the model's, solve.MOTION_DEFAULTS)")
     ap.add_argument("--slack-rounding", action="store_true",
@@ -163,37 +196,52 @@ def main():
     ap.add_argument("--initial-activation", choices=("steady", "free"), default=None,
                     help="cafaxc/dm: the first node's activation in steady state, or chosen by the solve "
                          "(default: the model's)")
-    ap.add_argument("--max-cpu", type=float, default=900.0, help="IPOPT's max_cpu_time per solve, s")
-    ap.add_argument("--dt", type=float, default=0.02, help="node spacing of the joint solve, s")
+    ap.add_argument("--max-cpu", type=number("--max-cpu", positive=True), default=900.0,
+                    help="IPOPT's max_cpu_time per solve, s")
+    ap.add_argument("--dt", type=number("--dt", positive=True), default=0.02, help="node spacing of the joint solve, s")
     ap.add_argument("--work", help="folder for the motion (default: a temporary folder)")
     ap.add_argument("--verbose", action="store_true", help="IPOPT's iteration output")
     ap.add_argument("--keep-all", action="store_true",
                     help="cafaxc/dm: keep the muscles whose fibre leaves the force-length range (by default "
                          "they are left out of those rows, each named with a sentence)")
-    ap.add_argument("--muscles", help="comma-separated muscles of every row (default: those spanning --coordinates)")
-    ap.add_argument("--coordinates", default=",".join(LEG), help="comma-separated coordinates balanced (default: "
-                    "the six of the right leg)")
-    ap.add_argument("--max-iterations", type=int, default=1000, help="IPOPT's iteration limit per solve")
-    ap.add_argument("--diagnose", type=int, default=0, metavar="K",
+    ap.add_argument("--muscles", type=names("--muscles", what="muscle"),
+                    help="comma-separated muscles of every row (default: those spanning --coordinates)")
+    ap.add_argument("--coordinates", type=names("--coordinates", what="coordinate"), default=list(LEG),
+                    help="comma-separated coordinates balanced (default: the six of the right leg)")
+    ap.add_argument("--max-iterations", type=number("--max-iterations", int, positive=True), default=1000,
+                    help="IPOPT's iteration limit per solve")
+    ap.add_argument("--diagnose", type=number("--diagnose", int, minimum=0), default=0, metavar="K",
                     help="after each joint solve, print the K muscles whose constraints are violated most at the "
                          "returned point (IPOPT's last iterate when not converged), with the kind and time")
-    ap.add_argument("--window", default=f"{T0},{T1}", metavar="T0,T1",
+    ap.add_argument("--window", type=window("--window"), default=(T0, T1), metavar="T0,T1",
                     help=f"the cycle solved, s (default {T0},{T1}: right heel strike to right heel strike)")
-    ap.add_argument("--reserve-weight", type=float, default=None, help="the reserves' weight (default: the solver's)")
+    ap.add_argument("--reserve-weight", type=number("--reserve-weight", positive=True), default=None,
+                    help="the reserves' weight (default: the solver's)")
     ap.add_argument("--tendons", choices=("file", "compliant", "rigid"), default="file",
                     help="cafaxc/dm/hill rows: each muscle's ignore_tendon_compliance (default; 34 of Rajagopal's "
                          "80 are rigid), or every tendon compliant or rigid (solve's tendons=)")
-    ap.add_argument("--ipopt", action="append", default=[], metavar="KEY=VALUE",
+    ap.add_argument("--ipopt", type=ipopt_option, action="append", default=[], metavar="KEY=VALUE",
                     help="an extra IPOPT option of the joint solves (repeatable), e.g. mu_strategy=monotone")
-    args = ap.parse_args()
-    t0, t1 = (float(v) for v in args.window.split(","))
-    ipopt = {"max_cpu_time": args.max_cpu}
-    for item in args.ipopt:
-        key, _, value = item.partition("=")
-        ipopt[key] = option_value(value)
-    data = resolve_data_dir(args.data)
-    if data is None:
-        raise SystemExit("no data directory: pass --data DIR or set CAFAXC_DATA")
+    args = ap.parse_args(argv)
+    check_spacing(ap, args.dt, *args.window, "the cycle")
+    for attribute, flag in MOMENT_ROW_OPTIONS:
+        if getattr(args, attribute) not in (None, False) and not {"cafaxc", "dm"} & set(args.models):
+            what = "rounds the tendons" if attribute == "slack_rounding" else "applies to the muscles"
+            ap.error(f"{flag} {what} of the cafaxc and dm rows; --models has neither")
+    if args.work is not None and Path(args.work).exists() and not Path(args.work).is_dir():
+        ap.error(f"--work '{args.work}' is a file; name a folder")
+    return args, ap
+
+
+@one_line_errors
+def main():
+    args, ap = parse_arguments()
+    t0, t1 = args.window
+    ipopt = {"max_cpu_time": args.max_cpu, **dict(args.ipopt)}
+    from cafaxc.opensim.solve import _check_ipopt_options
+
+    _check_ipopt_options(ipopt)  # IPOPT's own verdict on a one-variable problem, before OpenSim's minutes
+    data = data_folder(ap, args.data)
     import tempfile
 
     work = Path(args.work or tempfile.mkdtemp(prefix="rajagopal-walk-"))
@@ -201,9 +249,8 @@ def main():
     motion = write_walk(work / "rajagopal_walk.mot", data)
     osim = data / "opensim" / "rajagopal2016" / "Rajagopal2016.osim"
     grf = data / "opensim" / "gait10dof18musc" / "subject01_walk_grf.xml"
-    leg = [c for c in args.coordinates.split(",") if c]
-    common = dict(external_loads=grf, coordinates=leg, t0=t0, t1=t1,
-                  muscles=[m for m in args.muscles.split(",") if m] if args.muscles else None)
+    leg = args.coordinates
+    common = dict(external_loads=grf, coordinates=leg, t0=t0, t1=t1, muscles=args.muscles)
     clock = time.perf_counter()
     first = solve(osim, motion, model="so", **common)  # fills the moment-arm and inverse-dynamics caches
     print(f"first call (OpenSim's moment arms of {len(import_model(osim).muscles)} muscles about every coordinate "
@@ -217,21 +264,13 @@ def main():
         print(f"cafaxc/dm rows: {m} left out: its fibre (tendon at slack) reaches {value:.3g} l_opt at {at:.3f} s, "
               "below its force-length range (no active force, the cross-bridge moments vanish; the joint solve stalls on it)"
               + (" -- kept (--keep-all)" if args.keep_all else ""), file=sys.stderr, flush=True)
-    for model in args.models.split(","):
-        options = dict(model="opensim", native=degroote) if model == "degroote" else dict(model=model)
+    for model in args.models:
+        options = solve_options(model, args, ipopt, degroote)
         row = dict(common)
-        if model in ("cafaxc", "dm", "hill"):
-            options["tendons"] = args.tendons
-        if model in ("cafaxc", "dm"):
-            if dropped and not args.keep_all:
-                row["muscles"] = [m for m in first.solution.muscles if m not in dropped]
-            options.update(state_floors=args.state_floors, initial_activation=args.initial_activation,
-                           closure=args.closure, slack_rounding=args.slack_rounding)
+        if model in ("cafaxc", "dm") and dropped and not args.keep_all:
+            row["muscles"] = [m for m in first.solution.muscles if m not in dropped]
         clock, cpu = time.perf_counter(), time.process_time()
-        if model != "so":  # static optimization has no IPOPT (its options refused)
-            options.update(ipopt_options=ipopt, max_iterations=args.max_iterations)
-        result = solve(osim, motion, dt=args.dt, verbose=args.verbose, reserve_weight=args.reserve_weight, **options,
-                       **row)
+        result = solve(osim, motion, **options, **row)
         seconds, cpu = time.perf_counter() - clock, time.process_time() - cpu
         s = result.solution
         worst = max(s.reserve_fraction().items(), key=lambda kv: kv[1])

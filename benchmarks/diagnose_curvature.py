@@ -15,15 +15,13 @@ wrapping `cafaxc.control.redundancy.solve` (the IPOPT call) and `Opti.variable` 
 
 Measured (24 Dec, afternoon, ``--iterations 40 --t1 1.0``): docs/guide/opensim.md, "Where the curvature is".
 """
-import argparse
-
 import casadi as ca
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import eigsh
 
+from benchtools import Parser, check_spacing, data_folder, number, one_line_errors
 from cafaxc.control import redundancy
-from cafaxc.data import resolve_data_dir
 from cafaxc.opensim import solve
 
 T0 = 0.62
@@ -97,14 +95,19 @@ def report(H, labels, name, largest_multiplier, x=None, names=()):
             print(f"{'':17s}Q0 / Q̂0 at the five largest entries: {', '.join(f'{v:.2g}' for v in q0)}")
 
 
+@one_line_errors
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = Parser(prog="diagnose_curvature.py", description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=None, help="data directory (default: CAFAXC_DATA, then ../shared/data)")
-    parser.add_argument("--iterations", type=int, default=40, help="IPOPT iterations before the Hessians are built")
-    parser.add_argument("--t1", type=float, default=1.0, help="end of the window, s (from 0.62 s)")
-    parser.add_argument("--dt", type=float, default=0.02, help="node spacing, s")
+    parser.add_argument("--iterations", type=number("--iterations", int, positive=True), default=40,
+                        help="IPOPT iterations before the Hessians are built")
+    parser.add_argument("--t1", type=number("--t1"), default=1.0, help="end of the window, s (from 0.62 s)")
+    parser.add_argument("--dt", type=number("--dt", positive=True), default=0.02, help="node spacing, s")
     args = parser.parse_args()
-    gait = resolve_data_dir(args.data) / "opensim" / "gait10dof18musc"
+    if not args.t1 > T0:
+        parser.error(f"--t1 must be after the window's start, {T0:g} s, got '{args.t1:g}'")
+    check_spacing(parser, args.dt, T0, args.t1)
+    gait = data_folder(parser, args.data) / "opensim" / "gait10dof18musc"
     files = [gait / "subject01.osim", gait / "subject01_walk_IK.mot", gait / "subject01_walk_ID.sto"]
     opti, variables, blocks, solution = captured_problem(files, args.t1, args.dt, args.iterations)
     point = opti.debug

@@ -24,7 +24,8 @@ def _number(name, kind=float, minimum=None, strict=True):
     """argparse type: a finite ``kind`` number above (``strict``) or at least ``minimum``, else one clear sentence."""
     noun = "integer" if kind is int else "finite number"
     positive = minimum is not None and ((minimum == 0 and strict) or (kind is int and minimum == 1 and not strict))
-    expected = f"a {'positive ' if positive else ''}{noun}" if minimum is None or positive else f"a {noun} >= {minimum}"
+    expected = f"a {'positive ' if positive else ''}{noun}" if minimum is None or positive else \
+        f"{'an' if noun[0] in 'aeiou' else 'a'} {noun} >= {minimum}"
 
     def parse(text):
         try:
