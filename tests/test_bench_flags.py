@@ -49,8 +49,8 @@ CURVATURE = "diagnose_curvature.py"
                                                       "leaves out"),
     (SOLVE, ["--save-moco", "/nonexistent/dir/m.json"], "--save-moco '/nonexistent/dir/m.json': the folder "
                                                         "'/nonexistent/dir' does not exist"),
-    (SOLVE, ["--save-moco", "old.json"], "output file 'old.json' already exists; choose another name or allow overwriting (pass --force "
-                                         "to overwrite)"),
+    (SOLVE, ["--save-moco", "old.json"], "output file 'old.json' already exists; choose another name or allow "
+                                         "overwriting (pass --force to overwrite)"),
     (SOLVE, ["--rows", "so,hill", "--closure", "--skip-moco"], "--closure bounds the cross-bridge moments of the "
                                                                "cafaxc and dm rows; --rows has neither"),
     (RAJAGOPAL, ["--window", "0.62"], "--window must be two times in s, T0,T1, got '0.62'"),

@@ -225,7 +225,8 @@ def test_cli_import(tmp_path, capsys):
     assert "RigidTendonMuscle" in err and err.count("\n") == 1 and not out2.exists()
     assert main(["opensim", "import", str(bad), "--out", str(out2)]) == 0  # the others, the class's listed
     err = capsys.readouterr().err
-    assert "m2 (RigidTendonMuscle)" in err and "wrote 1 muscle (m1)" in err and list(cafaxc.load_muscles(out2)) == ["m1"]
+    assert "m2 (RigidTendonMuscle)" in err and "wrote 1 muscle (m1)" in err
+    assert list(cafaxc.load_muscles(out2)) == ["m1"]
 
 
 # ---- storage files -----------------------------------------------------------------------------

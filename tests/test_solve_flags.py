@@ -62,3 +62,24 @@ def test_slack_rounding_that_the_solve_would_ignore_is_one_sentence(change, mess
     _no_model_read(monkeypatch)
     with pytest.raises(ParameterError, match=message.replace("(", r"\(").replace(")", r"\)")):
         solve(*FILES, coordinates=["ankle_angle_r"], t0=0.8, t1=1.0, slack_rounding=True, **change)
+
+
+RUN = ["opensim", "run", "--osim", str(FILES[0]) if FILES else "", "--excitations",
+       str(GAIT / "walk_subject_controls.sto") if GAIT else "", "--lengths",
+       str(GAIT / "walk_subject_MuscleAnalysis_Length.sto") if GAIT else "", "--muscles", "soleus_r", "--start", "0.8",
+       "--end", "1.0"]
+
+
+def test_run_refuses_tendons_that_its_model_would_ignore_or_blames_the_flag(tmp_path, capsys):
+    """``opensim run --model opensim --tendons rigid`` ran the file's tendons and said nothing (``solve`` refuses
+    it); ``--model huxley --tendons rigid`` blamed an ignore_tendon_compliance the file does not have."""
+    out = tmp_path / "f.sto"
+    assert main([*RUN, "--model", "opensim", "--tendons", "rigid", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "'tendons' = 'rigid' (--tendons) sets the tendons of the paper's models" in err, err
+    assert "OpenSim's classes keep each muscle's own ignore_tendon_compliance" in err and not out.exists()
+    assert main([*RUN, "--model", "huxley", "--tendons", "rigid", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "ignore_tendon_compliance in" not in err and "(--tendons rigid) makes every tendon rigid" in err, err
+    assert main([*RUN, "--model", "hill", "--tendons", "rigid", "--out", str(out)]) == 0
+    assert "wrote hill tendon forces of 1 muscle, 0.8–1 s" in capsys.readouterr().err

@@ -301,7 +301,8 @@ class Sampled:
             raise ParameterError("excitation 'times' and 'values' must be 1-D of the same length (at least 2)")
         if not np.all(np.isfinite(t)) or not np.all(np.isfinite(v)):
             bad = int(np.flatnonzero(~(np.isfinite(t) & np.isfinite(v)))[0])
-            raise ParameterError(f"excitation sample {bad} is not a finite number (time {t[bad]:.6g}, value {v[bad]:.6g})")
+            raise ParameterError(f"excitation sample {bad} is not a finite number (time {t[bad]:.6g}, value "
+                                 f"{v[bad]:.6g})")
         if np.any(np.diff(t) <= 0):
             raise ParameterError("excitation 'times' must be strictly increasing")
         if t[0] < 0:

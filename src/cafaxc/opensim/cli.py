@@ -256,8 +256,8 @@ def _track(args):
               f"{r.verdict}", file=sys.stderr)
     solved = sum(r.success for r in result.muscles.values())
     reached = sum(r.reached for r in result.muscles.values())
-    print(f"wrote {args.model} excitations of {len(names)} muscles ({solved} solves converged, {reached} targets "
-          f"reached to {100 * REACH_TOLERANCE:g} % of peak) in {result.seconds:.1f} s to {args.out}", file=sys.stderr)
+    print(f"wrote {args.model} excitations of {_count(len(names), 'muscle')} ({solved} solves converged, {reached} "
+          f"targets reached to {100 * REACH_TOLERANCE:g} % of peak) in {result.seconds:.1f} s to {args.out}", file=sys.stderr)
     return 0 if solved == len(names) else 1
 
 
@@ -282,7 +282,8 @@ def _run(args):
                                 args.end, lengths=args.lengths, base=args.base, curves=args.curves,
                                 tendons=args.tendons, allow_unphysical=args.allow_unphysical)
     result.to_sto(args.out, None if args.all else "tendon_force", overwrite=args.force)
-    print(f"wrote {args.model} {'outputs' if args.all else 'tendon forces'} of {len(result.muscles)} muscles, "
+    quantity = "outputs" if args.all else "tendon forces"
+    print(f"wrote {args.model} {quantity} of {_count(len(result.muscles), 'muscle')}, "
           f"{result.time[0]:.4g}–{result.time[-1]:.4g} s, to {args.out}", file=sys.stderr)
     return 0
 

@@ -30,7 +30,7 @@ from .excitations import Excitations, excitations_from
 from .rest_fibre import check_paths
 from .lengths import MuscleLengths, check_kinematics, lengths_from_opensim, lengths_from_storage
 from .classes import MODEL_KINDS, class_models, registered_classes
-from .osim import ImportedModel, import_model, tendon_choice
+from .osim import ImportedModel, import_model, paper_tendons_only, tendon_choice
 from .storage import Storage, read_storage, write_storage
 
 # output quantity -> (state name per model kind, or a derived column), unit
@@ -179,9 +179,13 @@ def _resolve_model(model, muscles, base, overrides, tendons="file"):
     return imported, list(imported.muscles)
 
 
-def _compliant_only(imported, names, what):
-    """One sentence if a muscle of ``names`` has a rigid tendon, which ``what`` does not run."""
+def _compliant_only(imported, names, what, tendons="file"):
+    """One sentence if a muscle of ``names`` has a rigid tendon, which ``what`` does not run (``tendons`` as given to
+    `run`: "rigid" made it so, else the file or the parameters did)."""
     rigid = [m for m in names if imported.muscles[m].rigid_tendon]
+    if rigid and tendons == "rigid":
+        raise ParameterError(f"tendons='rigid' (--tendons rigid) makes every tendon rigid, which {what} does not run: "
+                             "leave it out or pass tendons='compliant' (--tendons compliant)")
     if rigid:
         raise ParameterError(f"muscle '{rigid[0]}' has a rigid tendon (ignore_tendon_compliance in "
                              f"'{imported.path}'{f' and {len(rigid) - 1} more' if len(rigid) > 1 else ''}), which "
@@ -299,9 +303,12 @@ def run(model, kinematics=None, excitations=None, model_kind="cafaxc", muscles=N
     _solver_settings(rtol, atol, None, 2_000_000, allow_unphysical)
     if isinstance(muscles, str):
         muscles = [s.strip() for s in muscles.split(",") if s.strip()]
+    if model_kind == "opensim":
+        paper_tendons_only(tendons)
     imported, names = _resolve_model(model, muscles, base, overrides, tendons)
     if model_kind == "huxley" or curves == "own":
-        _compliant_only(imported, names, "the Huxley distribution" if model_kind == "huxley" else "curves='own'")
+        _compliant_only(imported, names, "the Huxley distribution" if model_kind == "huxley" else "curves='own'",
+                        tendons)
     exc = excitations_from(excitations, names)
     kin = None
     if kinematics is not None:

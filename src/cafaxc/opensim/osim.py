@@ -393,6 +393,17 @@ def tendon_choice(tendons):
     return tendons
 
 
+CLASSES_KEEP_TENDONS = "OpenSim's classes keep each muscle's own ignore_tendon_compliance"
+
+
+def paper_tendons_only(tendons, why=CLASSES_KEEP_TENDONS):
+    """``tendons`` checked (`tendon_choice`); one sentence when it is not ``"file"`` for a model whose tendons it does
+    not set, ``why`` saying what that model's tendons are instead."""
+    if tendon_choice(tendons) != "file":
+        raise ParameterError(f"'tendons' = {tendons!r} (--tendons) sets the tendons of the paper's models (cafaxc, "
+                             f"hill, dm, ...); {why}: leave it out")
+
+
 def import_model(path, base="human-quadriceps", muscles=None, overrides=None, tendons="file") -> ImportedModel:
     """Read an ``.osim`` file into one `MuscleParameters` per muscle.
 

@@ -34,7 +34,8 @@ from ..validation import is_number, reported_time, to_float
 from .geometry import SPAN_THRESHOLD, geometry_from_opensim, moment_column, read_moments
 from .inverse_dynamics import DEFAULT_LOWPASS_HZ, inverse_dynamics
 from .motion import _window
-from .osim import UnsupportedMuscles, import_model, tendon_choice, unsupported_muscle
+from .osim import (CLASSES_KEEP_TENDONS, UnsupportedMuscles, import_model, paper_tendons_only, tendon_choice,
+                   unsupported_muscle)
 from .storage import Storage, read_storage, write_storage
 from .track import MAX_NODES
 
@@ -198,8 +199,8 @@ class SolveResult:
         exists and not ``overwrite``. Every file is first written into a hidden folder beside them
         (``.cafaxc.<random>.partial``, `cafaxc.files.partial_folder`: removed after, and that of a writer killed
         with SIGKILL removed by the next write into the folder), so that a write stopped midway (Ctrl-C, a full
-        disk) leaves a new folder absent and an existing one as it was. A new folder then appears whole (one rename); into an existing
-        one, with ``overwrite``, the previous outputs are removed (the summary first) and the new ones moved in with
+        disk) leaves a new folder absent and an existing one as it was. A new folder then appears whole (one
+        rename); into an existing one, with ``overwrite``, the previous outputs are removed (the summary first) and the new ones moved in with
         ``summary.json`` last, so that no folder holds the summary of one solve beside the files of another. An input
         of the solve (`input_files`) is never replaced."""
         from ..files import atomic_folder, partial_folder
@@ -731,10 +732,10 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     lead_in = 0.0 if lead_in is None else to_float(lead_in)
     max_iterations = MAX_ITERATIONS if max_iterations is None else max_iterations
     tolerance = TOLERANCE if tolerance is None else tolerance
-    if tendon_choice(tendons) != "file" and model in ("so", "opensim"):
-        raise ParameterError(f"'tendons' = {tendons!r} sets the tendons of the paper's models (cafaxc, hill, dm); "
-                             + ("static optimization puts every muscle on a rigid tendon" if model == "so" else
-                                "OpenSim's classes keep each muscle's own ignore_tendon_compliance") + ": leave it out")
+    if model in ("so", "opensim"):
+        paper_tendons_only(tendons, "static optimization puts every muscle on a rigid tendon" if model == "so" else
+                           CLASSES_KEEP_TENDONS)
+    tendon_choice(tendons)
     with warnings.catch_warnings():  # reported in SolveResult.unsupported; refused below when selected
         warnings.simplefilter("ignore", UnsupportedMuscles)
         everything = import_model(osim, base, tendons=tendons)
