@@ -83,3 +83,14 @@ def test_run_refuses_tendons_that_its_model_would_ignore_or_blames_the_flag(tmp_
     assert "ignore_tendon_compliance in" not in err and "(--tendons rigid) makes every tendon rigid" in err, err
     assert main([*RUN, "--model", "hill", "--tendons", "rigid", "--out", str(out)]) == 0
     assert "wrote hill tendon forces of 1 muscle, 0.8–1 s" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("name, value", [("state_floors", "yes"), ("state_floors", "no"), ("state_floors", 1),
+                                         ("closure", "yes"), ("closure", 0), ("verbose", "no"), ("verbose", None)])
+def test_a_switch_that_is_not_a_bool_is_one_sentence_before_any_work(name, value, monkeypatch):
+    """``state_floors="no"`` was truthy: the floors were on, silently (``closure="yes"`` was refused only after
+    OpenSim's geometry and the warm start)."""
+    _no_model_read(monkeypatch)
+    allowed = r"True, False or None \(the model's default\)" if name != "verbose" else "True or False"
+    with pytest.raises(ParameterError, match=f"^'{name}' must be {allowed}, got {value!r}$"):
+        solve(*FILES, model="cafaxc", coordinates=["ankle_angle_r"], t0=0.8, t1=1.0, **{name: value})

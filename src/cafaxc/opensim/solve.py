@@ -351,10 +351,11 @@ INPUT_KINDS = {"osim": "an .osim model file", "kinematics": "a .mot/.sto file",
                "emg": "an EMG .sto file", "emg_map": "an EMG map file"}
 
 
-def _check_inputs(allow_unphysical, cache_dir, slack_rounding, **paths):
+def _check_inputs(allow_unphysical, cache_dir, slack_rounding, verbose=False, state_floors=None, closure=None,
+                  **paths):
     """One sentence for an input that is not a path (None where it may be left out; the moments may be a `Storage`
-    in memory), a cache folder that is a file, and an ``allow_unphysical`` or ``slack_rounding`` that is not a bool
-    (``"no"`` is true)."""
+    in memory), a cache folder that is a file, and an ``allow_unphysical``, ``slack_rounding``, ``verbose``,
+    ``state_floors`` or ``closure`` that is not a bool (``"no"`` is true; the last two may be None)."""
     for name, value in paths.items():
         if value is None and name != "osim" or isinstance(value, (str, os.PathLike)) or \
                 name == "moments" and isinstance(value, Storage):
@@ -362,9 +363,13 @@ def _check_inputs(allow_unphysical, cache_dir, slack_rounding, **paths):
         raise ParameterError(f"'{name}' must be the path of {INPUT_KINDS[name]}, got {value!r}")
     if cache_dir is not None and (not isinstance(cache_dir, (str, os.PathLike)) or Path(cache_dir).is_file()):
         raise ParameterError(f"'cache_dir' must be a folder, got {cache_dir!r}")
-    for name, flag in (("allow_unphysical", allow_unphysical), ("slack_rounding", slack_rounding)):
+    for name, flag in (("allow_unphysical", allow_unphysical), ("slack_rounding", slack_rounding),
+                       ("verbose", verbose)):
         if not isinstance(flag, (bool, np.bool_)):
             raise ParameterError(f"'{name}' must be True or False, got {flag!r}")
+    for name, flag in (("state_floors", state_floors), ("closure", closure)):  # None: the model's default
+        if flag is not None and not isinstance(flag, (bool, np.bool_)):
+            raise ParameterError(f"'{name}' must be True, False or None (the model's default), got {flag!r}")
 
 
 def _name_list(names, what):
@@ -721,7 +726,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                              "(external_loads=...); the moments given are used as they are: leave it out")
     _check_inputs(osim=osim, kinematics=kinematics, moments=moments, external_loads=external_loads, emg=emg,
                   emg_map=emg_map, cache_dir=cache_dir, allow_unphysical=allow_unphysical,
-                  slack_rounding=slack_rounding)
+                  slack_rounding=slack_rounding, verbose=verbose, state_floors=state_floors, closure=closure)
     muscles, coordinates = _name_list(muscles, "muscles"), _name_list(coordinates, "coordinates")
     _check_arguments(muscles, coordinates, t0, t1, dt, MAX_ITERATIONS if max_iterations is None else max_iterations,
                      reserve_weight, TOLERANCE if tolerance is None else tolerance, cost, ipopt_options, lead_in)
