@@ -2,7 +2,7 @@
 
 Run: ``python benchmarks/bench_solve.py [--data DIR]
 [--rows degroote_rigid,degroote_compliant,so,cafaxc,hill,millard,thelen] [--dt 0.02] [--max-seconds 300]
-[--moco MOCO.json | --skip-moco] [--moco-tendons rigid,compliant] [--save-moco MOCO.json] [--per-muscle]
+[--moco MOCO.json | --skip-moco] [--moco-tendons rigid,compliant] [--save-moco MOCO.json] [--per-muscle] [--lead-in S]
 [--formulations]``.
 
 MocoInverse runs first and again last (the table takes the mean of the two wall times), in a child process
@@ -23,7 +23,7 @@ on the same 18 muscles and the ID moments:
 * ``cafaxc``, ``hill``: the paper's models with their compliant tendons (``solve``'s defaults: for CaFaXC a free
   first node and Q0, Q2 ≥ 0, `cafaxc.opensim.solve.MOTION_DEFAULTS`), each IPOPT call capped at ``--max-seconds``
   of CPU time (converged or not, the table says which); ``dm`` on request. ``cafaxc_lead_in``: CaFaXC solved from
-  rest `LEAD_IN` s before the cycle (``solve(..., lead_in=LEAD_IN)``: the late swing solved and discarded, the
+  rest ``--lead-in`` s (default `LEAD_IN`) before the cycle (``solve(..., lead_in=LEAD_IN)``: the late swing solved and discarded, the
   nodes, reserves and times of the table the cycle's). The Hill row, measured on 24 Dec
   (``--rows so,hill --skip-moco``, the machine shared with five other solves): converged in 296 iterations (adaptive
   barrier; 296 with one BLAS thread too), 86 s wall, 33.5 s CPU, largest reserve 0.28 % of the ID RMS; before its
@@ -71,13 +71,13 @@ from cafaxc.opensim.forward import replace_muscles
 
 HERE = Path(__file__).resolve().parent
 T0, T1 = 0.62, 1.85  # right heel strike to right heel strike (the first force plate's vertical force > 20 N)
-LEAD_IN = 0.2  # s solved from rest before T0 and discarded (the late swing), row "cafaxc_lead_in"
+LEAD_IN = 0.2  # s solved from rest before T0 and discarded (the late swing), row "cafaxc_lead_in" (--lead-in)
 ROWS = {  # row -> (what the table calls it, the solve's model, its tendon)
     "degroote_rigid": ("DeGroote, MocoInverse's muscles", "opensim", "rigid (as MocoInverse)"),
     "degroote_compliant": ("DeGroote, MocoInverse's muscles", "opensim", "compliant (as MocoInverse compliant)"),
     "so": ("static optimization", "so", "rigid, no dynamics"),
     "cafaxc": ("CaFaXC", "cafaxc", "compliant"),
-    "cafaxc_lead_in": (f"CaFaXC, {LEAD_IN:g} s lead-in from rest", "cafaxc", "compliant"),
+    "cafaxc_lead_in": ("CaFaXC, lead-in from rest", "cafaxc", "compliant"),
     "hill": ("Hill (paper)", "hill", "compliant"),
     "dm": ("DM", "dm", "compliant"),  # not a default row
     "millard": ("Millard2012, the file's own", "opensim", "compliant, damped"),
@@ -153,6 +153,8 @@ def main():
     ap.add_argument("--formulations", action="store_true",
                     help="also solve CaFaXC in the explicit and the implicit form under each IPOPT barrier update "
                          "(slow: six solves of the cycle)")
+    ap.add_argument("--lead-in", type=float, default=LEAD_IN, metavar="S",
+                    help=f"row cafaxc_lead_in: S seconds before the cycle solved from rest (default {LEAD_IN:g})")
     ap.add_argument("--closure", action=argparse.BooleanOptionalAction, default=None,
                     help="cafaxc/dm: the cross-bridge moments kept where the DM closure is defined (default: on)")
     args = ap.parse_args()
@@ -191,7 +193,7 @@ def main():
         clock, cpu = time.perf_counter(), time.process_time()
         extra = {"closure": args.closure} if model in ("cafaxc", "dm") else {}
         if row == "cafaxc_lead_in":
-            extra["lead_in"] = LEAD_IN
+            extra["lead_in"] = args.lead_in
         result = solve(*files, model=model, t0=T0, t1=T1, dt=args.dt, native=natives.get(row),
                        ipopt_options=None if model == "so" else {"max_cpu_time": args.max_seconds},
                        **extra)
@@ -226,6 +228,7 @@ def main():
     print("|---|---|---|---|---|---|" + "---|---|---|" * len(MOCO_TENDONS) + "---|")
     for row, (seconds, s, corr, cpu) in results.items():
         label, _, tendon = ROWS[row]
+        label += f" ({args.lead_in:g} s)" if row == "cafaxc_lead_in" else ""
         worst = 100 * max(s.reserve_fraction().values())
         m_cols = ""
         for t in MOCO_TENDONS:
