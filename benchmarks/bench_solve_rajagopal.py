@@ -231,6 +231,8 @@ def parse_arguments(argv=None):
         if getattr(args, attribute) not in (None, False) and not {"cafaxc", "dm"} & set(args.models):
             what = "rounds the tendons" if attribute == "slack_rounding" else "applies to the muscles"
             ap.error(f"{flag} {what} of the cafaxc and dm rows; --models has neither")
+    if args.lead_in is not None and args.models == ["so"]:
+        ap.error("--lead-in applies to the joint solves; static optimization (--models so) has none")
     if args.work is not None and Path(args.work).exists() and not Path(args.work).is_dir():
         ap.error(f"--work '{args.work}' is a file; name a folder")
     return args, ap

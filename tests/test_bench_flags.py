@@ -53,6 +53,10 @@ CURVATURE = "diagnose_curvature.py"
                                          "overwriting (pass --force to overwrite)"),
     (SOLVE, ["--rows", "so,hill", "--closure", "--skip-moco"], "--closure bounds the cross-bridge moments of the "
                                                                "cafaxc and dm rows; --rows has neither"),
+    (SOLVE, ["--lead-in", "-0.1"], "--lead-in must be a finite number >= 0, got '-0.1'"),
+    (SOLVE, ["--lead-in", "0.3", "--rows", "so,cafaxc"], "--lead-in sets the lead-in of the row cafaxc_lead_in, "
+                                                         "which --rows leaves out"),
+    (RAJAGOPAL, ["--lead-in", "0.1", "--models", "so"], "--lead-in applies to the joint solves; static optimization"),
     (RAJAGOPAL, ["--window", "0.62"], "--window must be two times in s, T0,T1, got '0.62'"),
     (RAJAGOPAL, ["--window", "a,b"], "--window must be two times in s, T0,T1, got 'a,b'"),
     (RAJAGOPAL, ["--window", "1.0,0.9"], "--window must end after it starts, got '1.0,0.9'"),
