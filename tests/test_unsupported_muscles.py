@@ -116,3 +116,21 @@ def test_a_solve_that_selects_the_muscle_is_one_sentence(model, monkeypatch, cap
                  "--out", str(model.parent / "never")]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and OTHER in err and not (model.parent / "never").exists()
+
+
+@needs_opensim
+def test_an_emg_map_naming_the_muscle_names_its_class(model, tmp_path, monkeypatch):
+    import numpy as np
+
+    from cafaxc.data import DataError
+    from cafaxc.opensim import write_storage
+
+    t = np.arange(0.0, 2.0, 1e-3)
+    emg = write_storage(tmp_path / "emg.sto", t, {"GMAX": np.sin(200 * t)}, name="emg")
+    emg_map = tmp_path / "map.txt"
+    emg_map.write_text("glut_max_l = GMAX\n")
+    _no_geometry(monkeypatch)
+    with pytest.raises(DataError, match=f"EMG map '.*' names muscle 'glut_max_l', a {OTHER}, which cafaxc has no "
+                                        "model of: leave it out of the map"):
+        solve(model, GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", model="cafaxc",
+              muscles=["soleus_r"], emg=emg, emg_map=emg_map, t0=0.8, t1=1.0)

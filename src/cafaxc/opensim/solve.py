@@ -305,12 +305,16 @@ def read_emg_map(path) -> dict:
     return out
 
 
-def _read_emg(emg_path, emg_map, model_muscles):
+def _read_emg(emg_path, emg_map, model_muscles, unsupported=None):
     """(EMG table, muscle -> column) of the EMG file and its map, each column in the file and each muscle one of
-    ``model_muscles``: checked before OpenSim computes the geometry (which muscles are solved is known after it)."""
+    ``model_muscles`` (``unsupported``: muscle -> the OpenSim class cafaxc has no model of, named if mapped): checked
+    before OpenSim computes the geometry (which muscles are solved is known after it)."""
     mapping = read_emg_map(emg_map)
     table = read_storage(emg_path)
     for m, column in mapping.items():
+        if m in (unsupported or {}):
+            raise DataError(f"EMG map '{emg_map}' names muscle '{m}', a {unsupported[m]}, which cafaxc has no model "
+                            "of: leave it out of the map")
         if m not in model_muscles:
             raise DataError(f"EMG map '{emg_map}' names muscle '{m}', which is not one of the muscles solved: the "
                             "model has no supported muscle of that name")
@@ -761,7 +765,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         unknown = [m for m in muscles if m not in everything.muscles]
         if unknown:
             raise ParameterError(f"muscle '{unknown[0]}' is not a supported muscle of model '{everything.path}'")
-    emg_read = _read_emg(emg, emg_map, everything.muscles) if emg is not None else None
+    emg_read = _read_emg(emg, emg_map, everything.muscles, unsupported) if emg is not None else None
     kin = read_storage(kinematics) if kinematics is not None else None
     if kin is not None:
         _check_samples(kin.time, f"kinematics file '{kin.path}'")
