@@ -165,6 +165,12 @@ def test_bad_inputs_are_one_sentence():
         solve_joints(problem, "huxley")
     with pytest.raises(ParameterError, match="'slack_rounding' must be True or False, got 'yes'"):
         solve_joints(problem, slack_rounding="yes")
+    with pytest.raises(ParameterError, match="'state_floors' must be True or False, got 'no'"):
+        solve_joints(problem, state_floors="no")  # truthy: it turned the floors on
+    with pytest.raises(ParameterError, match="formulation 'explicit' keeps the exact kink"):
+        solve_joints(problem, slack_rounding=True, formulation="explicit")  # was ignored
+    with pytest.raises(ParameterError, match="model 'hill' has none \\(the Hill-type models' kinks are rounded"):
+        solve_joints(problem, "hill", slack_rounding=True)  # was ignored
 
 
 def test_emg_tracking_fits_the_scale_of_an_envelope_proportional_to_the_optimum():

@@ -906,14 +906,21 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         raise ParameterError(f"'reserve_weight' must be a positive number, got {reserve_weight!r}")
     settings = check_settings(settings)
     clock = time.perf_counter()
-    if not isinstance(slack_rounding, (bool, np.bool_)):
-        raise ParameterError(f"'slack_rounding' must be True or False, got {slack_rounding!r}")
+    for name, flag in (("slack_rounding", slack_rounding), ("state_floors", state_floors)):
+        if not isinstance(flag, (bool, np.bool_)):  # "no" is truthy: it would turn the option on
+            raise ParameterError(f"'{name}' must be True or False, got {flag!r}")
+    if slack_rounding and formulation == "explicit":
+        raise ParameterError("'slack_rounding' rounds the tendon's kink at slack in the implicit form only; "
+                             "formulation 'explicit' keeps the exact kink: leave one of them out")
     # with slack_rounding, the implicit form rounds a compliant DM-type tendon's kink at slack; the explicit form
     # keeps it exact
     dynamics = muscle_dynamics(problem, model, options, settings,
                                dm_slack_rounding=bool(slack_rounding) and formulation != "explicit")
     dyn = dynamics[0]
     moments_model = "Q1" in dyn.state_names
+    if slack_rounding and not moments_model:
+        raise ParameterError(f"'slack_rounding' rounds the kink at slack of a compliant CaFaXC or DM tendon; model "
+                             f"'{dyn.name}' has none (the Hill-type models' kinks are rounded always): leave it out")
     if closure is None:
         closure = moments_model
     if not isinstance(closure, (bool, np.bool_)) or (closure and not moments_model):
