@@ -101,15 +101,20 @@ def test_folders_of_a_killed_folder_writer_are_cleared_by_the_next_one(tmp_path)
     kept = [tmp_path / ".data.notmine.partial", tmp_path / ".other.abcdefgh.partial"]
     for folder in [live, *kept]:
         folder.mkdir()
-    fd = os.open(live, os.O_RDONLY)
+    _write_while_held(live, dest)
+    assert (dest / "b.csv").read_text() == "3\n" and sorted(p.name for p in dest.iterdir()) == ["b.csv"]
+    assert not stale.exists() and live.is_dir() and all(p.is_dir() for p in kept)
+
+
+def _write_while_held(held, dest):
+    """Write ``dest`` by `atomic_folder` while this process holds the writer's lock of the folder ``held``."""
+    fd = os.open(held, os.O_RDONLY)
     try:
         fcntl.flock(fd, fcntl.LOCK_EX)
         with atomic_folder(dest) as folder:
             (folder / "b.csv").write_text("3\n")
     finally:
         os.close(fd)
-    assert (dest / "b.csv").read_text() == "3\n" and sorted(p.name for p in dest.iterdir()) == ["b.csv"]
-    assert not stale.exists() and live.is_dir() and all(p.is_dir() for p in kept)
 
 
 def test_the_old_folder_of_a_writer_killed_between_its_moves_is_cleared_by_the_next_one(tmp_path):
@@ -122,13 +127,7 @@ def test_the_old_folder_of_a_writer_killed_between_its_moves_is_cleared_by_the_n
     (stale / "data").mkdir(parents=True)
     live = tmp_path / ".data.live1234.old"
     live.mkdir()
-    fd = os.open(live, os.O_RDONLY)
-    try:
-        fcntl.flock(fd, fcntl.LOCK_EX)
-        with atomic_folder(dest) as folder:
-            (folder / "b.csv").write_text("3\n")
-    finally:
-        os.close(fd)
+    _write_while_held(live, dest)
     assert (dest / "b.csv").read_text() == "3\n"
     assert not stale.exists() and live.is_dir()
     assert sorted(p.name for p in tmp_path.iterdir()) == [".data.live1234.old", "data"]
