@@ -16,13 +16,12 @@ not wall time, while the machine is shared.
 
 Measured (24 Dec, evening): docs/guide/opensim.md, "Where the curvature is".
 """
-import argparse
 import json
 import time
 
 import numpy as np
 
-from benchtools import walk_files
+from benchtools import Parser, check_spacing, data_folder, names, number, one_line_errors
 from cafaxc.opensim import solve
 
 FORMS = {"default": False, "lifted": True}  # form -> moment_ratios
@@ -41,21 +40,27 @@ def objective(solution, reserve_weight=1000.0, smoothing=10.0):
     return float(effort + reserves + smoothing * np.sum(np.diff(solution.excitation, axis=0) ** 2) / (t.size - 1))
 
 
+@one_line_errors
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = Parser(prog="bench_moment_ratios.py", description=__doc__.splitlines()[0])
     ap.add_argument("--data", help="data directory (default: CAFAXC_DATA, then ../shared/data)")
-    ap.add_argument("--forms", default="default,lifted", help="comma-separated forms: default, lifted")
-    ap.add_argument("--t0", type=float, default=0.62, help="window start, s")
-    ap.add_argument("--t1", type=float, default=1.0, help="window end, s (1.85: the whole right gait cycle)")
-    ap.add_argument("--dt", type=float, default=0.02, help="node spacing, s")
-    ap.add_argument("--lead-in", type=float, default=None, help="seconds solved from rest before --t0, discarded")
-    ap.add_argument("--max-seconds", type=float, default=300.0, help="CPU-time cap of each IPOPT call, s")
+    ap.add_argument("--forms", type=names("--forms", FORMS, "form"), default=list(FORMS),
+                    help="comma-separated forms: default, lifted (default both)")
+    ap.add_argument("--t0", type=number("--t0"), default=0.62, help="window start, s")
+    ap.add_argument("--t1", type=number("--t1"), default=1.0, help="window end, s (1.85: the whole right gait cycle)")
+    ap.add_argument("--dt", type=number("--dt", positive=True), default=0.02, help="node spacing, s")
+    ap.add_argument("--lead-in", type=number("--lead-in", minimum=0), default=None, metavar="S",
+                    help="seconds solved from rest before --t0, discarded")
+    ap.add_argument("--max-seconds", type=number("--max-seconds", positive=True), default=300.0,
+                    help="CPU-time cap of each IPOPT call, s")
     ap.add_argument("--timing", action="store_true", help="IPOPT's timing statistics after each call")
     args = ap.parse_args()
-    forms = args.forms.split(",")
-    if not forms or any(f not in FORMS for f in forms):
-        raise SystemExit(f"--forms: expected a comma-separated list of {', '.join(FORMS)}, got {args.forms!r}")
-    files = walk_files(args.data)
+    if not args.t1 > args.t0:
+        ap.error(f"--t1 {args.t1:g} s must be after --t0 {args.t0:g} s")
+    check_spacing(ap, args.dt, args.t0, args.t1)
+    forms = args.forms
+    gait = data_folder(ap, args.data) / "opensim" / "gait10dof18musc"
+    files = [gait / "subject01.osim", gait / "subject01_walk_IK.mot", gait / "subject01_walk_ID.sto"]
     ipopt = {"max_cpu_time": args.max_seconds}
     if args.timing:
         ipopt.update({"print_timing_statistics": "yes", "print_level": 3})

@@ -2,8 +2,8 @@
 
 Run: ``python benchmarks/bench_solve.py [--data DIR]
 [--rows degroote_rigid,degroote_compliant,so,cafaxc,hill,millard,thelen] [--dt 0.02] [--max-seconds 300]
-[--moco MOCO.json | --skip-moco] [--moco-tendons rigid,compliant] [--save-moco MOCO.json] [--per-muscle]
-[--formulations] [--moment-ratios]``.
+[--moco MOCO.json | --skip-moco] [--moco-tendons rigid,compliant] [--save-moco MOCO.json [--force]] [--per-muscle]
+[--lead-in S] [--formulations] [--moment-ratios]``.
 
 MocoInverse runs first and again last (the table takes the mean of the two wall times), in a child process
 (`_moco_inverse_child.py`: the opensim wheel's CasADi clashes with PyPI casadi), on the same model, motion, window
@@ -23,7 +23,7 @@ on the same 18 muscles and the ID moments:
 * ``cafaxc``, ``hill``: the paper's models with their compliant tendons (``solve``'s defaults: for CaFaXC a free
   first node and Q0, Q2 ≥ 0, `cafaxc.opensim.solve.MOTION_DEFAULTS`), each IPOPT call capped at ``--max-seconds``
   of CPU time (converged or not, the table says which); ``dm`` on request. ``cafaxc_lead_in``: CaFaXC solved from
-  rest `LEAD_IN` s before the cycle (``solve(..., lead_in=LEAD_IN)``: the late swing solved and discarded, the
+  rest ``--lead-in`` s (default `LEAD_IN`) before the cycle (``solve(..., lead_in=LEAD_IN)``: the late swing solved and discarded, the
   nodes, reserves and times of the table the cycle's). The Hill row, measured on 24 Dec
   (``--rows so,hill --skip-moco``, the machine shared with five other solves): converged in 296 iterations (adaptive
   barrier; 296 with one BLAS thread too), 86 s wall, 33.5 s CPU, largest reserve 0.28 % of the ID RMS; before its
@@ -63,21 +63,21 @@ from pathlib import Path
 
 import numpy as np
 
+from benchtools import Parser, check_spacing, data_folder, names, number, one_line_errors
 from cafaxc.analysis.timing import correlations
-from cafaxc.data import resolve_data_dir
 from cafaxc.models.degroote import DeGrooteParameters
 from cafaxc.opensim import import_model, solve
 from cafaxc.opensim.forward import replace_muscles
 
 HERE = Path(__file__).resolve().parent
 T0, T1 = 0.62, 1.85  # right heel strike to right heel strike (the first force plate's vertical force > 20 N)
-LEAD_IN = 0.2  # s solved from rest before T0 and discarded (the late swing), row "cafaxc_lead_in"
+LEAD_IN = 0.2  # s solved from rest before T0 and discarded (the late swing), row "cafaxc_lead_in" (--lead-in)
 ROWS = {  # row -> (what the table calls it, the solve's model, its tendon)
     "degroote_rigid": ("DeGroote, MocoInverse's muscles", "opensim", "rigid (as MocoInverse)"),
     "degroote_compliant": ("DeGroote, MocoInverse's muscles", "opensim", "compliant (as MocoInverse compliant)"),
     "so": ("static optimization", "so", "rigid, no dynamics"),
     "cafaxc": ("CaFaXC", "cafaxc", "compliant"),
-    "cafaxc_lead_in": (f"CaFaXC, {LEAD_IN:g} s lead-in from rest", "cafaxc", "compliant"),
+    "cafaxc_lead_in": ("CaFaXC, lead-in from rest", "cafaxc", "compliant"),
     "hill": ("Hill (paper)", "hill", "compliant"),
     "dm": ("DM", "dm", "compliant"),  # not a default row
     "millard": ("Millard2012, the file's own", "opensim", "compliant, damped"),
@@ -132,43 +132,77 @@ def anchor_of(row):
 
 
 def load_moco(path):
-    """tendon -> MocoInverse JSON from ``path`` (written by ``--save-moco``; a single run's JSON is the rigid one)."""
-    data = json.loads(Path(path).read_text())
-    return data if "seconds" not in data else {data.get("tendon", "rigid"): data}
+    """tendon -> MocoInverse JSON from ``path`` (written by ``--save-moco``; a single run's JSON is the rigid one);
+    one `DataError` naming the file when it is missing or not such runs."""
+    from cafaxc.data import DataError, check_input_file
+
+    path = check_input_file(path, "--moco")
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+        runs = data if "seconds" not in data else {data.get("tendon", "rigid"): data}
+        if not runs or any(t not in MOCO_TENDONS or not {"seconds", "iterations", "time", "controls"} <= set(run)
+                           for t, run in runs.items()):
+            raise ValueError
+    except (ValueError, TypeError, AttributeError, UnicodeDecodeError):
+        raise DataError(f"--moco '{path}' is not MocoInverse's runs as --save-moco writes them (JSON: tendon -> "
+                        "seconds, iterations, time, controls)") from None
+    return runs
 
 
+def save_moco(path, runs):
+    """Write MocoInverse's runs (tendon -> JSON) to ``path`` atomically, for ``--moco``."""
+    from cafaxc.files import atomic_write
+
+    atomic_write(path, json.dumps(runs))
+
+
+@one_line_errors
 def main():
-    ap = argparse.ArgumentParser()
+    ap = Parser(prog="bench_solve.py")
     ap.add_argument("--data", help="data directory (default: CAFAXC_DATA, then ../shared/data)")
-    ap.add_argument("--rows", default=",".join(DEFAULT_ROWS), help=f"comma-separated rows from {', '.join(ROWS)} "
-                    f"(default {','.join(DEFAULT_ROWS)})")
-    ap.add_argument("--dt", type=float, default=0.02, help="node spacing of our solve and MocoInverse's mesh, s")
-    ap.add_argument("--max-seconds", type=float, default=300.0, help="CPU-time cap of each IPOPT call, s")
+    ap.add_argument("--rows", type=names("--rows", ROWS, "row"), default=list(DEFAULT_ROWS),
+                    help=f"comma-separated rows from {', '.join(ROWS)} (default {','.join(DEFAULT_ROWS)})")
+    ap.add_argument("--dt", type=number("--dt", positive=True), default=0.02,
+                    help="node spacing of our solve and MocoInverse's mesh, s")
+    ap.add_argument("--max-seconds", type=number("--max-seconds", positive=True), default=300.0,
+                    help="CPU-time cap of each IPOPT call, s")
     ap.add_argument("--moco", help="MocoInverse's runs as written by --save-moco (instead of running them)")
     ap.add_argument("--save-moco", metavar="MOCO.json", help="write MocoInverse's runs there (for --moco)")
-    ap.add_argument("--moco-tendons", default=",".join(MOCO_TENDONS),
+    ap.add_argument("--force", action="store_true", help="overwrite --save-moco if it exists")
+    ap.add_argument("--moco-tendons", type=names("--moco-tendons", MOCO_TENDONS, "tendon"), default=list(MOCO_TENDONS),
                     help="MocoInverse runs to make: rigid, compliant or both (default rigid,compliant)")
-    ap.add_argument("--skip-moco", action="store_true")
+    ap.add_argument("--skip-moco", action="store_true", help="no MocoInverse run (its columns empty)")
     ap.add_argument("--per-muscle", action="store_true", help="also print each row's per-muscle correlations")
     ap.add_argument("--formulations", action="store_true",
                     help="also solve CaFaXC in the explicit and the implicit form under each IPOPT barrier update "
                          "(slow: six solves of the cycle)")
+    ap.add_argument("--lead-in", type=number("--lead-in", minimum=0), default=LEAD_IN, metavar="S",
+                    help=f"row cafaxc_lead_in: S seconds before the cycle solved from rest (default {LEAD_IN:g})")
     ap.add_argument("--closure", action=argparse.BooleanOptionalAction, default=None,
                     help="cafaxc/dm: the cross-bridge moments kept where the DM closure is defined (default: on)")
     ap.add_argument("--moment-ratios", action="store_true",
                     help="cafaxc/dm: the DM closure's lifted form, Q1/Q0 and Q2/Q0 the variables (default: off; "
                          "benchmarks/bench_moment_ratios.py compares the two forms)")
     args = ap.parse_args()
-    rows = args.rows.split(",")
-    unknown = [r for r in rows if r not in ROWS]
-    if unknown:
-        raise SystemExit(f"--rows: unknown row '{unknown[0]}'; choose from {', '.join(ROWS)}")
-    tendons = args.moco_tendons.split(",")
-    if not tendons or any(t not in MOCO_TENDONS for t in tendons):
-        raise SystemExit(f"--moco-tendons: expected rigid, compliant or rigid,compliant, got {args.moco_tendons!r}")
-    data = resolve_data_dir(args.data)
-    if data is None:
-        raise SystemExit("no data directory: pass --data DIR or set CAFAXC_DATA")
+    rows, tendons = args.rows, args.moco_tendons
+    check_spacing(ap, args.dt, T0, T1, "the cycle")
+    if args.moco and args.skip_moco:
+        ap.error("--moco and --skip-moco exclude each other: --moco reads MocoInverse's runs, --skip-moco leaves "
+                 "them out")
+    if args.save_moco and (args.skip_moco or args.moco):
+        ap.error("--save-moco writes MocoInverse's runs, which " + ("--skip-moco leaves out" if args.skip_moco else
+                                                                    "--moco reads from a file") + ": leave it out")
+    if args.lead_in != LEAD_IN and "cafaxc_lead_in" not in rows:
+        ap.error("--lead-in sets the lead-in of the row cafaxc_lead_in, which --rows leaves out")
+    if args.closure is not None and not {"cafaxc", "dm"} & {ROWS[r][1] for r in rows}:
+        ap.error("--closure bounds the cross-bridge moments of the cafaxc and dm rows; --rows has neither")
+    if args.moment_ratios and not {"cafaxc", "dm"} & {ROWS[r][1] for r in rows}:
+        ap.error("--moment-ratios lifts the cross-bridge moments of the cafaxc and dm rows; --rows has neither")
+    data = data_folder(ap, args.data)
+    if args.save_moco:  # before any work: its folder, an existing file (--force), an input
+        from cafaxc.files import check_output_file
+
+        check_output_file(args.save_moco, args.force, option="--save-moco")
     gait = data / "opensim" / "gait10dof18musc"
     files = [gait / "subject01.osim", gait / "subject01_walk_IK.mot", gait / "subject01_walk_ID.sto"]
     grf = gait / "subject01_walk_grf.xml"
@@ -194,7 +228,7 @@ def main():
         clock, cpu = time.perf_counter(), time.process_time()
         extra = {"closure": args.closure, "moment_ratios": args.moment_ratios} if model in ("cafaxc", "dm") else {}
         if row == "cafaxc_lead_in":
-            extra["lead_in"] = LEAD_IN
+            extra["lead_in"] = args.lead_in
         result = solve(*files, model=model, t0=T0, t1=T1, dt=args.dt, native=natives.get(row),
                        ipopt_options=None if model == "so" else {"max_cpu_time": args.max_seconds},
                        **extra)
@@ -217,7 +251,7 @@ def main():
                 before["seconds"] = 0.5 * (before["seconds"] + after["seconds"])
                 before["cpu_seconds"] = 0.5 * (before["cpu_seconds"] + after["cpu_seconds"])
     if moco and args.save_moco:
-        Path(args.save_moco).write_text(json.dumps(moco))
+        save_moco(args.save_moco, moco)
     anchors = "; ".join(f"MocoInverse with {t} tendons " + " and ".join(f"{v:.1f}" for v in m.get("seconds_runs",
                         [m["seconds"]])) + " s" for t, m in moco.items())
     print(f"Gait10dof18musc, 18 muscles, one gait cycle {T0}–{T1} s, nodes / mesh every {args.dt} s; "
@@ -229,6 +263,7 @@ def main():
     print("|---|---|---|---|---|---|" + "---|---|---|" * len(MOCO_TENDONS) + "---|")
     for row, (seconds, s, corr, cpu) in results.items():
         label, _, tendon = ROWS[row]
+        label += f" ({args.lead_in:g} s)" if row == "cafaxc_lead_in" else ""
         worst = 100 * max(s.reserve_fraction().values())
         m_cols = ""
         for t in MOCO_TENDONS:

@@ -157,6 +157,9 @@ def add_parser(sub, parser_class):
                     "with the fibre velocity a variable (implicit, the default for cafaxc, dm, hill and OpenSim's "
                     "compliant classes) or given by the right-hand side (explicit; OpenSim's classes with a rigid "
                     "tendon have only this form)")
+    sv.add_argument("--slack-rounding", action=argparse.BooleanOptionalAction, default=False, help="round each "
+                    "compliant CaFaXC/DM tendon's kink at slack in the implicit form, as the Hill-type models' "
+                    "(default: off; the exact kink converged the 18-muscle cycle, the rounding did not)")
     sv.add_argument("--base", default="human-quadriceps", help="preset for the fields OpenSim does not define")
     _tendons_argument(sv)
     sv.add_argument("--out", required=True, metavar="DIR", help="output folder (excitations.sto, reserves.sto, "
@@ -190,8 +193,8 @@ def _solve(args):
         emg=args.emg, emg_map=args.emg_map, t0=args.t0, t1=args.t1, dt=args.dt, cost=args.cost or "excitation2",
         base=args.base, tendons=args.tendons, max_iterations=args.max_iterations, state_floors=args.state_floors,
         initial_activation=args.initial_activation, formulation=args.formulation, id_lowpass=lowpass,
-        allow_unphysical=args.allow_unphysical, closure=args.closure, lead_in=args.lead_in,
-        moment_ratios=args.moment_ratios)
+        allow_unphysical=args.allow_unphysical, closure=args.closure, slack_rounding=args.slack_rounding,
+        lead_in=args.lead_in, moment_ratios=args.moment_ratios)
     result.write(args.out, overwrite=args.force)
     s = result.solution
     if result.unspanned:
@@ -255,8 +258,8 @@ def _track(args):
               f"{r.verdict}", file=sys.stderr)
     solved = sum(r.success for r in result.muscles.values())
     reached = sum(r.reached for r in result.muscles.values())
-    print(f"wrote {args.model} excitations of {len(names)} muscles ({solved} solves converged, {reached} targets "
-          f"reached to {100 * REACH_TOLERANCE:g} % of peak) in {result.seconds:.1f} s to {args.out}", file=sys.stderr)
+    print(f"wrote {args.model} excitations of {_count(len(names), 'muscle')} ({solved} solves converged, {reached} "
+          f"targets reached to {100 * REACH_TOLERANCE:g} % of peak) in {result.seconds:.1f} s to {args.out}", file=sys.stderr)
     return 0 if solved == len(names) else 1
 
 
@@ -281,7 +284,8 @@ def _run(args):
                                 args.end, lengths=args.lengths, base=args.base, curves=args.curves,
                                 tendons=args.tendons, allow_unphysical=args.allow_unphysical)
     result.to_sto(args.out, None if args.all else "tendon_force", overwrite=args.force)
-    print(f"wrote {args.model} {'outputs' if args.all else 'tendon forces'} of {len(result.muscles)} muscles, "
+    quantity = "outputs" if args.all else "tendon forces"
+    print(f"wrote {args.model} {quantity} of {_count(len(result.muscles), 'muscle')}, "
           f"{result.time[0]:.4g}–{result.time[-1]:.4g} s, to {args.out}", file=sys.stderr)
     return 0
 
@@ -293,7 +297,7 @@ def _import(args):
     model = _printing_warnings(import_model, args.model, args.base, _names(args.muscles), args.overrides,
                                tendons=args.tendons)
     model.to_toml(args.out, overwrite=args.force)
-    print(f"wrote {len(model.muscles)} muscles ({', '.join(model.muscles)}) to {args.out}", file=sys.stderr)
+    print(f"wrote {_count(len(model.muscles), 'muscle')} ({', '.join(model.muscles)}) to {args.out}", file=sys.stderr)
     return 0
 
 

@@ -30,11 +30,12 @@ from ..analysis.delays import MAX_LAG, excitation_force_delay, varies
 from ..data import DataError, check_input_file
 from ..files import OutputError, same_path
 from ..parameters import ParameterError
-from ..validation import is_number, to_float
+from ..validation import is_number, reported_time, to_float
 from .geometry import SPAN_THRESHOLD, geometry_from_opensim, moment_column, read_moments
 from .inverse_dynamics import DEFAULT_LOWPASS_HZ, inverse_dynamics
 from .motion import _window
-from .osim import import_model, tendon_choice
+from .osim import (CLASSES_KEEP_TENDONS, UnsupportedMuscles, import_model, paper_tendons_only, tendon_choice,
+                   unsupported_muscle)
 from .storage import Storage, read_storage, write_storage
 from .track import MAX_NODES
 
@@ -50,6 +51,7 @@ SOLVE_MODELS = ("cafaxc", "hill", "dm", "cafac", "opensim", "so")
 # node alone (4.9 % over the cycle); the free start with the floors converged in 284 (adaptive), reserves ≤ 2.2 %.
 # Other models keep the steady start without floors (not measured on the cycle with these).
 MOTION_DEFAULTS = {"cafaxc": ("free", True)}
+PARTIAL_NAME = "cafaxc"  # `SolveResult.write` into an existing folder fills a hidden ``.cafaxc.<random>.partial`` first
 # With a lead-in (`solve`'s ``lead_in``) every model starts at rest ("steady") that long before the window
 OUTPUT_FILES = ("excitations.sto", "reserves.sto", "activations.sto", "tendon_forces.sto", "states.sto",
                 "summary.json", "report.png")
@@ -58,7 +60,8 @@ TOLERANCE = 1e-6  # IPOPT's convergence tolerance of a joint solve (`solve`'s de
 # the joint solve's options that have a flag of `cafaxc opensim solve`; static optimization refuses each by name
 JOINT_SOLVE_FLAGS = {"cost": "--cost", "state_floors": "--state-floors", "formulation": "--formulation",
                      "initial_activation": "--initial-activation", "max_iterations": "--max-iterations",
-                     "closure": "--closure", "lead_in": "--lead-in", "moment_ratios": "--moment-ratios"}
+                     "closure": "--closure", "slack_rounding": "--slack-rounding", "lead_in": "--lead-in",
+                     "moment_ratios": "--moment-ratios"}
 RAW_EMG_MIN_RATE = 500.0  # Hz: raw surface EMG is recorded at 1-2 kHz; a slower file is most likely envelopes
 MODEL_LABELS = {"so": "static optimization", "cafaxc": "CaFaXC", "hill": "Hill", "dm": "DM", "cafac": "CaFaC",
                 "opensim": "OpenSim classes"}
@@ -81,6 +84,9 @@ class SolveResult:
     emg : dict
         muscle -> {"column", "scale", "correlation", "lag_s"} when EMG was given (tracked by a joint solve, compared
         with static optimization's activations); envelopes in ``emg_envelopes``.
+    unsupported : dict
+        muscle -> OpenSim class, for the muscles of the model whose class cafaxc has no model of (none of them is
+        solved: `cafaxc.opensim.osim.ImportedModel.unsupported`).
     """
 
     solution: object
@@ -94,6 +100,7 @@ class SolveResult:
     emg_envelopes: dict = field(default_factory=dict)
     external_loads_path: str = ""
     reserve_units: dict = field(default_factory=dict)  # coordinate -> "N·m", or "N" (its ID column is '<c>_force')
+    unsupported: dict = field(default_factory=dict)
 
     @property
     def converged(self):
@@ -150,9 +157,9 @@ class SolveResult:
         return {
             "converged": self.converged, "status": s.status, "iterations": s.iterations, "seconds": s.seconds,
             "model": s.model, "muscles": list(s.muscles), "coordinates": list(s.coordinates),
-            "t0": float(s.t[0]), "t1": float(s.t[-1]), "nodes": int(s.t.size),
-            "node_spacing_s": float((s.t[-1] - s.t[0]) / (s.t.size - 1)),  # dt made to divide the window
-            "lead_in_s": float(s.lead_in),
+            "t0": reported_time(s.t[0]), "t1": reported_time(s.t[-1]), "nodes": int(s.t.size),
+            "node_spacing_s": reported_time((s.t[-1] - s.t[0]) / (s.t.size - 1)),  # dt made to divide the window
+            "lead_in_s": reported_time(s.lead_in),
             "reserve_rms": s.reserve_rms(), "reserve_fraction_of_moment_rms": s.reserve_fraction(),
             "moment_rms": {c: float(np.sqrt(np.mean(s.moments[:, j] ** 2))) for j, c in enumerate(s.coordinates)},
             "delays": {m: {"xcorr_lag_s": _finite(d.lag), "xcorr_correlation": _finite(d.correlation),
@@ -160,7 +167,8 @@ class SolveResult:
                            "onset_delay_reason": d.onset_reason or None} for m, d in delays.items()},
             "delay_search_s": [0.0, MAX_LAG],
             "unspanned_coordinates": list(self.unspanned), "left_out_coordinates": list(self.left_out),
-            "dependent_coordinates": list(self.dependent), "emg": self.emg,
+            "dependent_coordinates": list(self.dependent), "unsupported_muscles": dict(self.unsupported),
+            "emg": self.emg,
             "inputs": {"model": self.model_path, "kinematics": self.kinematics_path, "moments": self.moments_path,
                        "external_loads": self.external_loads_path or None},
             "span_threshold_m": SPAN_THRESHOLD,
@@ -190,38 +198,32 @@ class SolveResult:
     def write(self, folder, overwrite=False) -> Path:
         """Write `OUTPUT_FILES` into ``folder`` (``report.png``: `figure`); refused before anything is written if one
         exists and not ``overwrite``. Every file is first written into a hidden folder beside them
-        (``.cafaxc-partial-*``, removed after), so that a write stopped midway (Ctrl-C, a full disk) leaves a new
-        folder absent and an existing one as it was. A new folder then appears whole (one rename); into an existing
-        one, with ``overwrite``, the previous outputs are removed (the summary first) and the new ones moved in with
+        (``.cafaxc.<random>.partial``, `cafaxc.files.partial_folder`: removed after, and that of a writer killed
+        with SIGKILL removed by the next write into the folder), so that a write stopped midway (Ctrl-C, a full
+        disk) leaves a new folder absent and an existing one as it was. A new folder then appears whole (one
+        rename); into an existing one, with ``overwrite``, the previous outputs are removed (the summary first) and the new ones moved in with
         ``summary.json`` last, so that no folder holds the summary of one solve beside the files of another. An input
         of the solve (`input_files`) is never replaced."""
-        import shutil
-
-        from ..files import atomic_folder
+        from ..files import atomic_folder, partial_folder
 
         folder = Path(folder)
         check_outputs(folder, overwrite, self.input_files())
         figure = self.figure()  # before anything is written
-        existed = folder.is_dir()
-        try:
-            (folder if existed else folder.absolute().parent).mkdir(parents=True, exist_ok=True)
-            if not existed:  # the whole folder at once, with the umask's mode (mkdtemp's is 0700)
+        if not folder.is_dir():
+            try:  # the whole folder at once, with the umask's mode (mkdtemp's is 0700)
+                folder.absolute().parent.mkdir(parents=True, exist_ok=True)
                 with atomic_folder(folder.absolute()) as work:
                     self._write_files(Path(work), figure)
-                return folder
-            work = Path(tempfile.mkdtemp(prefix=".cafaxc-partial-", dir=folder))
-        except OSError as exc:
-            raise OutputError(f"output folder '{folder}' cannot be made: {exc.strerror or exc}") from None
-        try:
+            except OSError as exc:
+                raise OutputError(f"output folder '{folder}' cannot be made: {exc.strerror or exc}") from None
+            return folder
+        with partial_folder(folder, PARTIAL_NAME) as work:  # a killed writer's (SIGKILL) is cleared first
             self._write_files(work, figure)
             for name in ("summary.json", *OUTPUT_FILES):  # the summary first: it says the folder is complete
                 (folder / name).unlink(missing_ok=True)
             for name in (*(n for n in OUTPUT_FILES if n != "summary.json"), "summary.json"):
                 os.replace(work / name, folder / name)
             work.rmdir()
-        except BaseException:
-            shutil.rmtree(work, ignore_errors=True)
-            raise
         return folder
 
     def _write_files(self, work, figure):
@@ -304,12 +306,16 @@ def read_emg_map(path) -> dict:
     return out
 
 
-def _read_emg(emg_path, emg_map, model_muscles):
+def _read_emg(emg_path, emg_map, model_muscles, unsupported=None):
     """(EMG table, muscle -> column) of the EMG file and its map, each column in the file and each muscle one of
-    ``model_muscles``: checked before OpenSim computes the geometry (which muscles are solved is known after it)."""
+    ``model_muscles`` (``unsupported``: muscle -> the OpenSim class cafaxc has no model of, named if mapped): checked
+    before OpenSim computes the geometry (which muscles are solved is known after it)."""
     mapping = read_emg_map(emg_map)
     table = read_storage(emg_path)
     for m, column in mapping.items():
+        if m in (unsupported or {}):
+            raise DataError(f"EMG map '{emg_map}' names muscle '{m}', a {unsupported[m]}, which cafaxc has no model "
+                            "of: leave it out of the map")
         if m not in model_muscles:
             raise DataError(f"EMG map '{emg_map}' names muscle '{m}', which is not one of the muscles solved: the "
                             "model has no supported muscle of that name")
@@ -350,10 +356,12 @@ INPUT_KINDS = {"osim": "an .osim model file", "kinematics": "a .mot/.sto file",
                "emg": "an EMG .sto file", "emg_map": "an EMG map file"}
 
 
-def _check_inputs(allow_unphysical, cache_dir, slack_rounding, moment_ratios=False, **paths):
+def _check_inputs(allow_unphysical, cache_dir, slack_rounding, verbose=False, state_floors=None, closure=None,
+                  moment_ratios=False, **paths):
     """One sentence for an input that is not a path (None where it may be left out; the moments may be a `Storage`
-    in memory), a cache folder that is a file, and an ``allow_unphysical``, ``slack_rounding`` or ``moment_ratios``
-    that is not a bool (``"no"`` is true)."""
+    in memory), a cache folder that is a file, and an ``allow_unphysical``, ``slack_rounding``, ``verbose``,
+    ``moment_ratios``, ``state_floors`` or ``closure`` that is not a bool (``"no"`` is true; the last two may be
+    None)."""
     for name, value in paths.items():
         if value is None and name != "osim" or isinstance(value, (str, os.PathLike)) or \
                 name == "moments" and isinstance(value, Storage):
@@ -362,9 +370,12 @@ def _check_inputs(allow_unphysical, cache_dir, slack_rounding, moment_ratios=Fal
     if cache_dir is not None and (not isinstance(cache_dir, (str, os.PathLike)) or Path(cache_dir).is_file()):
         raise ParameterError(f"'cache_dir' must be a folder, got {cache_dir!r}")
     for name, flag in (("allow_unphysical", allow_unphysical), ("slack_rounding", slack_rounding),
-                       ("moment_ratios", moment_ratios)):
+                       ("verbose", verbose), ("moment_ratios", moment_ratios)):
         if not isinstance(flag, (bool, np.bool_)):
             raise ParameterError(f"'{name}' must be True or False, got {flag!r}")
+    for name, flag in (("state_floors", state_floors), ("closure", closure)):  # None: the model's default
+        if flag is not None and not isinstance(flag, (bool, np.bool_)):
+            raise ParameterError(f"'{name}' must be True, False or None (the model's default), got {flag!r}")
 
 
 def _name_list(names, what):
@@ -488,19 +499,20 @@ def _flush_c_stdout():
 
 
 def _check_model_options(model, cost, state_floors, formulation, initial_activation, max_iterations=None,
-                         tolerance=None, ipopt_options=None, native=None, verbose=False, closure=None, lead_in=None,
-                         moment_ratios=False):
+                         tolerance=None, ipopt_options=None, native=None, verbose=False, closure=None,
+                         slack_rounding=False, tendons="file", lead_in=None, moment_ratios=False):
     """One sentence for an option the chosen model would ignore: the joint solve's options with static optimization
     (no dynamics, no IPOPT: Σ a² per node), the floors on the cross-bridge moments with a model that has none, the
-    OpenSim classes' parameter sets (``native``) with a model other than ``"opensim"``."""
+    OpenSim classes' parameter sets (``native``) with a model other than ``"opensim"``, the slack rounding without
+    a compliant CaFaXC or DM tendon in the implicit form."""
     if model == "so":
         given = [name for name, value in (("cost", None if cost == "excitation2" else cost),
                                           ("state_floors", state_floors), ("formulation", formulation),
                                           ("initial_activation", initial_activation),
                                           ("max_iterations", max_iterations), ("tolerance", tolerance),
                                           ("ipopt_options", ipopt_options), ("verbose", verbose or None),
-                                          ("closure", closure), ("lead_in", lead_in),
-                                          ("moment_ratios", moment_ratios or None))
+                                          ("closure", closure), ("slack_rounding", slack_rounding or None),
+                                          ("lead_in", lead_in), ("moment_ratios", moment_ratios or None))
                  if value is not None]
         if given:
             flag = f" ({JOINT_SOLVE_FLAGS[given[0]]})" if given[0] in JOINT_SOLVE_FLAGS else ""
@@ -519,6 +531,17 @@ def _check_model_options(model, cost, state_floors, formulation, initial_activat
     if model in ("hill", "cafac", "opensim") and moment_ratios:
         raise ParameterError(f"'moment_ratios' (--moment-ratios) changes the variables of the cross-bridge moments "
                              f"Q1, Q2 of CaFaXC and DM; model '{model}' has none: leave it out")
+    if slack_rounding and model in ("hill", "cafac", "opensim"):
+        raise ParameterError("'slack_rounding' (--slack-rounding) rounds the kink at slack of a compliant CaFaXC or DM "
+                             f"tendon; model '{model}' has none (" + ("its tendon's kink is rounded always" if model !=
+                                                                      "opensim" else "OpenSim's classes keep their "
+                                                                      "own tendon curves") + "): leave it out")
+    if slack_rounding and formulation == "explicit":
+        raise ParameterError("'slack_rounding' (--slack-rounding) rounds the kink in the implicit form only; the "
+                             "explicit form keeps it exact: leave one of them out")
+    if slack_rounding and tendons == "rigid":
+        raise ParameterError("'slack_rounding' (--slack-rounding) rounds the kink at slack of a compliant tendon; with "
+                             "every tendon rigid (--tendons rigid) there is none: leave it out")
 
 
 def _moments_at(times, id_time, id_moments):
@@ -636,7 +659,9 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         of its own OpenSim class and its parameter set from the file (`ImportedModel.native`), warm-started from the
         static optimization of its imported `MuscleParameters`.
     muscles : sequence of str, optional
-        Default: every muscle of the model, or with ``coordinates`` the muscles that span them.
+        Default: every muscle of the model, or with ``coordinates`` the muscles that span them. A muscle selected
+        (by name, by default or by a coordinate it spans) whose OpenSim class cafaxc has no model of is refused, one
+        sentence naming it and its class; the others are solved, those muscles listed in `SolveResult.unsupported`.
     coordinates : sequence of str, optional
         Coordinates to balance (default: every coordinate a selected muscle spans). Coordinates no selected muscle
         spans are reported in `SolveResult.unspanned`, spanned ones not chosen in `SolveResult.left_out`.
@@ -677,7 +702,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         defined (variance ≥ `redundancy.CLOSURE_VARIANCE`). Default: on for CaFaXC and DM.
     slack_rounding : bool
         As in `cafaxc.control.redundancy.solve_joints`: each compliant CaFaXC/DM tendon's kink at slack rounded
-        in the implicit form (default off).
+        in the implicit form (default off); refused, one sentence, where it would change nothing (static
+        optimization, Hill, CaFaC, OpenSim's classes, the explicit form, every tendon rigid).
     lead_in : float, optional
         Seconds solved before ``t0`` and discarded (`cafaxc.control.redundancy.solve_joints`' ``lead_in``; the
         motion and moments must reach back to ``t0 − lead_in``): the muscles enter the window in the states the
@@ -712,28 +738,43 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                              "(external_loads=...); the moments given are used as they are: leave it out")
     _check_inputs(osim=osim, kinematics=kinematics, moments=moments, external_loads=external_loads, emg=emg,
                   emg_map=emg_map, cache_dir=cache_dir, allow_unphysical=allow_unphysical,
-                  slack_rounding=slack_rounding, moment_ratios=moment_ratios)
+                  slack_rounding=slack_rounding, verbose=verbose, state_floors=state_floors, closure=closure,
+                  moment_ratios=moment_ratios)
     muscles, coordinates = _name_list(muscles, "muscles"), _name_list(coordinates, "coordinates")
     _check_arguments(muscles, coordinates, t0, t1, dt, MAX_ITERATIONS if max_iterations is None else max_iterations,
                      reserve_weight, TOLERANCE if tolerance is None else tolerance, cost, ipopt_options, lead_in)
     t0, t1, dt = (None if v is None else to_float(v) for v in (t0, t1, dt))  # np.float32(0.8) is 0.8
     _check_model_options(model, cost, state_floors, formulation, initial_activation, max_iterations, tolerance,
-                         ipopt_options, native, verbose, closure, lead_in, moment_ratios)
+                         ipopt_options, native, verbose, closure, slack_rounding=slack_rounding, tendons=tendons,
+                         lead_in=lead_in, moment_ratios=moment_ratios)
     lead_in = 0.0 if lead_in is None else to_float(lead_in)
     max_iterations = MAX_ITERATIONS if max_iterations is None else max_iterations
     tolerance = TOLERANCE if tolerance is None else tolerance
-    if tendon_choice(tendons) != "file" and model in ("so", "opensim"):
-        raise ParameterError(f"'tendons' = {tendons!r} sets the tendons of the paper's models (cafaxc, hill, dm); "
-                             + ("static optimization puts every muscle on a rigid tendon" if model == "so" else
-                                "OpenSim's classes keep each muscle's own ignore_tendon_compliance") + ": leave it out")
-    everything = import_model(osim, base, tendons=tendons)
+    if model in ("so", "opensim"):
+        paper_tendons_only(tendons, "static optimization puts every muscle on a rigid tendon" if model == "so" else
+                           CLASSES_KEEP_TENDONS)
+    tendon_choice(tendons)
+    with warnings.catch_warnings():  # reported in SolveResult.unsupported; refused below when selected
+        warnings.simplefilter("ignore", UnsupportedMuscles)
+        everything = import_model(osim, base, tendons=tendons)
     if native is not None:
         everything.native.update(native)
+    unsupported = everything.unsupported
+    if muscles:
+        refused = [m for m in muscles if m in unsupported]
+        if refused:
+            raise ParameterError(unsupported_muscle(everything.path, refused[0], unsupported[refused[0]],
+                                                    "leave it out of the muscles chosen (--muscles)"))
+    elif coordinates is None and unsupported:
+        first = next(iter(unsupported))
+        raise ParameterError(unsupported_muscle(everything.path, first, unsupported[first],
+                                                "every muscle is solved by default; choose the muscles (--muscles) "
+                                                "or the coordinates (--coordinates) without it"))
     if muscles:
         unknown = [m for m in muscles if m not in everything.muscles]
         if unknown:
             raise ParameterError(f"muscle '{unknown[0]}' is not a supported muscle of model '{everything.path}'")
-    emg_read = _read_emg(emg, emg_map, everything.muscles) if emg is not None else None
+    emg_read = _read_emg(emg, emg_map, everything.muscles, unsupported) if emg is not None else None
     kin = read_storage(kinematics) if kinematics is not None else None
     if kin is not None:
         _check_samples(kin.time, f"kinematics file '{kin.path}'")
@@ -757,18 +798,24 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         if kinematics is None:
             raise ParameterError("solve() needs the kinematics (moment arms through OpenSim) or a geometry "
                                  "(geometry_from_storage of MuscleAnalysis files)")
-        geometry = geometry_from_opensim(everything.path, kinematics, list(everything.muscles),
+        spanning = [] if muscles else list(unsupported)  # chosen by the coordinates they span: refused if so
+        geometry = geometry_from_opensim(everything.path, kinematics, [*everything.muscles, *spanning],
                                          everything.coordinates, cache_dir=cache_dir)
     missing = [m for m in (muscles or ()) if m not in geometry.muscles]
     if missing:
         raise DataError(f"the geometry from {geometry.source} has no muscle '{missing[0]}'")
-    foreign = [m for m in geometry.muscles if m not in everything.muscles]
+    foreign = [m for m in geometry.muscles if m not in everything.muscles and m not in unsupported]
     if foreign:
         raise DataError(f"the geometry from {geometry.source} has muscle '{foreign[0]}', which is not a supported "
                         f"muscle of model '{everything.path}'")
     coupled = set(geometry.dependent) | set(everything.dependent)  # MuscleAnalysis files do not say which
     geometry = dataclasses.replace(geometry, dependent=tuple(c for c in geometry.coordinates if c in coupled))
     chosen, balanced, unspanned, left_out = _select(geometry, everything.coordinates, muscles, coordinates)
+    refused = [m for m in chosen if m in unsupported]  # spanning a coordinate chosen
+    if refused:
+        raise ParameterError(unsupported_muscle(everything.path, refused[0], unsupported[refused[0]],
+                                                "it spans a coordinate chosen (--coordinates); choose the muscles "
+                                                "(--muscles) without it"))
     if model == "opensim":
         without = [m for m in chosen if m not in everything.native]
         if without:
@@ -836,4 +883,5 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                        left_out, geometry.dependent, report,
                        {m: np.interp(solution.t, *envelopes[m]) for m in envelopes},
                        "" if external_loads is None else _absolute(external_loads),
-                       {c: "N" if moment_column(moments, c).endswith("_force") else "N·m" for c in balanced})
+                       {c: "N" if moment_column(moments, c).endswith("_force") else "N·m" for c in balanced},
+                       dict(unsupported))
