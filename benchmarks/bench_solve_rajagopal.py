@@ -153,7 +153,7 @@ MODELS = ("so", "cafaxc", "dm", "hill", "cafac", "opensim", "degroote")  # the r
 # the options of the cafaxc and dm rows alone: (attribute, flag), refused when --models has neither
 MOMENT_ROW_OPTIONS = (("state_floors", "--state-floors"), ("slack_rounding", "--slack-rounding"),
                       ("closure", "--closure"), ("initial_activation", "--initial-activation"),
-                      ("keep_all", "--keep-all"))
+                      ("keep_all", "--keep-all"), ("moment_ratios", "--moment-ratios"))
 
 
 def solve_options(model, args, ipopt, degroote):
@@ -166,7 +166,7 @@ def solve_options(model, args, ipopt, degroote):
         options["tendons"] = args.tendons
     if model in ("cafaxc", "dm"):
         options.update(state_floors=args.state_floors, initial_activation=args.initial_activation,
-                       closure=args.closure, slack_rounding=args.slack_rounding)
+                       closure=args.closure, slack_rounding=args.slack_rounding, moment_ratios=args.moment_ratios)
     if model != "so":  # static optimization has no IPOPT and prints nothing (these refused)
         options.update(ipopt_options=ipopt, max_iterations=args.max_iterations, verbose=args.verbose,
                        lead_in=args.lead_in)
@@ -192,6 +192,9 @@ def parse_arguments(argv=None):
                     help="cafaxc/dm: Q0, Q2 >= 0 at the nodes (default: the model's, solve.MOTION_DEFAULTS)")
     ap.add_argument("--slack-rounding", action="store_true",
                     help="cafaxc/dm: each compliant tendon's kink at slack rounded (solve's slack_rounding; default off)")
+    ap.add_argument("--moment-ratios", action="store_true",
+                    help="cafaxc/dm: the DM closure's lifted form, Q1/Q0 and Q2/Q0 the variables (solve's "
+                         "moment_ratios; default off)")
     ap.add_argument("--closure", action=argparse.BooleanOptionalAction, default=None,
                     help="cafaxc/dm: the cross-bridge moments' variance bounded where the DM closure is defined (default: on)")
     ap.add_argument("--initial-activation", choices=("steady", "free"), default=None,

@@ -76,6 +76,8 @@ LIFTED = "bench_moment_ratios.py"
     (RAJAGOPAL, ["--muscles", "soleus_r,,gasmed_r"], "--muscles 'soleus_r,,gasmed_r' holds an empty name"),
     (RAJAGOPAL, ["--slack-rounding", "--models", "so,hill"], "--slack-rounding rounds the tendons of the cafaxc and "
                                                              "dm rows; --models has neither"),
+    (RAJAGOPAL, ["--moment-ratios", "--models", "so"], "--moment-ratios applies to the muscles of the cafaxc and dm "
+                                                       "rows; --models has neither"),
     (CURVATURE, ["--t1", "0.5"], "--t1 must be after the window's start, 0.62 s, got '0.5'"),
     (CURVATURE, ["--t1", "5"], "the window 0.62–5 s is not inside the common time range"),
     (CURVATURE, ["--dt", "-1"], "--dt must be a positive finite number, got '-1'"),
