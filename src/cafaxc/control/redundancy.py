@@ -994,10 +994,12 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     if slack_rounding and formulation == "explicit":
         raise ParameterError("'slack_rounding' rounds the tendon's kink at slack in the implicit form only; "
                              "formulation 'explicit' keeps the exact kink: leave one of them out")
-    # with slack_rounding, the implicit form rounds a compliant DM-type tendon's kink at slack; the explicit form
-    # keeps it exact
-    dynamics = muscle_dynamics(problem, model, options, settings,
-                               dm_slack_rounding=bool(slack_rounding) and formulation != "explicit")
+    lo, hi = (float(problem.t[0]), float(problem.t[-1])) if window is None else (float(v) for v in window)
+    if not problem.t[0] <= lo < hi <= problem.t[-1]:
+        raise ParameterError(f"'window' ({lo:.6g}–{hi:.6g} s) must lie inside the problem's samples "
+                             f"({problem.t[0]:.6g}–{problem.t[-1]:.6g} s)")
+    t, first_in_window = _nodes_with_lead_in(problem, lo, hi, dt, lead_in)  # before the dynamics are traced
+    dynamics = muscle_dynamics(problem, model, options, settings, dm_slack_rounding=bool(slack_rounding))
     dyn = dynamics[0]
     moments_model = "Q1" in dyn.state_names
     if slack_rounding and not moments_model:
@@ -1011,11 +1013,6 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     if not isinstance(moment_ratios, (bool, np.bool_)) or (moment_ratios and not moments_model):
         raise ParameterError(f"'moment_ratios' must be True or False, and True only for a model with cross-bridge "
                              f"moments (Q0, Q1, Q2), got {moment_ratios!r} for model '{dyn.name}'")
-    lo, hi = (float(problem.t[0]), float(problem.t[-1])) if window is None else (float(v) for v in window)
-    if not problem.t[0] <= lo < hi <= problem.t[-1]:
-        raise ParameterError(f"'window' ({lo:.6g}–{hi:.6g} s) must lie inside the problem's samples "
-                             f"({problem.t[0]:.6g}–{problem.t[-1]:.6g} s)")
-    t, first_in_window = _nodes_with_lead_in(problem, lo, hi, dt, lead_in)
     N, M, C, n = t.size, len(problem.muscles), len(problem.coordinates), dyn.n_states
     h = np.diff(t)
     tm = 0.5 * (t[:-1] + t[1:])

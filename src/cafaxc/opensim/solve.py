@@ -51,8 +51,8 @@ SOLVE_MODELS = ("cafaxc", "hill", "dm", "cafac", "opensim", "so")
 # node alone (4.9 % over the cycle); the free start with the floors converged in 284 (adaptive), reserves ≤ 2.2 %.
 # Other models keep the steady start without floors (not measured on the cycle with these).
 MOTION_DEFAULTS = {"cafaxc": ("free", True)}
-PARTIAL_NAME = "cafaxc"  # `SolveResult.write` into an existing folder fills a hidden ``.cafaxc.<random>.partial`` first
 # With a lead-in (`solve`'s ``lead_in``) every model starts at rest ("steady") that long before the window
+PARTIAL_NAME = "cafaxc"  # `SolveResult.write` into an existing folder fills a hidden ``.cafaxc.<random>.partial`` first
 OUTPUT_FILES = ("excitations.sto", "reserves.sto", "activations.sto", "tendon_forces.sto", "states.sto",
                 "summary.json", "report.png")
 MAX_ITERATIONS = 1000  # IPOPT iteration limit of each barrier strategy of a joint solve (`solve`'s default)
