@@ -115,15 +115,19 @@ def write_walk(path, data, rows=None, overwrite=True, pelvis_tz=PELVIS_TZ):
     return write_storage(path, t, columns, name="Coordinates", in_degrees=True, overwrite=overwrite)
 
 
-def short_fibres(osim, motion, muscles, t0=T0, t1=T1):
+def short_fibres(osim, motion, muscles, t0=T0, t1=T1, curves="cafaxc"):
     """muscle -> (smallest fibre / l_opt, time s) of the ``muscles`` whose fibre (tendon at slack) leaves the
-    force-length range in the cycle (`cafaxc.opensim.rest_fibre.below_overlap`; geometry from the cache)."""
+    force-length range in the cycle (`cafaxc.opensim.rest_fibre.below_overlap`; geometry from the cache): that of
+    cafaxc's parabola, or with ``curves="own"`` that of each muscle's own active force-length curve (Rajagopal's
+    Millard curves reach zero at 0.25 l_opt, semimem_r's fibre 0.34)."""
     from cafaxc.opensim.geometry import geometry_from_opensim
+    from cafaxc.opensim.motion import own_curve_parameters
     from cafaxc.opensim.rest_fibre import below_overlap
 
-    model = import_model(osim)
+    model = import_model(osim, tendons="compliant" if curves == "own" else "file")
     geometry = geometry_from_opensim(model.path, motion, list(model.muscles), model.coordinates)
-    return below_overlap({m: model.muscles[m] for m in muscles}, geometry.time,
+    params = {m: own_curve_parameters(model, m) if curves == "own" else model.muscles[m] for m in muscles}
+    return below_overlap(params, geometry.time,
                          {m: geometry.lengths[:, geometry.muscles.index(m)] for m in muscles}, t0, t1)
 
 
@@ -167,6 +171,8 @@ def solve_options(model, args, ipopt, degroote):
     if model in ("cafaxc", "dm"):
         options.update(state_floors=args.state_floors, initial_activation=args.initial_activation,
                        closure=args.closure, slack_rounding=args.slack_rounding, moment_ratios=args.moment_ratios)
+    if model == "cafaxc":
+        options["curves"] = args.curves
     if model != "so":  # static optimization has no IPOPT and prints nothing (these refused)
         options.update(ipopt_options=ipopt, max_iterations=args.max_iterations, verbose=args.verbose,
                        lead_in=args.lead_in)
@@ -226,6 +232,9 @@ def parse_arguments(argv=None):
     ap.add_argument("--tendons", choices=("file", "compliant", "rigid"), default="file",
                     help="cafaxc/dm/hill rows: each muscle's ignore_tendon_compliance (default; 34 of Rajagopal's "
                          "80 are rigid), or every tendon compliant or rigid (solve's tendons=)")
+    ap.add_argument("--curves", choices=("cafaxc", "own"), default="cafaxc",
+                    help="cafaxc row: cafaxc's element curves, or each muscle's own OpenSim (Millard) curves (solve's "
+                         "curves=; compliant tendons only: with --tendons compliant)")
     ap.add_argument("--ipopt", type=ipopt_option, action="append", default=[], metavar="KEY=VALUE",
                     help="an extra IPOPT option of the joint solves (repeatable), e.g. mu_strategy=monotone")
     args = ap.parse_args(argv)
@@ -234,6 +243,14 @@ def parse_arguments(argv=None):
         if getattr(args, attribute) not in (None, False) and not {"cafaxc", "dm"} & set(args.models):
             what = "rounds the tendons" if attribute == "slack_rounding" else "applies to the muscles"
             ap.error(f"{flag} {what} of the cafaxc and dm rows; --models has neither")
+    if args.curves == "own" and "cafaxc" not in args.models:
+        ap.error("--curves own applies to the cafaxc row; --models has none")
+    if args.curves == "own" and args.tendons != "compliant":
+        ap.error(f"--curves own runs compliant tendons only, and --tendons {args.tendons} leaves Rajagopal's rigid "
+                 "ones (34 of 80) rigid: pass --tendons compliant")
+    if args.curves == "own" and args.slack_rounding:
+        ap.error("--slack-rounding rounds cafaxc's tendon curve; with --curves own every tendon follows its muscle's "
+                 "own curve: leave one of them out")
     if args.lead_in is not None and args.models == ["so"]:
         ap.error("--lead-in applies to the joint solves; static optimization (--models so) has none")
     if args.work is not None and Path(args.work).exists() and not Path(args.work).is_dir():
@@ -267,7 +284,7 @@ def main():
           f"out: {', '.join(first.left_out)}", file=sys.stderr, flush=True)
     rows = {}
     degroote = moco_muscles(import_model(osim))
-    dropped = short_fibres(osim, motion, first.solution.muscles, t0 - (args.lead_in or 0.0), t1)
+    dropped = short_fibres(osim, motion, first.solution.muscles, t0 - (args.lead_in or 0.0), t1, args.curves)
     for m, (value, at) in dropped.items():
         print(f"cafaxc/dm rows: {m} left out: its fibre (tendon at slack) reaches {value:.3g} l_opt at {at:.3f} s, "
               "below its force-length range (no active force, the cross-bridge moments vanish; the joint solve stalls on it)"
@@ -296,6 +313,7 @@ def main():
         dt = ("" if model == "so" else f", dt {args.dt} s") + ("" if count == len(first.solution.muscles) else
                                                               f", {count} muscles")
         dt += f", tendons {args.tendons}" if model in ("cafaxc", "dm", "hill") else ""
+        dt += ", curves own" if model == "cafaxc" and args.curves == "own" else ""
         dt = f" ({dt[2:]})" if dt else ""
         print(f"| {model}{dt} | {seconds:.2f} | {cpu:.2f} | {ok} ({status}) | {its} | {100 * worst[1]:.2f} % "
               f"({worst[0]}) |")

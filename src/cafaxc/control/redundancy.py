@@ -514,7 +514,7 @@ class MuscleDynamics:
 
 
 def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HILL_ROUNDING,
-                rigid_tendon=False, dm_slack_rounding=False) -> MuscleDynamics:
+                rigid_tendon=False, dm_slack_rounding=False, like=None) -> MuscleDynamics:
     """`MuscleDynamics` of a `cafaxc.models.Model` (or its name) with the project's one set of equations.
 
     The right-hand side and the tendon force are the model's own (`Model.rhs`, `Model.forces`), traced on CasADi
@@ -538,10 +538,25 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
     models F_CE = a F_max y(v_MT cos α/ℓ_opt); for either, the clamp of F_T at 0 rounded over the CE clamp width
     above: `cafaxc.models.stages.dm_tendon_force`), the contraction residual of the implicit form
     ṽ_M − v_MT cos α/ℓ_opt and the start's fibre residual (ℓ_M − geometry)/ℓ_opt.
+
+    A model with cross-bridge moments on element curves of its own (``cafaxc_own``: a `MuscleClass` with
+    ``moment_start_forces`` and ``moment_contraction_implicit``, compliant tendons only) is traced over its class's
+    vector, its ``trace_slots`` (the family of curves) held as the numbers of the parameter set ``like``; ``pack``
+    refuses a set that differs there (`muscle_dynamics` builds one object per family).
     """
     model = get_model(model)
     if model.rhs is None:
         raise ParameterError(f"model '{model.name}' has no moment-form right-hand side for the joint solve")
+    cls = model.muscle_class
+    if cls is not None and cls.moment_contraction_implicit is None:
+        raise ParameterError(f"model '{model.name}' runs {cls.parameter_type.__name__} parameter sets and has no form "
+                             "for the joint solve (OpenSim's classes: model 'opensim'; the own curves: 'cafaxc_own')")
+    if cls is not None and dm_slack_rounding:
+        raise ParameterError(f"'slack_rounding' rounds the kink at slack of cafaxc's tendon curve; model "
+                             f"'{model.name}' has the muscle's own tendon curve: leave it out")
+    if cls is not None and like is None:
+        raise ParameterError(f"model '{model.name}' runs {cls.parameter_type.__name__} parameter sets: "
+                             "dynamics_of(..., like=PARAMETERS) names one whose curve family the trace takes")
     options = options or ModelOptions(switch_width=SWITCH_WIDTH, pe_smoothing=PE_SMOOTHING)
     settings = check_settings(settings)
     u_floor, settings = settings.u_min, settings.replace(u_min=0.0)
@@ -549,18 +564,30 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
     chain = [names.index(s) for s in model.activation_states]
     i_l = names.index("l_ce")
     rigid = bool(rigid_tendon)
-    option_values = layout.pack(_any_params().replace(rigid_tendon=rigid), options, 1.0, settings)
+    if cls is None:
+        option_values = layout.pack(_any_params().replace(rigid_tendon=rigid), options, 1.0, settings)
+        constant_slots = layout.TRACE_CONSTANT_SLOTS
+    else:  # the class's vector (its pack refuses a rigid tendon), its code-selecting slots those of ``like``
+        option_values = cls.pack(like, options, settings)
+        constant_slots = (*layout.TRACE_CONSTANT_SLOTS, *cls.trace_slots)
 
     def pack(params):
         if bool(params.rigid_tendon) != rigid:
             raise ParameterError(f"muscle parameters '{params.name}' have a {_tendon_kind(params.rigid_tendon)} "
                                  f"tendon; these {model.name} dynamics were built for a {_tendon_kind(rigid)} one "
                                  "(dynamics_of(..., rigid_tendon=...))")
-        return layout.pack(params, options, model.q1_max(params), settings)
+        if cls is None:
+            return layout.pack(params, options, model.q1_max(params), settings)
+        packed = cls.pack(params, options, settings)
+        if any(packed[i] != option_values[i] for i in cls.trace_slots):
+            raise ParameterError(f"muscle parameters '{params.name}' have curves of another family than these "
+                                 f"{model.name} dynamics were traced for (dynamics_of(..., like=...))")
+        return packed
 
+    size = option_values.size
     x, u, l_mt, v_mt = ca.SX.sym("x", len(names)), ca.SX.sym("u"), ca.SX.sym("l_mt"), ca.SX.sym("v_mt")
-    p_sym = ca.SX.sym("p", layout.SIZE)
-    p = [float(option_values[i]) if i in layout.TRACE_CONSTANT_SLOTS else p_sym[i] for i in range(layout.SIZE)]
+    p_sym = ca.SX.sym("p", size)
+    p = [float(option_values[i]) if i in constant_slots else p_sym[i] for i in range(size)]
     hill_type = "Q1" not in names and model.muscle_class is None  # hill, cafac: the stage of models/stages.py
     slack_width, clamp_width = hill_rounding
     dm_slack = slack_width if dm_slack_rounding else 0.0
@@ -587,11 +614,15 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
         q = [x[names.index(s)] for s in ("Q0", "Q1", "Q2")]
         rho, l_m = x[chain[-1]], fibre_length(x[i_l], l_mt, p)
         s = rate_scale(rho, p[layout.MU])
-        residual += [psi / p[layout.Q1_MAX] for psi in dm_kinetics(*q, rho * overlap(l_m, p), s * p[layout.F1],
+        if cls is None:  # cafaxc's curves
+            f_l, f_pe, cos_a = overlap(l_m, p), pe_force_newton(l_m, p), fibre_cosine(l_m, p)
+            tendon_now = se_force_rounded(l_mt, l_m, p, dm_slack) if dm_slack else se_force_newton(l_mt, l_m, p)
+        else:
+            f_l, f_pe, tendon_now, cos_a = cls.moment_start_forces(l_m, l_mt, p)
+        residual += [psi / p[layout.Q1_MAX] for psi in dm_kinetics(*q, rho * f_l, s * p[layout.F1],
                                                                    s * p[layout.G1], s * p[layout.G2],
                                                                    s * p[layout.G3])]
-        fibre = (dm_ce_force(q[1], p) + pe_force_newton(l_m, p)) * fibre_cosine(l_m, p)
-        tendon_now = se_force_rounded(l_mt, l_m, p, dm_slack) if dm_slack else se_force_newton(l_mt, l_m, p)
+        fibre = (dm_ce_force(q[1], p) + f_pe) * cos_a
         residual.append(geometry_mismatch if rigid else (tendon_now - fibre) / p[layout.F_MAX])
     if hill_type:  # the Hill-type contraction driven by the last activation state: the fibre in isometric equilibrium
         residual.append(geometry_mismatch if rigid else hill_contraction_rounded(
@@ -601,7 +632,8 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
     w = ca.SX.sym("w")
     rates = None
     if "Q1" in names:  # the DM stage: the force-rate compatibility a residual
-        *contraction, mismatch = dm_contraction_implicit(x[chain[-1]], *q, l_m, l_mt, v_mt, w, p)
+        implicit = dm_contraction_implicit if cls is None else cls.moment_contraction_implicit
+        *contraction, mismatch = implicit(x[chain[-1]], *q, l_m, l_mt, v_mt, w, p)
         rates = dict(zip(("Q0", "Q1", "Q2", "l_ce"), contraction))
     elif hill_type:  # the Hill-type stage: the force equilibrium a residual
         fibre_rate, mismatch = hill_contraction_rounded(x[chain[-1]], x[i_l], l_mt, v_mt, w, p, slack_width,
@@ -711,15 +743,26 @@ def muscle_dynamics(problem, model, options=None, settings=DEFAULT_SETTINGS, dm_
         if isinstance(entry, MuscleDynamics):
             out.append(entry)
             continue
-        key = (id(entry), bool(getattr(params, "rigid_tendon", False)))  # the tendon is fixed at trace time
+        # the tendon (and a class's code-selecting slots: the curve family) fixed at trace time
+        key = (id(entry), bool(getattr(params, "rigid_tendon", False)), _trace_key(entry, params, options, settings))
         if key not in built:
             built[key] = dynamics_of(entry, options, settings, rigid_tendon=key[1],
-                                     dm_slack_rounding=dm_slack_rounding)
+                                     dm_slack_rounding=dm_slack_rounding, like=params)
         out.append(built[key])
     if len({d.state_names for d in out}) > 1:
         raise ParameterError("the muscles of one joint solve must have models with the same states, got "
                              + ", ".join(sorted({f"{d.name} {d.state_names}" for d in out})))
     return out
+
+
+def _trace_key(entry, params, options, settings):
+    """The values of the ``trace_slots`` of ``params`` packed for the model ``entry`` (a `MuscleClass` model: its
+    family of curves), () for a model of `MuscleParameters`."""
+    cls = get_model(entry).muscle_class
+    if cls is None or not cls.trace_slots:
+        return ()
+    packed = cls.pack(params, options or ModelOptions(), check_settings(settings))
+    return tuple(float(packed[i]) for i in cls.trace_slots)
 
 
 def _tendon_kind(rigid):

@@ -76,6 +76,19 @@ class MuscleClass:
         ``(u, a, p, width) -> ȧ`` (1/s): the class's activation rate with its time-constant switch blended over
         ``width`` (units of activation, a number; 0 is the right-hand side's own), which the joint solve's
         collocation uses in both forms (CasADi only); None: the right-hand side's.
+    moment_start_forces : callable or None
+        For a class whose model has the cross-bridge moments (Q0, Q1, Q2) of the DM contraction on element curves of
+        its own (``cafaxc_own``): ``register_jitable`` ``(l_m, l_mt, p) -> (f_L, F_PE N, F_T N, cos α)`` at fibre
+        length ``l_m`` and MTU length ``l_mt`` (m), the terms of the joint solve's consistent first node
+        (`cafaxc.control.redundancy.dynamics_of`); None: the class has no such joint-solve form.
+    moment_contraction_implicit : callable or None
+        With ``moment_start_forces``: ``(ρ, Q0, Q1, Q2, l_m, l_mt, v_mt, w, p) -> (dQ0, dQ1, dQ2, dℓ_M, residual)``,
+        the DM contraction on the class's curves with the normalised fibre velocity w given
+        (`cafaxc.models.stages.dm_contraction_implicit`'s form).
+    trace_slots : tuple of int
+        Slots of the class's vector that select code (not only values) in its equations, e.g. which family of
+        curves is evaluated: a CasADi trace holds them as numbers, so one traced function serves the parameter
+        sets that agree on them.
     """
 
     parameter_type: type
@@ -92,6 +105,9 @@ class MuscleClass:
     resting_excitation: Callable = None
     contraction_implicit: Callable = None
     smooth_activation: Callable = None
+    moment_start_forces: Callable = None
+    moment_contraction_implicit: Callable = None
+    trace_slots: tuple = ()
 
     def start_excitation(self, p, settings, initial, u_first):
         """The excitation ``u`` of `rest_state` for the start ``initial`` (None or ``"rest"``: the rest,

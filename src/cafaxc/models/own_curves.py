@@ -39,7 +39,8 @@ from .degroote import DeGrooteParameters
 from .millard import MillardParameters, active_force_length_curve, fiber_force_length_curve, tendon_force_length_curve
 from .muscle_class import MuscleClass
 from .thelen import ThelenParameters
-from .stages import activation_stage, dm_ce_force, dm_contraction_given, facilitation_stage, fibre_cosine
+from .stages import (activation_stage, dm_ce_force, dm_contraction_given, dm_contraction_implicit_given,
+                     facilitation_stage, fibre_cosine)
 from ..equations.hill import hill_velocity
 
 # FAMILY: which curves (BEZIER, THELEN, DEGROOTE); the shapes of the analytic families: ACTIVE_SHAPE (Thelen's
@@ -188,6 +189,25 @@ def own_cafaxc_rhs(x, p, u, l_mt, v_mt):
 
 
 @register_jitable
+def own_moment_start_forces(l_m, l_mt, p):
+    """(f_L, F_PE N, F_T N, cos α) at fibre length ``l_m`` and MTU length ``l_mt`` (m) on the muscle's own curves:
+    the joint solve's consistent first node (`MuscleClass.moment_start_forces`)."""
+    f_l, f_pe, k_pe, f_t, k_t, cos_a = own_elements(l_m, l_mt, p)
+    return f_l, p[F_MAX] * f_pe, p[F_MAX] * f_t, cos_a
+
+
+@register_jitable
+def own_moment_contraction_implicit(rho, q0, q1, q2, l_m, l_mt, v_mt, v_n, p):
+    """(dQ0, dQ1, dQ2, dℓ_M, residual) of `own_cafaxc_rhs`'s DM contraction with the normalised fibre velocity
+    ṽ_M = ``v_n`` (ℓ_opt/s) given: the joint solve's implicit form on the muscle's own curves
+    (`cafaxc.models.stages.dm_contraction_implicit_given`), its residual zero exactly where `own_cafaxc_rhs` gives
+    dℓ_M/dt = ṽ_M ℓ_opt."""
+    f_l, f_pe, k_pe, f_t, k_t, cos_a = own_elements(l_m, l_mt, p)
+    k_se = k_t * p[L_OPT] / p[SE_SLACK]
+    return dm_contraction_implicit_given(rho, q0, q1, q2, l_m, v_mt, v_n, f_l, k_se, k_pe, f_pe, cos_a, p)
+
+
+@register_jitable
 def own_cafaxc_forces(x, p, l_mt):
     f_l, f_pe, k_pe, f_t, k_t, cos_a = own_elements(x[_CX_L], l_mt, p)
     return p[F_MAX] * f_t, p[F_MAX] * f_pe, dm_ce_force(x[_CX_Q1], p)
@@ -240,10 +260,10 @@ def _rest(model_name):
     return rest_state
 
 
-def _class(model_name, states):
+def _class(model_name, states, **joint_solve):
     return MuscleClass(OwnCurveParameters, pack, _rest(model_name),
                        tuple((n, RELAXATION_SLOTS[n]) for n in states), closed_form=True,
-                       keep=(curve_value,))
+                       keep=(curve_value,), trace_slots=(FAMILY,), **joint_solve)
 
 
 MODELS_OWN = {}
@@ -251,7 +271,8 @@ for _model in (
         Model("cafaxc_own", "CaFaXC on the muscle's own OpenSim curves (f_L, f_PE, f_T): calcium + facilitation + DM",
               _names(CAFAXC_STATES), _units(CAFAXC_STATES), own_cafaxc_rhs, own_cafaxc_forces,
               lambda params: params.base.q_hat[1], activation_states=("c", "r"),
-              muscle_class=_class("cafaxc_own", ("c", "r"))),
+              muscle_class=_class("cafaxc_own", ("c", "r"), moment_start_forces=own_moment_start_forces,
+                                  moment_contraction_implicit=own_moment_contraction_implicit)),
         Model("hill_own", "Hill-type model on the muscle's own OpenSim curves (f_L, f_PE, f_T)",
               _names(HILL_STATES), _units(HILL_STATES), own_hill_rhs, own_hill_forces,
               lambda params: params.base.q_hat[1], muscle_class=_class("hill_own", ("a",)))):

@@ -253,9 +253,16 @@ def dm_contraction_implicit(rho, q0, q1, q2, l_m, l_mt, v_mt, v_n, p):
     The implicit form of the joint solve: no division by the stiffness, which vanishes for an inactive fibre
     (Q0 → 0) on a slack tendon below its PE slack length. On a rigid tendon (p[RIGID_TENDON]) the fibre is the
     path's geometry (`fibre_length`) and the residual ṽ_M − ṽ_MT cos α (1/s)."""
-    l_opt, gamma, no_tendon = p[L_OPT], p[GAMMA], p[NO_TENDON]
     l_m = fibre_length(l_m, l_mt, p)
     f_l, k_se, k_pe, f_pe, cos_a = dm_elements(l_m, l_mt, p)
+    return dm_contraction_implicit_given(rho, q0, q1, q2, l_m, v_mt, v_n, f_l, k_se, k_pe, f_pe, cos_a, p)
+
+
+@register_jitable
+def dm_contraction_implicit_given(rho, q0, q1, q2, l_m, v_mt, v_n, f_l, k_se, k_pe, f_pe, cos_a, p):
+    """`dm_contraction_implicit` given the elements at the fibre (as `dm_contraction_given` takes them: a muscle's
+    own curves supply them, `cafaxc.models.own_curves`)."""
+    l_opt, gamma, no_tendon = p[L_OPT], p[GAMMA], p[NO_TENDON]
     psi0, psi1, psi2, numerator, stiffness = dm_compatibility(rho, q0, q1, q2, l_m, v_mt, f_l, k_se, k_pe, f_pe,
                                                               cos_a, p)
     compliant = where(is_set(p[RIGID_TENDON]), v_n - v_mt * cos_a / l_opt, stiffness * v_n - numerator)

@@ -160,6 +160,8 @@ def add_parser(sub, parser_class):
     sv.add_argument("--slack-rounding", action=argparse.BooleanOptionalAction, default=False, help="round each "
                     "compliant CaFaXC/DM tendon's kink at slack in the implicit form, as the Hill-type models' "
                     "(default: off; the exact kink converged the 18-muscle cycle, the rounding did not)")
+    sv.add_argument("--curves", choices=("cafaxc", "own"), default="cafaxc",
+                    help="element curves of --model cafaxc: cafaxc's, or the muscle's own OpenSim curves")
     sv.add_argument("--base", default="human-quadriceps", help="preset for the fields OpenSim does not define")
     _tendons_argument(sv)
     sv.add_argument("--out", required=True, metavar="DIR", help="output folder (excitations.sto, reserves.sto, "
@@ -194,7 +196,7 @@ def _solve(args):
         base=args.base, tendons=args.tendons, max_iterations=args.max_iterations, state_floors=args.state_floors,
         initial_activation=args.initial_activation, formulation=args.formulation, id_lowpass=lowpass,
         allow_unphysical=args.allow_unphysical, closure=args.closure, slack_rounding=args.slack_rounding,
-        lead_in=args.lead_in, moment_ratios=args.moment_ratios)
+        lead_in=args.lead_in, moment_ratios=args.moment_ratios, curves=args.curves)
     result.write(args.out, overwrite=args.force)
     s = result.solution
     if result.unspanned:

@@ -179,7 +179,7 @@ def _resolve_model(model, muscles, base, overrides, tendons="file"):
     return imported, list(imported.muscles)
 
 
-def _compliant_only(imported, names, what, tendons="file"):
+def compliant_only(imported, names, what, tendons="file"):
     """One sentence if a muscle of ``names`` has a rigid tendon, which ``what`` does not run (``tendons`` as given to
     `run`: "rigid" made it so, else the file or the parameters did)."""
     rigid = [m for m in names if imported.muscles[m].rigid_tendon]
@@ -243,6 +243,10 @@ def _simulate_all(model_kind, names, jobs, t_out, rtol, atol, workers, settings,
     return {m: one(m) for m in names}
 
 
+# the element curves of `run` and `cafaxc.opensim.solve` (``curves``): cafaxc's, or each muscle's own OpenSim curves
+CURVES = ("cafaxc", "own")
+
+
 def run(model, kinematics=None, excitations=None, model_kind="cafaxc", muscles=None, start=None, end=None, *,
         lengths=None, base="human-quadriceps", overrides=None, rtol=1e-6, atol=1e-9, workers=None,
         cache_dir=None, settings=DEFAULT_SETTINGS, curves="cafaxc", tendons="file",
@@ -294,7 +298,7 @@ def run(model, kinematics=None, excitations=None, model_kind="cafaxc", muscles=N
     kinds = (*MODEL_KINDS, *class_models())
     if model_kind not in kinds:
         raise ParameterError(f"model_kind must be one of {', '.join(kinds)}, got {model_kind!r}")
-    if curves not in ("cafaxc", "own"):
+    if curves not in CURVES:
         raise ParameterError(f"'curves' must be 'cafaxc' or 'own', got {curves!r}")
     if curves == "own" and model_kind not in ("cafaxc", "hill"):
         raise ParameterError(f"curves='own' applies to the cafaxc and hill kinds, not {model_kind!r}")
@@ -307,7 +311,7 @@ def run(model, kinematics=None, excitations=None, model_kind="cafaxc", muscles=N
         paper_tendons_only(tendons)
     imported, names = _resolve_model(model, muscles, base, overrides, tendons)
     if model_kind == "huxley" or curves == "own":
-        _compliant_only(imported, names, "the Huxley distribution" if model_kind == "huxley" else "curves='own'",
+        compliant_only(imported, names, "the Huxley distribution" if model_kind == "huxley" else "curves='own'",
                         tendons)
     exc = excitations_from(excitations, names)
     kin = None
@@ -343,14 +347,15 @@ def run(model, kinematics=None, excitations=None, model_kind="cafaxc", muscles=N
         jobs = {m: (imported.native[m], e, mtu) for m, (_, e, mtu) in jobs.items()}
     elif curves == "own":
         kind = f"{model_kind}_own"
-        jobs = {m: (_own_curves(imported, m), e, mtu) for m, (_, e, mtu) in jobs.items()}
+        jobs = {m: (own_curve_parameters(imported, m), e, mtu) for m, (_, e, mtu) in jobs.items()}
     results = _simulate_all(kind, names, jobs, t_out, rtol, atol, workers or os.cpu_count() or 1, settings,
                             initial)
     return OpenSimRun(t_abs, model_kind, _outputs(results), results, {m: jobs[m][0] for m in names})
 
 
-def _own_curves(imported, muscle):
-    """The ``cafaxc_own``/``hill_own`` parameters of an imported muscle (its class's ``own_curves``)."""
+def own_curve_parameters(imported, muscle):
+    """The ``cafaxc_own``/``hill_own`` parameters (`cafaxc.models.own_curves.OwnCurveParameters`) of a muscle of
+    the `ImportedModel` ``imported`` (its class's ``own_curves``); one sentence if its class has none."""
     cls = imported.info.get(muscle, {}).get("class", "")
     entry = registered_classes().get(cls)
     if entry is None or entry.own_curves is None or muscle not in imported.native:

@@ -92,16 +92,32 @@ def check_paths(params, time, lengths, start, end, *, allow_unphysical=False):
                       f"OpenSim runs it and so does cafaxc; {ADVICE}", UserWarning, stacklevel=3)
 
 
+def lowest_active_length(params):
+    """The fibre length (ℓ_opt) below which the muscle's active force–length curve is zero: (1 − W) for cafaxc's
+    parabola (`MuscleParameters`); on a muscle's own curves (`cafaxc.models.own_curves.OwnCurveParameters`)
+    Millard's ``min_norm_active_fiber_length`` when its ``minimum_value`` is 0 (Rajagopal 2016: 0.25), else 0 (the
+    curve, Millard's with a positive minimum, Thelen's and DeGroote's Gaussians, never reaches zero)."""
+    from ..models.millard import MillardParameters
+    from ..models.own_curves import OwnCurveParameters
+
+    if not isinstance(params, OwnCurveParameters):
+        return 1.0 - params.fl_width
+    curves = params.curves
+    if isinstance(curves, MillardParameters) and curves.afl_minimum_value <= 0.0:
+        return curves.afl_min_norm_active_fiber_length
+    return 0.0
+
+
 def below_overlap(params, time, lengths, start, end):
     """Muscles whose fibre with the tendon at slack (`slack_tendon_fibre`, pennation included) drops below the
-    force–length range, (1 − W) ℓ_opt, in the window [start, end] s.
+    force–length range, `lowest_active_length` ((1 − W) ℓ_opt on cafaxc's curves), in the window [start, end] s.
 
     There the muscle makes no active force whatever its activation (the fibre outside the filament overlap, or
     its tendon slack), and the cross-bridge moments of CaFaXC and DM collapse to zero, where their closure is
     singular: a joint solve stalls on such a muscle (Rajagopal 2016's semimem_r in swing: 0.34 ℓ_opt, its MTU
     only 0.23 ℓ_opt longer than its tendon slack length, what OpenSim's own equilibrium reports).
 
-    Parameters are those of `check_paths`. Returns muscle -> (smallest fibre / ℓ_opt, its time s), in the order of
+    Parameters are those of `check_paths` (``params`` may also be own-curve parameters). Returns muscle -> (smallest fibre / ℓ_opt, its time s), in the order of
     ``params``.
     """
     time = np.asarray(time, float)
@@ -110,6 +126,6 @@ def below_overlap(params, time, lengths, start, end):
     for name, p in params.items():
         fibre = slack_tendon_fibre(p, np.asarray(lengths[name], float)[inside])
         k = int(np.argmin(fibre))
-        if fibre[k] < 1.0 - p.fl_width:
+        if fibre[k] < lowest_active_length(p):
             out[name] = (float(fibre[k]), float(time[inside][k]))
     return out

@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .rest_fibre import below_overlap, check_paths
+from .rest_fibre import below_overlap, check_paths, lowest_active_length
 from ..analysis.delays import MAX_LAG, excitation_force_delay, varies
 from ..data import DataError, check_input_file
 from ..files import OutputError, same_path
@@ -33,7 +33,7 @@ from ..parameters import ParameterError
 from ..validation import is_number, reported_time, to_float
 from .geometry import SPAN_THRESHOLD, geometry_from_opensim, moment_column, read_moments
 from .inverse_dynamics import DEFAULT_LOWPASS_HZ, inverse_dynamics
-from .motion import _window
+from .motion import CURVES, _window, compliant_only, own_curve_parameters
 from .osim import (CLASSES_KEEP_TENDONS, UnsupportedMuscles, import_model, paper_tendons_only, tendon_choice,
                    unsupported_muscle)
 from .storage import Storage, read_storage, write_storage
@@ -64,7 +64,13 @@ JOINT_SOLVE_FLAGS = {"cost": "--cost", "state_floors": "--state-floors", "formul
                      "moment_ratios": "--moment-ratios"}
 RAW_EMG_MIN_RATE = 500.0  # Hz: raw surface EMG is recorded at 1-2 kHz; a slower file is most likely envelopes
 MODEL_LABELS = {"so": "static optimization", "cafaxc": "CaFaXC", "hill": "Hill", "dm": "DM", "cafac": "CaFaC",
-                "opensim": "OpenSim classes"}
+                "opensim": "OpenSim classes", "cafaxc_own": "CaFaXC on the muscles' own curves"}
+# curves="own": model -> why the joint solve has no form of it on each muscle's own OpenSim curves
+NO_OWN_CURVES = {
+    "so": "is static optimization, whose ideal force generators stand on cafaxc's curves and rigid tendons",
+    "opensim": "runs each muscle's own OpenSim class, on its own curves already",
+    "hill": "on the own curves (hill_own, which cafaxc opensim run has) has no implicit form for the joint solve yet",
+    "dm": "has no model on the own curves", "cafac": "has no model on the own curves"}
 
 
 @dataclass
@@ -101,6 +107,7 @@ class SolveResult:
     external_loads_path: str = ""
     reserve_units: dict = field(default_factory=dict)  # coordinate -> "N·m", or "N" (its ID column is '<c>_force')
     unsupported: dict = field(default_factory=dict)
+    curves: str = "cafaxc"  # the element curves (`solve`'s ``curves``)
 
     @property
     def converged(self):
@@ -156,7 +163,7 @@ class SolveResult:
         delays = s.delays()
         return {
             "converged": self.converged, "status": s.status, "iterations": s.iterations, "seconds": s.seconds,
-            "model": s.model, "muscles": list(s.muscles), "coordinates": list(s.coordinates),
+            "model": s.model, "curves": self.curves, "muscles": list(s.muscles), "coordinates": list(s.coordinates),
             "t0": reported_time(s.t[0]), "t1": reported_time(s.t[-1]), "nodes": int(s.t.size),
             "node_spacing_s": reported_time((s.t[-1] - s.t[0]) / (s.t.size - 1)),  # dt made to divide the window
             "lead_in_s": reported_time(s.lead_in),
@@ -544,6 +551,26 @@ def _check_model_options(model, cost, state_floors, formulation, initial_activat
                              "every tendon rigid (--tendons rigid) there is none: leave it out")
 
 
+def _check_curves(curves, model, slack_rounding, tendons):
+    """One sentence for ``curves`` other than `CURVES`, and for the own curves with a model that has no joint-solve
+    form on them (`NO_OWN_CURVES`), with the slack rounding (of cafaxc's tendon curve) or with every tendon rigid."""
+    if curves not in CURVES:
+        raise ParameterError(f"'curves' must be 'cafaxc' or 'own', got {curves!r}")
+    if curves != "own":
+        return
+    if model in NO_OWN_CURVES:
+        raise ParameterError(f"'curves' 'own' (--curves own) runs CaFaXC on each muscle's own OpenSim curves; model "
+                             f"'{model}' {NO_OWN_CURVES[model]}: leave --curves out or choose model 'cafaxc'")
+    if slack_rounding:
+        raise ParameterError("'slack_rounding' (--slack-rounding) rounds the kink at slack of cafaxc's tendon curve; "
+                             "with curves='own' (--curves own) every tendon follows its muscle's own OpenSim curve: "
+                             "leave one of them out")
+    if tendons == "rigid":
+        raise ParameterError("tendons='rigid' (--tendons rigid) makes every tendon rigid, which curves='own' "
+                             "(--curves own) does not run: leave it out or pass tendons='compliant' (--tendons "
+                             "compliant)")
+
+
 def _moments_at(times, id_time, id_moments):
     """The inverse-dynamics moments (n, C) at ``times`` (s, the motion's samples): the not-a-knot cubic spline
     through the file's own samples, as the solve interpolates every other input, held constant outside them (a
@@ -634,7 +661,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
           verbose=False,
           native=None, ipopt_options=None, state_floors=None, formulation=None,
           initial_activation=None, id_lowpass=DEFAULT_LOWPASS_HZ, allow_unphysical=False, closure=None,
-          slack_rounding=False, lead_in=None, moment_ratios=False) -> SolveResult:
+          slack_rounding=False, lead_in=None, moment_ratios=False, curves="cafaxc") -> SolveResult:
     """The excitations of an OpenSim model's muscles for a motion, solved jointly at the joints.
 
     Parameters
@@ -717,6 +744,12 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         default 6 Hz is that of the example's ``walk_Setup_ID.xml``.
     allow_unphysical : bool
         No warning for a muscle whose resting fibre leaves [0.5, 2] ℓ_opt over the window (it is solved either way).
+    curves : {"cafaxc", "own"}
+        Element curves of ``model="cafaxc"``, as in `cafaxc.opensim.run`: ``"cafaxc"`` the paper's (docs/model.md
+        §2, with the imported parameters); ``"own"`` each muscle's own OpenSim curves (active force–length,
+        passive, tendon) and cross-bridge rates fitted to its own force–velocity curve (model ``cafaxc_own``,
+        `cafaxc.models.own_curves`; compliant tendons only, warm-started from the static optimization of the
+        imported `MuscleParameters`). Refused, one sentence, with any other model and with ``slack_rounding``.
     """
     from ..control import redundancy
 
@@ -747,6 +780,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     _check_model_options(model, cost, state_floors, formulation, initial_activation, max_iterations, tolerance,
                          ipopt_options, native, verbose, closure, slack_rounding=slack_rounding, tendons=tendons,
                          lead_in=lead_in, moment_ratios=moment_ratios)
+    _check_curves(curves, model, slack_rounding, tendons)
     lead_in = 0.0 if lead_in is None else to_float(lead_in)
     max_iterations = MAX_ITERATIONS if max_iterations is None else max_iterations
     tolerance = TOLERANCE if tolerance is None else tolerance
@@ -774,6 +808,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         unknown = [m for m in muscles if m not in everything.muscles]
         if unknown:
             raise ParameterError(f"muscle '{unknown[0]}' is not a supported muscle of model '{everything.path}'")
+        if curves == "own":  # before OpenSim's geometry (with the coordinates alone: once the muscles are known)
+            compliant_only(everything, muscles, "curves='own' (--curves own)", tendons)
     emg_read = _read_emg(emg, emg_map, everything.muscles, unsupported) if emg is not None else None
     kin = read_storage(kinematics) if kinematics is not None else None
     if kin is not None:
@@ -833,13 +869,17 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     rows = [geometry.muscles.index(m) for m in chosen]
     # a resting fibre outside the usual range is the model's geometry: a warning naming muscle, time and value
     chosen_params = {m: everything.muscles[m] for m in chosen}
+    if curves == "own":
+        compliant_only(everything, chosen, "curves='own' (--curves own)", tendons)
+        own_params = {m: own_curve_parameters(everything, m) for m in chosen}
     chosen_lengths = {m: geometry.lengths[:, r] for m, r in zip(chosen, rows)}
     solved_from = lo - lead_in  # a lead-in's muscles are solved as the window's
     check_paths(chosen_params, geometry.time, chosen_lengths, solved_from, hi, allow_unphysical=allow_unphysical)
     if model in ("cafaxc", "dm"):  # the cross-bridge moments vanish there: the joint solve stalls (measured)
-        for m, (value, at) in below_overlap(chosen_params, geometry.time, chosen_lengths, solved_from, hi).items():
+        curve_params = own_params if curves == "own" else chosen_params
+        for m, (value, at) in below_overlap(curve_params, geometry.time, chosen_lengths, solved_from, hi).items():
             warnings.warn(f"muscle '{m}': its fibre (tendon at slack) reaches {value:.3g} l_opt at t = {at:.4g} s, "
-                          f"below its force-length range ({1 - everything.muscles[m].fl_width:.3g} l_opt), where it makes no "
+                          f"below its force-length range ({lowest_active_length(curve_params[m]):.3g} l_opt), where it makes no "
                           f"active force and its cross-bridge moments vanish; the {model} joint solve stalls on such "
                           "a muscle: leave it out (muscles=...) if the solve does not converge", UserWarning,
                           stacklevel=2)
@@ -858,9 +898,11 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
         solution = redundancy.static_optimization(problem, redundancy.node_times(lo, hi, dt), reserve_weight=weight)
     else:
         guess = None
-        if model == "opensim":  # static optimization of the imported MuscleParameters warm-starts the classes
+        if model == "opensim" or curves == "own":  # static optimization of the imported MuscleParameters warm-starts
             guess = redundancy.static_optimization(problem, redundancy.node_times(lo, hi, dt), reserve_weight=weight)
-            problem = dataclasses.replace(problem, params=tuple(everything.native[m] for m in chosen))
+            own = tuple(own_params[m] for m in chosen) if curves == "own" else None
+            problem = dataclasses.replace(problem, params=own or tuple(everything.native[m] for m in chosen))
+            model = "cafaxc_own" if curves == "own" else model
         solution = redundancy.solve_joints(problem, model, dt=dt, window=(lo, hi), cost=cost, reserve_weight=weight,
                                            emg=envelopes or None, guess=guess, tolerance=tolerance,
                                            max_iterations=max_iterations, ipopt_options=ipopt_options, verbose=verbose,
@@ -884,4 +926,4 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                        {m: np.interp(solution.t, *envelopes[m]) for m in envelopes},
                        "" if external_loads is None else _absolute(external_loads),
                        {c: "N" if moment_column(moments, c).endswith("_force") else "N·m" for c in balanced},
-                       dict(unsupported))
+                       dict(unsupported), curves)
