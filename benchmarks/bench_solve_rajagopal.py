@@ -54,6 +54,13 @@ hip's three coordinates (``--models cafaxc --dt 0.04 --coordinates hip_flexion_r
 ``piri_r`` and ``glmin3_r`` with their tendons at slack in late stance; ``--slack-rounding`` rounds a compliant
 DM-type tendon's kink at slack in the implicit form (docs/guide/opensim.md, "Where the hip group stalled").
 
+The own curves (``--curves own``, the cafaxc and hill rows; ``--tendons compliant`` needed: the own-curve models run
+compliant tendons only, and ``--slack-rounding``, which rounds cafaxc's tendon curve, is refused): every muscle on its
+own Millard curves (`cafaxc.models.own_curves`, solve's ``curves="own"``). Rajagopal's active force-length curves
+reach zero only below 0.25 l_opt (``min_norm_active_fiber_length``, ``minimum_value`` 0), so semimem_r (0.34 l_opt in
+swing) keeps active force there and is solved (`cafaxc.opensim.rest_fibre.lowest_active_length`): no muscle is left
+out. The measured rows are in the README and docs/guide/opensim.md.
+
 The closure's bounds (``--closure``, the default; `cafaxc.control.redundancy.closure_bounds`), measured 24 Dec late
 morning on a busy machine (CPU s), every tendon compliant (before ``--tendons``; now ``--tendons compliant``): the ankle group (``--coordinates ankle_angle_r,subtalar_angle_r --dt 0.04
 --max-iterations 400 --max-cpu 120``) converges in 370 iterations with the variance bound (36.8 CPU s; reserves
@@ -171,7 +178,7 @@ def solve_options(model, args, ipopt, degroote):
     if model in ("cafaxc", "dm"):
         options.update(state_floors=args.state_floors, initial_activation=args.initial_activation,
                        closure=args.closure, slack_rounding=args.slack_rounding, moment_ratios=args.moment_ratios)
-    if model == "cafaxc":
+    if model in ("cafaxc", "hill"):
         options["curves"] = args.curves
     if model != "so":  # static optimization has no IPOPT and prints nothing (these refused)
         options.update(ipopt_options=ipopt, max_iterations=args.max_iterations, verbose=args.verbose,
@@ -233,8 +240,8 @@ def parse_arguments(argv=None):
                     help="cafaxc/dm/hill rows: each muscle's ignore_tendon_compliance (default; 34 of Rajagopal's "
                          "80 are rigid), or every tendon compliant or rigid (solve's tendons=)")
     ap.add_argument("--curves", choices=("cafaxc", "own"), default="cafaxc",
-                    help="cafaxc row: cafaxc's element curves, or each muscle's own OpenSim (Millard) curves (solve's "
-                         "curves=; compliant tendons only: with --tendons compliant)")
+                    help="cafaxc and hill rows: cafaxc's element curves, or each muscle's own OpenSim (Millard) "
+                         "curves (solve's curves=; compliant tendons only: with --tendons compliant)")
     ap.add_argument("--ipopt", type=ipopt_option, action="append", default=[], metavar="KEY=VALUE",
                     help="an extra IPOPT option of the joint solves (repeatable), e.g. mu_strategy=monotone")
     args = ap.parse_args(argv)
@@ -243,8 +250,8 @@ def parse_arguments(argv=None):
         if getattr(args, attribute) not in (None, False) and not {"cafaxc", "dm"} & set(args.models):
             what = "rounds the tendons" if attribute == "slack_rounding" else "applies to the muscles"
             ap.error(f"{flag} {what} of the cafaxc and dm rows; --models has neither")
-    if args.curves == "own" and "cafaxc" not in args.models:
-        ap.error("--curves own applies to the cafaxc row; --models has none")
+    if args.curves == "own" and not {"cafaxc", "hill"} & set(args.models):
+        ap.error("--curves own applies to the cafaxc and hill rows; --models has neither")
     if args.curves == "own" and args.tendons != "compliant":
         ap.error(f"--curves own runs compliant tendons only, and --tendons {args.tendons} leaves Rajagopal's rigid "
                  "ones (34 of 80) rigid: pass --tendons compliant")
@@ -313,7 +320,7 @@ def main():
         dt = ("" if model == "so" else f", dt {args.dt} s") + ("" if count == len(first.solution.muscles) else
                                                               f", {count} muscles")
         dt += f", tendons {args.tendons}" if model in ("cafaxc", "dm", "hill") else ""
-        dt += ", curves own" if model == "cafaxc" and args.curves == "own" else ""
+        dt += ", curves own" if model in ("cafaxc", "hill") and args.curves == "own" else ""
         dt = f" ({dt[2:]})" if dt else ""
         print(f"| {model}{dt} | {seconds:.2f} | {cpu:.2f} | {ok} ({status}) | {its} | {100 * worst[1]:.2f} % "
               f"({worst[0]}) |")

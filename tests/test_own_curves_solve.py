@@ -2,6 +2,7 @@
 ``cafaxc opensim solve --curves own``): the collocation's CasADi functions against the numba kernel they are
 generated with, a round trip, the default path unchanged bit for bit, and the refusals."""
 import json
+import sys
 
 import numpy as np
 import pytest
@@ -10,18 +11,25 @@ import cafaxc
 from cafaxc.cli import main
 from cafaxc.control.redundancy import JointProblem, dynamics_of, solve_joints
 from cafaxc.data import default_data_dir
-from cafaxc.inputs import LengthTrajectory, Sampled
 from cafaxc.models import millard as M
 from cafaxc.models.degroote import DeGrooteParameters
 from cafaxc.models.own_curves import OwnCurveParameters
 from cafaxc.models.thelen import ThelenParameters
 from cafaxc.parameters import ParameterError
 from cafaxc.settings import DEFAULT_SETTINGS
-from cafaxc.simulation import simulate
 
 DATA = default_data_dir()
 GAIT = DATA / "opensim" / "gait10dof18musc" if DATA else None
 needs_walk = pytest.mark.skipif(GAIT is None or not GAIT.is_dir(), reason="OpenSim example data not available")
+
+
+def _opensim_available():
+    from cafaxc.opensim import opensim_available
+
+    return opensim_available()
+
+
+needs_opensim = pytest.mark.skipif(not _opensim_available(), reason="the opensim package is not installed")
 QUAD = cafaxc.preset("human-quadriceps")
 SHAPE = dict(f_max=1500.0, l_opt=0.09, se_slack=0.25, pennation=0.1)
 FAMILIES = {
@@ -103,9 +111,9 @@ def test_one_trace_per_family_and_the_forms_without_one_are_refused():
         dyn.pack(thelen)
     with pytest.raises(ParameterError, match="like=PARAMETERS"):
         dynamics_of("cafaxc_own")
-    with pytest.raises(ParameterError, match="model 'hill_own' runs OwnCurveParameters parameter sets and has no "
+    with pytest.raises(ParameterError, match="model 'millard2012' runs MillardParameters parameter sets and has no "
                                              "form for the joint solve"):
-        dynamics_of("hill_own", like=millard)
+        dynamics_of("millard2012", like=FAMILIES["millard"])
     with pytest.raises(ParameterError, match="'slack_rounding' rounds the kink at slack of cafaxc's tendon curve"):
         dynamics_of("cafaxc_own", like=millard, dm_slack_rounding=True)
     from cafaxc.control.redundancy import muscle_dynamics
@@ -117,41 +125,58 @@ def test_one_trace_per_family_and_the_forms_without_one_are_refused():
     assert built[0] is built[2] and built[1] is not built[0]
 
 
-T = np.linspace(0.0, 1.0, 101)
+@pytest.mark.parametrize("family", ["millard", "thelen", "degroote"])
+def test_the_implicit_own_hill_form_is_the_explicit_rhs_at_its_velocity(family):
+    """hill_own in the joint solve: without the smooth switch and the clamp's rounding, the implicit form's rates at
+    the explicit right-hand side's fibre velocity are the explicit ones (the numba kernel's) and its residual (the
+    force equilibrium on the own curves) vanishes, shortening and lengthening; it grows with the velocity error."""
+    from cafaxc.control.redundancy import PE_SMOOTHING
+    from cafaxc.engines.compiled import entries
+    from cafaxc.engines.kernel_io import KernelInputs
+
+    params = _own(FAMILIES[family])
+    dyn = dynamics_of("hill_own", cafaxc.ModelOptions(switch_width=0.0, pe_smoothing=PE_SMOOTHING),
+                      hill_rounding=(0.0, 0.0), like=params)
+    p = dyn.pack(params)
+    kernel = entries(cafaxc.get_model("hill_own"), False)
+    from scipy.optimize import brentq
+
+    from cafaxc.models.own_curves import own_elements
+
+    x = np.array([0.3, 1.03 * params.l_opt])
+    speeds = []
+    for tendon_force in (0.1, 0.4):  # F_max: below and above the isometric a f_L, below a f_L F_asy (the guard)
+        l_mt = brentq(lambda length: own_elements(x[1], length, p)[3] - tendon_force, 0.3, 0.4, xtol=1e-14)
+        numba = kernel.evaluate(0.0, x, p, KernelInputs.constant(0.5, l_mt, 0.0))
+        explicit = np.array(dyn.rhs(x, 0.5, l_mt, 0.0, p)).ravel()
+        np.testing.assert_allclose(explicit, numba, rtol=1e-12)
+        w = explicit[1] / params.l_opt
+        speeds.append(w)
+        rates, residual = (np.array(v).ravel() for v in dyn.given_velocity(x, 0.5, l_mt, 0.0, w, p))
+        np.testing.assert_allclose(rates, explicit, rtol=1e-12, atol=1e-12 * np.abs(explicit).max())
+        assert abs(residual[0]) < 1e-12
+        off = [float(dyn.given_velocity(x, 0.5, l_mt, 0.0, w + d, p)[1]) for d in (0.05, 0.1)]
+        assert off[1] < off[0] < 0.0
+    assert speeds[0] < 0.0 < speeds[1]
 
 
-def _forward(params, u, lengths):
-    """Tendon force (N) of a numba forward run of cafaxc_own from its isometric steady state under u[0]."""
-    still = LengthTrajectory((0.0, 1.0), (float(lengths[0]),) * 2)
-    settle = simulate("cafaxc_own", params, float(u[0]), still, t_out=np.array([0.0, 2.0]))
-    start = {n: settle.states[n][-1] for n in settle.states}
-    run = simulate("cafaxc_own", params, Sampled(tuple(T), tuple(u), kind="linear"),
-                   LengthTrajectory(tuple(T), tuple(lengths)), t_out=T, initial=start)
-    return run.F_se
-
-
-def test_round_trip_on_the_own_curves_solves_back_the_excitations():
+@pytest.mark.parametrize("model", ["cafaxc_own", "hill_own"])
+def test_round_trip_on_the_own_curves_solves_back_the_excitations(model):
     """(b) Two muscles on Millard curves (one of them Rajagopal's, zero below 0.25 l_opt), one per coordinate: the
-    moments are r × the tendon forces of numba forward runs under known excitations; the joint solve on the same
-    own curves gives those excitations back and balances every node to 1e-6 of the moment RMS."""
+    moments are r × the tendon forces of numba forward runs under known excitations (tests/test_redundancy.py's
+    problem); the joint solve on the same own curves gives those excitations back and balances every node to 1e-6
+    of the moment RMS."""
+    from test_redundancy import T, _one_muscle_per_joint
+
     params = (_own(FAMILIES["millard"]), _own(FAMILIES["millard rajagopal"]))
-    rest = [0.25 * 1.005 + 0.09 * np.cos(0.1)] * 2
-    lengths = np.column_stack([l0 + 0.008 * np.sin(2 * np.pi * T + k) for k, l0 in enumerate(rest)])
-    u = np.column_stack([0.2 + 0.15 * np.sin(2 * np.pi * 2 * T) ** 2, 0.3 + 0.1 * np.cos(2 * np.pi * 1.5 * T)])
-    forces = np.column_stack([_forward(p, u[:, k], lengths[:, k]) for k, p in enumerate(params)])
-    arms = np.zeros((T.size, 2, 2))
-    arms[:, 0, 0], arms[:, 1, 1] = 0.04, -0.03
-    moments = np.einsum("nmc,nm->nc", arms, forces)
-    problem = JointProblem(T, ("m1", "m2"), params, lengths, arms, ("knee", "ankle"), moments)
-    sol = solve_joints(problem, "cafaxc_own", dt=0.01, reserve_weight=1e4)
-    assert sol.converged, sol.status
-    assert sol.model == "cafaxc_own"
+    problem, u = _one_muscle_per_joint(model, ("m1", "m2"), params, [0.25 * 1.005 + 0.09 * np.cos(0.1)] * 2)
+    sol = solve_joints(problem, model, dt=0.01, reserve_weight=1e4)
+    assert sol.converged and sol.model == model, sol.status
     truth = np.column_stack([np.interp(sol.t, T, u[:, k]) for k in range(2)])
-    rms = np.sqrt(np.mean((sol.excitation - truth) ** 2, axis=0))
-    assert np.all(rms < 0.03), rms
+    error = np.sqrt(np.mean((sol.excitation - truth) ** 2, axis=0))
+    assert np.all(error < 0.03), error
     assert max(sol.reserve_fraction().values()) < 1e-3
-    scale = np.sqrt(np.mean(sol.moments ** 2, axis=0))
-    assert np.all(np.abs(sol.balance_residual()) <= 1e-6 * scale)
+    assert np.all(np.abs(sol.balance_residual()) <= 1e-6 * np.sqrt(np.mean(sol.moments ** 2, axis=0)))
 
 
 def test_the_fibre_below_the_own_curves_range_is_that_of_the_own_curve():
@@ -191,6 +216,7 @@ def _cache(tmp_path_factory, monkeypatch):
 
 
 @needs_walk
+@needs_opensim
 def test_the_right_ankle_on_its_own_curves_balances_every_node_and_the_default_is_unchanged(tmp_path, _cache,
                                                                                           capsys):
     """(b, c) `cafaxc opensim solve --curves own` on the right ankle's three muscles: converged, every node balanced
@@ -199,7 +225,6 @@ def test_the_right_ankle_on_its_own_curves_balances_every_node_and_the_default_i
     from cafaxc.opensim import import_model, solve
     from cafaxc.opensim.motion import own_curve_parameters
 
-    pytest.importorskip("opensim")
     out = tmp_path / "own"
     window = ["--coordinates", "ankle_angle_r", "--t0", "0.8", "--t1", "1.1", "--tendons", "compliant"]
     assert main(_solve_args(out, *window, "--curves", "own")) == 0
@@ -253,7 +278,7 @@ def _path_lengths(result, muscle):
     (dict(curves="paper"), "'curves' must be 'cafaxc' or 'own', got 'paper'"),
     (dict(curves="own", model="so"), "model 'so' is static optimization, whose ideal force generators stand on "
                                      "cafaxc's curves"),
-    (dict(curves="own", model="hill"), "model 'hill' on the own curves .* has no implicit form for the joint solve"),
+    (dict(curves="own", model="cafac"), "model 'cafac' has no model on the own curves"),
     (dict(curves="own", model="dm"), "model 'dm' has no model on the own curves"),
     (dict(curves="own", model="opensim"), "model 'opensim' runs each muscle's own OpenSim class"),
     (dict(curves="own", slack_rounding=True, tendons="compliant"),
@@ -268,7 +293,7 @@ def test_bad_curves_are_one_sentence_before_any_work(change, message, monkeypatc
     def untouched(*args, **kwargs):
         raise AssertionError("work started before the refusal")
 
-    monkeypatch.setattr("cafaxc.opensim.solve.geometry_from_opensim", untouched)
+    monkeypatch.setattr(sys.modules["cafaxc.opensim.solve"], "geometry_from_opensim", untouched)
     monkeypatch.setattr(redundancy, "solve_joints", untouched)
     kw = dict(coordinates=["ankle_angle_r"], t0=0.8, t1=1.1, **change)
     with pytest.raises(ParameterError, match=message) as info:
@@ -292,7 +317,7 @@ def test_a_rigid_tendon_of_the_file_with_own_curves_names_the_muscle_before_the_
     def untouched(*args, **kwargs):
         raise AssertionError("OpenSim's geometry started before the refusal")
 
-    monkeypatch.setattr("cafaxc.opensim.solve.geometry_from_opensim", untouched)
+    monkeypatch.setattr(sys.modules["cafaxc.opensim.solve"], "geometry_from_opensim", untouched)
     with pytest.raises(ParameterError, match="muscle 'soleus_r' has a rigid tendon .* which curves='own' "
                                              r"\(--curves own\) does not run: pass tendons='compliant'"):
         solve(osim, GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", muscles=["soleus_r"],

@@ -540,7 +540,9 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
     ṽ_M − v_MT cos α/ℓ_opt and the start's fibre residual (ℓ_M − geometry)/ℓ_opt.
 
     A model with cross-bridge moments on element curves of its own (``cafaxc_own``: a `MuscleClass` with
-    ``moment_start_forces`` and ``moment_contraction_implicit``, compliant tendons only) is traced over its class's
+    ``moment_start_forces`` and ``moment_contraction_implicit``) or with the Hill-type contraction on them
+    (``hill_own``: ``hill_contraction_rounded``, the CE clamp rounded, the tendon its own curve, the explicit form
+    the model's exact rate), compliant tendons only, is traced over its class's
     vector, its ``trace_slots`` (the family of curves) held as the numbers of the parameter set ``like``; ``pack``
     refuses a set that differs there (`muscle_dynamics` builds one object per family).
     """
@@ -548,9 +550,10 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
     if model.rhs is None:
         raise ParameterError(f"model '{model.name}' has no moment-form right-hand side for the joint solve")
     cls = model.muscle_class
-    if cls is not None and cls.moment_contraction_implicit is None:
+    if cls is not None and cls.moment_contraction_implicit is None and cls.hill_contraction_rounded is None:
         raise ParameterError(f"model '{model.name}' runs {cls.parameter_type.__name__} parameter sets and has no form "
-                             "for the joint solve (OpenSim's classes: model 'opensim'; the own curves: 'cafaxc_own')")
+                             "for the joint solve (OpenSim's classes: model 'opensim'; the own curves: 'cafaxc_own', "
+                             "'hill_own')")
     if cls is not None and dm_slack_rounding:
         raise ParameterError(f"'slack_rounding' rounds the kink at slack of cafaxc's tendon curve; model "
                              f"'{model.name}' has the muscle's own tendon curve: leave it out")
@@ -588,19 +591,29 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
     x, u, l_mt, v_mt = ca.SX.sym("x", len(names)), ca.SX.sym("u"), ca.SX.sym("l_mt"), ca.SX.sym("v_mt")
     p_sym = ca.SX.sym("p", size)
     p = [float(option_values[i]) if i in constant_slots else p_sym[i] for i in range(size)]
-    hill_type = "Q1" not in names and model.muscle_class is None  # hill, cafac: the stage of models/stages.py
+    own_hill = cls is not None and cls.hill_contraction_rounded is not None  # hill_own
+    hill_type = "Q1" not in names and (cls is None or own_hill)  # hill, cafac: the stage of models/stages.py
     slack_width, clamp_width = hill_rounding
+
+    def hill_contraction(v_n):
+        """(dℓ_M/dt, residual) of the Hill-type stage at the normalised fibre velocity v_n, its kinks rounded (on a
+        muscle's own curves only the CE clamp's: the tendon is its own curve)."""
+        if own_hill:
+            return cls.hill_contraction_rounded(x[chain[-1]], x[i_l], l_mt, v_n, p, clamp_width)
+        return hill_contraction_rounded(x[chain[-1]], x[i_l], l_mt, v_mt, v_n, p, slack_width, clamp_width)
+
     dm_slack = slack_width if dm_slack_rounding else 0.0
     explicit = list(model.rhs(x, p, u, l_mt, v_mt))
     exact = ca.Function(f"{model.name}_rhs", [x, u, l_mt, v_mt, p_sym], [ca.vertcat(*explicit)])
     geometry_mismatch = (x[i_l] - fibre_length(x[i_l], l_mt, p)) / p[layout.L_OPT]  # a rigid tendon's fibre residual
-    if hill_type and not rigid:  # the explicit form's fibre rate at the rounded CE force, as the implicit form's has it
+    if hill_type and not rigid and not own_hill:  # the explicit form's fibre rate at the rounded CE force, as the
+        # implicit form's has it (on the own curves the explicit form keeps the model's exact rate)
         force = hill_ce_force_rounded(l_mt, x[i_l], p, slack_width, clamp_width) / p[layout.F_MAX]
         explicit[i_l] = hill_fibre_rate(x[chain[-1]], x[i_l], force, p)
     rhs = ca.Function(f"{model.name}_rhs", [x, u, l_mt, v_mt, p_sym], [ca.vertcat(*explicit)]) if hill_type else exact
     if hill_type and rigid:
         tendon_force = hill_rigid_forces(x[chain[-1]], fibre_length(x[i_l], l_mt, p), v_mt, p, clamp_width)[0]
-    elif hill_type:
+    elif hill_type and not own_hill:
         tendon_force = se_force_rounded(l_mt, x[i_l], p, slack_width)
     elif rigid:  # the fibre's force, its clamp at 0 rounded as the Hill-type CE force's
         tendon_force = dm_tendon_force(l_mt, fibre_length(x[i_l], l_mt, p), x[names.index("Q1")], p, clamp_width)
@@ -625,8 +638,7 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
         fibre = (dm_ce_force(q[1], p) + f_pe) * cos_a
         residual.append(geometry_mismatch if rigid else (tendon_now - fibre) / p[layout.F_MAX])
     if hill_type:  # the Hill-type contraction driven by the last activation state: the fibre in isometric equilibrium
-        residual.append(geometry_mismatch if rigid else hill_contraction_rounded(
-            x[chain[-1]], x[i_l], l_mt, v_mt, 0.0, p, slack_width, clamp_width)[1])
+        residual.append(geometry_mismatch if rigid else hill_contraction(0.0)[1])
     start = ca.Function(f"{model.name}_start", [x, u, l_mt, v_mt, p_sym], [ca.vertcat(*residual)])
     # the implicit form (fibre velocity given) of the contraction driven by the last activation state
     w = ca.SX.sym("w")
@@ -636,8 +648,7 @@ def dynamics_of(model, options=None, settings=DEFAULT_SETTINGS, hill_rounding=HI
         *contraction, mismatch = implicit(x[chain[-1]], *q, l_m, l_mt, v_mt, w, p)
         rates = dict(zip(("Q0", "Q1", "Q2", "l_ce"), contraction))
     elif hill_type:  # the Hill-type stage: the force equilibrium a residual
-        fibre_rate, mismatch = hill_contraction_rounded(x[chain[-1]], x[i_l], l_mt, v_mt, w, p, slack_width,
-                                                        clamp_width)
+        fibre_rate, mismatch = hill_contraction(w)
         rates = {"l_ce": fibre_rate}
     given = None if rates is None else ca.Function(
         f"{model.name}_given_velocity", [x, u, l_mt, v_mt, w, p_sym],

@@ -85,6 +85,11 @@ class MuscleClass:
         With ``moment_start_forces``: ``(ρ, Q0, Q1, Q2, l_m, l_mt, v_mt, w, p) -> (dQ0, dQ1, dQ2, dℓ_M, residual)``,
         the DM contraction on the class's curves with the normalised fibre velocity w given
         (`cafaxc.models.stages.dm_contraction_implicit`'s form).
+    hill_contraction_rounded : callable or None
+        For a class whose model has the Hill-type contraction on element curves of its own (``hill_own``, states
+        (a, ℓ_M)): ``(a, l_m, l_mt, w, p, clamp_width) -> (dℓ_M/dt m/s, residual)``, its force equilibrium with the
+        normalised fibre velocity w given and the CE force's clamp at 0 rounded over ``clamp_width`` (F_max): the
+        joint solve's implicit form and first node (`cafaxc.control.redundancy.dynamics_of`).
     trace_slots : tuple of int
         Slots of the class's vector that select code (not only values) in its equations, e.g. which family of
         curves is evaluated: a CasADi trace holds them as numbers, so one traced function serves the parameter
@@ -107,6 +112,7 @@ class MuscleClass:
     smooth_activation: Callable = None
     moment_start_forces: Callable = None
     moment_contraction_implicit: Callable = None
+    hill_contraction_rounded: Callable = None
     trace_slots: tuple = ()
 
     def start_excitation(self, p, settings, initial, u_first):

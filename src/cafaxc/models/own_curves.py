@@ -40,7 +40,8 @@ from .millard import MillardParameters, active_force_length_curve, fiber_force_l
 from .muscle_class import MuscleClass
 from .thelen import ThelenParameters
 from .stages import (activation_stage, dm_ce_force, dm_contraction_given, dm_contraction_implicit_given,
-                     facilitation_stage, fibre_cosine)
+                     facilitation_stage, fibre_cosine, hill_equilibrium_given)
+from ..equations.elements import rounded_clamp
 from ..equations.hill import hill_velocity
 
 # FAMILY: which curves (BEZIER, THELEN, DEGROOTE); the shapes of the analytic families: ACTIVE_SHAPE (Thelen's
@@ -225,6 +226,18 @@ def own_hill_rhs(x, p, u, l_mt, v_mt):
 
 
 @register_jitable
+def own_hill_contraction_rounded(a, l_m, l_mt, v_n, p, clamp_width):
+    """(dℓ_M/dt m/s, residual) of `own_hill_rhs` with the normalised fibre velocity ṽ_M = ``v_n`` (ℓ_opt/s) given:
+    the joint solve's implicit form on the muscle's own curves, the force equilibrium F_CE/F_max − a·y(ṽ_M)
+    (`cafaxc.models.stages.hill_equilibrium_given`), zero exactly where `own_hill_rhs` gives dℓ_M/dt = ṽ_M ℓ_opt (no
+    smooth switch, ``clamp_width`` 0); the CE force's clamp max(f_T/cos α − f_PE, 0) rounded over ``clamp_width``
+    (F_max), as `cafaxc.models.stages.hill_contraction_rounded` rounds it; the tendon is the muscle's own curve."""
+    f_l, f_pe, k_pe, f_t, k_t, cos_a = own_elements(l_m, l_mt, p)
+    force = rounded_clamp(f_t / cos_a - f_pe, clamp_width)
+    return v_n * p[L_OPT], hill_equilibrium_given(a, f_l, v_n, force, p)
+
+
+@register_jitable
 def own_hill_forces(x, p, l_mt):
     f_l, f_pe, k_pe, f_t, k_t, cos_a = own_elements(x[_HILL_L], l_mt, p)
     return p[F_MAX] * f_t, p[F_MAX] * f_pe, p[F_MAX] * fmax(f_t / cos_a - f_pe, 0.0)
@@ -275,5 +288,6 @@ for _model in (
                                   moment_contraction_implicit=own_moment_contraction_implicit)),
         Model("hill_own", "Hill-type model on the muscle's own OpenSim curves (f_L, f_PE, f_T)",
               _names(HILL_STATES), _units(HILL_STATES), own_hill_rhs, own_hill_forces,
-              lambda params: params.base.q_hat[1], muscle_class=_class("hill_own", ("a",)))):
+              lambda params: params.base.q_hat[1],
+              muscle_class=_class("hill_own", ("a",), hill_contraction_rounded=own_hill_contraction_rounded))):
     MODELS_OWN[_model.name] = register_model(_model)

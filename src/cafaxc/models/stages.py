@@ -146,7 +146,14 @@ def hill_equilibrium(a, l_m, v_n, force, p):
     """F̃_CE − a·y(ṽ_M): the Hill-type force equilibrium at normalised CE force ``force`` (F_CE/F_max) and fibre
     velocity ṽ_M = ``v_n`` (ℓ_opt/s), y of `hill_force_given_velocity` at F_i = f_L(ℓ_M), blended over the smooth
     switch width p[SWITCH_WIDTH] (dimensionless)."""
-    y = hill_force_given_velocity(a, v_n, overlap(l_m, p), p[V_MAX], p[HILL_CURVATURE], p[HILL_ASYMPTOTE],
+    return hill_equilibrium_given(a, overlap(l_m, p), v_n, force, p)
+
+
+@register_jitable
+def hill_equilibrium_given(a, f_l, v_n, force, p):
+    """`hill_equilibrium` given the active force–length factor ``f_l`` at the fibre (a muscle's own curves supply
+    it, `cafaxc.models.own_curves`)."""
+    y = hill_force_given_velocity(a, v_n, f_l, p[V_MAX], p[HILL_CURVATURE], p[HILL_ASYMPTOTE],
                                   p[HILL_SLOPE], p[SWITCH_WIDTH])
     return force - fmax(a, 1e-12) * y
 

@@ -161,7 +161,7 @@ def add_parser(sub, parser_class):
                     "compliant CaFaXC/DM tendon's kink at slack in the implicit form, as the Hill-type models' "
                     "(default: off; the exact kink converged the 18-muscle cycle, the rounding did not)")
     sv.add_argument("--curves", choices=("cafaxc", "own"), default="cafaxc",
-                    help="element curves of --model cafaxc: cafaxc's, or the muscle's own OpenSim curves")
+                    help="element curves of --model cafaxc/hill: cafaxc's, or the muscle's own OpenSim curves")
     sv.add_argument("--base", default="human-quadriceps", help="preset for the fields OpenSim does not define")
     _tendons_argument(sv)
     sv.add_argument("--out", required=True, metavar="DIR", help="output folder (excitations.sto, reserves.sto, "

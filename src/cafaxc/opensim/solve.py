@@ -64,12 +64,12 @@ JOINT_SOLVE_FLAGS = {"cost": "--cost", "state_floors": "--state-floors", "formul
                      "moment_ratios": "--moment-ratios"}
 RAW_EMG_MIN_RATE = 500.0  # Hz: raw surface EMG is recorded at 1-2 kHz; a slower file is most likely envelopes
 MODEL_LABELS = {"so": "static optimization", "cafaxc": "CaFaXC", "hill": "Hill", "dm": "DM", "cafac": "CaFaC",
-                "opensim": "OpenSim classes", "cafaxc_own": "CaFaXC on the muscles' own curves"}
+                "opensim": "OpenSim classes", "cafaxc_own": "CaFaXC on the muscles' own curves",
+                "hill_own": "Hill on the muscles' own curves"}
 # curves="own": model -> why the joint solve has no form of it on each muscle's own OpenSim curves
 NO_OWN_CURVES = {
     "so": "is static optimization, whose ideal force generators stand on cafaxc's curves and rigid tendons",
     "opensim": "runs each muscle's own OpenSim class, on its own curves already",
-    "hill": "on the own curves (hill_own, which cafaxc opensim run has) has no implicit form for the joint solve yet",
     "dm": "has no model on the own curves", "cafac": "has no model on the own curves"}
 
 
@@ -559,8 +559,9 @@ def _check_curves(curves, model, slack_rounding, tendons):
     if curves != "own":
         return
     if model in NO_OWN_CURVES:
-        raise ParameterError(f"'curves' 'own' (--curves own) runs CaFaXC on each muscle's own OpenSim curves; model "
-                             f"'{model}' {NO_OWN_CURVES[model]}: leave --curves out or choose model 'cafaxc'")
+        raise ParameterError(f"'curves' 'own' (--curves own) runs CaFaXC or Hill on each muscle's own OpenSim "
+                             f"curves; model '{model}' {NO_OWN_CURVES[model]}: leave --curves out or choose model "
+                             "'cafaxc' or 'hill'")
     if slack_rounding:
         raise ParameterError("'slack_rounding' (--slack-rounding) rounds the kink at slack of cafaxc's tendon curve; "
                              "with curves='own' (--curves own) every tendon follows its muscle's own OpenSim curve: "
@@ -745,11 +746,12 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     allow_unphysical : bool
         No warning for a muscle whose resting fibre leaves [0.5, 2] ℓ_opt over the window (it is solved either way).
     curves : {"cafaxc", "own"}
-        Element curves of ``model="cafaxc"``, as in `cafaxc.opensim.run`: ``"cafaxc"`` the paper's (docs/model.md
-        §2, with the imported parameters); ``"own"`` each muscle's own OpenSim curves (active force–length,
-        passive, tendon) and cross-bridge rates fitted to its own force–velocity curve (model ``cafaxc_own``,
-        `cafaxc.models.own_curves`; compliant tendons only, warm-started from the static optimization of the
-        imported `MuscleParameters`). Refused, one sentence, with any other model and with ``slack_rounding``.
+        Element curves of ``model="cafaxc"`` and ``"hill"``, as in `cafaxc.opensim.run`: ``"cafaxc"`` the paper's
+        (docs/model.md §2, with the imported parameters); ``"own"`` each muscle's own OpenSim curves (active
+        force–length, passive, tendon) and cross-bridge rates fitted to its own force–velocity curve (models
+        ``cafaxc_own``, ``hill_own``, `cafaxc.models.own_curves`; compliant tendons only, warm-started from the
+        static optimization of the imported `MuscleParameters`). Refused, one sentence, with any other model, with
+        ``slack_rounding`` and with every tendon rigid.
     """
     from ..control import redundancy
 
@@ -902,7 +904,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
             guess = redundancy.static_optimization(problem, redundancy.node_times(lo, hi, dt), reserve_weight=weight)
             own = tuple(own_params[m] for m in chosen) if curves == "own" else None
             problem = dataclasses.replace(problem, params=own or tuple(everything.native[m] for m in chosen))
-            model = "cafaxc_own" if curves == "own" else model
+            model = f"{model}_own" if curves == "own" else model
         solution = redundancy.solve_joints(problem, model, dt=dt, window=(lo, hi), cost=cost, reserve_weight=weight,
                                            emg=envelopes or None, guess=guess, tolerance=tolerance,
                                            max_iterations=max_iterations, ipopt_options=ipopt_options, verbose=verbose,

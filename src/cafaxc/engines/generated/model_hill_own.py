@@ -40,8 +40,8 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/pennation.py': '31fead14f3417535',
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'c015f66f789e0266',
-    'models/own_curves.py': '8528f7315c311227',
-    'models/stages.py': 'f0bf547b8860cce2',
+    'models/own_curves.py': '1fdd5f478c9c740e',
+    'models/stages.py': '554aba5630530bd4',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)

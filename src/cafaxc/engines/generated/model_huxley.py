@@ -23,7 +23,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/elements.py': '280df46dd6b4e2cc',
     'equations/pennation.py': '31fead14f3417535',
     'models/catalog.py': '09ccf7487811cef6',
-    'models/stages.py': 'f0bf547b8860cce2',
+    'models/stages.py': '554aba5630530bd4',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)

@@ -39,7 +39,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/segment.py': '398a76edbdbe882d',
     'models/class_parameters.py': '9a74caa5ce180903',
     'models/millard.py': 'd4f3ebdab5e8d1bc',
-    'models/stages.py': 'f0bf547b8860cce2',
+    'models/stages.py': '554aba5630530bd4',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)

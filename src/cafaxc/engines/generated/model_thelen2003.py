@@ -37,7 +37,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/segment.py': '398a76edbdbe882d',
     'equations/thelen.py': 'c015f66f789e0266',
     'models/class_parameters.py': '9a74caa5ce180903',
-    'models/stages.py': 'f0bf547b8860cce2',
+    'models/stages.py': '554aba5630530bd4',
     'models/thelen.py': '7d480950ca15a993',
     'ops.py': 'b253f28d884025ba',
 }

@@ -36,7 +36,7 @@ SOURCES = {  # SHA-256 (16 hex digits) of each file these kernels were generated
     'equations/energetics.py': 'c06448fe62324294',
     'equations/hill.py': '7b8dae89ca682e49',
     'equations/pennation.py': '31fead14f3417535',
-    'models/stages.py': 'f0bf547b8860cce2',
+    'models/stages.py': '554aba5630530bd4',
     'ops.py': 'b253f28d884025ba',
 }
 BOUND = ()  # names the loader binds (values without a source form)
