@@ -78,6 +78,12 @@ LIFTED = "bench_moment_ratios.py"
                                                              "dm rows; --models has neither"),
     (RAJAGOPAL, ["--moment-ratios", "--models", "so"], "--moment-ratios applies to the muscles of the cafaxc and dm "
                                                        "rows; --models has neither"),
+    (RAJAGOPAL, ["--curves", "own", "--models", "so,dm"], "--curves own applies to the cafaxc and hill rows; --models "
+                                                          "has neither"),
+    (RAJAGOPAL, ["--curves", "own", "--models", "cafaxc"], "--curves own runs compliant tendons only, and --tendons "
+                                                           "file leaves Rajagopal's rigid ones"),
+    (RAJAGOPAL, ["--curves", "own", "--tendons", "compliant", "--slack-rounding", "--models", "cafaxc"],
+     "--slack-rounding rounds cafaxc's tendon curve; with --curves own"),
     (CURVATURE, ["--t1", "0.5"], "--t1 must be after the window's start, 0.62 s, got '0.5'"),
     (CURVATURE, ["--t1", "5"], "the window 0.62–5 s is not inside the common time range"),
     (CURVATURE, ["--dt", "-1"], "--dt must be a positive finite number, got '-1'"),
@@ -151,7 +157,8 @@ def test_each_row_of_the_rajagopal_benchmark_gets_the_options_its_solve_has(tmp_
         raise ParameterError("checked")
 
     monkeypatch.setattr(redundancy, "solve_joints", checked)
-    for flags in (["--verbose"], ["--verbose", "--slack-rounding", "--no-closure", "--ipopt", "mu_strategy=monotone"]):
+    for flags in (["--verbose"], ["--verbose", "--slack-rounding", "--no-closure", "--ipopt", "mu_strategy=monotone"],
+                  ["--curves", "own", "--tendons", "compliant"]):
         args, _ = bench.parse_arguments(["--models", ",".join(bench.MODELS), *flags])
         for model in bench.MODELS:
             options = bench.solve_options(model, args, {"max_cpu_time": 60}, None)
