@@ -489,6 +489,54 @@ def test_hill_excitations_resimulated_forward_reproduce_the_tendon_forces():
         assert np.abs(miss).max() < worst and np.sqrt(np.mean(miss ** 2)) < typical, (k, np.abs(miss).max())
 
 
+@pytest.mark.parametrize("model, worst_miss, worst_error", [("cafaxc", 0.02, 1.5e-3), ("hill", 0.02, 1.5e-3)])
+def test_the_forward_run_of_a_solve_is_the_numba_engines_and_reproduces_the_round_trip(model, worst_miss,
+                                                                                        worst_error):
+    # the solve runs its excitations forward through the exact model (numba engine, linear u between nodes, from the
+    # solution's first-node states): the same run made here directly, to 1e-9 of F_max; on the round trip (dt 0.02 s)
+    # the forward forces are the collocated ones to 0.055 % and 0.032 % of F_max RMS and the muscles then miss 0.89 %
+    # and 0.25 % of the moments' RMS, against reserves of 0.014 % (measured, CaFaXC: the blended τ switch, not the
+    # mesh: 0.045 % at dt 0.005 s; Hill: 0.061 % and 0.024 %, missing 0.91 % and 0.18 %)
+    problem, _ = _two_joint_problem(model)
+    sol = solve_joints(problem, model, dt=0.02, reserve_weight=1e4)
+    assert sol.converged, sol.status
+    for k, p in enumerate(problem.params):
+        start = {n: float(sol.states[0, k, j]) for j, n in enumerate(sol.state_names)}
+        run = simulate(model, p, Sampled(tuple(sol.t - sol.t[0]), tuple(sol.excitation[:, k]), kind="linear"),
+                       LengthTrajectory(tuple(problem.t - problem.t[0]), tuple(problem.lengths[:, k])),
+                       t_out=sol.t - sol.t[0], initial=start)
+        np.testing.assert_allclose(sol.forward_tendon_force[:, k], run.F_se, rtol=0, atol=1e-9 * p.f_max)
+    error = sol.forward_force_error()
+    assert all(error[m] < worst_error * p.f_max for m, p in zip(problem.muscles, problem.params)), error
+    missed = sol.forward_reserve_fraction()
+    assert set(missed) == set(problem.coordinates) and max(missed.values()) < worst_miss, missed
+    # the miss is the reserve plus what the forward forces lose: never below the collocated reserve by more than
+    # the force error's share
+    moments = np.einsum("nmc,nm->nc", sol.moment_arms, sol.forward_tendon_force)
+    assert missed == pytest.approx({c: float(np.sqrt(np.mean((sol.moments[:, j] - moments[:, j]) ** 2))
+                                             / np.sqrt(np.mean(sol.moments[:, j] ** 2)))
+                                    for j, c in enumerate(problem.coordinates)}, rel=1e-12)
+
+
+def test_static_optimization_has_no_forward_run_and_a_failed_run_leaves_the_solution_without_one(monkeypatch):
+    import cafaxc.control.redundancy as redundancy
+
+    problem, _ = _two_joint_problem("cafaxc")
+    so = static_optimization(problem)
+    assert so.forward_tendon_force is None and so.forward_reserve_fraction() == {} and so.forward_force_error() == {}
+
+    def failing(*args, start=None, **kwargs):
+        if start is not None:  # the forward check, not the warm start
+            raise FloatingPointError("overflow in the integrator")
+        return original(*args, **kwargs)
+
+    original = redundancy._forward_guess
+    monkeypatch.setattr(redundancy, "_forward_guess", failing)
+    with pytest.warns(UserWarning, match="forward run of the solved excitations failed"):
+        sol = solve_joints(problem, "cafaxc", dt=0.02, reserve_weight=1e4)
+    assert sol.converged and sol.forward_tendon_force is None and sol.forward_reserve_fraction() == {}
+
+
 def test_cafaxc_needs_earlier_excitation_than_the_hill_model_for_the_same_force():
     # the pulse of _pulse_problem with the paper's Hill model (activation, Hill contraction) and CaFaXC: both make the
     # force, CaFaXC's excitation leads it by more (measured: lag 0.114 vs 0.057 s, onset 0.099 vs 0.038 s) and peaks

@@ -231,6 +231,10 @@ class JointSolution:
         node and kind (joint solves only).
     lead_in : float
         Seconds solved before the first node and discarded (`solve_joints`' ``lead_in``); ``violations`` cover them.
+    forward_tendon_force : ndarray (N, M) or None
+        N: the tendon forces of the solved excitations run forward through the exact model (numba engine,
+        `solve_joints`), from the states at the first node, the excitation linear between nodes; None for static
+        optimization or when the run failed. `forward_reserve_fraction` and `forward_force_error` compare them.
     """
 
     t: np.ndarray
@@ -252,6 +256,7 @@ class JointSolution:
     emg_scale: dict = field(default_factory=dict)
     violations: object = None
     lead_in: float = 0.0
+    forward_tendon_force: np.ndarray = None
 
     def balance_residual(self):
         """Σ moment arm × tendon force + reserve − moment at every node and coordinate, (N, C)."""
@@ -281,9 +286,31 @@ class JointSolution:
 
     def reserve_fraction(self):
         """coordinate -> RMS of its reserve as a fraction of the RMS of its joint moment."""
-        return {c: float(np.sqrt(np.mean(self.reserves[:, j] ** 2)) / max(np.sqrt(np.mean(self.moments[:, j] ** 2)),
-                                                                         1e-12))
-                for j, c in enumerate(self.coordinates)}
+        return _rms_fractions(self.reserves, self.moments, self.coordinates)
+
+    def forward_reserve_fraction(self):
+        """coordinate -> RMS of what the muscles run forward miss of the joint moment, M − Σ r F_forward (the
+        reserve the exact model would need under the solved excitations), as a fraction of the moment's RMS; {}
+        without a forward run. Above `reserve_fraction` by the collocation's discretisation error (the mesh, the
+        blended τ switch) and the reserve itself."""
+        if self.forward_tendon_force is None:
+            return {}
+        missed = self.moments - np.einsum("nmc,nm->nc", self.moment_arms, self.forward_tendon_force)
+        return _rms_fractions(missed, self.moments, self.coordinates)
+
+    def forward_force_error(self):
+        """muscle -> RMS over the nodes of the forward minus the collocated tendon force, N; {} without a forward
+        run."""
+        if self.forward_tendon_force is None:
+            return {}
+        error = np.sqrt(np.mean((self.forward_tendon_force - self.tendon_force) ** 2, axis=0))
+        return {m: float(e) for m, e in zip(self.muscles, error)}
+
+
+def _rms_fractions(values, moments, coordinates):
+    """coordinate -> RMS of ``values`` (N, C) over that of ``moments`` (N, C)."""
+    return {c: float(np.sqrt(np.mean(values[:, j] ** 2)) / max(np.sqrt(np.mean(moments[:, j] ** 2)), 1e-12))
+            for j, c in enumerate(coordinates)}
 
 
 @dataclass
@@ -1166,7 +1193,7 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
                                  f"cover the nodes ({t[0]:.6g}–{t[-1]:.6g} s)")
         xg, xmg = _interpolated_states(guess, t, tm)
     else:
-        xg, xmg = _forward_guess(dynamics, params, t, u_guess, l_n, l_m, settings)
+        xg, xmg, _ = _forward_guess(dynamics, params, t, u_guess, l_n, l_m, settings)
     for var, ratio, states in zip((X, Xm), ratios or (None, None), (xg, xmg)):
         scaled = (states.reshape(-1, M * n) / scale).T
         opti.set_initial(var, scaled)
@@ -1214,9 +1241,31 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     violations = _violations(sol.value(opti.g), sol.value(opti.lbg), sol.value(opti.ubg), blocks, t,
                              problem.muscles, problem.coordinates, start_rows)
     w = slice(first_in_window, None)  # the window's nodes: a lead-in is discarded
+    forward = _forward_run(dynamics, params, t[w], u[w], (l_n[w], l_m[w]), x[first_in_window], settings)
     return JointSolution(t[w], name, tuple(problem.muscles), tuple(problem.coordinates), u[w], x[w, :, dyn.drive],
                          x[w], dyn.state_names, force[w], reserves[w], moments[w], arms[w], status, success,
-                         iterations, time.perf_counter() - clock, scales, violations, float(t[first_in_window] - t[0]))
+                         iterations, time.perf_counter() - clock, scales, violations, float(t[first_in_window] - t[0]),
+                         forward)
+
+
+def _forward_run(dynamics, params, t, u, lengths, start, settings):
+    """(N, M) tendon forces (N) at the nodes of the solved excitations ``u`` (N, M) run forward through the exact
+    model (`_forward_guess` from the solution's first-node states ``start`` (M, n), ``lengths`` = (node, mid-point)
+    MTU lengths); None with a warning when the run fails (an iterate outside the model's domain): the solution
+    stands without its check."""
+    import warnings
+
+    try:
+        _, _, values = _forward_guess(dynamics, params, t, u, *lengths, settings, start=start)
+    except (ArithmeticError, ValueError, RuntimeError) as exc:
+        warnings.warn(f"the forward run of the solved excitations failed ({exc}); the solution has no forward "
+                      "check", UserWarning, stacklevel=3)
+        return None
+    if not np.all(np.isfinite(values)):
+        warnings.warn("the forward run of the solved excitations gave non-finite tendon forces; the solution has no "
+                      "forward check", UserWarning, stacklevel=3)
+        return None
+    return values
 
 
 def _mean_weights(t):
@@ -1307,12 +1356,14 @@ def _interpolated_states(solution, t, t_mid):
     return (spline(t).reshape(t.size, *shape[1:]), spline(t_mid).reshape(t_mid.size, *shape[1:]))
 
 
-def _forward_guess(dynamics, params, t, u, l_nodes, l_mids, settings):
-    """States (N, M, n) at the nodes and (N−1, M, n) at the mid-points of a forward simulation of each muscle under
-    the excitations ``u`` (N, M), linear between nodes, on its MTU path (the node and mid-point lengths), from the
+def _forward_guess(dynamics, params, t, u, l_nodes, l_mids, settings, start=None):
+    """States (N, M, n) at the nodes and (N−1, M, n) at the mid-points, and tendon forces (N, M) N at the nodes, of
+    a forward simulation of each muscle under the excitations ``u`` (N, M), linear between nodes, on its MTU path
+    (the node and mid-point lengths), from the
     isometric steady state under u[0] at the first length (2 s settled): a start consistent with
     `MuscleDynamics.start`, and states that satisfy the collocated dynamics to the discretisation's error, so that
-    IPOPT starts feasible (the reserves take up the moments the muscles miss)."""
+    IPOPT starts feasible (the reserves take up the moments the muscles miss). ``start`` (M, n): each muscle's
+    states at the first node instead (a solution's own, for `JointSolution.forward_tendon_force`)."""
     from ..inputs import LengthTrajectory, Sampled
     from ..simulation import simulate
 
@@ -1321,20 +1372,25 @@ def _forward_guess(dynamics, params, t, u, l_nodes, l_mids, settings):
     rel = times[order] - t[0]
     N, M = u.shape
     nodes, mids = np.empty((N, M, dynamics[0].n_states)), np.empty((N - 1, M, dynamics[0].n_states))
+    forces = np.empty((N, M))
     for k, (dyn, p) in enumerate(zip(dynamics, params)):
         lengths = np.concatenate([l_nodes[:, k], l_mids[:, k]])[order]
-        still = LengthTrajectory((0.0, 1.0), (float(l_nodes[0, k]),) * 2)
-        # the warm start runs whatever geometry the collocation accepts (solve checks the paths and warns)
-        settle = simulate(dyn.name, p, float(u[0, k]), still, t_out=np.array([0.0, 2.0]), settings=settings,
-                          allow_unphysical=True)
-        start = {nm: settle.states[nm][-1] for nm in dyn.state_names}
+        if start is None:
+            still = LengthTrajectory((0.0, 1.0), (float(l_nodes[0, k]),) * 2)
+            # the warm start runs whatever geometry the collocation accepts (solve checks the paths and warns)
+            settle = simulate(dyn.name, p, float(u[0, k]), still, t_out=np.array([0.0, 2.0]), settings=settings,
+                              allow_unphysical=True)
+            first = {nm: settle.states[nm][-1] for nm in dyn.state_names}
+        else:
+            first = {nm: float(start[k, j]) for j, nm in enumerate(dyn.state_names)}
         run = simulate(dyn.name, p, Sampled(tuple(t - t[0]), tuple(u[:, k]), kind="linear"),
-                       LengthTrajectory(tuple(rel), tuple(lengths)), t_out=rel, initial=start, settings=settings,
+                       LengthTrajectory(tuple(rel), tuple(lengths)), t_out=rel, initial=first, settings=settings,
                        allow_unphysical=True)
-        states = np.empty((times.size, dyn.n_states))
+        states, force = np.empty((times.size, dyn.n_states)), np.empty(times.size)
         states[order] = np.column_stack([run.states[nm] for nm in dyn.state_names])
-        nodes[:, k], mids[:, k] = states[:N], states[N:]
-    return nodes, mids
+        force[order] = run.F_se
+        nodes[:, k], mids[:, k], forces[:, k] = states[:N], states[N:], force[:N]
+    return nodes, mids, forces
 
 
 def _emg_term(opti, problem, emg, t, U, Wt):

@@ -209,6 +209,12 @@ def _solve(args):
           f"{_count(len(s.coordinates), 'coordinate')}, "
           f"{s.t[0]:.4g}-{s.t[-1]:.4g} s; largest reserve {100 * worst[1]:.2f} % of the moment RMS ({worst[0]}); "
           f"wrote {args.out}", file=sys.stderr)
+    missed = s.forward_reserve_fraction()
+    if missed:
+        most = max(missed.items(), key=lambda kv: kv[1])
+        print(f"cafaxc: run forward through the exact model, the solved excitations miss up to {100 * most[1]:.2f} % "
+              f"of the moment RMS ({most[0]}): the collocation's discretisation error plus the reserve "
+              "(summary.json: forward_miss_fraction_of_moment_rms)", file=sys.stderr)
     if not result.converged:
         print(f"cafaxc: the {args.model} solve did not converge ({s.status}): the files in {args.out} hold IPOPT's "
               "last iterate, not a solution", file=sys.stderr)

@@ -151,7 +151,9 @@ class SolveResult:
     def summary(self) -> dict:
         """What ``summary.json`` holds: convergence, IPOPT status, seconds (wall time of the whole `solve` call:
         reading, geometry, warm start and solve, for every model), reserves per coordinate (RMS, N·m, and as a
-        fraction of the ID moment's RMS), delays per muscle, the coordinates not balanced."""
+        fraction of the ID moment's RMS), what the muscles miss of each moment when the solved excitations are run
+        forward through the exact model (`JointSolution.forward_reserve_fraction`) and each tendon force's error
+        then (N RMS), delays per muscle, the coordinates not balanced."""
         s = self.solution
         delays = s.delays()
         return {
@@ -161,6 +163,10 @@ class SolveResult:
             "node_spacing_s": reported_time((s.t[-1] - s.t[0]) / (s.t.size - 1)),  # dt made to divide the window
             "lead_in_s": reported_time(s.lead_in),
             "reserve_rms": s.reserve_rms(), "reserve_fraction_of_moment_rms": s.reserve_fraction(),
+            # the solved excitations run forward through the exact model: what the muscles then miss of each moment,
+            # and how far each tendon force is from the collocated one (empty for static optimization)
+            "forward_miss_fraction_of_moment_rms": s.forward_reserve_fraction(),
+            "forward_tendon_force_error_rms": s.forward_force_error(),
             "moment_rms": {c: float(np.sqrt(np.mean(s.moments[:, j] ** 2))) for j, c in enumerate(s.coordinates)},
             "delays": {m: {"xcorr_lag_s": _finite(d.lag), "xcorr_correlation": _finite(d.correlation),
                            "onset_delay_s": _finite(d.onset), "xcorr_lag_reason": d.lag_reason or None,
