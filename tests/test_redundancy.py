@@ -537,6 +537,39 @@ def test_static_optimization_has_no_forward_run_and_a_failed_run_leaves_the_solu
     assert sol.converged and sol.forward_tendon_force is None and sol.forward_reserve_fraction() == {}
 
 
+def test_a_narrower_switch_brings_the_collocated_muscles_closer_to_the_exact_model():
+    # the forward run uses the exact τ switch; the collocation blends it over switch_width: on the round trip
+    # (dt 0.02 s) the muscles run forward miss 0.89 % and 0.25 % of the moments' RMS with the default 0.01 and
+    # 0.09 % and 0.034 % with 0.001 (measured; 121 and 134 iterations); SWITCH_WIDTH given is the default bit for bit
+    from cafaxc.control.redundancy import SWITCH_WIDTH
+
+    problem, _ = _two_joint_problem("cafaxc")
+    default = solve_joints(problem, "cafaxc", dt=0.02, reserve_weight=1e4)
+    same = solve_joints(problem, "cafaxc", dt=0.02, reserve_weight=1e4, switch_width=SWITCH_WIDTH)
+    assert np.array_equal(default.excitation, same.excitation) and default.iterations == same.iterations
+    narrow = solve_joints(problem, "cafaxc", dt=0.02, reserve_weight=1e4, switch_width=0.001)
+    assert narrow.converged, narrow.status
+    wide, close = default.forward_reserve_fraction(), narrow.forward_reserve_fraction()
+    assert all(close[c] < 0.25 * wide[c] for c in problem.coordinates), (wide, close)
+
+
+@pytest.mark.parametrize("width, message", [(0.0, "positive number"), (-0.01, "positive number"),
+                                            (True, "positive number"), ("0.01", "positive number"),
+                                            (float("nan"), "positive number")])
+def test_a_bad_switch_width_is_one_sentence(width, message):
+    problem, _ = _two_joint_problem("cafaxc")
+    with pytest.raises(ParameterError, match=message):
+        solve_joints(problem, "cafaxc", dt=0.02, switch_width=width)
+
+
+def test_a_switch_width_beside_options_is_refused():
+    from cafaxc.models.options import ModelOptions
+
+    problem, _ = _two_joint_problem("cafaxc")
+    with pytest.raises(ParameterError, match="both set the time-constant switch"):
+        solve_joints(problem, "cafaxc", dt=0.02, switch_width=0.001, options=ModelOptions(switch_width=0.01))
+
+
 def test_cafaxc_needs_earlier_excitation_than_the_hill_model_for_the_same_force():
     # the pulse of _pulse_problem with the paper's Hill model (activation, Hill contraction) and CaFaXC: both make the
     # force, CaFaXC's excitation leads it by more (measured: lag 0.114 vs 0.057 s, onset 0.099 vs 0.038 s) and peaks

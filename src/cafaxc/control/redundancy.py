@@ -728,7 +728,8 @@ def muscle_dynamics(problem, model, options=None, settings=DEFAULT_SETTINGS, dm_
     one object; ``dm_slack_rounding`` as in `dynamics_of`."""
     m = len(problem.muscles)
     if isinstance(model, str) and model == "opensim":
-        return [class_dynamics(p, settings) for p in problem.params]
+        width = SWITCH_WIDTH if options is None else options.switch_width
+        return [class_dynamics(p, settings, switch_width=width) for p in problem.params]
     models = list(model) if isinstance(model, (list, tuple)) else [model] * m
     if len(models) != m:
         raise ParameterError(f"'model' must name one model per muscle ({m}), got {len(models)}")
@@ -910,7 +911,7 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
                  options=None, ipopt_options=None, verbose=False, settings=DEFAULT_SETTINGS,
                  state_floors=False, formulation=None, initial_activation="steady",
                  construction="expanded", closure=None, slack_rounding=False, lead_in=0.0,
-                 moment_ratios=False) -> JointSolution:
+                 moment_ratios=False, switch_width=None) -> JointSolution:
     """Excitations of every muscle of ``problem`` solved jointly with the muscles' full dynamics (direct collocation).
 
     Every muscle's model (`dynamics_of`: for CaFaXC calcium, facilitation, cross-bridge moments, contraction against
@@ -1000,6 +1001,12 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         states the motion before it leaves them, instead of a first node chosen by the solve (``"free"``) or at
         rest (``"steady"``). The solution covers the window; its ``violations`` cover every node solved.
 
+    switch_width : float, optional
+        Width (in units of the activation states) over which the activation chain's time-constant switch
+        (τ_act/τ_deact, τ_fac/τ_def; an OpenSim class's own) is blended in the collocation (`SWITCH_WIDTH` when
+        None; set in ``options`` instead when those are given). The forward run (`JointSolution.forward_tendon_force`)
+        uses the exact switch: a narrower blend is closer to the model and harder for IPOPT.
+
     Returns
     -------
     JointSolution
@@ -1007,6 +1014,15 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
     if initial_activation not in INITIAL_ACTIVATIONS:
         raise ParameterError(f"'initial_activation' must be one of {', '.join(INITIAL_ACTIVATIONS)}, "
                              f"got {initial_activation!r}")
+    if switch_width is not None:
+        if isinstance(switch_width, bool) or not isinstance(switch_width, (int, float)) or not (
+                math.isfinite(switch_width) and switch_width > 0):
+            raise ParameterError(f"'switch_width' must be a positive number (units of the activation states), "
+                                 f"got {switch_width!r}")
+        if options is not None:
+            raise ParameterError("'switch_width' and 'options' both set the time-constant switch's width: give "
+                                 "'options' with its switch_width, or 'switch_width' alone")
+        options = ModelOptions(switch_width=float(switch_width), pe_smoothing=PE_SMOOTHING)
     if cost not in COSTS:
         raise ParameterError(f"'cost' must be one of {', '.join(COSTS)}, got {cost!r}")
     if construction not in CONSTRUCTIONS:
