@@ -277,6 +277,7 @@ def test_opensim_forward_child_reproduces_the_pipeline_forces(gait, tmp_path, mo
                           GAIT / "walk_subject_controls.sto", end=0.8)
     assert res.info["integrate_seconds"] > 0 and res.info["end"] == pytest.approx(0.8)
     assert list((tmp_path / "opensim-forward").glob("*.sto")) == [res.path]
+    assert sorted(p.name for p in res.path.parent.iterdir()) == [res.path.name, res.path.name + ".json"]  # no temporary
     r2 = {m: compare_traces(actuation.time, actuation.column(m), res.t, f, window=(0.1, 0.8)).r2
           for m, f in res.forces.items()}
     assert len(r2) == 18

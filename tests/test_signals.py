@@ -200,6 +200,31 @@ def test_a_solve_writer_killed_inside_an_existing_folder_leaves_nothing_after_th
     assert sorted(p.name for p in out.iterdir()) == sorted(OUTPUT_FILES)
 
 
+def test_unlocked_partial_folders_of_earlier_versions_are_cleared_once_a_day_old(tmp_path, tmp_path_factory):
+    """Versions before the lock left an unlocked ``.cafaxc-partial-<random>`` folder inside an existing output folder
+    (or beside a new one) when killed, which no write ever removed: it cannot tell a killed writer's from a live
+    one's. The next write now removes those a day old (`cafaxc.files.LEGACY_AGE_S`), and keeps younger ones and
+    other names."""
+    from cafaxc.files import LEGACY_AGE_S
+    from cafaxc.opensim.solve import OUTPUT_FILES
+
+    result = _solved(tmp_path_factory)
+    out = result.write(tmp_path / "out")
+    old_inside, young = out / ".cafaxc-partial-ab12_xyz", out / ".cafaxc-partial-young123"
+    old_beside, other = tmp_path / ".cafaxc-partial-k3j5h2g1", out / ".cafaxc-partial-notmine"
+    for folder in (old_inside, young, old_beside, other):
+        folder.mkdir()
+        (folder / "summary.json").write_text("{}\n")
+    for folder, age in ((old_inside, LEGACY_AGE_S + 60), (old_beside, LEGACY_AGE_S + 60), (other, 2 * LEGACY_AGE_S),
+                        (young, LEGACY_AGE_S - 600)):
+        then = time.time() - age
+        os.utime(folder, (then, then))
+    result.write(out, overwrite=True)  # into the existing folder: clears inside it
+    assert sorted(p.name for p in out.iterdir()) == sorted([young.name, other.name, *OUTPUT_FILES])
+    result.write(tmp_path / "new")  # a new folder: clears beside it
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["new", "out"]
+
+
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=lambda s: s.name)
 def test_reproduce_stops_at_once(tmp_path, signum):
     """Ctrl-C on `cafaxc reproduce` took about 3 minutes (the thread pool ran every queued experiment) and ended in

@@ -287,14 +287,14 @@ def same_path(a, b) -> bool:
 
 
 @contextlib.contextmanager
-def atomic_folder(path):
+def atomic_folder(path, legacy=None):
     """A new empty folder beside the folder ``path`` to fill; on success it takes the place of ``path`` (an existing
     folder there is moved aside, then removed), on failure it is removed and ``path`` is left untouched. The folder
     is locked while it is filled, so the folders of writers that were killed (SIGKILL) are removed by the next
-    `atomic_folder` of the same ``path`` (`partial_folder`)."""
+    `atomic_folder` of the same ``path`` (`partial_folder`, which also takes ``legacy``)."""
     path = Path(path)
     parent = path.parent if str(path.parent) else Path(".")
-    with partial_folder(parent, path.name) as tmp:
+    with partial_folder(parent, path.name, legacy=legacy) as tmp:
         yield tmp
         umask = os.umask(0)
         os.umask(umask)
@@ -312,20 +312,36 @@ def atomic_folder(path):
             os.replace(tmp, path)
 
 
+LEGACY_AGE_S = 24 * 3600.0
+"""Age (s since last modified) after which `partial_folder` removes a leftover named by its ``legacy`` pattern: the
+unlocked temporary files and folders of cafaxc versions before the locks, which cannot tell a killed writer's from a
+live one's. A day is longer than any of those writers ran (an OpenSim child stops after its timeout, 1 h by default
+at most)."""
+_held_locks = {}  # partial folder (Path) -> the descriptor holding its lock, while it is in use (`held_lock`)
+
+
 @contextlib.contextmanager
-def partial_folder(parent, name, suffix=".partial"):
+def partial_folder(parent, name, suffix=".partial", legacy=None):
     """A new hidden folder ``.NAME.<random>.partial`` in the folder ``parent``, for a writer to fill and then move
     where it belongs; removed if it is still there on failure (left to the caller on success).
 
     It is locked (``flock``) while it is in use, so that the next `partial_folder` of the same ``name`` in
     ``parent`` removes those of writers that were killed (SIGKILL, power loss) and never one a live writer holds
-    (`_clear_stale`). Used by `atomic_folder` (beside the folder it makes) and by writers that put several files
-    into an existing folder (`cafaxc.opensim.solve.SolveResult.write`, inside it).
+    (`_clear_stale`); a child process given `held_lock` keeps it locked as long as it runs. Used by `atomic_folder`
+    (beside the folder it makes), by writers that put several files into an existing folder
+    (`cafaxc.opensim.solve.SolveResult.write`, inside it) and by the OpenSim child processes (in their cache folder).
+
+    ``legacy`` (a compiled regular expression, optional) names the unlocked leftovers that earlier versions of the
+    same writer left in ``parent``: files or folders whose whole name matches are removed once they are older than
+    `LEGACY_AGE_S` (younger ones may still be written, and are kept).
     """
     parent = Path(parent)
     _clear_stale(parent, name, suffix)
+    if legacy is not None:
+        clear_legacy(parent, legacy)
     tmp = Path(tempfile.mkdtemp(prefix=f".{name}.", suffix=suffix, dir=parent))
     fd = os.open(tmp, os.O_RDONLY)
+    _held_locks[tmp] = fd
     try:
         if fcntl is not None:
             with contextlib.suppress(OSError):  # held while it is filled: a killed writer's folder is cleared later
@@ -335,4 +351,40 @@ def partial_folder(parent, name, suffix=".partial"):
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     finally:
+        del _held_locks[tmp]
         os.close(fd)
+
+
+def held_lock(folder) -> int:
+    """The file descriptor that holds the lock of the `partial_folder` ``folder`` while it is in use: pass it to a
+    child process that writes there (``subprocess.run(..., pass_fds=(held_lock(folder),))``), so that the folder
+    stays locked as long as the child runs, also if this process is killed. `KeyError` if ``folder`` is no partial
+    folder in use."""
+    return _held_locks[Path(folder)]
+
+
+def clear_legacy(folder, pattern, age=None, now=None):
+    """Remove the files and folders in ``folder`` whose whole name matches ``pattern`` (a compiled regular
+    expression) and that were last modified more than ``age`` seconds ago (default `LEGACY_AGE_S`); returns their
+    names. Symbolic links are never followed; errors are ignored (the caller's write goes on)."""
+    import time
+
+    age = LEGACY_AGE_S if age is None else age
+    now = time.time() if now is None else now
+    removed = []
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return removed
+    for entry in entries:
+        if not pattern.fullmatch(entry.name):
+            continue
+        with contextlib.suppress(OSError):
+            if now - entry.stat(follow_symlinks=False).st_mtime <= age:
+                continue
+            if entry.is_dir(follow_symlinks=False):
+                shutil.rmtree(entry.path)
+            else:
+                os.unlink(entry.path)
+            removed.append(entry.name)
+    return removed

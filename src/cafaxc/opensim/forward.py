@@ -10,16 +10,16 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import shutil
 import subprocess
 import sys
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from ..parameters import ParameterError
-from .lengths import cache_root, opensim_available
+from .lengths import CHILD_FOLDER, LEGACY_CHILD_FILES, cache_root, opensim_available
 from .storage import read_storage
 
 CHILD = Path(__file__).with_name("_forward_child.py")
@@ -49,24 +49,33 @@ def _digest(files, options, child=CHILD):
     return h.hexdigest()[:24]
 
 
-def _run_child(script, request, folder, python, timeout, what):
-    """Run the child ``script`` on ``request`` (written to a JSON file in ``folder``); one sentence if it fails."""
+def _run_child(script, request, out, python, timeout, what, suffixes=("",)):
+    """Run the child ``script`` on ``request``, its output ``out`` (and ``out`` + each of ``suffixes``) moved into
+    ``out``'s folder when it succeeds; one sentence if it fails.
+
+    The request, the child's working folder (OpenSim writes its ``opensim.log`` there, never into the user's) and its
+    outputs are in a hidden, locked folder of the cache folder (`cafaxc.files.partial_folder`, `CHILD_FOLDER`), which
+    the child holds locked as well: the next child run there removes those of killed runs, never a running one's.
+    """
+    from ..files import held_lock, partial_folder
+
+    folder = out.parent
     folder.mkdir(parents=True, exist_ok=True)
-    with tempfile.NamedTemporaryFile("w", suffix=".json", dir=folder, delete=False) as fh:
-        json.dump(request, fh)
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}  # the child needs numpy + opensim only
-    try:
-        # run in a temporary folder: OpenSim writes its opensim.log into the working folder, never the user's
-        with tempfile.TemporaryDirectory(dir=folder) as work:
-            proc = subprocess.run([python or sys.executable, str(script), fh.name], capture_output=True, text=True,
-                                  timeout=timeout, env=env, cwd=work)
-    except subprocess.TimeoutExpired:
-        raise OpenSimError(f"{what} did not finish within {timeout:g} s") from None
-    finally:
-        os.unlink(fh.name)
-    if proc.returncode != 0:
-        lines = [x for x in proc.stderr.strip().splitlines() if x.strip()]
-        raise OpenSimError(f"{what} failed: {lines[-1] if lines else proc.returncode}")
+    with partial_folder(folder, CHILD_FOLDER, legacy=LEGACY_CHILD_FILES) as work:
+        (work / "request.json").write_text(json.dumps({**request, "out": str(work / out.name)}), encoding="utf-8")
+        try:
+            proc = subprocess.run([python or sys.executable, str(script), str(work / "request.json")],
+                                  capture_output=True, text=True, timeout=timeout, env=env, cwd=work,
+                                  pass_fds=(held_lock(work),))
+        except subprocess.TimeoutExpired:
+            raise OpenSimError(f"{what} did not finish within {timeout:g} s") from None
+        if proc.returncode != 0:
+            lines = [x for x in proc.stderr.strip().splitlines() if x.strip()]
+            raise OpenSimError(f"{what} failed: {lines[-1] if lines else proc.returncode}")
+        for suffix in sorted(suffixes, key=len, reverse=True):  # ``out`` itself last: the caller checks it first
+            os.replace(work / (out.name + suffix), folder / (out.name + suffix))
+        shutil.rmtree(work, ignore_errors=True)
 
 
 REPLACEMENT_CLASSES = ("Thelen2003Muscle", "DeGrooteFregly2016Muscle")
@@ -113,8 +122,8 @@ def replace_muscles(osim, muscle_class, *, cache=True, python=None, timeout=600.
     folder = cache_root() / "opensim-replaced"
     out = folder / f"{source.stem}-{muscle_class}-{_digest([source], {'class': muscle_class}, REPLACE_CHILD)}.osim"
     if not (cache and out.is_file()):
-        request = {"osim": str(source.resolve()), "muscle_class": muscle_class, "out": str(out)}
-        _run_child(REPLACE_CHILD, request, folder, python, timeout, f"replacing the muscles of '{source}'")
+        request = {"osim": str(source.resolve()), "muscle_class": muscle_class}
+        _run_child(REPLACE_CHILD, request, out, python, timeout, f"replacing the muscles of '{source}'")
     return out
 
 
@@ -173,8 +182,8 @@ def opensim_forward(osim, kinematics, controls, *, muscles=None, start=None, end
     out = folder / f"{_digest(files, options)}.sto"
     if not (cache and out.is_file() and Path(str(out) + ".json").is_file()):
         request = {"osim": str(files[0].resolve()), "kinematics": str(files[1].resolve()),
-                   "controls": str(files[2].resolve()), "out": str(out), **options}
-        _run_child(CHILD, request, folder, python, timeout, "OpenSim's forward simulation")
+                   "controls": str(files[2].resolve()), **options}
+        _run_child(CHILD, request, out, python, timeout, "OpenSim's forward simulation", suffixes=("", ".json"))
     table = read_storage(out)
     info = json.loads(Path(str(out) + ".json").read_text(encoding="utf-8"))
     return ForwardResult(table.time, {m: table.data[:, j].copy() for j, m in enumerate(table.labels)}, info, out)

@@ -9,14 +9,16 @@ the length samples (`cafaxc.LengthTrajectory`); no smoothing is applied.
 """
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import importlib.util
 import json
 import math
 import os
+import re
+import shutil
 import subprocess
 import sys
-import tempfile
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,11 +26,18 @@ from pathlib import Path
 import numpy as np
 
 from ..data import DataError
-from ..files import atomic_write
+from ..files import atomic_write, held_lock, partial_folder
 from .storage import Storage, read_storage
 
 CHILD = Path(__file__).with_name("_opensim_child.py")
 CACHE_VERSION = b"cafaxc-opensim-lengths-1"
+CHILD_FOLDER = "opensim-child"
+"""Each OpenSim child process runs in a hidden, locked ``.opensim-child.<random>.partial`` folder of its cache folder
+(`cafaxc.files.partial_folder`): the next child run there removes those of killed runs, never a running one's."""
+LEGACY_CHILD_FILES = re.compile(r"tmp[a-z0-9_]{8}(\.json)?|.+\.(tmp\.sto|json\.tmp|tmp\.osim)")
+"""What OpenSim child runs of versions before `CHILD_FOLDER` left in a cache folder when they were killed (their
+``tempfile`` folders and request files, the children's own temporary outputs): removed after a day
+(`cafaxc.files.LEGACY_AGE_S`)."""
 
 
 class OpenSimUnavailable(RuntimeError):
@@ -264,27 +273,29 @@ def child_result(prefix, model_path, kinematics_path, muscles, columns, extra=No
     if target.is_file() and not _readable_npz(target):  # damaged (a copy cut short, a full disk): computed again
         target.unlink()
     if not target.is_file():
-        try:
-            folder.mkdir(parents=True, exist_ok=True)
-            tempfile.TemporaryDirectory(dir=folder).cleanup()  # writable: a probe, before OpenSim starts
-        except OSError as exc:
-            source = "cache_dir" if cache_dir is not None else ("CAFAXC_CACHE" if os.environ.get("CAFAXC_CACHE")
-                                                                else "the default cache")
-            raise DataError(f"the OpenSim cache folder '{folder}' ({source}) cannot be written: "
-                            f"{exc.strerror or exc}; set CAFAXC_CACHE to a folder you can write") from None
-        with tempfile.TemporaryDirectory(dir=folder) as tmp:
-            request = Path(tmp) / "request.json"
-            out = Path(tmp) / "result.npz"
+        with contextlib.ExitStack() as stack:
+            try:
+                folder.mkdir(parents=True, exist_ok=True)
+                tmp = stack.enter_context(partial_folder(folder, CHILD_FOLDER, legacy=LEGACY_CHILD_FILES))
+            except OSError as exc:
+                source = "cache_dir" if cache_dir is not None else ("CAFAXC_CACHE" if os.environ.get("CAFAXC_CACHE")
+                                                                    else "the default cache")
+                raise DataError(f"the OpenSim cache folder '{folder}' ({source}) cannot be written: "
+                                f"{exc.strerror or exc}; set CAFAXC_CACHE to a folder you can write") from None
+            request = tmp / "request.json"
+            out = tmp / "result.npz"
             atomic_write(request, json.dumps({"model": str(model_path), "kinematics": str(kinematics_path),
                                               "muscles": list(muscles), "columns": columns, "out": str(out),
                                               **extra}))
             env = {k: v for k, v in os.environ.items()}
-            # run in the temporary folder: OpenSim writes its opensim.log into the working folder, never the user's
+            # run in the (locked) partial folder: OpenSim writes its opensim.log into the working folder, never the
+            # user's; the child holds the lock too, so that its folder is never cleared while it runs
             proc = subprocess.run([sys.executable, str(script), str(request)], capture_output=True, text=True,
-                                  timeout=timeout, env=env, cwd=tmp)
+                                  timeout=timeout, env=env, cwd=tmp, pass_fds=(held_lock(tmp),))
             if proc.returncode != 0 or not out.is_file():
                 last = (proc.stderr.strip().splitlines() or ["no message"])[-1]
                 raise DataError(f"OpenSim could not compute {what} of model '{model_path}' over "
                                 f"'{kinematics_path}': {last}")
             os.replace(out, target)
+            shutil.rmtree(tmp, ignore_errors=True)
     return target

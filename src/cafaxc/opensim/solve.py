@@ -16,6 +16,7 @@ import json
 import math
 import numbers
 import os
+import re
 import sys
 import tempfile
 import time
@@ -53,6 +54,9 @@ SOLVE_MODELS = ("cafaxc", "hill", "dm", "cafac", "opensim", "so")
 MOTION_DEFAULTS = {"cafaxc": ("free", True)}
 # With a lead-in (`solve`'s ``lead_in``) every model starts at rest ("steady") that long before the window
 PARTIAL_NAME = "cafaxc"  # `SolveResult.write` into an existing folder fills a hidden ``.cafaxc.<random>.partial`` first
+# what versions before the lock left in (or beside) an output folder when killed, and `check_outputs`' probe: removed
+# by the next write there once a day old (`cafaxc.files.LEGACY_AGE_S`; they have no lock to tell a live writer's)
+LEGACY_PARTIAL = re.compile(r"\.cafaxc-(partial|probe)-[a-z0-9_]{8}")
 OUTPUT_FILES = ("excitations.sto", "reserves.sto", "activations.sto", "tendon_forces.sto", "states.sto",
                 "summary.json", "report.png")
 MAX_ITERATIONS = 1000  # IPOPT iteration limit of each barrier strategy of a joint solve (`solve`'s default)
@@ -199,7 +203,8 @@ class SolveResult:
         """Write `OUTPUT_FILES` into ``folder`` (``report.png``: `figure`); refused before anything is written if one
         exists and not ``overwrite``. Every file is first written into a hidden folder beside them
         (``.cafaxc.<random>.partial``, `cafaxc.files.partial_folder`: removed after, and that of a writer killed
-        with SIGKILL removed by the next write into the folder), so that a write stopped midway (Ctrl-C, a full
+        with SIGKILL removed by the next write into the folder; the unlocked ``.cafaxc-partial-*`` of earlier
+        versions once a day old, `LEGACY_PARTIAL`), so that a write stopped midway (Ctrl-C, a full
         disk) leaves a new folder absent and an existing one as it was. A new folder then appears whole (one
         rename); into an existing one, with ``overwrite``, the previous outputs are removed (the summary first) and the new ones moved in with
         ``summary.json`` last, so that no folder holds the summary of one solve beside the files of another. An input
@@ -212,12 +217,12 @@ class SolveResult:
         if not folder.is_dir():
             try:  # the whole folder at once, with the umask's mode (mkdtemp's is 0700)
                 folder.absolute().parent.mkdir(parents=True, exist_ok=True)
-                with atomic_folder(folder.absolute()) as work:
+                with atomic_folder(folder.absolute(), legacy=LEGACY_PARTIAL) as work:
                     self._write_files(Path(work), figure)
             except OSError as exc:
                 raise OutputError(f"output folder '{folder}' cannot be made: {exc.strerror or exc}") from None
             return folder
-        with partial_folder(folder, PARTIAL_NAME) as work:  # a killed writer's (SIGKILL) is cleared first
+        with partial_folder(folder, PARTIAL_NAME, legacy=LEGACY_PARTIAL) as work:  # a killed writer's: cleared first
             self._write_files(work, figure)
             for name in ("summary.json", *OUTPUT_FILES):  # the summary first: it says the folder is complete
                 (folder / name).unlink(missing_ok=True)
