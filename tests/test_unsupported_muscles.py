@@ -134,3 +134,22 @@ def test_an_emg_map_naming_the_muscle_names_its_class(model, tmp_path, monkeypat
                                         "model of: leave it out of the map"):
         solve(model, GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto", model="cafaxc",
               muscles=["soleus_r"], emg=emg, emg_map=emg_map, t0=0.8, t1=1.0)
+
+
+def test_an_override_of_an_unsupported_muscle_is_refused_naming_its_class(model, tmp_path, capsys):
+    """An override file's ``[muscles.glut_max_l]`` for a muscle whose class cafaxc has no model of was accepted and
+    silently never used (the muscle is left out). Refused, as it can apply in no selection of this model: one
+    sentence naming the file, the muscle and its class, before anything is written."""
+    overrides = tmp_path / "overrides.toml"
+    overrides.write_text("[muscles.glut_max_l]\nf_max = 2000.0\n")
+    expected = (f"override file '{overrides}': muscle 'glut_max_l' of model file '{model}' is a {OTHER}, which cafaxc "
+                "has no model of")
+    for muscles in (None, ["soleus_r"]):
+        with pytest.raises(ParameterError, match=re.escape(expected)):
+            import_model(model, muscles=muscles, overrides=overrides)
+    out = tmp_path / "m.toml"
+    assert main(["opensim", "import", str(model), "--overrides", str(overrides), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert expected in err and "[muscles.glut_max_l]" in err and len(err.strip().splitlines()) == 1 and not out.exists()
+    overrides.write_text("[muscles.soleus_l]\nf_max = 2000.0\n")  # a supported muscle left unselected: accepted
+    assert import_model(model, muscles=["soleus_r"], overrides=overrides).muscles.keys() == {"soleus_r"}

@@ -357,7 +357,10 @@ def _class_values(cls, element, path, name):
     return v
 
 
-def _read_overrides(path, names):
+def _read_overrides(path, names, model_path, unsupported):
+    """The ``[default]`` and ``[muscles.NAME]`` tables of the override file ``path``, checked: every muscle in the
+    model ``names`` and of a class cafaxc has a model of (an override of one of ``unsupported`` {muscle: class} could
+    apply in no selection of the model), every field a parameter."""
     if path is None:
         return {}, {}
     from ..parameters import _read_toml
@@ -373,6 +376,10 @@ def _read_overrides(path, names):
     for muscle in per:
         if muscle not in names:
             raise ParameterError(f"override file '{path}': muscle '{muscle}' is not in the model")
+        if muscle in unsupported:
+            leave_out = f"its [muscles.{muscle}] table can never apply; remove it"
+            raise ParameterError(f"override file '{path}': "
+                                 + unsupported_muscle(model_path, muscle, unsupported[muscle], leave_out))
     for where, table in [("[default]", default)] + [(f"[muscles.{k}]", t) for k, t in per.items()]:
         bad = sorted(set(table) - known)
         if bad:
@@ -417,7 +424,8 @@ def import_model(path, base="human-quadriceps", muscles=None, overrides=None, te
         Muscles to import (default: every muscle of a `SUPPORTED` class, in file order; the others are listed in
         ``unsupported``, with a warning).
     overrides : path-like, optional
-        TOML file: ``[default]`` fields for every muscle, ``[muscles.NAME]`` fields for one muscle.
+        TOML file: ``[default]`` fields for every muscle, ``[muscles.NAME]`` fields for one muscle (of the model and
+        of a supported class: one of an unsupported class is refused, as it could never apply).
     tendons : {"file", "compliant", "rigid"}
         The paper's models' tendons (`MuscleParameters.rigid_tendon`): ``"file"`` (default) honours each muscle's
         ``ignore_tendon_compliance`` (Rajagopal 2016 marks 34 of its 80 muscles so), ``"compliant"`` or ``"rigid"``
@@ -431,8 +439,8 @@ def import_model(path, base="human-quadriceps", muscles=None, overrides=None, te
         Not XML, not an OpenSim model, no muscles, two muscles of one name, a non-numeric property or one holding
         several numbers.
     cafaxc.ParameterError
-        A muscle chosen (``muscles``) of a class cafaxc has no model of, a model with no muscle of a supported class,
-        an unknown muscle name, invalid values.
+        A muscle chosen (``muscles``) or overridden (``overrides``) of a class cafaxc has no model of, a model with no
+        muscle of a supported class, an unknown muscle name, invalid values.
 
     Warns
     -----
@@ -466,6 +474,7 @@ def import_model(path, base="human-quadriceps", muscles=None, overrides=None, te
     for m in muscles or ():
         if m in unsupported:
             raise ParameterError(unsupported_muscle(path, m, unsupported[m]))
+    default, per = _read_overrides(overrides, by_name, path, unsupported)
     selected = muscles if muscles is not None else [m for m in by_name if m not in unsupported]
     if not selected:
         raise ParameterError(f"model file '{path}' has no muscle of a class cafaxc can import: "
@@ -474,7 +483,6 @@ def import_model(path, base="human-quadriceps", muscles=None, overrides=None, te
         warnings.warn(f"model file '{path}': {len(unsupported)} muscle{'s' * (len(unsupported) != 1)} of a class "
                       f"cafaxc has no model of left out: {_listed(unsupported)} (supported classes: "
                       f"{', '.join(SUPPORTED)})", UnsupportedMuscles, stacklevel=2)
-    default, per = _read_overrides(overrides, by_name)
     out, info, native = {}, {}, {}
     classes = registered_classes()
     for m in selected:
