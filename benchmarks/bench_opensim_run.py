@@ -29,7 +29,7 @@ from cafaxc import simulate, simulate_members
 from cafaxc.data import resolve_data_dir
 from cafaxc.opensim import import_model, lengths_from_storage, read_storage, run
 from cafaxc.opensim.excitations import excitations_from
-from cafaxc.opensim.motion import _member_inputs
+from cafaxc.opensim.motion import member_inputs
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from benchtools import median_time  # noqa: E402
@@ -58,7 +58,7 @@ def main():
     for kind in ("cafaxc", "hill", "dm", "opensim"):
         r = run(model, None, controls, kind, lengths=lengths)  # warm-up: numba compilation / cache load
         t_out = r.results[r.muscles[0]].t
-        inputs = _member_inputs(model, r.muscles, excitations_from(controls, r.muscles), lengths, r.time[0],
+        inputs = member_inputs(model, r.muscles, excitations_from(controls, r.muscles), lengths, r.time[0],
                                 r.time[-1])  # the members run() builds
         members = [inputs[m] for m in r.muscles]
         member_kind, start = kind, None
@@ -69,7 +69,7 @@ def main():
         cpu_run = median_time(lambda: run(model, None, controls, kind, lengths=lengths), args.repeats, warmup=0,
                               clock=time.process_time)
         exc = excitations_from(controls, r.muscles)
-        t_inputs = median_time(lambda: _member_inputs(model, r.muscles, exc, lengths, r.time[0], r.time[-1]),
+        t_inputs = median_time(lambda: member_inputs(model, r.muscles, exc, lengths, r.time[0], r.time[-1]),
                                args.repeats, warmup=0)
         t_members = median_time(lambda: simulate_members(member_kind, members, t_out=t_out, initial=start),
                                 args.repeats, warmup=0)

@@ -246,9 +246,9 @@ def main():
     args, ap = parse_arguments()
     t0, t1 = args.window
     ipopt = {"max_cpu_time": args.max_cpu, **dict(args.ipopt)}
-    from cafaxc.opensim.solve import _check_ipopt_options
+    from cafaxc.opensim.solve import check_ipopt_options
 
-    _check_ipopt_options(ipopt)  # IPOPT's own verdict on a one-variable problem, before OpenSim's minutes
+    check_ipopt_options(ipopt)  # IPOPT's own verdict on a one-variable problem, before OpenSim's minutes
     data = data_folder(ap, args.data)
     import tempfile
 

@@ -75,11 +75,13 @@ class Parser(argparse.ArgumentParser):
 def number(option, kind=float, minimum=None, positive=False):
     """argparse type: a finite ``kind`` number, ``positive`` or at least ``minimum``; one sentence naming ``option``
     (cafaxc's own command-line numbers, `cafaxc.cli`)."""
-    from cafaxc.cli import _number
+    from cafaxc.cli import number_argument
 
+    if positive and kind is int:
+        return number_argument(option, kind, 1, strict=False)
     if positive:
-        return _number(option, kind, 1, strict=False) if kind is int else _number(option, kind, 0.0)
-    return _number(option, kind, minimum, strict=False)
+        return number_argument(option, kind, 0.0)
+    return number_argument(option, kind, minimum, strict=False)
 
 
 def names(option, choices=None, what="name"):

@@ -113,7 +113,7 @@ def test_bridge_starts_each_class_at_the_first_excitation(tmp_path):
     from cafaxc.opensim import import_model
     from cafaxc.opensim.excitations import excitations_from
     from cafaxc.opensim.lengths import lengths_from_storage
-    from cafaxc.opensim.motion import _member_inputs
+    from cafaxc.opensim.motion import member_inputs
     from cafaxc.simulation import prepare
     from test_opensim_import import THELEN
 
@@ -124,7 +124,7 @@ def test_bridge_starts_each_class_at_the_first_excitation(tmp_path):
     lengths = write_storage(tmp_path / "l.sto", t, {"m1": 0.33 + 0.01 * np.sin(8 * t), "m2": 0.30 + 0.005 * t})
     result = run(model, None, u, "opensim", lengths=lengths)
     imported = import_model(model)
-    jobs = _member_inputs(imported, ["m1", "m2"], excitations_from(u, ["m1", "m2"]),
+    jobs = member_inputs(imported, ["m1", "m2"], excitations_from(u, ["m1", "m2"]),
                           lengths_from_storage(lengths, ["m1", "m2"]), 0.0, 0.4)
     t_out = result.time - result.time[0]
     for muscle, u0 in (("m1", 0.05), ("m2", 0.3)):

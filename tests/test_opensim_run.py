@@ -213,6 +213,26 @@ def test_run_cafaxc_is_the_single_muscle_simulation(gait, files):
 
 @needs_data
 @needs_opensim
+
+def test_member_inputs_are_the_runs_own_inputs(gait, files):
+    """`member_inputs` (public: the benchmarks time a run's pieces with it) gives each muscle the inputs `run`
+    simulates: each muscle's `cafaxc.simulate` on them is the run's force bit for bit, and ``vasti_r``'s inputs are
+    those built by hand above (the same force)."""
+    from cafaxc.opensim import excitations_from, member_inputs
+
+    r = run(gait, None, files["u"], "cafaxc", lengths=files["l"], start=0.4, end=0.6)
+    jobs = member_inputs(gait, MUSCLES, excitations_from(files["u"], MUSCLES), lengths_from_storage(files["l"], MUSCLES),
+                         0.4, 0.6)
+    assert list(jobs) == MUSCLES
+    t_out = r.time - 0.4
+    for muscle, (params, excitation, mtu) in jobs.items():
+        assert params == gait.muscles[muscle]
+        alone = cafaxc.simulate("cafaxc", params, excitation, mtu, t_out=t_out)
+        assert np.array_equal(alone.F_se, r.forces()[muscle]), muscle
+    by_hand = run(gait, None, files["u"], "cafaxc", muscles=["vasti_r"], lengths=files["l"], start=0.4, end=0.6)
+    assert np.array_equal(by_hand.forces()["vasti_r"], r.forces()["vasti_r"])
+
+
 def test_run_with_opensim_lengths_and_sto_read_by_opensim(gait, files, tmp_path, monkeypatch):
     monkeypatch.setenv("CAFAXC_CACHE", str(tmp_path))
     a = run(gait, files["q"], files["u"], "hill", muscles=["vasti_r"], start=0.4, end=0.6)

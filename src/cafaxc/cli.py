@@ -20,8 +20,11 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"cafaxc: error: {message}\n")
 
 
-def _number(name, kind=float, minimum=None, strict=True):
-    """argparse type: a finite ``kind`` number above (``strict``) or at least ``minimum``, else one clear sentence."""
+def number_argument(name, kind=float, minimum=None, strict=True):
+    """An argparse ``type=``: the text of option ``name`` as a finite ``kind`` (float or int) number, above
+    (``strict``) or at least ``minimum`` when given; else one sentence naming ``name`` and what was expected
+    (``--dt must be a positive finite number, got '0'``). The cafaxc command's numbers, and those of the scripts in
+    ``benchmarks/`` (`benchtools.number`), are all read with it."""
     noun = "integer" if kind is int else "finite number"
     positive = minimum is not None and ((minimum == 0 and strict) or (kind is int and minimum == 1 and not strict))
     expected = f"a {'positive ' if positive else ''}{noun}" if minimum is None or positive else \
@@ -43,11 +46,11 @@ def _number(name, kind=float, minimum=None, strict=True):
 
 
 def _positive(name):
-    return _number(name, float, 0.0)
+    return number_argument(name, float, 0.0)
 
 
 def _finite(name):
-    return _number(name, float)
+    return number_argument(name, float)
 
 
 def build_parser():
@@ -123,7 +126,7 @@ def build_parser():
 
 
 def _positive_int(name):
-    return _number(name, int, 1, strict=False)
+    return number_argument(name, int, 1, strict=False)
 
 
 def _fit_rates(args):

@@ -199,9 +199,30 @@ def _simulate_one(model_kind, params, exc, mtu, t_out, rtol, atol, settings):
                     allow_unphysical=True)
 
 
-def _member_inputs(imported, names, exc, paths, t0, t1):
-    """muscle -> (parameters, excitation, MTU path) over the window [t0, t1] s, time shifted to start at 0; the
-    excitations' and the paths' interpolants each built in one pass over every muscle."""
+def member_inputs(imported, names, exc, paths, t0, t1):
+    """The inputs `run` simulates each muscle with: muscle -> (parameters, excitation, MTU path) over the window
+    [``t0``, ``t1``] s, time shifted to start at 0, ready for `cafaxc.simulate` or `cafaxc.simulate_members` (so one
+    muscle of a run can be simulated alone, or a run timed piece by piece, with exactly the run's inputs).
+
+    Parameters
+    ----------
+    imported : ImportedModel
+        The imported model (`import_model`); its ``muscles`` give the parameters.
+    names : sequence of str
+        Muscles, each in ``imported``, ``exc`` and ``paths``.
+    exc : Excitations
+        Excitations (`excitations_from`), linear between samples.
+    paths : MuscleLengths
+        MTU lengths (m, `lengths_from_storage` / `lengths_from_opensim`), a not-a-knot cubic spline through them.
+    t0, t1 : float
+        The window, s, inside both inputs' times.
+
+    Returns
+    -------
+    dict
+        muscle -> (`MuscleParameters`, `KinkedSamples` excitation, `LengthTrajectory` MTU path); the excitations' and
+        the paths' interpolants each built in one pass over every muscle.
+    """
     et, ev = _crop(exc.time, np.column_stack([exc.values[m] for m in names]), t0, t1, "linear")
     lt, lv = _crop(paths.time, np.column_stack([paths.lengths[m] for m in names]), t0, t1, "cubic")
     excitations = KinkedSamples.many(et, ev)
@@ -335,7 +356,7 @@ def run(model, kinematics=None, excitations=None, model_kind="cafaxc", muscles=N
     inside = (exc.time > t0) & (exc.time < t1)
     t_abs = np.concatenate([[t0], exc.time[inside], [t1]])
     t_out = t_abs - t0
-    jobs = _member_inputs(imported, names, exc, paths, t0, t1)
+    jobs = member_inputs(imported, names, exc, paths, t0, t1)
     kind, initial = model_kind, None
     if model_kind == "opensim" or model_kind in class_models():
         # OpenSim's start: each class model in its equilibrium at the first excitation (not at rest)

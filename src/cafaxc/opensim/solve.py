@@ -432,14 +432,25 @@ def _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations, reserve_w
     if cost not in COSTS:
         raise ParameterError(f"'cost' must be one of {', '.join(COSTS)}, got {cost!r}")
     if ipopt_options is not None:
-        _check_ipopt_options(ipopt_options)
+        check_ipopt_options(ipopt_options)
 
 
-def _check_ipopt_options(options):
-    """One sentence naming the first option IPOPT refuses (an unknown name, a value of the wrong type or out of its
-    range), found by IPOPT itself on a one-variable problem (milliseconds; its printed option help silenced); without
-    this a misspelt option stopped the solve after the warm start with CasADi's "you have not solved the Opti stack
-    yet"."""
+def check_ipopt_options(options):
+    """Check IPOPT options (`solve`'s ``ipopt_options``, ``--ipopt NAME=VALUE``) before any work: IPOPT itself judges
+    them on a one-variable problem (milliseconds; its printed option help silenced). Without this a misspelt option
+    stopped a solve after its warm start with CasADi's "you have not solved the Opti stack yet".
+
+    Parameters
+    ----------
+    options : dict
+        IPOPT option names to values.
+
+    Raises
+    ------
+    cafaxc.ParameterError
+        Not a dict of names, or one sentence naming the first option IPOPT refuses (an unknown name, a value of the
+        wrong type or outside its range, a linear solver not available).
+    """
     import casadi as ca
 
     if not isinstance(options, dict) or not all(isinstance(k, str) for k in options):
