@@ -1,7 +1,8 @@
 """The right leg of the Rajagopal 2016 full-body model solved jointly over one gait cycle (issue 17, Goals: converged,
 ≤ 120 s).
 
-Run: ``python benchmarks/bench_solve_rajagopal.py [--data DIR] [--models so,opensim,cafaxc] [--dt S]``. Prints a
+Run: ``python benchmarks/bench_solve_rajagopal.py [--data DIR] [--models so,opensim,cafaxc] [--dt S]
+[--work DIR [--force]]``. Prints a
 Markdown table: per model the wall time of the solve (set-up included; OpenSim's moment arms and inverse dynamics
 read from the cache after a first call, whose time is printed apart), convergence, IPOPT iterations and the largest
 reserve as a fraction of its coordinate's ID RMS.
@@ -64,7 +65,9 @@ hip_flexion_r,hip_adduction_r,hip_rotation_r --ipopt mu_strategy=adaptive``) sta
 min(l_opt, l_T0 eps_toe) (an exact change of variables, tried and removed) helped neither (docs/guide/opensim.md, "The closure's domain").
 """
 import argparse
+import contextlib
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -80,6 +83,7 @@ COPIED = ("pelvis_tilt", "pelvis_tx", "pelvis_ty", "hip_flexion_r", "hip_flexion
           "lumbar_extension")
 KNEE_FLOOR_DEG = 2.0  # width of the smooth floor at 0° of knee flexion
 PELVIS_TZ = 0.035  # m: the pelvis centred over the walk's measured centres of pressure (`write_walk`)
+MOTION = "rajagopal_walk.mot"  # the motion's file name in --work (`walk_in`)
 
 
 def soft_floor(x, width):
@@ -113,6 +117,27 @@ def write_walk(path, data, rows=None, overwrite=True, pelvis_tz=PELVIS_TZ):
             scale = 180.0 / np.pi if coordinate.rotational else 1.0
             columns[name] = np.full(t.size, min(max(0.0, lo * scale), hi * scale))
     return write_storage(path, t, columns, name="Coordinates", in_degrees=True, overwrite=overwrite)
+
+
+def walk_in(folder, data, force=False):
+    """The walk (`write_walk`) as ``folder``/`MOTION`; its path. Written (atomically) when absent; a file there that
+    holds exactly what `write_walk` writes is reused as it is (a second run on the same ``--work``); any other file
+    there (a user's motion, one of another version of this script) is refused, naming it, unless ``force``. A
+    missing ``folder`` is made."""
+    import tempfile
+
+    from cafaxc.files import atomic_write
+
+    target = Path(folder) / MOTION
+    with tempfile.TemporaryDirectory(prefix="rajagopal-walk-") as tmp:
+        text = write_walk(Path(tmp) / MOTION, data).read_bytes()
+    if target.is_file() and target.read_bytes() == text:
+        return target
+    if target.exists() and not force:
+        raise FileExistsError(f"--work: '{target}' exists and is not the motion this script writes (a file of "
+                              "yours, or one of another version of the script); choose another --work folder")
+    Path(folder).mkdir(parents=True, exist_ok=True)
+    return atomic_write(target, text)
 
 
 def short_fibres(osim, motion, muscles, t0=T0, t1=T1):
@@ -203,7 +228,9 @@ def parse_arguments(argv=None):
     ap.add_argument("--max-cpu", type=number("--max-cpu", positive=True), default=900.0,
                     help="IPOPT's max_cpu_time per solve, s")
     ap.add_argument("--dt", type=number("--dt", positive=True), default=0.02, help="node spacing of the joint solve, s")
-    ap.add_argument("--work", help="folder for the motion (default: a temporary folder)")
+    ap.add_argument("--work", help=f"folder for the motion, {MOTION}: written if absent, reused if it holds what "
+                    "this script writes, else refused without --force (default: a temporary folder, removed after)")
+    ap.add_argument("--force", action="store_true", help=f"--work: overwrite a {MOTION} that is not the script's")
     ap.add_argument("--verbose", action="store_true", help="IPOPT's iteration output")
     ap.add_argument("--keep-all", action="store_true",
                     help="cafaxc/dm: keep the muscles whose fibre leaves the force-length range (by default "
@@ -244,17 +271,20 @@ def parse_arguments(argv=None):
 @one_line_errors
 def main():
     args, ap = parse_arguments()
-    t0, t1 = args.window
     ipopt = {"max_cpu_time": args.max_cpu, **dict(args.ipopt)}
     from cafaxc.opensim.solve import check_ipopt_options
 
     check_ipopt_options(ipopt)  # IPOPT's own verdict on a one-variable problem, before OpenSim's minutes
     data = data_folder(ap, args.data)
-    import tempfile
+    with contextlib.ExitStack() as stack:
+        work = args.work or stack.enter_context(tempfile.TemporaryDirectory(prefix="rajagopal-walk-"))
+        motion = walk_in(work, data, args.force)  # before OpenSim's minutes: a file of the user's refused
+        run_rajagopal_rows(args, data, motion, ipopt)
 
-    work = Path(args.work or tempfile.mkdtemp(prefix="rajagopal-walk-"))
-    work.mkdir(parents=True, exist_ok=True)
-    motion = write_walk(work / "rajagopal_walk.mot", data)
+
+def run_rajagopal_rows(args, data, motion, ipopt):
+    """Solve and print every row of ``args.models`` on the Rajagopal walk ``motion``, IPOPT options ``ipopt``."""
+    t0, t1 = args.window
     osim = data / "opensim" / "rajagopal2016" / "Rajagopal2016.osim"
     grf = data / "opensim" / "gait10dof18musc" / "subject01_walk_grf.xml"
     leg = args.coordinates

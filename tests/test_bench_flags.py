@@ -159,3 +159,47 @@ def test_each_row_of_the_rajagopal_benchmark_gets_the_options_its_solve_has(tmp_
             joint = pytest.raises(ParameterError, match="^checked$") if model != "so" else contextlib.nullcontext()
             with joint:
                 solve(*files, coordinates=["ankle_angle_r"], t0=0.8, t1=1.0, **options)
+
+
+def _rajagopal_bench():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    try:
+        import bench_solve_rajagopal
+    finally:
+        sys.path.remove(str(ROOT / "benchmarks"))
+    return bench_solve_rajagopal
+
+
+def test_a_users_motion_in_the_rajagopal_work_folder_is_never_overwritten_without_force(tmp_path):
+    """``bench_solve_rajagopal.py --work DIR`` rewrote ``DIR/rajagopal_walk.mot`` on every run, whatever was there.
+    A file that is not the script's motion is now refused in one line before any OpenSim work, left as it was."""
+    work = tmp_path / "work"
+    work.mkdir()
+    mine = work / "rajagopal_walk.mot"
+    mine.write_text("my own motion\n")
+    proc, cache = _run(RAJAGOPAL, ["--work", str(work), "--models", "so"], tmp_path)
+    assert proc.returncode == 2 and proc.stderr.count("\n") == 1, proc.stderr
+    assert proc.stderr == (f"{RAJAGOPAL}: error: --work: '{mine}' exists and is not the motion this script writes "
+                           "(a file of yours, or one of another version of the script); choose another --work folder "
+                           "(pass --force to overwrite)\n")
+    assert cache == [] and proc.stdout == "" and mine.read_text() == "my own motion\n"
+
+
+def test_the_rajagopal_work_folders_motion_is_written_reused_or_replaced_with_force(tmp_path):
+    """`walk_in`: a missing folder is made and the motion written; the script's own motion there is reused as it is
+    (not rewritten: the same inode and time); another file is replaced only with ``force``; nothing else is left."""
+    bench = _rajagopal_bench()
+    work = tmp_path / "new" / "work"
+    path = bench.walk_in(work, DATA)
+    expected = bench.write_walk(tmp_path / "reference.mot", DATA).read_bytes()
+    assert path == work / bench.MOTION and path.read_bytes() == expected
+    before = path.stat()
+    assert bench.walk_in(work, DATA) == path
+    after = path.stat()
+    assert (after.st_ino, after.st_mtime_ns) == (before.st_ino, before.st_mtime_ns)
+    path.write_bytes(expected[:-10])  # as another version of the script (or a copy cut short) left it
+    with pytest.raises(FileExistsError, match="is not the motion this script writes"):
+        bench.walk_in(work, DATA)
+    assert path.read_bytes() == expected[:-10]
+    assert bench.walk_in(work, DATA, force=True).read_bytes() == expected
+    assert sorted(p.name for p in work.iterdir()) == [bench.MOTION]
