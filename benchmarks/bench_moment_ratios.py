@@ -21,7 +21,7 @@ import time
 
 import numpy as np
 
-from benchtools import Parser, check_spacing, data_folder, names, number, one_line_errors
+from benchtools import Parser, check_lead_in, check_spacing, data_folder, names, number, one_line_errors
 from cafaxc.opensim import solve
 
 FORMS = {"default": False, "lifted": True}  # form -> moment_ratios
@@ -61,6 +61,7 @@ def main():
     forms = args.forms
     gait = data_folder(ap, args.data) / "opensim" / "gait10dof18musc"
     files = [gait / "subject01.osim", gait / "subject01_walk_IK.mot", gait / "subject01_walk_ID.sto"]
+    check_lead_in(ap, args.lead_in, args.t0, files[1:])  # before the static optimization fills the caches
     ipopt = {"max_cpu_time": args.max_seconds}
     if args.timing:
         ipopt.update({"print_timing_statistics": "yes", "print_level": 3})

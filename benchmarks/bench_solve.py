@@ -63,7 +63,7 @@ from pathlib import Path
 
 import numpy as np
 
-from benchtools import Parser, check_spacing, data_folder, names, number, one_line_errors
+from benchtools import Parser, check_lead_in, check_spacing, data_folder, names, number, one_line_errors
 from cafaxc.analysis.timing import correlations
 from cafaxc.models.degroote import DeGrooteParameters
 from cafaxc.opensim import import_model, solve
@@ -194,6 +194,9 @@ def main():
                                                                     "--moco reads from a file") + ": leave it out")
     if args.lead_in != LEAD_IN and "cafaxc_lead_in" not in rows:
         ap.error("--lead-in sets the lead-in of the row cafaxc_lead_in, which --rows leaves out")
+    if args.lead_in == 0 and "cafaxc_lead_in" in rows:
+        ap.error("--lead-in 0 would make the row cafaxc_lead_in the row cafaxc (no lead-in, its first node free, not "
+                 "at rest): give a positive lead-in, or choose --rows cafaxc")
     if args.closure is not None and not {"cafaxc", "dm"} & {ROWS[r][1] for r in rows}:
         ap.error("--closure bounds the cross-bridge moments of the cafaxc and dm rows; --rows has neither")
     if args.moment_ratios and not {"cafaxc", "dm"} & {ROWS[r][1] for r in rows}:
@@ -205,6 +208,8 @@ def main():
         check_output_file(args.save_moco, args.force, option="--save-moco")
     gait = data / "opensim" / "gait10dof18musc"
     files = [gait / "subject01.osim", gait / "subject01_walk_IK.mot", gait / "subject01_walk_ID.sto"]
+    if "cafaxc_lead_in" in rows:  # before MocoInverse's and the other rows' minutes
+        check_lead_in(ap, args.lead_in, T0, files[1:])
     grf = gait / "subject01_walk_grf.xml"
     moco = {}
     if args.moco:

@@ -73,7 +73,8 @@ from pathlib import Path
 
 import numpy as np
 
-from benchtools import Parser, check_spacing, data_folder, names, number, one_line_errors, window
+from benchtools import (Parser, check_lead_in, check_spacing, data_folder, names, number, one_line_errors,
+                        window)
 from cafaxc.opensim import import_model, read_storage, solve, write_storage
 from bench_solve import moco_muscles
 
@@ -276,6 +277,7 @@ def main():
 
     check_ipopt_options(ipopt)  # IPOPT's own verdict on a one-variable problem, before OpenSim's minutes
     data = data_folder(ap, args.data)
+    check_lead_in(ap, args.lead_in, args.window[0], [data / "opensim" / "gait10dof18musc" / "subject01_walk_IK.mot"])
     with contextlib.ExitStack() as stack:
         work = args.work or stack.enter_context(tempfile.TemporaryDirectory(prefix="rajagopal-walk-"))
         motion = walk_in(work, data, args.force)  # before OpenSim's minutes: a file of the user's refused

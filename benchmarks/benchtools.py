@@ -127,6 +127,22 @@ def check_spacing(parser, dt, t0, t1, what="the window"):
         parser.error(f"--dt {dt:g} s is longer than {what} {t0:g}–{t1:g} s; choose a smaller node spacing")
 
 
+def check_lead_in(parser, lead_in, t0, inputs):
+    """One line (``parser.error``) before any work when ``lead_in`` s before the window start ``t0`` (s) reach back
+    before the first time of one of the ``inputs`` (OpenSim storage files: the motion, the moments). The solve
+    refuses it as well, but only when its row comes, after the rows and runs before it."""
+    from cafaxc.opensim import read_storage
+
+    if not lead_in:
+        return
+    firsts = {Path(f).name: float(read_storage(f).time[0]) for f in inputs}
+    first = max(firsts.values())
+    if t0 - lead_in < first - 1e-9:
+        starts = ", ".join(f"{name} starts at {value:.6g} s" for name, value in firsts.items())
+        parser.error(f"--lead-in {lead_in:g} s starts the solve at {t0 - lead_in:.6g} s, before the data ({starts}); "
+                     f"at most {max(t0 - first, 0.0):.6g} s before the window's start {t0:g} s")
+
+
 def data_folder(parser, data):
     """The data directory of ``--data`` (else CAFAXC_DATA, then ../shared/data); one line when there is none."""
     from cafaxc.data import DataError, resolve_data_dir

@@ -92,6 +92,17 @@ LIFTED = "bench_moment_ratios.py"
     (LIFTED, ["--dt", "0.5"], "--dt 0.5 s is longer than the window 0.62–1 s"),
     (LIFTED, ["--lead-in", "-1"], "--lead-in must be a finite number >= 0, got '-1'"),
     (LIFTED, ["--t1", "5"], "the window 0.62–5 s is not inside the common time range"),
+    # a lead-in before the data was refused only when its row came: after MocoInverse's runs and the other rows
+    (SOLVE, ["--rows", "so,cafaxc_lead_in", "--skip-moco", "--lead-in", "0.7"],
+     "--lead-in 0.7 s starts the solve at -0.08 s, before the data (subject01_walk_IK.mot starts at 0 s, "
+     "subject01_walk_ID.sto starts at -5e-07 s); at most 0.62 s before the window's start 0.62 s"),
+    (LIFTED, ["--lead-in", "0.7"], "--lead-in 0.7 s starts the solve at -0.08 s, before the data"),
+    (LIFTED, ["--t0", "0.3", "--lead-in", "0.31"], "--lead-in 0.31 s starts the solve at -0.01 s, before the data"),
+    (RAJAGOPAL, ["--lead-in", "0.7", "--models", "cafaxc"], "--lead-in 0.7 s starts the solve at -0.08 s, before the "
+                                                            "data (subject01_walk_IK.mot starts at 0 s)"),
+    # the row named for its lead-in solved the cafaxc row under that name (no lead-in, the first node free)
+    (SOLVE, ["--rows", "cafaxc_lead_in", "--skip-moco", "--lead-in", "0"],
+     "--lead-in 0 would make the row cafaxc_lead_in the row cafaxc (no lead-in, its first node free, not at rest)"),
 ], ids=lambda v: v if isinstance(v, str) and v.endswith(".py") else None)
 def test_a_bad_flag_is_one_line_before_any_work(script, args, message, tmp_path):
     (tmp_path / "bad.json").write_text("not json")
