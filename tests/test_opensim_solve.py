@@ -595,6 +595,17 @@ def test_a_lead_in_before_the_inputs_is_refused_before_opensim_computes_the_geom
     assert err.count("\n") == 1 and not out.exists()
 
 
+def test_the_command_and_the_solution_say_the_window_was_solved_after_a_lead_in(tmp_path, capsys):
+    """With --lead-in the command's line, the solution's repr and the report's title said only "0.8-1 s", as for a
+    solve without one; they now add "after a 0.1 s lead-in"."""
+    out = tmp_path / "out"
+    assert main(_args(out, "--coordinates", "ankle_angle_r", "--t0", "0.8", "--t1", "1.0", "--dt", "0.02",
+                      "--lead-in", "0.1")) == 0
+    err = capsys.readouterr().err
+    assert "3 muscles, 1 coordinate, 0.8-1 s after a 0.1 s lead-in; largest reserve" in err, err
+    assert json.loads((out / "summary.json").read_text())["lead_in_s"] == 0.1
+
+
 def test_a_lead_in_from_rest_reaches_the_right_leg_in_stance():
     # the nine right-leg muscles at right heel strike (0.62–1.0 s, nodes 0.02 s) solved from rest 0.2 s before it,
     # through the late swing (the default for CaFaXC without a lead-in is a free first node: the test above, hip

@@ -91,6 +91,8 @@ def test_a_lead_in_from_rest_solves_back_a_window_the_muscles_enter_active():
     assert led.converged and steady.converged
     assert led.t[0] == pytest.approx(0.3) and led.t.size == steady.t.size == 71 and led.lead_in == pytest.approx(0.3)
     assert led.violations.t[0] == pytest.approx(0.0) and led.violations.t.size == 101  # every node solved
+    # printed with its lead-in (a solution's repr and the command's line said only "0.3-1 s")
+    assert "0.3-1 s after a 0.3 s lead-in, 71 nodes" in repr(led) and "lead-in" not in repr(steady)
     errors = {}
     for name, sol in (("lead-in", led), ("steady", steady)):
         truth = np.column_stack([np.interp(sol.t, T, u_true[:, k]) for k in range(2)])

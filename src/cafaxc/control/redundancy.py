@@ -274,10 +274,15 @@ class JointSolution:
         worst = max(fraction, key=fraction.get) if fraction else None
         m, c = len(self.muscles), len(self.coordinates)
         return (f"JointSolution({self.model}, {m} muscle{'s' * (m != 1)}, {c} coordinate{'s' * (c != 1)}, "
-                f"{self.t[0]:.4g}-{self.t[-1]:.4g} s, {self.t.size} nodes, "
+                f"{self.window_label()}, {self.t.size} nodes, "
                 + ("converged" if self.converged else "NOT converged") + f" ({self.status}, {self.iterations} "
                 "iterations)" + (f", largest reserve {100 * fraction[worst]:.2f} % of the ID RMS ({worst})"
                                  if worst else "") + ")")
+
+    def window_label(self):
+        """The solved window as printed: ``"0.62-1 s"``, with ``" after a 0.2 s lead-in"`` when one was solved."""
+        lead = f" after a {self.lead_in:.4g} s lead-in" if self.lead_in else ""
+        return f"{self.t[0]:.4g}-{self.t[-1]:.4g} s{lead}"
 
     def reserve_fraction(self):
         """coordinate -> RMS of its reserve as a fraction of the RMS of its joint moment."""

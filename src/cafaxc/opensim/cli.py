@@ -207,7 +207,7 @@ def _solve(args):
     print(f"{'converged' if result.converged else 'NOT converged'} ({s.status}, {steps}, "
           f"{s.seconds:.1f} s): {args.model}, {_count(len(s.muscles), 'muscle')}, "
           f"{_count(len(s.coordinates), 'coordinate')}, "
-          f"{s.t[0]:.4g}-{s.t[-1]:.4g} s; largest reserve {100 * worst[1]:.2f} % of the moment RMS ({worst[0]}); "
+          f"{s.window_label()}; largest reserve {100 * worst[1]:.2f} % of the moment RMS ({worst[0]}); "
           f"wrote {args.out}", file=sys.stderr)
     if not result.converged:
         print(f"cafaxc: the {args.model} solve did not converge ({s.status}): the files in {args.out} hold IPOPT's "

@@ -191,7 +191,7 @@ class SolveResult:
                          {m: env * (s.emg_scale.get(m) or 1.0) for m, env in self.emg_envelopes.items()})
         label = MODEL_LABELS.get(s.model, s.model)
         return figure_solved_excitations({label: s}, reference, f"cafaxc opensim solve: {label}, {len(s.muscles)} "
-                                         f"muscles, {s.t[0]:.4g}–{s.t[-1]:.4g} s ("
+                                         f"muscles, {s.window_label()} ("
                                          + ("converged" if s.converged else f"NOT converged: {s.status}") + ")")
 
     def input_files(self) -> tuple:
