@@ -355,12 +355,13 @@ def partial_folder(parent, name, suffix=".partial", legacy=None):
         os.close(fd)
 
 
-def held_lock(folder) -> int:
-    """The file descriptor that holds the lock of the `partial_folder` ``folder`` while it is in use: pass it to a
-    child process that writes there (``subprocess.run(..., pass_fds=(held_lock(folder),))``), so that the folder
-    stays locked as long as the child runs, also if this process is killed. `KeyError` if ``folder`` is no partial
-    folder in use."""
-    return _held_locks[Path(folder)]
+def held_lock(folder) -> tuple:
+    """``pass_fds`` for a child process that writes in the `partial_folder` ``folder`` while it is in use
+    (``subprocess.run(..., pass_fds=held_lock(folder))``): the descriptor that holds the folder's lock, so that the
+    folder stays locked as long as the child runs, also if this process is killed; none where there are no locks
+    (Windows, which has no ``pass_fds`` either). `KeyError` if ``folder`` is no partial folder in use."""
+    fd = _held_locks[Path(folder)]
+    return () if fcntl is None else (fd,)
 
 
 def clear_legacy(folder, pattern, age=None, now=None):

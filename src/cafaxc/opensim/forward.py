@@ -67,7 +67,7 @@ def _run_child(script, request, out, python, timeout, what, suffixes=("",)):
         try:
             proc = subprocess.run([python or sys.executable, str(script), str(work / "request.json")],
                                   capture_output=True, text=True, timeout=timeout, env=env, cwd=work,
-                                  pass_fds=(held_lock(work),))
+                                  pass_fds=held_lock(work))
         except subprocess.TimeoutExpired:
             raise OpenSimError(f"{what} did not finish within {timeout:g} s") from None
         if proc.returncode != 0:

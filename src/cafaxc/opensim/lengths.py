@@ -291,7 +291,7 @@ def child_result(prefix, model_path, kinematics_path, muscles, columns, extra=No
             # run in the (locked) partial folder: OpenSim writes its opensim.log into the working folder, never the
             # user's; the child holds the lock too, so that its folder is never cleared while it runs
             proc = subprocess.run([sys.executable, str(script), str(request)], capture_output=True, text=True,
-                                  timeout=timeout, env=env, cwd=tmp, pass_fds=(held_lock(tmp),))
+                                  timeout=timeout, env=env, cwd=tmp, pass_fds=held_lock(tmp))
             if proc.returncode != 0 or not out.is_file():
                 last = (proc.stderr.strip().splitlines() or ["no message"])[-1]
                 raise DataError(f"OpenSim could not compute {what} of model '{model_path}' over "
