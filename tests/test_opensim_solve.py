@@ -603,7 +603,20 @@ def test_the_command_and_the_solution_say_the_window_was_solved_after_a_lead_in(
                       "--lead-in", "0.1")) == 0
     err = capsys.readouterr().err
     assert "3 muscles, 1 coordinate, 0.8-1 s after a 0.1 s lead-in; largest reserve" in err, err
-    assert json.loads((out / "summary.json").read_text())["lead_in_s"] == 0.1
+    summary = json.loads((out / "summary.json").read_text())
+    # the lead-in starts CaFaXC at rest, where it otherwise starts free: summary.json did not say which start was
+    # solved (nor the closure's form), so two output folders could not be told apart
+    assert summary["lead_in_s"] == 0.1 and summary["initial_activation"] == "steady"
+    assert summary["state_floors"] is True and summary["moment_ratios"] is False
+    plain = tmp_path / "plain"
+    assert main(_args(plain, "--coordinates", "ankle_angle_r", "--t0", "0.8", "--t1", "1.0", "--dt", "0.02",
+                      "--moment-ratios")) == 0
+    summary = json.loads((plain / "summary.json").read_text())
+    assert summary["lead_in_s"] == 0.0 and summary["initial_activation"] == "free" and summary["moment_ratios"] is True
+    so = tmp_path / "so"
+    assert main(_args(so, "--coordinates", "ankle_angle_r", "--t0", "0.8", "--t1", "1.0", "--model", "so")) == 0
+    summary = json.loads((so / "summary.json").read_text())
+    assert (summary["initial_activation"], summary["state_floors"], summary["moment_ratios"]) == (None, None, None)
 
 
 def test_a_lead_in_from_rest_reaches_the_right_leg_in_stance():

@@ -91,6 +91,10 @@ class SolveResult:
     unsupported : dict
         muscle -> OpenSim class, for the muscles of the model whose class cafaxc has no model of (none of them is
         solved: `cafaxc.opensim.osim.ImportedModel.unsupported`).
+    start : dict
+        The joint solve's first node and form as solved, after the defaults (a lead-in starts every model at rest):
+        ``initial_activation`` ("steady" or "free"), ``state_floors`` and ``moment_ratios``; empty for static
+        optimization (null in ``summary.json``).
     """
 
     solution: object
@@ -105,6 +109,7 @@ class SolveResult:
     external_loads_path: str = ""
     reserve_units: dict = field(default_factory=dict)  # coordinate -> "N·m", or "N" (its ID column is '<c>_force')
     unsupported: dict = field(default_factory=dict)
+    start: dict = field(default_factory=dict)  # how a joint solve started: initial_activation, state_floors, moment_ratios
 
     @property
     def converged(self):
@@ -164,6 +169,7 @@ class SolveResult:
             "t0": reported_time(s.t[0]), "t1": reported_time(s.t[-1]), "nodes": int(s.t.size),
             "node_spacing_s": reported_time((s.t[-1] - s.t[0]) / (s.t.size - 1)),  # dt made to divide the window
             "lead_in_s": reported_time(s.lead_in),
+            **{key: self.start.get(key) for key in ("initial_activation", "state_floors", "moment_ratios")},
             "reserve_rms": s.reserve_rms(), "reserve_fraction_of_moment_rms": s.reserve_fraction(),
             "moment_rms": {c: float(np.sqrt(np.mean(s.moments[:, j] ** 2))) for j, c in enumerate(s.coordinates)},
             "delays": {m: {"xcorr_lag_s": _finite(d.lag), "xcorr_correlation": _finite(d.correlation),
@@ -900,4 +906,6 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                        {m: np.interp(solution.t, *envelopes[m]) for m in envelopes},
                        "" if external_loads is None else _absolute(external_loads),
                        {c: "N" if moment_column(moments, c).endswith("_force") else "N·m" for c in balanced},
-                       dict(unsupported))
+                       dict(unsupported), {} if model == "so" else {"initial_activation": initial_activation,
+                                                                   "state_floors": bool(state_floors),
+                                                                   "moment_ratios": bool(moment_ratios)})
