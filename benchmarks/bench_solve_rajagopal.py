@@ -127,7 +127,7 @@ def walk_in(folder, data, force=False):
     missing ``folder`` is made."""
     import tempfile
 
-    from cafaxc.files import atomic_write
+    from cafaxc.files import OutputError, atomic_write
 
     target = Path(folder) / MOTION
     with tempfile.TemporaryDirectory(prefix="rajagopal-walk-") as tmp:
@@ -137,8 +137,12 @@ def walk_in(folder, data, force=False):
     if target.exists() and not force:
         raise FileExistsError(f"--work: '{target}' exists and is not the motion this script writes (a file of "
                               "yours, or one of another version of the script); choose another --work folder")
-    Path(folder).mkdir(parents=True, exist_ok=True)
-    return atomic_write(target, text)
+    try:
+        Path(folder).mkdir(parents=True, exist_ok=True)
+        return atomic_write(target, text)
+    except OSError as exc:
+        raise OutputError(f"--work '{folder}' cannot be made or written: {exc.strerror or exc}; name a folder you "
+                          "can write") from None
 
 
 def short_fibres(osim, motion, muscles, t0=T0, t1=T1):

@@ -68,6 +68,8 @@ LIFTED = "bench_moment_ratios.py"
     (RAJAGOPAL, ["--ipopt", "foo=1"], "IPOPT refuses option 'foo' = 1 (no such option)"),
     (RAJAGOPAL, ["--ipopt", "nonsense"], "--ipopt must be KEY=VALUE (an IPOPT option), got 'nonsense'"),
     (RAJAGOPAL, ["--work", "a_file"], "--work 'a_file' is a file; name a folder"),
+    (RAJAGOPAL, ["--work", "a_file/sub"], "--work 'a_file/sub' cannot be made or written: Not a directory; name a "
+                                          "folder you can write"),  # was a traceback
     (RAJAGOPAL, ["--max-iterations", "0"], "--max-iterations must be a positive integer, got '0'"),
     (RAJAGOPAL, ["--max-cpu", "-1"], "--max-cpu must be a positive finite number, got '-1'"),
     (RAJAGOPAL, ["--diagnose", "-1"], "--diagnose must be an integer >= 0, got '-1'"),
