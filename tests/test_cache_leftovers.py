@@ -9,6 +9,7 @@ old (`cafaxc.files.LEGACY_AGE_S`). Real processes are killed with real signals; 
 (scripts that write the same outputs), so no OpenSim is needed.
 """
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -196,3 +197,23 @@ def test_clear_legacy_follows_no_link_and_names_what_it_removed(tmp_path):
     _age(link, LEGACY_AGE_S + 1)
     assert clear_legacy(tmp_path, LEGACY_CHILD_FILES) == ["tmplinklink"]
     assert (target / "f").read_text() == "x\n" and not link.exists()
+
+
+def test_an_unwritable_cache_is_one_sentence_for_every_opensim_child(tmp_path, monkeypatch):
+    """A cache folder that cannot be made: `child_result` said so in one sentence; `replace_muscles` and
+    `opensim_forward` raised ``NotADirectoryError`` (or ``PermissionError``) with a traceback."""
+    import pytest
+
+    from cafaxc.data import DataError
+    from cafaxc.opensim.forward import replace_muscles
+
+    model, motion = _inputs(tmp_path)
+    (tmp_path / "a_file").write_text("not a folder\n")
+    cache = tmp_path / "a_file" / "cache"
+    monkeypatch.setenv("CAFAXC_CACHE", str(cache))
+    fast = _script(tmp_path, "fast-python", FAST_CHILD, interpreter=True)
+    expected = "the OpenSim cache folder '{}' (CAFAXC_CACHE) cannot be written: Not a directory; set CAFAXC_CACHE"
+    with pytest.raises(DataError, match=re.escape(expected.format(cache / "opensim-replaced"))):
+        replace_muscles(model, "Thelen2003Muscle", python=str(fast))
+    with pytest.raises(DataError, match=re.escape(expected.format(cache / "opensim"))):
+        child_result("lengths", model, motion, ["a"], {}, script=_script(tmp_path, "fast.py", FAST_CHILD))

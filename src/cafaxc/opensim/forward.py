@@ -7,6 +7,7 @@ feature keeps working in the calling process, whether or not it has imported Cas
 """
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import os
@@ -19,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from ..parameters import ParameterError
-from .lengths import CHILD_FOLDER, LEGACY_CHILD_FILES, cache_root, opensim_available
+from .lengths import CHILD_FOLDER, LEGACY_CHILD_FILES, cache_root, opensim_available, unwritable_cache
 from .storage import read_storage
 
 CHILD = Path(__file__).with_name("_forward_child.py")
@@ -60,9 +61,13 @@ def _run_child(script, request, out, python, timeout, what, suffixes=("",)):
     from ..files import held_lock, partial_folder
 
     folder = out.parent
-    folder.mkdir(parents=True, exist_ok=True)
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}  # the child needs numpy + opensim only
-    with partial_folder(folder, CHILD_FOLDER, legacy=LEGACY_CHILD_FILES) as work:
+    with contextlib.ExitStack() as stack:
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            work = stack.enter_context(partial_folder(folder, CHILD_FOLDER, legacy=LEGACY_CHILD_FILES))
+        except OSError as exc:
+            raise unwritable_cache(folder, exc) from None
         (work / "request.json").write_text(json.dumps({**request, "out": str(work / out.name)}), encoding="utf-8")
         try:
             proc = subprocess.run([python or sys.executable, str(script), str(work / "request.json")],

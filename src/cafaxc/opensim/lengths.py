@@ -188,6 +188,14 @@ def cache_root() -> Path:
     return Path(os.environ.get("CAFAXC_CACHE") or Path.home() / ".cache" / "cafaxc").absolute()
 
 
+def unwritable_cache(folder, exc, source=None) -> DataError:
+    """The sentence for an OpenSim cache ``folder`` that cannot be made or written (``exc``, an `OSError`), naming
+    where it came from: ``source`` (e.g. ``"cache_dir"``), else ``CAFAXC_CACHE`` when set, else the default cache."""
+    source = source or ("CAFAXC_CACHE" if os.environ.get("CAFAXC_CACHE") else "the default cache")
+    return DataError(f"the OpenSim cache folder '{folder}' ({source}) cannot be written: {exc.strerror or exc}; set "
+                     "CAFAXC_CACHE to a folder you can write")
+
+
 def _cache_dir(cache_dir):
     return Path(cache_dir).absolute() if cache_dir is not None else cache_root() / "opensim"
 
@@ -278,10 +286,7 @@ def child_result(prefix, model_path, kinematics_path, muscles, columns, extra=No
                 folder.mkdir(parents=True, exist_ok=True)
                 tmp = stack.enter_context(partial_folder(folder, CHILD_FOLDER, legacy=LEGACY_CHILD_FILES))
             except OSError as exc:
-                source = "cache_dir" if cache_dir is not None else ("CAFAXC_CACHE" if os.environ.get("CAFAXC_CACHE")
-                                                                    else "the default cache")
-                raise DataError(f"the OpenSim cache folder '{folder}' ({source}) cannot be written: "
-                                f"{exc.strerror or exc}; set CAFAXC_CACHE to a folder you can write") from None
+                raise unwritable_cache(folder, exc, "cache_dir" if cache_dir is not None else None) from None
             request = tmp / "request.json"
             out = tmp / "result.npz"
             atomic_write(request, json.dumps({"model": str(model_path), "kinematics": str(kinematics_path),
