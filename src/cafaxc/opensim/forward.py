@@ -58,7 +58,7 @@ def _run_child(script, request, out, python, timeout, what, suffixes=("",)):
     outputs are in a hidden, locked folder of the cache folder (`cafaxc.files.partial_folder`, `CHILD_FOLDER`), which
     the child holds locked as well: the next child run there removes those of killed runs, never a running one's.
     """
-    from ..files import held_lock, partial_folder
+    from ..files import atomic_write, held_lock, partial_folder
 
     folder = out.parent
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}  # the child needs numpy + opensim only
@@ -68,7 +68,7 @@ def _run_child(script, request, out, python, timeout, what, suffixes=("",)):
             work = stack.enter_context(partial_folder(folder, CHILD_FOLDER, legacy=LEGACY_CHILD_FILES))
         except OSError as exc:
             raise unwritable_cache(folder, exc) from None
-        (work / "request.json").write_text(json.dumps({**request, "out": str(work / out.name)}), encoding="utf-8")
+        atomic_write(work / "request.json", json.dumps({**request, "out": str(work / out.name)}))
         try:
             proc = subprocess.run([python or sys.executable, str(script), str(work / "request.json")],
                                   capture_output=True, text=True, timeout=timeout, env=env, cwd=work,
