@@ -75,11 +75,13 @@ class Parser(argparse.ArgumentParser):
 def number(option, kind=float, minimum=None, positive=False):
     """argparse type: a finite ``kind`` number, ``positive`` or at least ``minimum``; one sentence naming ``option``
     (cafaxc's own command-line numbers, `cafaxc.cli`)."""
-    from cafaxc.cli import _number
+    from cafaxc.cli import number_argument
 
+    if positive and kind is int:
+        return number_argument(option, kind, 1, strict=False)
     if positive:
-        return _number(option, kind, 1, strict=False) if kind is int else _number(option, kind, 0.0)
-    return _number(option, kind, minimum, strict=False)
+        return number_argument(option, kind, 0.0)
+    return number_argument(option, kind, minimum, strict=False)
 
 
 def names(option, choices=None, what="name"):
@@ -123,6 +125,22 @@ def check_spacing(parser, dt, t0, t1, what="the window"):
     """One line (``parser.error``) when the node spacing ``dt`` (s) is longer than the window ``t0``–``t1``."""
     if dt > t1 - t0:
         parser.error(f"--dt {dt:g} s is longer than {what} {t0:g}–{t1:g} s; choose a smaller node spacing")
+
+
+def check_lead_in(parser, lead_in, t0, inputs):
+    """One line (``parser.error``) before any work when ``lead_in`` s before the window start ``t0`` (s) reach back
+    before the first time of one of the ``inputs`` (OpenSim storage files: the motion, the moments). The solve
+    refuses it as well, but only when its row comes, after the rows and runs before it."""
+    from cafaxc.opensim import read_storage
+
+    if not lead_in:
+        return
+    firsts = {Path(f).name: float(read_storage(f).time[0]) for f in inputs}
+    first = max(firsts.values())
+    if t0 - lead_in < first - 1e-9:
+        starts = ", ".join(f"{name} starts at {value:.6g} s" for name, value in firsts.items())
+        parser.error(f"--lead-in {lead_in:g} s starts the solve at {t0 - lead_in:.6g} s, before the data ({starts}); "
+                     f"at most {max(t0 - first, 0.0):.6g} s before the window's start {t0:g} s")
 
 
 def data_folder(parser, data):

@@ -16,6 +16,7 @@ import json
 import math
 import numbers
 import os
+import re
 import sys
 import tempfile
 import time
@@ -53,6 +54,9 @@ SOLVE_MODELS = ("cafaxc", "hill", "dm", "cafac", "opensim", "so")
 MOTION_DEFAULTS = {"cafaxc": ("free", True)}
 # With a lead-in (`solve`'s ``lead_in``) every model starts at rest ("steady") that long before the window
 PARTIAL_NAME = "cafaxc"  # `SolveResult.write` into an existing folder fills a hidden ``.cafaxc.<random>.partial`` first
+# what versions before the lock left in (or beside) an output folder when killed, and `check_outputs`' probe: removed
+# by the next write there once a day old (`cafaxc.files.LEGACY_AGE_S`; they have no lock to tell a live writer's)
+LEGACY_PARTIAL = re.compile(r"\.cafaxc-(partial|probe)-[a-z0-9_]{8}")
 OUTPUT_FILES = ("excitations.sto", "reserves.sto", "activations.sto", "tendon_forces.sto", "states.sto",
                 "summary.json", "report.png")
 MAX_ITERATIONS = 1000  # IPOPT iteration limit of each barrier strategy of a joint solve (`solve`'s default)
@@ -87,6 +91,10 @@ class SolveResult:
     unsupported : dict
         muscle -> OpenSim class, for the muscles of the model whose class cafaxc has no model of (none of them is
         solved: `cafaxc.opensim.osim.ImportedModel.unsupported`).
+    start : dict
+        The joint solve's first node and form as solved, after the defaults (a lead-in starts every model at rest):
+        ``initial_activation`` ("steady" or "free"), ``state_floors`` and ``moment_ratios``; empty for static
+        optimization (null in ``summary.json``).
     """
 
     solution: object
@@ -101,6 +109,7 @@ class SolveResult:
     external_loads_path: str = ""
     reserve_units: dict = field(default_factory=dict)  # coordinate -> "N·m", or "N" (its ID column is '<c>_force')
     unsupported: dict = field(default_factory=dict)
+    start: dict = field(default_factory=dict)  # how a joint solve started: initial_activation, state_floors, moment_ratios
 
     @property
     def converged(self):
@@ -162,6 +171,7 @@ class SolveResult:
             "t0": reported_time(s.t[0]), "t1": reported_time(s.t[-1]), "nodes": int(s.t.size),
             "node_spacing_s": reported_time((s.t[-1] - s.t[0]) / (s.t.size - 1)),  # dt made to divide the window
             "lead_in_s": reported_time(s.lead_in),
+            **{key: self.start.get(key) for key in ("initial_activation", "state_floors", "moment_ratios")},
             "reserve_rms": s.reserve_rms(), "reserve_fraction_of_moment_rms": s.reserve_fraction(),
             # the solved excitations run forward through the exact model: what the muscles then miss of each moment,
             # and how far each tendon force is from the collocated one (empty for static optimization)
@@ -193,7 +203,7 @@ class SolveResult:
                          {m: env * (s.emg_scale.get(m) or 1.0) for m, env in self.emg_envelopes.items()})
         label = MODEL_LABELS.get(s.model, s.model)
         return figure_solved_excitations({label: s}, reference, f"cafaxc opensim solve: {label}, {len(s.muscles)} "
-                                         f"muscles, {s.t[0]:.4g}–{s.t[-1]:.4g} s ("
+                                         f"muscles, {s.window_label()} ("
                                          + ("converged" if s.converged else f"NOT converged: {s.status}") + ")")
 
     def input_files(self) -> tuple:
@@ -205,7 +215,8 @@ class SolveResult:
         """Write `OUTPUT_FILES` into ``folder`` (``report.png``: `figure`); refused before anything is written if one
         exists and not ``overwrite``. Every file is first written into a hidden folder beside them
         (``.cafaxc.<random>.partial``, `cafaxc.files.partial_folder`: removed after, and that of a writer killed
-        with SIGKILL removed by the next write into the folder), so that a write stopped midway (Ctrl-C, a full
+        with SIGKILL removed by the next write into the folder; the unlocked ``.cafaxc-partial-*`` of earlier
+        versions once a day old, `LEGACY_PARTIAL`), so that a write stopped midway (Ctrl-C, a full
         disk) leaves a new folder absent and an existing one as it was. A new folder then appears whole (one
         rename); into an existing one, with ``overwrite``, the previous outputs are removed (the summary first) and the new ones moved in with
         ``summary.json`` last, so that no folder holds the summary of one solve beside the files of another. An input
@@ -218,12 +229,12 @@ class SolveResult:
         if not folder.is_dir():
             try:  # the whole folder at once, with the umask's mode (mkdtemp's is 0700)
                 folder.absolute().parent.mkdir(parents=True, exist_ok=True)
-                with atomic_folder(folder.absolute()) as work:
+                with atomic_folder(folder.absolute(), legacy=LEGACY_PARTIAL) as work:
                     self._write_files(Path(work), figure)
             except OSError as exc:
                 raise OutputError(f"output folder '{folder}' cannot be made: {exc.strerror or exc}") from None
             return folder
-        with partial_folder(folder, PARTIAL_NAME) as work:  # a killed writer's (SIGKILL) is cleared first
+        with partial_folder(folder, PARTIAL_NAME, legacy=LEGACY_PARTIAL) as work:  # a killed writer's: cleared first
             self._write_files(work, figure)
             for name in ("summary.json", *OUTPUT_FILES):  # the summary first: it says the folder is complete
                 (folder / name).unlink(missing_ok=True)
@@ -433,14 +444,25 @@ def _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations, reserve_w
     if cost not in COSTS:
         raise ParameterError(f"'cost' must be one of {', '.join(COSTS)}, got {cost!r}")
     if ipopt_options is not None:
-        _check_ipopt_options(ipopt_options)
+        check_ipopt_options(ipopt_options)
 
 
-def _check_ipopt_options(options):
-    """One sentence naming the first option IPOPT refuses (an unknown name, a value of the wrong type or out of its
-    range), found by IPOPT itself on a one-variable problem (milliseconds; its printed option help silenced); without
-    this a misspelt option stopped the solve after the warm start with CasADi's "you have not solved the Opti stack
-    yet"."""
+def check_ipopt_options(options):
+    """Check IPOPT options (`solve`'s ``ipopt_options``, ``--ipopt NAME=VALUE``) before any work: IPOPT itself judges
+    them on a one-variable problem (milliseconds; its printed option help silenced). Without this a misspelt option
+    stopped a solve after its warm start with CasADi's "you have not solved the Opti stack yet".
+
+    Parameters
+    ----------
+    options : dict
+        IPOPT option names to values.
+
+    Raises
+    ------
+    cafaxc.ParameterError
+        Not a dict of names, or one sentence naming the first option IPOPT refuses (an unknown name, a value of the
+        wrong type or outside its range, a linear solver not available).
+    """
     import casadi as ca
 
     if not isinstance(options, dict) or not all(isinstance(k, str) for k in options):
@@ -890,4 +912,6 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                        {m: np.interp(solution.t, *envelopes[m]) for m in envelopes},
                        "" if external_loads is None else _absolute(external_loads),
                        {c: "N" if moment_column(moments, c).endswith("_force") else "N·m" for c in balanced},
-                       dict(unsupported))
+                       dict(unsupported), {} if model == "so" else {"initial_activation": initial_activation,
+                                                                   "state_floors": bool(state_floors),
+                                                                   "moment_ratios": bool(moment_ratios)})
