@@ -486,11 +486,14 @@ def test_a_path_warning_is_one_line_and_the_flag_it_names_exists(tmp_path, capsy
     ({"model": "cafaxc", "lead_in": -0.1}, "'lead_in' (--lead-in) must be a non-negative time in s solved before the "
                                            "window, got -0.1"),
     ({"model": "cafaxc", "lead_in": "0.2"}, "'lead_in' (--lead-in) must be a non-negative time in s"),
+    ({"switch_width": 0.001}, "'switch_width' (--switch-width) is an option of the joint solve"),
+    ({"model": "cafaxc", "switch_width": 0.0}, "'switch_width' must be a positive number"),
+    ({"model": "cafaxc", "switch_width": True}, "'switch_width' must be a positive number"),
 ], ids=["no-muscle", "empty-name", "no-coordinate", "negative-weight", "nan-weight", "unknown-cost",
         "negative-tolerance", "bool-time", "misspelt-ipopt-option", "ipopt-value", "ipopt-solver", "ipopt-list",
         "so-cost", "so-floors", "so-start", "so-formulation", "hill-floors", "so-iterations", "so-tolerance",
         "so-ipopt", "so-verbose", "lowpass-with-moments", "unfiltered-with-moments", "cafaxc-native", "so-closure", "opensim-closure", "so-lead-in", "negative-lead-in",
-        "string-lead-in"])
+        "string-lead-in", "so-switch-width", "zero-switch-width", "bool-switch-width"])
 def test_bad_python_arguments_are_one_sentence(change, message, monkeypatch):
     import sys
 
@@ -1129,3 +1132,21 @@ def test_the_summary_says_the_node_spacing_used_when_dt_does_not_divide_the_wind
     summary = r.summary()
     assert summary["nodes"] == 8 and summary["node_spacing_s"] == pytest.approx(0.2 / 7, rel=1e-12)
     np.testing.assert_allclose(np.diff(r.solution.t), 0.2 / 7, rtol=1e-9)
+
+
+def test_a_narrower_switch_brings_the_solved_ankle_closer_to_its_model_run_forward(tmp_path):
+    # the right ankle's three muscles in early stance, 0.62-0.8 s (dt 0.02 s): with the default blend of the τ switch
+    # (0.01) the reserve is 0.18 % of the ID RMS but the muscles run forward through the exact model miss 12.3 %
+    # (the small excitations of tib_ant_r, 0.01-0.25, sit inside the blend); with 0.001, 3.7 % (and 0.4 % at dt
+    # 0.005 s, where the default still misses 6.8 %); measured, 38 and 118 iterations
+    out = tmp_path / "narrow"
+    assert main(_args(out, "--model", "cafaxc", "--muscles", "soleus_r,gastroc_r,tib_ant_r", "--coordinates",
+                      "ankle_angle_r", "--t0", "0.62", "--t1", "0.8", "--dt", "0.02", "--switch-width", "0.001")) == 0
+    narrow = json.loads((out / "summary.json").read_text())
+    wide = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
+                 model="cafaxc", muscles=["soleus_r", "gastroc_r", "tib_ant_r"], coordinates=["ankle_angle_r"],
+                 t0=0.62, t1=0.8, dt=0.02).summary()
+    assert narrow["switch_width"] == 0.001 and wide["switch_width"] == 0.01
+    assert narrow["converged"] and wide["converged"]
+    miss, default_miss = (d["forward_miss_fraction_of_moment_rms"]["ankle_angle_r"] for d in (narrow, wide))
+    assert miss < 0.5 * default_miss and default_miss > 10 * wide["reserve_fraction_of_moment_rms"]["ankle_angle_r"]

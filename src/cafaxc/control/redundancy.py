@@ -911,6 +911,14 @@ def moment_ratios_of(states, state_names, muscles):
     return out
 
 
+def check_switch_width(value):
+    """Refuse, in one sentence, a ``switch_width`` that is not a positive finite number (a bool included)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)) or not (
+            math.isfinite(value) and value > 0):
+        raise ParameterError(f"'switch_width' must be a positive number (units of the activation states), "
+                             f"got {value!r}")
+
+
 def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None, cost="excitation2", reserve_weight=RESERVE_WEIGHT,
                  smoothing=SMOOTHING, emg=None, emg_weight=EMG_WEIGHT, guess=None, tolerance=1e-6, max_iterations=1000,
                  options=None, ipopt_options=None, verbose=False, settings=DEFAULT_SETTINGS,
@@ -1020,10 +1028,7 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         raise ParameterError(f"'initial_activation' must be one of {', '.join(INITIAL_ACTIVATIONS)}, "
                              f"got {initial_activation!r}")
     if switch_width is not None:
-        if isinstance(switch_width, bool) or not isinstance(switch_width, (int, float)) or not (
-                math.isfinite(switch_width) and switch_width > 0):
-            raise ParameterError(f"'switch_width' must be a positive number (units of the activation states), "
-                                 f"got {switch_width!r}")
+        check_switch_width(switch_width)
         if options is not None:
             raise ParameterError("'switch_width' and 'options' both set the time-constant switch's width: give "
                                  "'options' with its switch_width, or 'switch_width' alone")

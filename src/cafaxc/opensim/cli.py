@@ -153,6 +153,9 @@ def add_parser(sub, parser_class):
     sv.add_argument("--lead-in", type=float, default=None, metavar="S", help="seconds solved before --t0 and "
                     "discarded, the first node at rest: the muscles enter the window in the states the motion before "
                     "it leaves them (the inputs must reach back that far; default none)")
+    sv.add_argument("--switch-width", type=float, default=None, metavar="W", help="width (activation units) over "
+                    "which the activation chain's time-constant switch is blended in the collocation (default 0.01); "
+                    "narrower is closer to the exact model run forward, and harder for IPOPT")
     sv.add_argument("--formulation", choices=("implicit", "explicit"), default=None, help="contraction collocated "
                     "with the fibre velocity a variable (implicit, the default for cafaxc, dm, hill and OpenSim's "
                     "compliant classes) or given by the right-hand side (explicit; OpenSim's classes with a rigid "
@@ -194,7 +197,7 @@ def _solve(args):
         base=args.base, tendons=args.tendons, max_iterations=args.max_iterations, state_floors=args.state_floors,
         initial_activation=args.initial_activation, formulation=args.formulation, id_lowpass=lowpass,
         allow_unphysical=args.allow_unphysical, closure=args.closure, slack_rounding=args.slack_rounding,
-        lead_in=args.lead_in, moment_ratios=args.moment_ratios)
+        lead_in=args.lead_in, moment_ratios=args.moment_ratios, switch_width=args.switch_width)
     result.write(args.out, overwrite=args.force)
     s = result.solution
     if result.unspanned:

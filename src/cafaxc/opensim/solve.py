@@ -65,7 +65,7 @@ TOLERANCE = 1e-6  # IPOPT's convergence tolerance of a joint solve (`solve`'s de
 JOINT_SOLVE_FLAGS = {"cost": "--cost", "state_floors": "--state-floors", "formulation": "--formulation",
                      "initial_activation": "--initial-activation", "max_iterations": "--max-iterations",
                      "closure": "--closure", "slack_rounding": "--slack-rounding", "lead_in": "--lead-in",
-                     "moment_ratios": "--moment-ratios"}
+                     "moment_ratios": "--moment-ratios", "switch_width": "--switch-width"}
 RAW_EMG_MIN_RATE = 500.0  # Hz: raw surface EMG is recorded at 1-2 kHz; a slower file is most likely envelopes
 MODEL_LABELS = {"so": "static optimization", "cafaxc": "CaFaXC", "hill": "Hill", "dm": "DM", "cafac": "CaFaC",
                 "opensim": "OpenSim classes"}
@@ -93,8 +93,8 @@ class SolveResult:
         solved: `cafaxc.opensim.osim.ImportedModel.unsupported`).
     start : dict
         The joint solve's first node and form as solved, after the defaults (a lead-in starts every model at rest):
-        ``initial_activation`` ("steady" or "free"), ``state_floors`` and ``moment_ratios``; empty for static
-        optimization (null in ``summary.json``).
+        ``initial_activation`` ("steady" or "free"), ``state_floors``, ``moment_ratios`` and ``switch_width``
+        (the τ switch's blend); empty for static optimization (null in ``summary.json``).
     """
 
     solution: object
@@ -109,7 +109,7 @@ class SolveResult:
     external_loads_path: str = ""
     reserve_units: dict = field(default_factory=dict)  # coordinate -> "N·m", or "N" (its ID column is '<c>_force')
     unsupported: dict = field(default_factory=dict)
-    start: dict = field(default_factory=dict)  # how a joint solve started: initial_activation, state_floors, moment_ratios
+    start: dict = field(default_factory=dict)  # how a joint solve started: initial_activation, state_floors, ...
 
     @property
     def converged(self):
@@ -171,7 +171,8 @@ class SolveResult:
             "t0": reported_time(s.t[0]), "t1": reported_time(s.t[-1]), "nodes": int(s.t.size),
             "node_spacing_s": reported_time((s.t[-1] - s.t[0]) / (s.t.size - 1)),  # dt made to divide the window
             "lead_in_s": reported_time(s.lead_in),
-            **{key: self.start.get(key) for key in ("initial_activation", "state_floors", "moment_ratios")},
+            **{key: self.start.get(key) for key in ("initial_activation", "state_floors", "moment_ratios",
+                                                    "switch_width")},
             "reserve_rms": s.reserve_rms(), "reserve_fraction_of_moment_rms": s.reserve_fraction(),
             # the solved excitations run forward through the exact model: what the muscles then miss of each moment,
             # and how far each tendon force is from the collocated one (empty for static optimization)
@@ -528,7 +529,7 @@ def _flush_c_stdout():
 
 def _check_model_options(model, cost, state_floors, formulation, initial_activation, max_iterations=None,
                          tolerance=None, ipopt_options=None, native=None, verbose=False, closure=None,
-                         slack_rounding=False, tendons="file", lead_in=None, moment_ratios=False):
+                         slack_rounding=False, tendons="file", lead_in=None, moment_ratios=False, switch_width=None):
     """One sentence for an option the chosen model would ignore: the joint solve's options with static optimization
     (no dynamics, no IPOPT: Σ a² per node), the floors on the cross-bridge moments with a model that has none, the
     OpenSim classes' parameter sets (``native``) with a model other than ``"opensim"``, the slack rounding without
@@ -540,7 +541,8 @@ def _check_model_options(model, cost, state_floors, formulation, initial_activat
                                           ("max_iterations", max_iterations), ("tolerance", tolerance),
                                           ("ipopt_options", ipopt_options), ("verbose", verbose or None),
                                           ("closure", closure), ("slack_rounding", slack_rounding or None),
-                                          ("lead_in", lead_in), ("moment_ratios", moment_ratios or None))
+                                          ("lead_in", lead_in), ("moment_ratios", moment_ratios or None),
+                                          ("switch_width", switch_width))
                  if value is not None]
         if given:
             flag = f" ({JOINT_SOLVE_FLAGS[given[0]]})" if given[0] in JOINT_SOLVE_FLAGS else ""
@@ -556,6 +558,10 @@ def _check_model_options(model, cost, state_floors, formulation, initial_activat
     if model in ("hill", "cafac", "opensim") and closure:
         raise ParameterError(f"'closure' (--closure) bounds the cross-bridge moments Q0, Q1, Q2 of CaFaXC and DM; "
                              f"model '{model}' has none: leave it out")
+    if switch_width is not None:
+        from ..control.redundancy import check_switch_width
+
+        check_switch_width(switch_width)
     if model in ("hill", "cafac", "opensim") and moment_ratios:
         raise ParameterError(f"'moment_ratios' (--moment-ratios) changes the variables of the cross-bridge moments "
                              f"Q1, Q2 of CaFaXC and DM; model '{model}' has none: leave it out")
@@ -662,7 +668,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
           verbose=False,
           native=None, ipopt_options=None, state_floors=None, formulation=None,
           initial_activation=None, id_lowpass=DEFAULT_LOWPASS_HZ, allow_unphysical=False, closure=None,
-          slack_rounding=False, lead_in=None, moment_ratios=False) -> SolveResult:
+          slack_rounding=False, lead_in=None, moment_ratios=False, switch_width=None) -> SolveResult:
     """The excitations of an OpenSim model's muscles for a motion, solved jointly at the joints.
 
     Parameters
@@ -740,6 +746,10 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     moment_ratios : bool
         As in `cafaxc.control.redundancy.solve_joints`: the lifted form of the DM closure, Q1/Q0 and Q2/Q0 the
         variables instead of Q1 and Q2 (CaFaXC and DM only; default off).
+    switch_width : float, optional
+        As in `cafaxc.control.redundancy.solve_joints`: the width over which the activation chain's time-constant
+        switch is blended (`redundancy.SWITCH_WIDTH` when None); ``summary.json`` records it. Narrower is closer to
+        the exact model run forward (``forward_miss_fraction_of_moment_rms``) and harder for IPOPT.
     id_lowpass : float or None
         Low-pass cut-off (Hz) of the coordinates in OpenSim's inverse dynamics (with ``external_loads`` only); the
         default 6 Hz is that of the example's ``walk_Setup_ID.xml``.
@@ -774,7 +784,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     t0, t1, dt = (None if v is None else to_float(v) for v in (t0, t1, dt))  # np.float32(0.8) is 0.8
     _check_model_options(model, cost, state_floors, formulation, initial_activation, max_iterations, tolerance,
                          ipopt_options, native, verbose, closure, slack_rounding=slack_rounding, tendons=tendons,
-                         lead_in=lead_in, moment_ratios=moment_ratios)
+                         lead_in=lead_in, moment_ratios=moment_ratios, switch_width=switch_width)
     lead_in = 0.0 if lead_in is None else to_float(lead_in)
     max_iterations = MAX_ITERATIONS if max_iterations is None else max_iterations
     tolerance = TOLERANCE if tolerance is None else tolerance
@@ -895,7 +905,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                                            state_floors=state_floors, formulation=formulation,
                                            initial_activation=initial_activation, closure=closure,
                                            slack_rounding=slack_rounding, lead_in=lead_in,
-                                           moment_ratios=moment_ratios)
+                                           moment_ratios=moment_ratios, switch_width=switch_width)
     solution.seconds = time.perf_counter() - clock  # the whole call, for every model (summary.json's "seconds")
     report = {}
     for m, (et, ev) in envelopes.items():
@@ -914,4 +924,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                        {c: "N" if moment_column(moments, c).endswith("_force") else "N·m" for c in balanced},
                        dict(unsupported), {} if model == "so" else {"initial_activation": initial_activation,
                                                                    "state_floors": bool(state_floors),
-                                                                   "moment_ratios": bool(moment_ratios)})
+                                                                   "moment_ratios": bool(moment_ratios),
+                                                                   "switch_width": float(
+                                                                       redundancy.SWITCH_WIDTH if switch_width is None
+                                                                       else switch_width)})
