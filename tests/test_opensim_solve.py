@@ -486,6 +486,7 @@ def test_a_path_warning_is_one_line_and_the_flag_it_names_exists(tmp_path, capsy
     ({"model": "cafaxc", "lead_in": -0.1}, "'lead_in' (--lead-in) must be a non-negative time in s solved before the "
                                            "window, got -0.1"),
     ({"model": "cafaxc", "lead_in": "0.2"}, "'lead_in' (--lead-in) must be a non-negative time in s"),
+    ({"model": "cafaxc", "lead_in": 1e-9}, "'lead_in' (--lead-in) = 1e-09 s is shorter than half the node spacing"),
     ({"switch_width": 0.001}, "'switch_width' (--switch-width) is an option of the joint solve"),
     ({"model": "cafaxc", "switch_width": 0.0}, "'switch_width' must be a positive number"),
     ({"model": "cafaxc", "switch_width": True}, "'switch_width' must be a positive number"),
@@ -493,7 +494,7 @@ def test_a_path_warning_is_one_line_and_the_flag_it_names_exists(tmp_path, capsy
         "negative-tolerance", "bool-time", "misspelt-ipopt-option", "ipopt-value", "ipopt-solver", "ipopt-list",
         "so-cost", "so-floors", "so-start", "so-formulation", "hill-floors", "so-iterations", "so-tolerance",
         "so-ipopt", "so-verbose", "lowpass-with-moments", "unfiltered-with-moments", "cafaxc-native", "so-closure", "opensim-closure", "so-lead-in", "negative-lead-in",
-        "string-lead-in", "so-switch-width", "zero-switch-width", "bool-switch-width"])
+        "string-lead-in", "tiny-lead-in", "so-switch-width", "zero-switch-width", "bool-switch-width"])
 def test_bad_python_arguments_are_one_sentence(change, message, monkeypatch):
     import sys
 

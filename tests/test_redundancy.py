@@ -115,6 +115,7 @@ def test_a_lead_in_from_rest_solves_back_a_window_the_muscles_enter_active():
     (float("nan"), "'lead_in' must be a non-negative number of seconds, got nan"),
     (0.5, "'lead_in' (0.5 s) starts the solve at -0.2 s, before the problem's first sample (0 s): shorten it or "
           "start the window later"),
+    (1e-9, "'lead_in' (1e-09 s) is shorter than half the node spacing"),
 ])
 def test_a_bad_lead_in_is_one_sentence(lead_in, message):
     problem, _ = _two_joint_problem("cafaxc")

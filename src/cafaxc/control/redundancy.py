@@ -1312,6 +1312,9 @@ def _nodes_with_lead_in(problem, lo, hi, dt, lead_in):
     window = node_times(lo, hi, dt)
     if lead_in == 0:
         return window, 0
+    if lead_in < 0.5 * dt:
+        raise ParameterError(f"'lead_in' ({float(lead_in):.6g} s) is shorter than half the node spacing "
+                             f"({0.5 * dt:.6g} s): give at least that, or 0 for none")
     start = lo - float(lead_in)
     if start < problem.t[0] - 1e-9:
         raise ParameterError(f"'lead_in' ({float(lead_in):.6g} s) starts the solve at {start:.6g} s, before the "

@@ -435,6 +435,9 @@ def _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations, reserve_w
     if lead_in is not None and not (_real(lead_in) and lead_in >= 0):
         raise ParameterError(f"'lead_in' (--lead-in) must be a non-negative time in s solved before the window, "
                              f"got {lead_in!r}")
+    if lead_in is not None and 0 < lead_in < 0.5 * dt:  # one node interval of that length: no lead-in but a stiff step
+        raise ParameterError(f"'lead_in' (--lead-in) = {lead_in:g} s is shorter than half the node spacing "
+                             f"({0.5 * dt:g} s): give at least that, or 0 for none")
     if isinstance(max_iterations, bool) or not isinstance(max_iterations, numbers.Integral) or max_iterations < 1:
         raise ParameterError(f"'max_iterations' must be a positive whole number of IPOPT iterations, got "
                              f"{max_iterations!r}")
