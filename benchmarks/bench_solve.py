@@ -45,7 +45,8 @@ on the same 18 muscles and the ID moments:
 The table: per row the wall time (set-up, warm start and IPOPT) and, in brackets, the CPU time of every thread of
 the process (MocoInverse's: of its ``solve``), which a busy machine inflates far less than the wall time;
 convergence, IPOPT iterations, the largest reserve as a fraction of its coordinate's ID RMS (muscle-spanned
-coordinates); for each MocoInverse run its seconds, iterations and the ratio (MocoInverse seconds / ours); and the
+coordinates), the largest forward miss (the solved excitations run forward through the exact model: what the
+muscles then miss of a moment, `JointSolution.forward_reserve_fraction`; its run is inside our seconds); for each MocoInverse run its seconds, iterations and the ratio (MocoInverse seconds / ours); and the
 per-muscle correlation of our excitations with those of the MocoInverse run of the same tendon (rigid rows and
 static optimization: rigid; the others: compliant) on our nodes (median, range, the lowest muscle). Goals, as the
 issue set them against MocoInverse with rigid tendons: CaFaXC ≥ 4× faster, Hill ≥ 10×, static optimization ≤ 1 s,
@@ -263,13 +264,16 @@ def main():
           f"each IPOPT call capped at {args.max_seconds:g} s CPU (the barrier fallback may make two a row)"
           + (f"; {anchors} (before and after our rows, their mean in the table)" if moco else "") + "\n")
     columns = "".join(f" MocoInverse {t}: s (CPU s) | its | × faster (in CPU) |" for t in MOCO_TENDONS)
-    print(f"| workload | tendon | ours: s (CPU s) | iterations | converged | max reserve / ID RMS |{columns} "
+    print(f"| workload | tendon | ours: s (CPU s) | iterations | converged | max reserve / ID RMS | max forward miss "
+          f"/ ID RMS |{columns} "
           "excitation r vs MocoInverse of the same tendon: median [min–max] (lowest) |")
-    print("|---|---|---|---|---|---|" + "---|---|---|" * len(MOCO_TENDONS) + "---|")
+    print("|---|---|---|---|---|---|---|" + "---|---|---|" * len(MOCO_TENDONS) + "---|")
     for row, (seconds, s, corr, cpu) in results.items():
         label, _, tendon = ROWS[row]
         label += f" ({args.lead_in:g} s)" if row == "cafaxc_lead_in" else ""
         worst = 100 * max(s.reserve_fraction().values())
+        missed = s.forward_reserve_fraction()  # the solved excitations run forward through the exact model
+        miss = f"{100 * max(missed.values()):.2f} %" if missed else "–"
         m_cols = ""
         for t in MOCO_TENDONS:
             m = moco.get(t)
@@ -283,7 +287,7 @@ def main():
                                          + ("" if s.converged else ", IPOPT's last iterate"))
         its = f"{s.iterations} bounded least squares" if s.model == "so" else str(s.iterations)
         print(f"| {label} | {tendon} | {seconds:.2f} ({cpu:.2f}) | {its} | {'yes' if s.converged else 'no: ' + s.status}"
-              f" | {worst:.2f} % |{m_cols} {c_col} |")
+              f" | {worst:.2f} % | {miss} |{m_cols} {c_col} |")
     goals = {"cafaxc": ("≥ 4× faster than MocoInverse", 4.0), "cafaxc_lead_in": ("≥ 4× faster than MocoInverse", 4.0),
              "hill": ("≥ 10× faster than MocoInverse", 10.0)}
     for row, (goal, factor) in goals.items():  # the issue's anchor: MocoInverse with rigid tendons
