@@ -911,11 +911,12 @@ def moment_ratios_of(states, state_names, muscles):
     return out
 
 
-def check_switch_width(value):
-    """Refuse, in one sentence, a ``switch_width`` that is not a positive finite number (a bool included)."""
+def check_switch_width(value, flag=""):
+    """Refuse, in one sentence, a ``switch_width`` that is not a positive finite number (a bool included);
+    ``flag``: the command's flag, named after the parameter (e.g. " (--switch-width)")."""
     if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)) or not (
             math.isfinite(value) and value > 0):
-        raise ParameterError(f"'switch_width' must be a positive number (units of the activation states), "
+        raise ParameterError(f"'switch_width'{flag} must be a positive number (units of the activation states), "
                              f"got {value!r}")
 
 

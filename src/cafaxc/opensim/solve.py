@@ -564,7 +564,7 @@ def _check_model_options(model, cost, state_floors, formulation, initial_activat
     if switch_width is not None:
         from ..control.redundancy import check_switch_width
 
-        check_switch_width(switch_width)
+        check_switch_width(switch_width, " (--switch-width)")
     if model in ("hill", "cafac", "opensim") and moment_ratios:
         raise ParameterError(f"'moment_ratios' (--moment-ratios) changes the variables of the cross-bridge moments "
                              f"Q1, Q2 of CaFaXC and DM; model '{model}' has none: leave it out")
