@@ -68,6 +68,8 @@ LIFTED = "bench_moment_ratios.py"
     (RAJAGOPAL, ["--ipopt", "foo=1"], "IPOPT refuses option 'foo' = 1 (no such option)"),
     (RAJAGOPAL, ["--ipopt", "nonsense"], "--ipopt must be KEY=VALUE (an IPOPT option), got 'nonsense'"),
     (RAJAGOPAL, ["--work", "a_file"], "--work 'a_file' is a file; name a folder"),
+    (RAJAGOPAL, ["--work", "a_file/sub"], "--work 'a_file/sub' cannot be made or written: Not a directory; name a "
+                                          "folder you can write"),  # was a traceback
     (RAJAGOPAL, ["--max-iterations", "0"], "--max-iterations must be a positive integer, got '0'"),
     (RAJAGOPAL, ["--max-cpu", "-1"], "--max-cpu must be a positive finite number, got '-1'"),
     (RAJAGOPAL, ["--diagnose", "-1"], "--diagnose must be an integer >= 0, got '-1'"),
@@ -98,6 +100,17 @@ LIFTED = "bench_moment_ratios.py"
     (LIFTED, ["--dt", "0.5"], "--dt 0.5 s is longer than the window 0.62–1 s"),
     (LIFTED, ["--lead-in", "-1"], "--lead-in must be a finite number >= 0, got '-1'"),
     (LIFTED, ["--t1", "5"], "the window 0.62–5 s is not inside the common time range"),
+    # a lead-in before the data was refused only when its row came: after MocoInverse's runs and the other rows
+    (SOLVE, ["--rows", "so,cafaxc_lead_in", "--skip-moco", "--lead-in", "0.7"],
+     "--lead-in 0.7 s starts the solve at -0.08 s, before the data (subject01_walk_IK.mot starts at 0 s, "
+     "subject01_walk_ID.sto starts at -5e-07 s); at most 0.62 s before the window's start 0.62 s"),
+    (LIFTED, ["--lead-in", "0.7"], "--lead-in 0.7 s starts the solve at -0.08 s, before the data"),
+    (LIFTED, ["--t0", "0.3", "--lead-in", "0.31"], "--lead-in 0.31 s starts the solve at -0.01 s, before the data"),
+    (RAJAGOPAL, ["--lead-in", "0.7", "--models", "cafaxc"], "--lead-in 0.7 s starts the solve at -0.08 s, before the "
+                                                            "data (subject01_walk_IK.mot starts at 0 s)"),
+    # the row named for its lead-in solved the cafaxc row under that name (no lead-in, the first node free)
+    (SOLVE, ["--rows", "cafaxc_lead_in", "--skip-moco", "--lead-in", "0"],
+     "--lead-in 0 would make the row cafaxc_lead_in the row cafaxc (no lead-in, its first node free, not at rest)"),
 ], ids=lambda v: v if isinstance(v, str) and v.endswith(".py") else None)
 def test_a_bad_flag_is_one_line_before_any_work(script, args, message, tmp_path):
     (tmp_path / "bad.json").write_text("not json")
@@ -166,3 +179,47 @@ def test_each_row_of_the_rajagopal_benchmark_gets_the_options_its_solve_has(tmp_
             joint = pytest.raises(ParameterError, match="^checked$") if model != "so" else contextlib.nullcontext()
             with joint:
                 solve(*files, coordinates=["ankle_angle_r"], t0=0.8, t1=1.0, **options)
+
+
+def _rajagopal_bench():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    try:
+        import bench_solve_rajagopal
+    finally:
+        sys.path.remove(str(ROOT / "benchmarks"))
+    return bench_solve_rajagopal
+
+
+def test_a_users_motion_in_the_rajagopal_work_folder_is_never_overwritten_without_force(tmp_path):
+    """``bench_solve_rajagopal.py --work DIR`` rewrote ``DIR/rajagopal_walk.mot`` on every run, whatever was there.
+    A file that is not the script's motion is now refused in one line before any OpenSim work, left as it was."""
+    work = tmp_path / "work"
+    work.mkdir()
+    mine = work / "rajagopal_walk.mot"
+    mine.write_text("my own motion\n")
+    proc, cache = _run(RAJAGOPAL, ["--work", str(work), "--models", "so"], tmp_path)
+    assert proc.returncode == 2 and proc.stderr.count("\n") == 1, proc.stderr
+    assert proc.stderr == (f"{RAJAGOPAL}: error: --work: '{mine}' exists and is not the motion this script writes "
+                           "(a file of yours, or one of another version of the script); choose another --work folder "
+                           "(pass --force to overwrite)\n")
+    assert cache == [] and proc.stdout == "" and mine.read_text() == "my own motion\n"
+
+
+def test_the_rajagopal_work_folders_motion_is_written_reused_or_replaced_with_force(tmp_path):
+    """`walk_in`: a missing folder is made and the motion written; the script's own motion there is reused as it is
+    (not rewritten: the same inode and time); another file is replaced only with ``force``; nothing else is left."""
+    bench = _rajagopal_bench()
+    work = tmp_path / "new" / "work"
+    path = bench.walk_in(work, DATA)
+    expected = bench.write_walk(tmp_path / "reference.mot", DATA).read_bytes()
+    assert path == work / bench.MOTION and path.read_bytes() == expected
+    before = path.stat()
+    assert bench.walk_in(work, DATA) == path
+    after = path.stat()
+    assert (after.st_ino, after.st_mtime_ns) == (before.st_ino, before.st_mtime_ns)
+    path.write_bytes(expected[:-10])  # as another version of the script (or a copy cut short) left it
+    with pytest.raises(FileExistsError, match="is not the motion this script writes"):
+        bench.walk_in(work, DATA)
+    assert path.read_bytes() == expected[:-10]
+    assert bench.walk_in(work, DATA, force=True).read_bytes() == expected
+    assert sorted(p.name for p in work.iterdir()) == [bench.MOTION]

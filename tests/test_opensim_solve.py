@@ -486,11 +486,15 @@ def test_a_path_warning_is_one_line_and_the_flag_it_names_exists(tmp_path, capsy
     ({"model": "cafaxc", "lead_in": -0.1}, "'lead_in' (--lead-in) must be a non-negative time in s solved before the "
                                            "window, got -0.1"),
     ({"model": "cafaxc", "lead_in": "0.2"}, "'lead_in' (--lead-in) must be a non-negative time in s"),
+    ({"model": "cafaxc", "lead_in": 1e-9}, "'lead_in' (--lead-in) = 1e-09 s is shorter than half the node spacing"),
+    ({"switch_width": 0.001}, "'switch_width' (--switch-width) is an option of the joint solve"),
+    ({"model": "cafaxc", "switch_width": 0.0}, "'switch_width' (--switch-width) must be a positive number"),
+    ({"model": "cafaxc", "switch_width": True}, "'switch_width' (--switch-width) must be a positive number"),
 ], ids=["no-muscle", "empty-name", "no-coordinate", "negative-weight", "nan-weight", "unknown-cost",
         "negative-tolerance", "bool-time", "misspelt-ipopt-option", "ipopt-value", "ipopt-solver", "ipopt-list",
         "so-cost", "so-floors", "so-start", "so-formulation", "hill-floors", "so-iterations", "so-tolerance",
         "so-ipopt", "so-verbose", "lowpass-with-moments", "unfiltered-with-moments", "cafaxc-native", "so-closure", "opensim-closure", "so-lead-in", "negative-lead-in",
-        "string-lead-in"])
+        "string-lead-in", "tiny-lead-in", "so-switch-width", "zero-switch-width", "bool-switch-width"])
 def test_bad_python_arguments_are_one_sentence(change, message, monkeypatch):
     import sys
 
@@ -593,6 +597,30 @@ def test_a_lead_in_before_the_inputs_is_refused_before_opensim_computes_the_geom
     assert "'lead_in' (--lead-in) = 0.5 s starts the solve at -0.2 s, before the inputs' common first time 0 s " \
            "(inverse-dynamics file" in err and "shorten it or start the window later (--t0)" in err, err
     assert err.count("\n") == 1 and not out.exists()
+
+
+def test_the_command_and_the_solution_say_the_window_was_solved_after_a_lead_in(tmp_path, capsys):
+    """With --lead-in the command's line, the solution's repr and the report's title said only "0.8-1 s", as for a
+    solve without one; they now add "after a 0.1 s lead-in"."""
+    out = tmp_path / "out"
+    assert main(_args(out, "--coordinates", "ankle_angle_r", "--t0", "0.8", "--t1", "1.0", "--dt", "0.02",
+                      "--lead-in", "0.1")) == 0
+    err = capsys.readouterr().err
+    assert "3 muscles, 1 coordinate, 0.8-1 s after a 0.1 s lead-in; largest reserve" in err, err
+    summary = json.loads((out / "summary.json").read_text())
+    # the lead-in starts CaFaXC at rest, where it otherwise starts free: summary.json did not say which start was
+    # solved (nor the closure's form), so two output folders could not be told apart
+    assert summary["lead_in_s"] == 0.1 and summary["initial_activation"] == "steady"
+    assert summary["state_floors"] is True and summary["moment_ratios"] is False
+    plain = tmp_path / "plain"
+    assert main(_args(plain, "--coordinates", "ankle_angle_r", "--t0", "0.8", "--t1", "1.0", "--dt", "0.02",
+                      "--moment-ratios")) == 0
+    summary = json.loads((plain / "summary.json").read_text())
+    assert summary["lead_in_s"] == 0.0 and summary["initial_activation"] == "free" and summary["moment_ratios"] is True
+    so = tmp_path / "so"
+    assert main(_args(so, "--coordinates", "ankle_angle_r", "--t0", "0.8", "--t1", "1.0", "--model", "so")) == 0
+    summary = json.loads((so / "summary.json").read_text())
+    assert (summary["initial_activation"], summary["state_floors"], summary["moment_ratios"]) == (None, None, None)
 
 
 def test_a_lead_in_from_rest_reaches_the_right_leg_in_stance():
@@ -1105,3 +1133,21 @@ def test_the_summary_says_the_node_spacing_used_when_dt_does_not_divide_the_wind
     summary = r.summary()
     assert summary["nodes"] == 8 and summary["node_spacing_s"] == pytest.approx(0.2 / 7, rel=1e-12)
     np.testing.assert_allclose(np.diff(r.solution.t), 0.2 / 7, rtol=1e-9)
+
+
+def test_a_narrower_switch_brings_the_solved_ankle_closer_to_its_model_run_forward(tmp_path):
+    # the right ankle's three muscles in early stance, 0.62-0.8 s (dt 0.02 s): with the default blend of the τ switch
+    # (0.01) the reserve is 0.18 % of the ID RMS but the muscles run forward through the exact model miss 12.3 %
+    # (the small excitations of tib_ant_r, 0.01-0.25, sit inside the blend); with 0.001, 3.7 % (and 0.4 % at dt
+    # 0.005 s, where the default still misses 6.8 %); measured, 38 and 118 iterations
+    out = tmp_path / "narrow"
+    assert main(_args(out, "--model", "cafaxc", "--muscles", "soleus_r,gastroc_r,tib_ant_r", "--coordinates",
+                      "ankle_angle_r", "--t0", "0.62", "--t1", "0.8", "--dt", "0.02", "--switch-width", "0.001")) == 0
+    narrow = json.loads((out / "summary.json").read_text())
+    wide = solve(GAIT / "subject01.osim", GAIT / "subject01_walk_IK.mot", GAIT / "subject01_walk_ID.sto",
+                 model="cafaxc", muscles=["soleus_r", "gastroc_r", "tib_ant_r"], coordinates=["ankle_angle_r"],
+                 t0=0.62, t1=0.8, dt=0.02).summary()
+    assert narrow["switch_width"] == 0.001 and wide["switch_width"] == 0.01
+    assert narrow["converged"] and wide["converged"]
+    miss, default_miss = (d["forward_miss_fraction_of_moment_rms"]["ankle_angle_r"] for d in (narrow, wide))
+    assert miss < 0.5 * default_miss and default_miss > 10 * wide["reserve_fraction_of_moment_rms"]["ankle_angle_r"]

@@ -91,6 +91,8 @@ def test_a_lead_in_from_rest_solves_back_a_window_the_muscles_enter_active():
     assert led.converged and steady.converged
     assert led.t[0] == pytest.approx(0.3) and led.t.size == steady.t.size == 71 and led.lead_in == pytest.approx(0.3)
     assert led.violations.t[0] == pytest.approx(0.0) and led.violations.t.size == 101  # every node solved
+    # printed with its lead-in (a solution's repr and the command's line said only "0.3-1 s")
+    assert "0.3-1 s after a 0.3 s lead-in, 71 nodes" in repr(led) and "lead-in" not in repr(steady)
     errors = {}
     for name, sol in (("lead-in", led), ("steady", steady)):
         truth = np.column_stack([np.interp(sol.t, T, u_true[:, k]) for k in range(2)])
@@ -113,6 +115,7 @@ def test_a_lead_in_from_rest_solves_back_a_window_the_muscles_enter_active():
     (float("nan"), "'lead_in' must be a non-negative number of seconds, got nan"),
     (0.5, "'lead_in' (0.5 s) starts the solve at -0.2 s, before the problem's first sample (0 s): shorten it or "
           "start the window later"),
+    (1e-9, "'lead_in' (1e-09 s) is shorter than half the node spacing"),
 ])
 def test_a_bad_lead_in_is_one_sentence(lead_in, message):
     problem, _ = _two_joint_problem("cafaxc")
@@ -487,6 +490,87 @@ def test_hill_excitations_resimulated_forward_reproduce_the_tendon_forces():
         force = _resimulated_tendon_force("hill", p, sol, k, problem)
         miss = (force - sol.tendon_force[:, k]) / sol.tendon_force[:, k].max()
         assert np.abs(miss).max() < worst and np.sqrt(np.mean(miss ** 2)) < typical, (k, np.abs(miss).max())
+
+
+@pytest.mark.parametrize("model, worst_miss, worst_error", [("cafaxc", 0.02, 1.5e-3), ("hill", 0.02, 1.5e-3)])
+def test_the_forward_run_of_a_solve_is_the_numba_engines_and_reproduces_the_round_trip(model, worst_miss,
+                                                                                        worst_error):
+    # the solve runs its excitations forward through the exact model (numba engine, linear u between nodes, from the
+    # solution's first-node states): the same run made here directly, to 1e-9 of F_max; on the round trip (dt 0.02 s)
+    # the forward forces are the collocated ones to 0.055 % and 0.032 % of F_max RMS and the muscles then miss 0.89 %
+    # and 0.25 % of the moments' RMS, against reserves of 0.014 % (measured, CaFaXC: the blended τ switch, not the
+    # mesh: 0.045 % at dt 0.005 s; Hill: 0.061 % and 0.024 %, missing 0.91 % and 0.18 %)
+    problem, _ = _two_joint_problem(model)
+    sol = solve_joints(problem, model, dt=0.02, reserve_weight=1e4)
+    assert sol.converged, sol.status
+    for k, p in enumerate(problem.params):
+        start = {n: float(sol.states[0, k, j]) for j, n in enumerate(sol.state_names)}
+        run = simulate(model, p, Sampled(tuple(sol.t - sol.t[0]), tuple(sol.excitation[:, k]), kind="linear"),
+                       LengthTrajectory(tuple(problem.t - problem.t[0]), tuple(problem.lengths[:, k])),
+                       t_out=sol.t - sol.t[0], initial=start)
+        np.testing.assert_allclose(sol.forward_tendon_force[:, k], run.F_se, rtol=0, atol=1e-9 * p.f_max)
+    error = sol.forward_force_error()
+    assert all(error[m] < worst_error * p.f_max for m, p in zip(problem.muscles, problem.params)), error
+    missed = sol.forward_reserve_fraction()
+    assert set(missed) == set(problem.coordinates) and max(missed.values()) < worst_miss, missed
+    # the miss is the reserve plus what the forward forces lose: never below the collocated reserve by more than
+    # the force error's share
+    moments = np.einsum("nmc,nm->nc", sol.moment_arms, sol.forward_tendon_force)
+    assert missed == pytest.approx({c: float(np.sqrt(np.mean((sol.moments[:, j] - moments[:, j]) ** 2))
+                                             / np.sqrt(np.mean(sol.moments[:, j] ** 2)))
+                                    for j, c in enumerate(problem.coordinates)}, rel=1e-12)
+
+
+def test_static_optimization_has_no_forward_run_and_a_failed_run_leaves_the_solution_without_one(monkeypatch):
+    import cafaxc.control.redundancy as redundancy
+
+    problem, _ = _two_joint_problem("cafaxc")
+    so = static_optimization(problem)
+    assert so.forward_tendon_force is None and so.forward_reserve_fraction() == {} and so.forward_force_error() == {}
+
+    def failing(*args, start=None, **kwargs):
+        if start is not None:  # the forward check, not the warm start
+            raise FloatingPointError("overflow in the integrator")
+        return original(*args, **kwargs)
+
+    original = redundancy._forward_guess
+    monkeypatch.setattr(redundancy, "_forward_guess", failing)
+    with pytest.warns(UserWarning, match="forward run of the solved excitations failed"):
+        sol = solve_joints(problem, "cafaxc", dt=0.02, reserve_weight=1e4)
+    assert sol.converged and sol.forward_tendon_force is None and sol.forward_reserve_fraction() == {}
+
+
+def test_a_narrower_switch_brings_the_collocated_muscles_closer_to_the_exact_model():
+    # the forward run uses the exact τ switch; the collocation blends it over switch_width: on the round trip
+    # (dt 0.02 s) the muscles run forward miss 0.89 % and 0.25 % of the moments' RMS with the default 0.01 and
+    # 0.09 % and 0.034 % with 0.001 (measured; 121 and 134 iterations); SWITCH_WIDTH given is the default bit for bit
+    from cafaxc.control.redundancy import SWITCH_WIDTH
+
+    problem, _ = _two_joint_problem("cafaxc")
+    default = solve_joints(problem, "cafaxc", dt=0.02, reserve_weight=1e4)
+    same = solve_joints(problem, "cafaxc", dt=0.02, reserve_weight=1e4, switch_width=SWITCH_WIDTH)
+    assert np.array_equal(default.excitation, same.excitation) and default.iterations == same.iterations
+    narrow = solve_joints(problem, "cafaxc", dt=0.02, reserve_weight=1e4, switch_width=0.001)
+    assert narrow.converged, narrow.status
+    wide, close = default.forward_reserve_fraction(), narrow.forward_reserve_fraction()
+    assert all(close[c] < 0.25 * wide[c] for c in problem.coordinates), (wide, close)
+
+
+@pytest.mark.parametrize("width, message", [(0.0, "positive number"), (-0.01, "positive number"),
+                                            (True, "positive number"), ("0.01", "positive number"),
+                                            (float("nan"), "positive number")])
+def test_a_bad_switch_width_is_one_sentence(width, message):
+    problem, _ = _two_joint_problem("cafaxc")
+    with pytest.raises(ParameterError, match=message):
+        solve_joints(problem, "cafaxc", dt=0.02, switch_width=width)
+
+
+def test_a_switch_width_beside_options_is_refused():
+    from cafaxc.models.options import ModelOptions
+
+    problem, _ = _two_joint_problem("cafaxc")
+    with pytest.raises(ParameterError, match="both set the time-constant switch"):
+        solve_joints(problem, "cafaxc", dt=0.02, switch_width=0.001, options=ModelOptions(switch_width=0.01))
 
 
 def test_cafaxc_needs_earlier_excitation_than_the_hill_model_for_the_same_force():

@@ -153,6 +153,9 @@ def add_parser(sub, parser_class):
     sv.add_argument("--lead-in", type=float, default=None, metavar="S", help="seconds solved before --t0 and "
                     "discarded, the first node at rest: the muscles enter the window in the states the motion before "
                     "it leaves them (the inputs must reach back that far; default none)")
+    sv.add_argument("--switch-width", type=float, default=None, metavar="W", help="width (activation units) over "
+                    "which the activation chain's time-constant switch is blended in the collocation (default 0.01); "
+                    "narrower is closer to the exact model run forward, and harder for IPOPT")
     sv.add_argument("--formulation", choices=("implicit", "explicit"), default=None, help="contraction collocated "
                     "with the fibre velocity a variable (implicit, the default for cafaxc, dm, hill and OpenSim's "
                     "compliant classes) or given by the right-hand side (explicit; OpenSim's classes with a rigid "
@@ -196,7 +199,8 @@ def _solve(args):
         base=args.base, tendons=args.tendons, max_iterations=args.max_iterations, state_floors=args.state_floors,
         initial_activation=args.initial_activation, formulation=args.formulation, id_lowpass=lowpass,
         allow_unphysical=args.allow_unphysical, closure=args.closure, slack_rounding=args.slack_rounding,
-        lead_in=args.lead_in, moment_ratios=args.moment_ratios, curves=args.curves)
+        lead_in=args.lead_in, moment_ratios=args.moment_ratios, switch_width=args.switch_width,
+        curves=args.curves)
     result.write(args.out, overwrite=args.force)
     s = result.solution
     if result.unspanned:
@@ -209,8 +213,14 @@ def _solve(args):
     print(f"{'converged' if result.converged else 'NOT converged'} ({s.status}, {steps}, "
           f"{s.seconds:.1f} s): {args.model}, {_count(len(s.muscles), 'muscle')}, "
           f"{_count(len(s.coordinates), 'coordinate')}, "
-          f"{s.t[0]:.4g}-{s.t[-1]:.4g} s; largest reserve {100 * worst[1]:.2f} % of the moment RMS ({worst[0]}); "
+          f"{s.window_label()}; largest reserve {100 * worst[1]:.2f} % of the moment RMS ({worst[0]}); "
           f"wrote {args.out}", file=sys.stderr)
+    missed = s.forward_reserve_fraction()
+    if missed:
+        most = max(missed.items(), key=lambda kv: kv[1])
+        print(f"cafaxc: run forward through the exact model, the solved excitations miss up to {100 * most[1]:.2f} % "
+              f"of the moment RMS ({most[0]}): the collocation's discretisation error plus the reserve "
+              "(summary.json: forward_miss_fraction_of_moment_rms)", file=sys.stderr)
     if not result.converged:
         print(f"cafaxc: the {args.model} solve did not converge ({s.status}): the files in {args.out} hold IPOPT's "
               "last iterate, not a solution", file=sys.stderr)

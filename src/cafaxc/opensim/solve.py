@@ -16,6 +16,7 @@ import json
 import math
 import numbers
 import os
+import re
 import sys
 import tempfile
 import time
@@ -53,6 +54,9 @@ SOLVE_MODELS = ("cafaxc", "hill", "dm", "cafac", "opensim", "so")
 MOTION_DEFAULTS = {"cafaxc": ("free", True)}
 # With a lead-in (`solve`'s ``lead_in``) every model starts at rest ("steady") that long before the window
 PARTIAL_NAME = "cafaxc"  # `SolveResult.write` into an existing folder fills a hidden ``.cafaxc.<random>.partial`` first
+# what versions before the lock left in (or beside) an output folder when killed, and `check_outputs`' probe: removed
+# by the next write there once a day old (`cafaxc.files.LEGACY_AGE_S`; they have no lock to tell a live writer's)
+LEGACY_PARTIAL = re.compile(r"\.cafaxc-(partial|probe)-[a-z0-9_]{8}")
 OUTPUT_FILES = ("excitations.sto", "reserves.sto", "activations.sto", "tendon_forces.sto", "states.sto",
                 "summary.json", "report.png")
 MAX_ITERATIONS = 1000  # IPOPT iteration limit of each barrier strategy of a joint solve (`solve`'s default)
@@ -61,7 +65,7 @@ TOLERANCE = 1e-6  # IPOPT's convergence tolerance of a joint solve (`solve`'s de
 JOINT_SOLVE_FLAGS = {"cost": "--cost", "state_floors": "--state-floors", "formulation": "--formulation",
                      "initial_activation": "--initial-activation", "max_iterations": "--max-iterations",
                      "closure": "--closure", "slack_rounding": "--slack-rounding", "lead_in": "--lead-in",
-                     "moment_ratios": "--moment-ratios"}
+                     "moment_ratios": "--moment-ratios", "switch_width": "--switch-width"}
 RAW_EMG_MIN_RATE = 500.0  # Hz: raw surface EMG is recorded at 1-2 kHz; a slower file is most likely envelopes
 MODEL_LABELS = {"so": "static optimization", "cafaxc": "CaFaXC", "hill": "Hill", "dm": "DM", "cafac": "CaFaC",
                 "opensim": "OpenSim classes", "cafaxc_own": "CaFaXC on the muscles' own curves",
@@ -93,6 +97,10 @@ class SolveResult:
     unsupported : dict
         muscle -> OpenSim class, for the muscles of the model whose class cafaxc has no model of (none of them is
         solved: `cafaxc.opensim.osim.ImportedModel.unsupported`).
+    start : dict
+        The joint solve's first node and form as solved, after the defaults (a lead-in starts every model at rest):
+        ``initial_activation`` ("steady" or "free"), ``state_floors``, ``moment_ratios`` and ``switch_width``
+        (the τ switch's blend); empty for static optimization (null in ``summary.json``).
     """
 
     solution: object
@@ -107,6 +115,7 @@ class SolveResult:
     external_loads_path: str = ""
     reserve_units: dict = field(default_factory=dict)  # coordinate -> "N·m", or "N" (its ID column is '<c>_force')
     unsupported: dict = field(default_factory=dict)
+    start: dict = field(default_factory=dict)  # how a joint solve started: initial_activation, state_floors, ...
     curves: str = "cafaxc"  # the element curves (`solve`'s ``curves``)
 
     @property
@@ -158,7 +167,9 @@ class SolveResult:
     def summary(self) -> dict:
         """What ``summary.json`` holds: convergence, IPOPT status, seconds (wall time of the whole `solve` call:
         reading, geometry, warm start and solve, for every model), reserves per coordinate (RMS, N·m, and as a
-        fraction of the ID moment's RMS), delays per muscle, the coordinates not balanced."""
+        fraction of the ID moment's RMS), what the muscles miss of each moment when the solved excitations are run
+        forward through the exact model (`JointSolution.forward_reserve_fraction`) and each tendon force's error
+        then (N RMS), delays per muscle, the coordinates not balanced."""
         s = self.solution
         delays = s.delays()
         return {
@@ -167,7 +178,13 @@ class SolveResult:
             "t0": reported_time(s.t[0]), "t1": reported_time(s.t[-1]), "nodes": int(s.t.size),
             "node_spacing_s": reported_time((s.t[-1] - s.t[0]) / (s.t.size - 1)),  # dt made to divide the window
             "lead_in_s": reported_time(s.lead_in),
+            **{key: self.start.get(key) for key in ("initial_activation", "state_floors", "moment_ratios",
+                                                    "switch_width")},
             "reserve_rms": s.reserve_rms(), "reserve_fraction_of_moment_rms": s.reserve_fraction(),
+            # the solved excitations run forward through the exact model: what the muscles then miss of each moment,
+            # and how far each tendon force is from the collocated one (empty for static optimization)
+            "forward_miss_fraction_of_moment_rms": s.forward_reserve_fraction(),
+            "forward_tendon_force_error_rms": s.forward_force_error(),
             "moment_rms": {c: float(np.sqrt(np.mean(s.moments[:, j] ** 2))) for j, c in enumerate(s.coordinates)},
             "delays": {m: {"xcorr_lag_s": _finite(d.lag), "xcorr_correlation": _finite(d.correlation),
                            "onset_delay_s": _finite(d.onset), "xcorr_lag_reason": d.lag_reason or None,
@@ -194,7 +211,7 @@ class SolveResult:
                          {m: env * (s.emg_scale.get(m) or 1.0) for m, env in self.emg_envelopes.items()})
         label = MODEL_LABELS.get(s.model, s.model)
         return figure_solved_excitations({label: s}, reference, f"cafaxc opensim solve: {label}, {len(s.muscles)} "
-                                         f"muscles, {s.t[0]:.4g}–{s.t[-1]:.4g} s ("
+                                         f"muscles, {s.window_label()} ("
                                          + ("converged" if s.converged else f"NOT converged: {s.status}") + ")")
 
     def input_files(self) -> tuple:
@@ -206,7 +223,8 @@ class SolveResult:
         """Write `OUTPUT_FILES` into ``folder`` (``report.png``: `figure`); refused before anything is written if one
         exists and not ``overwrite``. Every file is first written into a hidden folder beside them
         (``.cafaxc.<random>.partial``, `cafaxc.files.partial_folder`: removed after, and that of a writer killed
-        with SIGKILL removed by the next write into the folder), so that a write stopped midway (Ctrl-C, a full
+        with SIGKILL removed by the next write into the folder; the unlocked ``.cafaxc-partial-*`` of earlier
+        versions once a day old, `LEGACY_PARTIAL`), so that a write stopped midway (Ctrl-C, a full
         disk) leaves a new folder absent and an existing one as it was. A new folder then appears whole (one
         rename); into an existing one, with ``overwrite``, the previous outputs are removed (the summary first) and the new ones moved in with
         ``summary.json`` last, so that no folder holds the summary of one solve beside the files of another. An input
@@ -219,12 +237,12 @@ class SolveResult:
         if not folder.is_dir():
             try:  # the whole folder at once, with the umask's mode (mkdtemp's is 0700)
                 folder.absolute().parent.mkdir(parents=True, exist_ok=True)
-                with atomic_folder(folder.absolute()) as work:
+                with atomic_folder(folder.absolute(), legacy=LEGACY_PARTIAL) as work:
                     self._write_files(Path(work), figure)
             except OSError as exc:
                 raise OutputError(f"output folder '{folder}' cannot be made: {exc.strerror or exc}") from None
             return folder
-        with partial_folder(folder, PARTIAL_NAME) as work:  # a killed writer's (SIGKILL) is cleared first
+        with partial_folder(folder, PARTIAL_NAME, legacy=LEGACY_PARTIAL) as work:  # a killed writer's: cleared first
             self._write_files(work, figure)
             for name in ("summary.json", *OUTPUT_FILES):  # the summary first: it says the folder is complete
                 (folder / name).unlink(missing_ok=True)
@@ -424,6 +442,9 @@ def _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations, reserve_w
     if lead_in is not None and not (_real(lead_in) and lead_in >= 0):
         raise ParameterError(f"'lead_in' (--lead-in) must be a non-negative time in s solved before the window, "
                              f"got {lead_in!r}")
+    if lead_in is not None and 0 < lead_in < 0.5 * dt:  # one node interval of that length: no lead-in but a stiff step
+        raise ParameterError(f"'lead_in' (--lead-in) = {lead_in:g} s is shorter than half the node spacing "
+                             f"({0.5 * dt:g} s): give at least that, or 0 for none")
     if isinstance(max_iterations, bool) or not isinstance(max_iterations, numbers.Integral) or max_iterations < 1:
         raise ParameterError(f"'max_iterations' must be a positive whole number of IPOPT iterations, got "
                              f"{max_iterations!r}")
@@ -434,14 +455,25 @@ def _check_arguments(muscles, coordinates, t0, t1, dt, max_iterations, reserve_w
     if cost not in COSTS:
         raise ParameterError(f"'cost' must be one of {', '.join(COSTS)}, got {cost!r}")
     if ipopt_options is not None:
-        _check_ipopt_options(ipopt_options)
+        check_ipopt_options(ipopt_options)
 
 
-def _check_ipopt_options(options):
-    """One sentence naming the first option IPOPT refuses (an unknown name, a value of the wrong type or out of its
-    range), found by IPOPT itself on a one-variable problem (milliseconds; its printed option help silenced); without
-    this a misspelt option stopped the solve after the warm start with CasADi's "you have not solved the Opti stack
-    yet"."""
+def check_ipopt_options(options):
+    """Check IPOPT options (`solve`'s ``ipopt_options``, ``--ipopt NAME=VALUE``) before any work: IPOPT itself judges
+    them on a one-variable problem (milliseconds; its printed option help silenced). Without this a misspelt option
+    stopped a solve after its warm start with CasADi's "you have not solved the Opti stack yet".
+
+    Parameters
+    ----------
+    options : dict
+        IPOPT option names to values.
+
+    Raises
+    ------
+    cafaxc.ParameterError
+        Not a dict of names, or one sentence naming the first option IPOPT refuses (an unknown name, a value of the
+        wrong type or outside its range, a linear solver not available).
+    """
     import casadi as ca
 
     if not isinstance(options, dict) or not all(isinstance(k, str) for k in options):
@@ -507,7 +539,7 @@ def _flush_c_stdout():
 
 def _check_model_options(model, cost, state_floors, formulation, initial_activation, max_iterations=None,
                          tolerance=None, ipopt_options=None, native=None, verbose=False, closure=None,
-                         slack_rounding=False, tendons="file", lead_in=None, moment_ratios=False):
+                         slack_rounding=False, tendons="file", lead_in=None, moment_ratios=False, switch_width=None):
     """One sentence for an option the chosen model would ignore: the joint solve's options with static optimization
     (no dynamics, no IPOPT: Σ a² per node), the floors on the cross-bridge moments with a model that has none, the
     OpenSim classes' parameter sets (``native``) with a model other than ``"opensim"``, the slack rounding without
@@ -519,7 +551,8 @@ def _check_model_options(model, cost, state_floors, formulation, initial_activat
                                           ("max_iterations", max_iterations), ("tolerance", tolerance),
                                           ("ipopt_options", ipopt_options), ("verbose", verbose or None),
                                           ("closure", closure), ("slack_rounding", slack_rounding or None),
-                                          ("lead_in", lead_in), ("moment_ratios", moment_ratios or None))
+                                          ("lead_in", lead_in), ("moment_ratios", moment_ratios or None),
+                                          ("switch_width", switch_width))
                  if value is not None]
         if given:
             flag = f" ({JOINT_SOLVE_FLAGS[given[0]]})" if given[0] in JOINT_SOLVE_FLAGS else ""
@@ -535,6 +568,10 @@ def _check_model_options(model, cost, state_floors, formulation, initial_activat
     if model in ("hill", "cafac", "opensim") and closure:
         raise ParameterError(f"'closure' (--closure) bounds the cross-bridge moments Q0, Q1, Q2 of CaFaXC and DM; "
                              f"model '{model}' has none: leave it out")
+    if switch_width is not None:
+        from ..control.redundancy import check_switch_width
+
+        check_switch_width(switch_width, " (--switch-width)")
     if model in ("hill", "cafac", "opensim") and moment_ratios:
         raise ParameterError(f"'moment_ratios' (--moment-ratios) changes the variables of the cross-bridge moments "
                              f"Q1, Q2 of CaFaXC and DM; model '{model}' has none: leave it out")
@@ -662,7 +699,8 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
           verbose=False,
           native=None, ipopt_options=None, state_floors=None, formulation=None,
           initial_activation=None, id_lowpass=DEFAULT_LOWPASS_HZ, allow_unphysical=False, closure=None,
-          slack_rounding=False, lead_in=None, moment_ratios=False, curves="cafaxc") -> SolveResult:
+          slack_rounding=False, lead_in=None, moment_ratios=False, switch_width=None,
+          curves="cafaxc") -> SolveResult:
     """The excitations of an OpenSim model's muscles for a motion, solved jointly at the joints.
 
     Parameters
@@ -740,6 +778,10 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     moment_ratios : bool
         As in `cafaxc.control.redundancy.solve_joints`: the lifted form of the DM closure, Q1/Q0 and Q2/Q0 the
         variables instead of Q1 and Q2 (CaFaXC and DM only; default off).
+    switch_width : float, optional
+        As in `cafaxc.control.redundancy.solve_joints`: the width over which the activation chain's time-constant
+        switch is blended (`redundancy.SWITCH_WIDTH` when None); ``summary.json`` records it. Narrower is closer to
+        the exact model run forward (``forward_miss_fraction_of_moment_rms``) and harder for IPOPT.
     id_lowpass : float or None
         Low-pass cut-off (Hz) of the coordinates in OpenSim's inverse dynamics (with ``external_loads`` only); the
         default 6 Hz is that of the example's ``walk_Setup_ID.xml``.
@@ -781,7 +823,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
     t0, t1, dt = (None if v is None else to_float(v) for v in (t0, t1, dt))  # np.float32(0.8) is 0.8
     _check_model_options(model, cost, state_floors, formulation, initial_activation, max_iterations, tolerance,
                          ipopt_options, native, verbose, closure, slack_rounding=slack_rounding, tendons=tendons,
-                         lead_in=lead_in, moment_ratios=moment_ratios)
+                         lead_in=lead_in, moment_ratios=moment_ratios, switch_width=switch_width)
     _check_curves(curves, model, slack_rounding, tendons)
     lead_in = 0.0 if lead_in is None else to_float(lead_in)
     max_iterations = MAX_ITERATIONS if max_iterations is None else max_iterations
@@ -911,7 +953,7 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                                            state_floors=state_floors, formulation=formulation,
                                            initial_activation=initial_activation, closure=closure,
                                            slack_rounding=slack_rounding, lead_in=lead_in,
-                                           moment_ratios=moment_ratios)
+                                           moment_ratios=moment_ratios, switch_width=switch_width)
     solution.seconds = time.perf_counter() - clock  # the whole call, for every model (summary.json's "seconds")
     report = {}
     for m, (et, ev) in envelopes.items():
@@ -928,4 +970,9 @@ def solve(osim, kinematics=None, moments=None, *, geometry=None, external_loads=
                        {m: np.interp(solution.t, *envelopes[m]) for m in envelopes},
                        "" if external_loads is None else _absolute(external_loads),
                        {c: "N" if moment_column(moments, c).endswith("_force") else "N·m" for c in balanced},
-                       dict(unsupported), curves)
+                       dict(unsupported), {} if model == "so" else {"initial_activation": initial_activation,
+                                                                   "state_floors": bool(state_floors),
+                                                                   "moment_ratios": bool(moment_ratios),
+                                                                   "switch_width": float(
+                                                                       redundancy.SWITCH_WIDTH if switch_width is None
+                                                                       else switch_width)}, curves)
