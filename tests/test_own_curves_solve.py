@@ -130,6 +130,8 @@ def test_the_implicit_own_hill_form_is_the_explicit_rhs_at_its_velocity(family):
     """hill_own in the joint solve: without the smooth switch and the clamp's rounding, the implicit form's rates at
     the explicit right-hand side's fibre velocity are the explicit ones (the numba kernel's) and its residual (the
     force equilibrium on the own curves) vanishes, shortening and lengthening; it grows with the velocity error."""
+    from test_redundancy import assert_implicit_form_at
+
     from cafaxc.control.redundancy import PE_SMOOTHING
     from cafaxc.engines.compiled import entries
     from cafaxc.engines.kernel_io import KernelInputs
@@ -152,11 +154,7 @@ def test_the_implicit_own_hill_form_is_the_explicit_rhs_at_its_velocity(family):
         np.testing.assert_allclose(explicit, numba, rtol=1e-12)
         w = explicit[1] / params.l_opt
         speeds.append(w)
-        rates, residual = (np.array(v).ravel() for v in dyn.given_velocity(x, 0.5, l_mt, 0.0, w, p))
-        np.testing.assert_allclose(rates, explicit, rtol=1e-12, atol=1e-12 * np.abs(explicit).max())
-        assert abs(residual[0]) < 1e-12
-        off = [float(dyn.given_velocity(x, 0.5, l_mt, 0.0, w + d, p)[1]) for d in (0.05, 0.1)]
-        assert off[1] < off[0] < 0.0
+        assert_implicit_form_at(dyn, x, l_mt, p, explicit, w)
     assert speeds[0] < 0.0 < speeds[1]
 
 

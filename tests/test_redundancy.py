@@ -457,12 +457,18 @@ def test_the_implicit_hill_form_is_the_explicit_rhs_at_its_velocity(model):
         explicit = np.array(dyn.rhs(x, 0.5, l_mt, 0.0, p)).ravel()
         w = explicit[names.index("l_ce")] / QUAD.l_opt
         speeds.append(w)
-        rates, residual = (np.array(v).ravel() for v in dyn.given_velocity(x, 0.5, l_mt, 0.0, w, p))
-        np.testing.assert_allclose(rates, explicit, rtol=1e-12, atol=1e-12 * np.abs(explicit).max())
-        assert abs(residual[0]) < 1e-12
-        off = [float(dyn.given_velocity(x, 0.5, l_mt, 0.0, w + d, p)[1]) for d in (0.05, 0.1)]
-        assert off[1] < off[0] < 0.0
+        assert_implicit_form_at(dyn, x, l_mt, p, explicit, w)
     assert speeds[0] < 0.0 < speeds[1]  # one shortening, one lengthening
+
+
+def assert_implicit_form_at(dyn, x, l_mt, p, explicit, w):
+    """The implicit form of ``dyn`` at the explicit rates' fibre velocity ``w`` (u = 0.5, v_MT = 0): the same rates,
+    a zero contraction residual, and the residual falling below zero as w grows past it."""
+    rates, residual = (np.array(v).ravel() for v in dyn.given_velocity(x, 0.5, l_mt, 0.0, w, p))
+    np.testing.assert_allclose(rates, explicit, rtol=1e-12, atol=1e-12 * np.abs(explicit).max())
+    assert abs(residual[0]) < 1e-12
+    off = [float(dyn.given_velocity(x, 0.5, l_mt, 0.0, w + d, p)[1]) for d in (0.05, 0.1)]
+    assert off[1] < off[0] < 0.0
 
 
 def _resimulated_tendon_force(model, params, solution, k, problem):
