@@ -539,8 +539,8 @@ def test_static_optimization_has_no_forward_run_and_a_failed_run_leaves_the_solu
             raise FloatingPointError("overflow in the integrator")
         return original(*args, **kwargs)
 
-    original = redundancy._forward_guess
-    monkeypatch.setattr(redundancy, "_forward_guess", failing)
+    original = redundancy._forward_simulation
+    monkeypatch.setattr(redundancy, "_forward_simulation", failing)
     with pytest.warns(UserWarning, match="forward run of the solved excitations failed"):
         sol = solve_joints(problem, "cafaxc", dt=0.02, reserve_weight=1e4)
     assert sol.converged and sol.forward_tendon_force is None and sol.forward_reserve_fraction() == {}

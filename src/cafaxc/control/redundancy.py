@@ -1068,7 +1068,6 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
         there as in the window (the reserves' scaling that of the window). The muscles then enter the window in the
         states the motion before it leaves them, instead of a first node chosen by the solve (``"free"``) or at
         rest (``"steady"``). The solution covers the window; its ``violations`` cover every node solved.
-
     switch_width : float, optional
         Width (in units of the activation states) over which the activation chain's time-constant switch
         (τ_act/τ_deact, τ_fac/τ_def; an OpenSim class's own) is blended in the collocation (`SWITCH_WIDTH` when
@@ -1274,7 +1273,7 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
                                  f"cover the nodes ({t[0]:.6g}–{t[-1]:.6g} s)")
         xg, xmg = _interpolated_states(guess, t, tm)
     else:
-        xg, xmg, _ = _forward_guess(dynamics, params, t, u_guess, l_n, l_m, settings)
+        xg, xmg, _ = _forward_simulation(dynamics, params, t, u_guess, l_n, l_m, settings)
     for var, ratio, states in zip((X, Xm), ratios or (None, None), (xg, xmg)):
         scaled = (states.reshape(-1, M * n) / scale).T
         opti.set_initial(var, scaled)
@@ -1331,13 +1330,13 @@ def solve_joints(problem: JointProblem, model="cafaxc", *, dt=0.01, window=None,
 
 def _forward_run(dynamics, params, t, u, lengths, start, settings):
     """(N, M) tendon forces (N) at the nodes of the solved excitations ``u`` (N, M) run forward through the exact
-    model (`_forward_guess` from the solution's first-node states ``start`` (M, n), ``lengths`` = (node, mid-point)
+    model (`_forward_simulation` from the solution's first-node states ``start`` (M, n), ``lengths`` = (node, mid-point)
     MTU lengths); None with a warning when the run fails (an iterate outside the model's domain): the solution
     stands without its check."""
     import warnings
 
     try:
-        _, _, values = _forward_guess(dynamics, params, t, u, *lengths, settings, start=start)
+        _, _, values = _forward_simulation(dynamics, params, t, u, *lengths, settings, start=start)
     except (ArithmeticError, ValueError, RuntimeError) as exc:
         warnings.warn(f"the forward run of the solved excitations failed ({exc}); the solution has no forward "
                       "check", UserWarning, stacklevel=3)
@@ -1440,14 +1439,15 @@ def _interpolated_states(solution, t, t_mid):
     return (spline(t).reshape(t.size, *shape[1:]), spline(t_mid).reshape(t_mid.size, *shape[1:]))
 
 
-def _forward_guess(dynamics, params, t, u, l_nodes, l_mids, settings, start=None):
+def _forward_simulation(dynamics, params, t, u, l_nodes, l_mids, settings, start=None):
     """States (N, M, n) at the nodes and (N−1, M, n) at the mid-points, and tendon forces (N, M) N at the nodes, of
-    a forward simulation of each muscle under the excitations ``u`` (N, M), linear between nodes, on its MTU path
-    (the node and mid-point lengths), from the
-    isometric steady state under u[0] at the first length (2 s settled): a start consistent with
-    `MuscleDynamics.start`, and states that satisfy the collocated dynamics to the discretisation's error, so that
-    IPOPT starts feasible (the reserves take up the moments the muscles miss). ``start`` (M, n): each muscle's
-    states at the first node instead (a solution's own, for `JointSolution.forward_tendon_force`)."""
+    a forward simulation (numba engine) of each muscle under the excitations ``u`` (N, M), linear between nodes, on
+    its MTU path (the node and mid-point lengths).
+
+    The warm start (``start`` None): from the isometric steady state under u[0] at the first length (2 s settled),
+    consistent with `MuscleDynamics.start`, its states satisfying the collocated dynamics to the discretisation's
+    error, so that IPOPT starts feasible (the reserves take up the moments the muscles miss). The forward check
+    (`_forward_run`): from ``start`` (M, n), each muscle's states at a solution's first node."""
     from ..inputs import LengthTrajectory, Sampled
     from ..simulation import simulate
 
